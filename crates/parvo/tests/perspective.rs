@@ -170,20 +170,22 @@ fn ground_plane_matches_ray_plane_intersection() {
     assert!(r.max_err <= 1e-3, "{r:?}");
 }
 
-// GL 1.5 §3.5.1, eq. 3.6, on a doubly tilted quad: within 1/1000 texel of
-// the ray–triangle truth for the triangles as snapped to 1/256 pixel, and
-// within 1/100 texel of the unsnapped quad (snapping moves a vertex by at
-// most 1/512 pixel).
+// GL 1.5 §3.5.1, eq. 3.6, on a doubly tilted quad with vertices at
+// arbitrary window positions: within 1/1000 texel of the ray–triangle
+// truth of the quad as given. Coverage uses positions snapped to 1/256
+// pixel, but the attribute planes are set up over the unsnapped
+// positions, so snapping moves no texture coordinate (against the
+// triangles as snapped, the error is the snapping's, several 10⁻³ texel).
 #[test]
 fn tilted_quad_matches_ray_plane_intersection() {
     let scene = parallelogram(tilted_quad());
-    let r = scene.compare(true, true);
+    let r = scene.compare(true, false);
     println!("{r:?}");
     assert!(r.pixels > 30_000, "{r:?}");
     assert!(r.max_err <= 1e-3, "{r:?}");
-    let r = scene.compare(true, false);
+    let r = scene.compare(true, true);
     println!("{r:?}");
-    assert!(r.max_err <= 1e-2, "{r:?}");
+    assert!(r.max_err > 1e-3, "{r:?}");
 }
 
 // GL 1.5 §3.5.1 allows screen-linear interpolation only as an

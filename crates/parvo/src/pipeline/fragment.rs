@@ -1,13 +1,14 @@
-//! The fragment stage: per 2x2 quad, the texture units (projective divide,
-//! level of detail, sampling, environment), the alpha test, the late depth
-//! test, blending and the colour write.
+//! The fragment stage: per 8x8 block from the rasterizer, the texture units
+//! (projective divide in lanes over the block; level of detail, sampling
+//! and environment per 2x2 quad), the alpha test, the late depth test,
+//! blending and the colour write.
 
 use super::env;
 use super::state::{DrawState, TextureUnit};
 use super::vertex::slot;
 use crate::color::from_unorm8;
 use crate::framebuffer::Tile;
-use crate::raster::{DepthTest, Quad, QuadShader};
+use crate::raster::{Block, BlockShader, DepthTest, QuadIter, BLOCK_PIXELS, PIXEL_OFFSET};
 use crate::texture::filter::{self, ImageFilterFn};
 use crate::texture::object::{ImageFilters, LevelChoice};
 use crate::texture::quad::QuadSampler;
@@ -132,81 +133,97 @@ fn level_quad(
     std::array::from_fn(|i| f(image, &filters.border, s[i], t[i]))
 }
 
-impl QuadShader for FragmentStage<'_> {
-    fn shade(&self, tile: &mut Tile, quad: &Quad) {
-        let mut color: [[f32; 4]; 4] =
-            std::array::from_fn(|i| std::array::from_fn(|c| quad.varyings[slot::COLOR + c][i]));
+impl ActiveUnit<'_> {
+    /// The unit's filtered texels at a quad's four (s, t).
+    #[inline]
+    fn lookup(&self, s: &[f32; 4], t: &[f32; 4]) -> [[f32; 4]; 4] {
+        match &self.lookup {
+            Lookup::Quad(q) => q.sample(s, t),
+            Lookup::SingleLevel {
+                image,
+                border,
+                filter,
+            } => std::array::from_fn(|i| filter(image, border, s[i], t[i])),
+            Lookup::Footprint => {
+                let d = Derivatives::from_quad(s, t);
+                let bias = self.unit_bias;
+                std::array::from_fn(|i| self.unit.texture.sample_footprint(s[i], t[i], &d, bias))
+            }
+            Lookup::WithLambda(filters) => {
+                // One footprint per quad, from the differences across it.
+                let d = Derivatives::from_quad(s, t);
+                let lambda = lod::lambda(&d, self.base_size[0], self.base_size[1]) + self.unit_bias;
+                // λ is the quad's, so are the levels it picks.
+                let tex = &self.unit.texture;
+                match tex.choose_levels(lambda) {
+                    None => [[0.0; 4]; 4],
+                    Some(LevelChoice::One { image, linear }) => {
+                        level_quad(tex, filters, image, linear, s, t)
+                    }
+                    Some(LevelChoice::Two {
+                        first,
+                        second,
+                        weight,
+                        linear,
+                    }) => {
+                        let a = level_quad(tex, filters, first, linear, s, t);
+                        let b = level_quad(tex, filters, second, linear, s, t);
+                        std::array::from_fn(|i| filter::lerp(a[i], b[i], weight))
+                    }
+                }
+            }
+        }
+    }
+}
+
+impl BlockShader for FragmentStage<'_> {
+    fn shade(&self, tile: &mut Tile, block: &Block) {
+        let v = &block.varyings;
+        // Colours pixel-major, so that each quad's four are one array.
+        let mut color: [[f32; 4]; BLOCK_PIXELS] =
+            std::array::from_fn(|p| std::array::from_fn(|c| v[slot::COLOR + c][p]));
+        let quads = block.live_quads();
 
         for au in &self.units {
             let base = slot::texcoord(au.index);
-            let q = quad.varyings[base + 3];
-            let s: [f32; 4] = std::array::from_fn(|i| quad.varyings[base][i] / q[i]);
-            let t: [f32; 4] = std::array::from_fn(|i| quad.varyings[base + 1][i] / q[i]);
-            let texels: [[f32; 4]; 4] = match &au.lookup {
-                Lookup::Quad(q) => q.sample(&s, &t),
-                Lookup::SingleLevel {
-                    image,
-                    border,
-                    filter,
-                } => std::array::from_fn(|i| filter(image, border, s[i], t[i])),
-                Lookup::Footprint => {
-                    let d = Derivatives::from_quad(&s, &t);
-                    let bias = au.unit_bias;
-                    std::array::from_fn(|i| au.unit.texture.sample_footprint(s[i], t[i], &d, bias))
-                }
-                Lookup::WithLambda(filters) => {
-                    // One footprint per quad, from the differences across it.
-                    let d = Derivatives::from_quad(&s, &t);
-                    let lambda = lod::lambda(&d, au.base_size[0], au.base_size[1]) + au.unit_bias;
-                    // λ is the quad's, so are the levels it picks.
-                    let tex = &au.unit.texture;
-                    match tex.choose_levels(lambda) {
-                        None => [[0.0; 4]; 4],
-                        Some(LevelChoice::One { image, linear }) => {
-                            level_quad(tex, filters, image, linear, &s, &t)
-                        }
-                        Some(LevelChoice::Two {
-                            first,
-                            second,
-                            weight,
-                            linear,
-                        }) => {
-                            let a = level_quad(tex, filters, first, linear, &s, &t);
-                            let b = level_quad(tex, filters, second, linear, &s, &t);
-                            std::array::from_fn(|i| filter::lerp(a[i], b[i], weight))
-                        }
-                    }
-                }
-            };
-            // All four pixels: the uncovered ones are never written.
-            (au.env)(au.format, &mut color, &texels, &au.unit.env.color);
+            // The projective divide in lanes over the whole block.
+            let (vs, vt, vq) = (&v[base], &v[base + 1], &v[base + 3]);
+            let s: [f32; BLOCK_PIXELS] = std::array::from_fn(|p| vs[p] / vq[p]);
+            let t: [f32; BLOCK_PIXELS] = std::array::from_fn(|p| vt[p] / vq[p]);
+            for q in QuadIter(quads) {
+                let texels = au.lookup(Block::quad_of(&s, q), Block::quad_of(&t, q));
+                let cf: &mut [[f32; 4]; 4] =
+                    (&mut color[4 * q..4 * q + 4]).try_into().expect("4 pixels");
+                // All four pixels: the uncovered ones are never written.
+                (au.env)(au.format, cf, &texels, &au.unit.env.color);
+            }
         }
 
-        let mut mask = quad.mask;
+        let mut mask = block.mask;
         if let Some((func, reference)) = self.state.alpha_test {
-            for (i, c) in color.iter().enumerate() {
+            for (p, c) in color.iter().enumerate() {
                 if !func.passes(c[3], reference) {
-                    mask &= !(1 << i);
+                    mask &= !(1 << p);
                 }
             }
         }
-        let idx = quad.indices(tile);
+        let base = block.tile_base(tile);
         if let Some(d) = self.late_depth {
-            mask = d.apply(&mut tile.depth, &idx, &quad.z, mask);
+            mask = d.apply_block(&mut tile.depth, base, &block.z, mask);
         }
         let cmask = self.state.color_mask;
-        for i in 0..4 {
-            if mask & (1 << i) == 0 {
-                continue;
-            }
-            let dst = &mut tile.color[idx[i]];
+        let mut m = mask;
+        while m != 0 {
+            let p = m.trailing_zeros() as usize;
+            m &= m - 1;
+            let dst = &mut tile.color[base + PIXEL_OFFSET[p] as usize];
             if self.replace_all {
-                *dst = unorm8x4(color[i]);
+                *dst = unorm8x4(color[p]);
                 continue;
             }
             let src = match &self.state.blend {
-                Some(b) => super::blend::apply(b, color[i], dst.map(from_unorm8)),
-                None => color[i],
+                Some(b) => super::blend::apply(b, color[p], dst.map(from_unorm8)),
+                None => color[p],
             };
             let out = unorm8x4(src);
             for k in 0..4 {

@@ -1,6 +1,8 @@
 //! The depth test (GL 1.5 §4.1.5) and the comparison functions it shares
 //! with the alpha test.
 
+use super::traverse::{BLOCK_PIXELS, PIXEL_OFFSET};
+
 /// A comparison function (glDepthFunc, glAlphaFunc).
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Default)]
 pub enum CompareFunc {
@@ -51,17 +53,28 @@ pub struct DepthTest {
 }
 
 impl DepthTest {
-    /// Tests the pixels of `mask` (bit i for pixel i) whose depths are `z`
-    /// against the stored depths at `index`, writes the passing ones if the
-    /// mask allows, and returns the passing mask.
+    /// Tests the pixels of a block in `mask` (bit p for pixel p, stored
+    /// at `depth[base + PIXEL_OFFSET[p]]`) whose depths are `z` against
+    /// the stored depths, writes the passing ones if the mask allows, and
+    /// returns the passing mask.
     #[inline]
-    pub fn apply(&self, depth: &mut [f32], index: &[usize; 4], z: &[f32; 4], mask: u8) -> u8 {
+    pub fn apply_block(
+        &self,
+        depth: &mut [f32],
+        base: usize,
+        z: &[f32; BLOCK_PIXELS],
+        mask: u64,
+    ) -> u64 {
         let mut out = 0;
-        for i in 0..4 {
-            if mask & (1 << i) != 0 && self.func.passes(z[i], depth[index[i]]) {
-                out |= 1 << i;
+        let mut m = mask;
+        while m != 0 {
+            let p = m.trailing_zeros() as usize;
+            m &= m - 1;
+            let d = &mut depth[base + PIXEL_OFFSET[p] as usize];
+            if self.func.passes(z[p], *d) {
+                out |= 1 << p;
                 if self.write {
-                    depth[index[i]] = z[i];
+                    *d = z[p];
                 }
             }
         }

@@ -1,7 +1,7 @@
 //! The rasterizer: homogeneous clipping, triangle setup in fixed point with
-//! the top-left fill rule, tile binning, and 2x2-quad traversal with the
-//! depth test. It knows nothing of textures: each covered quad goes to a
-//! [`QuadShader`] with its interpolated varyings.
+//! the top-left fill rule, tile binning, and 8x8-block traversal with the
+//! depth test. It knows nothing of textures: each covered block goes to a
+//! [`BlockShader`] with its coverage and interpolated varyings.
 
 pub mod clip;
 pub mod depth;
@@ -11,7 +11,10 @@ pub mod traverse;
 pub use clip::{clip_triangle, ClipVertex};
 pub use depth::{CompareFunc, DepthTest};
 pub use setup::{setup_triangle, Facing, SetupTriangle, ViewportTransform, WindowVertex};
-pub use traverse::{rasterize, Quad, QuadShader};
+pub use traverse::{
+    live_quads, pixel_x, pixel_y, rasterize, Block, BlockShader, QuadIter, BLOCK, BLOCK_PIXELS,
+    BLOCK_QUADS, PIXEL_OFFSET,
+};
 
 /// The most varyings (interpolated attributes) a vertex can carry.
 pub const MAX_VARYINGS: usize = 20;

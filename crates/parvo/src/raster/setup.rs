@@ -89,17 +89,17 @@ impl Edge {
 #[derive(Debug, Clone, Copy, PartialEq, Default)]
 pub struct Plane {
     /// Value at the reference vertex.
-    pub f0: f32,
+    pub f0: f64,
     /// ∂f/∂x.
-    pub dx: f32,
+    pub dx: f64,
     /// ∂f/∂y.
-    pub dy: f32,
+    pub dy: f64,
 }
 
 impl Plane {
     /// f at offset (ox, oy) from the reference vertex.
     #[inline]
-    pub fn at(&self, ox: f32, oy: f32) -> f32 {
+    pub fn at(&self, ox: f64, oy: f64) -> f64 {
         self.f0 + self.dx * ox + self.dy * oy
     }
 }
@@ -113,7 +113,7 @@ pub struct SetupTriangle {
     /// clipped to the raster bounds; never empty.
     pub bbox: [i32; 4],
     /// Reference point of the planes, window coordinates.
-    pub origin: [f32; 2],
+    pub origin: [f64; 2],
     /// Window depth.
     pub z: Plane,
     /// 1/w (perspective) or the constant 1 (affine).
@@ -187,18 +187,32 @@ pub fn setup_triangle(
         return None;
     }
 
-    // Plane equations over the snapped positions, computed in f64.
+    // Plane equations over the unsnapped positions, in f64: snapping moves
+    // a vertex by up to 1/512 pixel, which near the horizon is a large part
+    // of a texel. Coverage alone uses the snapped positions. Should
+    // snapping have made a degenerate or flipped triangle of a sliver, the
+    // snapped positions serve (the sliver covers next to nothing).
+    let unsnapped = v.map(|p| [p.x as f64, p.y as f64]);
     let to_f = |m: i64| m as f64 / one as f64;
-    let (x0, y0) = (to_f(fx[0]), to_f(fy[0]));
-    let (dx1, dy1) = (to_f(fx[1]) - x0, to_f(fy[1]) - y0);
-    let (dx2, dy2) = (to_f(fx[2]) - x0, to_f(fy[2]) - y0);
+    let snapped: [[f64; 2]; 3] = std::array::from_fn(|i| [to_f(fx[i]), to_f(fy[i])]);
+    let cross = |p: &[[f64; 2]; 3]| {
+        (p[1][0] - p[0][0]) * (p[2][1] - p[0][1]) - (p[2][0] - p[0][0]) * (p[1][1] - p[0][1])
+    };
+    let pos = if cross(&unsnapped) * area as f64 > 0.0 {
+        unsnapped
+    } else {
+        snapped
+    };
+    let [x0, y0] = pos[0];
+    let (dx1, dy1) = (pos[1][0] - x0, pos[1][1] - y0);
+    let (dx2, dy2) = (pos[2][0] - x0, pos[2][1] - y0);
     let det = dx1 * dy2 - dx2 * dy1;
     let plane = |f: [f64; 3]| {
         let (d1, d2) = (f[1] - f[0], f[2] - f[0]);
         Plane {
-            f0: f[0] as f32,
-            dx: ((d1 * dy2 - d2 * dy1) / det) as f32,
-            dy: ((d2 * dx1 - d1 * dx2) / det) as f32,
+            f0: f[0],
+            dx: (d1 * dy2 - d2 * dy1) / det,
+            dy: (d2 * dx1 - d1 * dx2) / det,
         }
     };
     let w = if perspective {
@@ -217,7 +231,7 @@ pub fn setup_triangle(
     Some(SetupTriangle {
         edges,
         bbox: [min_x as i32, min_y as i32, max_x as i32, max_y as i32],
-        origin: [x0 as f32, y0 as f32],
+        origin: [x0, y0],
         z: plane(v.map(|p| p.z as f64)),
         inv_w: plane(w),
         varyings,

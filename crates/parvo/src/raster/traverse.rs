@@ -1,58 +1,195 @@
-//! Tile binning and 2x2-quad traversal.
+//! Tile binning and block traversal.
 //!
 //! Each triangle is binned into the framebuffer tiles its bounding box
 //! touches; the tiles are then rasterized in parallel, one thread per tile,
-//! each walking its triangles in submission order. Every value a pixel gets
-//! is a function of that pixel and its triangle alone (planes are evaluated
-//! directly, not accumulated across a tile), so the image is bit-identical
-//! for any number of threads.
+//! each walking its triangles in submission order. Within a tile a triangle
+//! is walked in 8x8 [`Block`]s: coverage, early depth and interpolation are
+//! done for a whole block, which then goes to the fragment stage (a
+//! [`BlockShader`]) in one call. Every value a pixel gets is a function of
+//! that pixel and its triangle alone (planes are evaluated at each block
+//! from the triangle's plane equations, never accumulated across blocks),
+//! so the image is bit-identical for any number of threads.
 
 use super::depth::DepthTest;
-use super::setup::{Facing, SetupTriangle};
+use super::setup::{Facing, Plane, SetupTriangle};
 use super::{MAX_VARYINGS, SUBPIXEL_BITS};
 use crate::framebuffer::{Framebuffer, Tile, TILE};
 use rayon::prelude::*;
 
-/// A 2x2 block of pixels with even lower-left corner (x, y). Pixel i is at
-/// (x + (i & 1), y + (i >> 1)); all four carry interpolated values, covered
-/// or not, so that differences across the quad give screen derivatives.
-#[derive(Debug, Clone)]
-pub struct Quad {
-    /// Window x of pixels 0 and 2.
+/// Side of a block in pixels.
+pub const BLOCK: u32 = 8;
+
+/// Pixels in a block.
+pub const BLOCK_PIXELS: usize = (BLOCK * BLOCK) as usize;
+
+/// 2x2 quads in a block.
+pub const BLOCK_QUADS: usize = BLOCK_PIXELS / 4;
+
+// A block must tile a framebuffer tile exactly, so that blocks never
+// straddle tiles.
+const _: () = assert!(TILE.is_multiple_of(BLOCK) && BLOCK.is_multiple_of(2));
+
+/// x offset within its block of pixel `p` (quad-major order: pixel p is
+/// pixel `p % 4` of quad `p / 4`; quad q is at (2·(q % 4), 2·(q / 4));
+/// pixel i of a quad at (i & 1, i >> 1)).
+#[inline]
+pub const fn pixel_x(p: usize) -> u32 {
+    let q = p / 4;
+    (2 * (q % 4) + (p & 1)) as u32
+}
+
+/// y offset within its block of pixel `p` (see [`pixel_x`]).
+#[inline]
+pub const fn pixel_y(p: usize) -> u32 {
+    let q = p / 4;
+    (2 * (q / 4) + ((p >> 1) & 1)) as u32
+}
+
+/// Offset of pixel `p` from its block's lower-left pixel in a tile's
+/// row-major buffers (stride [`TILE`]).
+pub const PIXEL_OFFSET: [u32; BLOCK_PIXELS] = {
+    let mut o = [0; BLOCK_PIXELS];
+    let mut p = 0;
+    while p < BLOCK_PIXELS {
+        o[p] = pixel_y(p) * TILE + pixel_x(p);
+        p += 1;
+    }
+    o
+};
+
+/// [`pixel_x`] of every pixel, as floats.
+const PX: [f32; BLOCK_PIXELS] = {
+    let mut o = [0.0; BLOCK_PIXELS];
+    let mut p = 0;
+    while p < BLOCK_PIXELS {
+        o[p] = pixel_x(p) as f32;
+        p += 1;
+    }
+    o
+};
+
+/// [`pixel_y`] of every pixel, as floats.
+const PY: [f32; BLOCK_PIXELS] = {
+    let mut o = [0.0; BLOCK_PIXELS];
+    let mut p = 0;
+    while p < BLOCK_PIXELS {
+        o[p] = pixel_y(p) as f32;
+        p += 1;
+    }
+    o
+};
+
+/// An 8x8 block of one triangle, as the rasterizer hands it to the
+/// fragment stage: which pixels are covered, and every pixel's depth and
+/// varyings, structure-of-arrays in quad-major order (see [`pixel_x`]), so
+/// the four pixels of each 2x2 quad are adjacent lanes and a quad's
+/// screen-space differences are always at hand.
+///
+/// Only quads with a covered pixel carry values; the others are stale.
+/// All four pixels of a live quad carry values, covered or not.
+#[derive(Clone)]
+pub struct Block {
+    /// Window x of the block's lower-left pixel.
     pub x: u32,
-    /// Window y of pixels 0 and 1.
+    /// Window y of the block's lower-left pixel.
     pub y: u32,
-    /// Bit i set when pixel i is covered (and passed the early depth test).
-    pub mask: u8,
+    /// Bit p set when pixel p is covered (and passed the early depth test).
+    pub mask: u64,
+    /// Whether the triangle covers the whole block (before the depth test):
+    /// a trivially accepted block.
+    pub full: bool,
     /// Window depth per pixel.
-    pub z: [f32; 4],
-    /// Interpolated varyings, `varyings[k][i]` for varying k at pixel i.
-    pub varyings: [[f32; 4]; MAX_VARYINGS],
+    pub z: [f32; BLOCK_PIXELS],
+    /// Interpolated varyings, `varyings[k][p]` for varying k at pixel p.
+    pub varyings: [[f32; BLOCK_PIXELS]; MAX_VARYINGS],
+    /// How many varyings are live.
+    pub nvary: usize,
     /// The triangle's winding.
     pub facing: Facing,
 }
 
-impl Quad {
-    /// The tile indices of the quad's four pixels (valid only where `mask`
-    /// is set, or inside the tile).
+impl Block {
+    fn new(facing: Facing, nvary: usize) -> Block {
+        Block {
+            x: 0,
+            y: 0,
+            mask: 0,
+            full: false,
+            z: [0.0; BLOCK_PIXELS],
+            varyings: [[0.0; BLOCK_PIXELS]; MAX_VARYINGS],
+            nvary,
+            facing,
+        }
+    }
+
+    /// The coverage bits of quad `q` (bit i for its pixel i).
     #[inline]
-    pub fn indices(&self, tile: &Tile) -> [usize; 4] {
-        let i0 = tile.index(self.x, self.y);
-        let t = TILE as usize;
-        [i0, i0 + 1, i0 + t, i0 + t + 1]
+    pub fn quad_mask(&self, q: usize) -> u8 {
+        ((self.mask >> (4 * q)) & 0xF) as u8
+    }
+
+    /// Bit q set when quad q has a covered pixel.
+    #[inline]
+    pub fn live_quads(&self) -> u16 {
+        let m = live_quads(self.mask) & 0x1111_1111_1111_1111;
+        // Gather every 4th bit.
+        let mut out = 0u16;
+        for q in 0..BLOCK_QUADS {
+            out |= (((m >> (4 * q)) & 1) as u16) << q;
+        }
+        out
+    }
+
+    /// The index in `tile`'s buffers of the block's lower-left pixel; pixel
+    /// p is at this plus [`PIXEL_OFFSET`]`[p]`.
+    #[inline]
+    pub fn tile_base(&self, tile: &Tile) -> usize {
+        tile.index(self.x, self.y)
+    }
+
+    /// The 4 values of quad `q` in a per-pixel array.
+    #[inline]
+    pub fn quad_of(values: &[f32; BLOCK_PIXELS], q: usize) -> &[f32; 4] {
+        values[4 * q..4 * q + 4].try_into().expect("4 lanes")
     }
 }
 
-/// What runs for each covered quad: the fragment stage.
-pub trait QuadShader: Sync {
-    /// Shades the covered pixels of `quad` into `tile`.
-    fn shade(&self, tile: &mut Tile, quad: &Quad);
+/// Bit mask of the 4 pixels of each quad whose quad has a bit in `mask`.
+#[inline]
+pub fn live_quads(mask: u64) -> u64 {
+    // Fold each nibble onto its lowest bit, then spread back.
+    let m = mask | (mask >> 1);
+    let m = (m | (m >> 2)) & 0x1111_1111_1111_1111;
+    m * 0xF
+}
+
+/// The set bits of a quad mask, lowest first.
+#[derive(Debug, Clone, Copy)]
+pub struct QuadIter(pub u16);
+
+impl Iterator for QuadIter {
+    type Item = usize;
+    #[inline]
+    fn next(&mut self) -> Option<usize> {
+        if self.0 == 0 {
+            return None;
+        }
+        let q = self.0.trailing_zeros() as usize;
+        self.0 &= self.0 - 1;
+        Some(q)
+    }
+}
+
+/// What runs for each block with covered pixels: the fragment stage.
+pub trait BlockShader: Sync {
+    /// Shades the covered pixels of `block` into `tile`.
+    fn shade(&self, tile: &mut Tile, block: &Block);
 }
 
 /// Rasterizes `tris` into `fb`, clipped to `bounds` (x0, y0, x1, y1, upper
 /// bounds exclusive, within the framebuffer). With `depth`, the depth test
 /// runs before the shader (early depth) and only passing pixels are shaded.
-pub fn rasterize<S: QuadShader>(
+pub fn rasterize<S: BlockShader>(
     fb: &mut Framebuffer,
     tris: &[SetupTriangle],
     bounds: [i32; 4],
@@ -77,28 +214,51 @@ pub fn rasterize<S: QuadShader>(
         .par_iter_mut()
         .zip(bins.par_iter())
         .for_each(|(tile, bin)| {
+            let mut block = Box::new(Block::new(Facing::Ccw, 0));
             for &n in bin {
-                raster_in_tile(tile, &tris[n as usize], bounds, depth, shader);
+                raster_in_tile(tile, &tris[n as usize], bounds, depth, shader, &mut block);
             }
         });
 }
 
-/// Side of the blocks a tile is classified in before quads are walked.
-const BLOCK: u32 = 8;
+/// The coverage of one block by one edge function whose value at the
+/// block's lower-left pixel centre is `e0` and whose per-pixel steps are
+/// `sx`, `sy`: bit p set when E ≥ 0 at pixel p.
+#[inline]
+fn edge_mask(e0: i64, sx: i64, sy: i64) -> u64 {
+    let mut m = 0u64;
+    for p in 0..BLOCK_PIXELS {
+        let e = e0 + sx * pixel_x(p) as i64 + sy * pixel_y(p) as i64;
+        m |= ((e >= 0) as u64) << p;
+    }
+    m
+}
 
-/// Walks the quads of one triangle inside one tile.
+/// The pixels of a block at (bx, by) inside [lo, hi) on both axes.
+#[inline]
+fn range_mask(bx: u32, by: u32, lo: [u32; 2], hi: [u32; 2]) -> u64 {
+    let mut m = 0u64;
+    for p in 0..BLOCK_PIXELS {
+        let (x, y) = (bx + pixel_x(p), by + pixel_y(p));
+        let inside = x >= lo[0] && x < hi[0] && y >= lo[1] && y < hi[1];
+        m |= (inside as u64) << p;
+    }
+    m
+}
+
+/// Walks the blocks of one triangle inside one tile.
 ///
-/// The tile is visited in 8x8 blocks: a block that one edge leaves wholly
-/// outside is skipped, a block inside all three edges is covered without
-/// per-pixel tests, and only blocks on an edge test their pixels. Edge
-/// values are stepped in exact integer arithmetic, so the coverage is the
-/// same as testing every pixel centre.
-fn raster_in_tile<S: QuadShader>(
+/// A block that one edge leaves wholly outside is skipped, a block inside
+/// all three edges is covered without per-pixel tests, and only blocks on
+/// an edge test their pixels. Edge values are exact integers, so the
+/// coverage is the same as testing every pixel centre.
+fn raster_in_tile<S: BlockShader>(
     tile: &mut Tile,
     tri: &SetupTriangle,
     bounds: [i32; 4],
     depth: Option<DepthTest>,
     shader: &S,
+    block: &mut Block,
 ) {
     let lo_x = (tri.bbox[0].max(bounds[0]) as u32).max(tile.x0);
     let lo_y = (tri.bbox[1].max(bounds[1]) as u32).max(tile.y0);
@@ -107,6 +267,8 @@ fn raster_in_tile<S: QuadShader>(
     if lo_x >= hi_x || lo_y >= hi_y {
         return;
     }
+    block.facing = tri.facing;
+    block.nvary = tri.nvary;
     let one = 1i64 << SUBPIXEL_BITS;
     let half = one / 2;
     let edges = tri.edges;
@@ -114,14 +276,6 @@ fn raster_in_tile<S: QuadShader>(
     let sx = edges.map(|e| e.a * one);
     let sy = edges.map(|e| e.b * one);
     let span = (BLOCK - 1) as i64;
-    let mut quad = Quad {
-        x: 0,
-        y: 0,
-        mask: 0,
-        z: [0.0; 4],
-        varyings: [[0.0; 4]; MAX_VARYINGS],
-        facing: tri.facing,
-    };
     let bx0 = lo_x - (lo_x - tile.x0) % BLOCK;
     let by0 = lo_y - (lo_y - tile.y0) % BLOCK;
     for by in (by0..hi_y).step_by(BLOCK as usize) {
@@ -139,71 +293,91 @@ fn raster_in_tile<S: QuadShader>(
             if outside {
                 continue;
             }
+            let mut mask = if inside {
+                u64::MAX
+            } else {
+                (0..3).fold(u64::MAX, |m, k| m & edge_mask(e0[k], sx[k], sy[k]))
+            };
             let in_range = bx >= lo_x && by >= lo_y && bx + BLOCK <= hi_x && by + BLOCK <= hi_y;
-            for qy in (by..by + BLOCK).step_by(2) {
-                if qy + 1 < lo_y || qy >= hi_y {
+            if !in_range {
+                mask &= range_mask(bx, by, [lo_x, lo_y], [hi_x, hi_y]);
+            }
+            if mask == 0 {
+                continue;
+            }
+            block.x = bx;
+            block.y = by;
+            block.full = mask == u64::MAX;
+            let origin = BlockOrigin::new(tri, bx, by);
+            origin.interpolate_depth(tri, block);
+            if let Some(d) = depth {
+                let base = block.tile_base(tile);
+                mask = d.apply_block(&mut tile.depth, base, &block.z, mask);
+                if mask == 0 {
                     continue;
                 }
-                for qx in (bx..bx + BLOCK).step_by(2) {
-                    if qx + 1 < lo_x || qx >= hi_x {
-                        continue;
-                    }
-                    let mut mask = if inside { 0xF } else { 0 };
-                    if !inside {
-                        let (dx, dy) = ((qx - bx) as i64, (qy - by) as i64);
-                        let e: [i64; 3] = std::array::from_fn(|k| e0[k] + sx[k] * dx + sy[k] * dy);
-                        for i in 0..4u32 {
-                            let (ox, oy) = ((i & 1) as i64, (i >> 1) as i64);
-                            if (0..3).all(|k| e[k] + sx[k] * ox + sy[k] * oy >= 0) {
-                                mask |= 1 << i;
-                            }
-                        }
-                    }
-                    if !in_range {
-                        for i in 0..4u32 {
-                            let (px, py) = (qx + (i & 1), qy + (i >> 1));
-                            if px < lo_x || px >= hi_x || py < lo_y || py >= hi_y {
-                                mask &= !(1 << i);
-                            }
-                        }
-                    }
-                    if mask == 0 {
-                        continue;
-                    }
-                    quad.x = qx;
-                    quad.y = qy;
-                    interpolate(tri, &mut quad);
-                    if let Some(d) = depth {
-                        let idx = quad.indices(tile);
-                        mask = d.apply(&mut tile.depth, &idx, &quad.z, mask);
-                        if mask == 0 {
-                            continue;
-                        }
-                    }
-                    quad.mask = mask;
-                    shader.shade(tile, &quad);
-                }
             }
+            block.mask = mask;
+            origin.interpolate_varyings(tri, block);
+            shader.shade(tile, block);
         }
     }
 }
 
-/// Fills the quad's depths and varyings from the triangle's planes:
-/// perspective-correct as (v/w) / (1/w), one divide per pixel.
-#[inline]
-fn interpolate(tri: &SetupTriangle, quad: &mut Quad) {
-    // Offsets of the four pixel centres from the planes' origin, as lanes
-    // (the loops below run over the four pixels at once).
-    let x0 = quad.x as f32 + 0.5 - tri.origin[0];
-    let y0 = quad.y as f32 + 0.5 - tri.origin[1];
-    let ox = [x0, x0 + 1.0, x0, x0 + 1.0];
-    let oy = [y0, y0, y0 + 1.0, y0 + 1.0];
-    let eval =
-        |p: &super::setup::Plane| -> [f32; 4] { std::array::from_fn(|i| p.at(ox[i], oy[i])) };
-    quad.z = eval(&tri.z).map(|z| z.clamp(0.0, 1.0));
-    let w = eval(&tri.inv_w).map(|v| 1.0 / v);
-    for k in 0..tri.nvary {
-        let v = eval(&tri.varyings[k]);
-        quad.varyings[k] = std::array::from_fn(|i| v[i] * w[i]);
+/// A block's position relative to its triangle's plane equations.
+///
+/// Each plane is evaluated in f64 at the block's lower-left pixel centre
+/// and stepped from there in f32 by whole pixels (at most 7): the f32
+/// error is then relative to the value near the pixel, not to the value
+/// at the triangle's reference vertex, which can be far larger (near the
+/// horizon, 1/w and the varyings over w shrink towards zero across the
+/// triangle and would otherwise lose their digits to cancellation).
+struct BlockOrigin {
+    ox: f64,
+    oy: f64,
+}
+
+impl BlockOrigin {
+    fn new(tri: &SetupTriangle, bx: u32, by: u32) -> BlockOrigin {
+        BlockOrigin {
+            ox: bx as f64 + 0.5 - tri.origin[0],
+            oy: by as f64 + 0.5 - tri.origin[1],
+        }
+    }
+
+    /// The plane at every pixel of the block, in f32.
+    #[inline]
+    fn eval(&self, p: &Plane, out: &mut [f32; BLOCK_PIXELS]) {
+        let base = p.at(self.ox, self.oy) as f32;
+        let (dx, dy) = (p.dx as f32, p.dy as f32);
+        for (o, (x, y)) in out.iter_mut().zip(PX.iter().zip(PY.iter())) {
+            *o = base + dx * x + dy * y;
+        }
+    }
+
+    /// Window depth, clamped to [0, 1], at every pixel.
+    fn interpolate_depth(&self, tri: &SetupTriangle, block: &mut Block) {
+        self.eval(&tri.z, &mut block.z);
+        for z in &mut block.z {
+            *z = z.clamp(0.0, 1.0);
+        }
+    }
+
+    /// Perspective-correct varyings, (v/w) / (1/w) with one divide per
+    /// pixel, at every pixel (in lanes: computing a dead quad costs less
+    /// than deciding to skip it).
+    fn interpolate_varyings(&self, tri: &SetupTriangle, block: &mut Block) {
+        let mut w = [0.0f32; BLOCK_PIXELS];
+        self.eval(&tri.inv_w, &mut w);
+        for v in &mut w {
+            *v = 1.0 / *v;
+        }
+        let mut v = [0.0f32; BLOCK_PIXELS];
+        for k in 0..tri.nvary {
+            self.eval(&tri.varyings[k], &mut v);
+            for ((o, a), b) in block.varyings[k].iter_mut().zip(&v).zip(&w) {
+                *o = a * b;
+            }
+        }
     }
 }

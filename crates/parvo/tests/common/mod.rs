@@ -1,13 +1,13 @@
 //! Shared helpers for the engine's integration tests: GL projection
 //! matrices in f64, eye rays through pixel centres, and a capturing
-//! [`QuadShader`] that records what the rasterizer hands the fragment stage.
+//! [`BlockShader`] that records what the rasterizer hands the fragment stage.
 
 #![allow(dead_code)]
 
 use parvo::framebuffer::Tile;
 use parvo::raster::{
-    clip_triangle, rasterize, setup_triangle, ClipVertex, Quad, QuadShader, SetupTriangle,
-    ViewportTransform, MAX_VARYINGS,
+    clip_triangle, pixel_x, pixel_y, rasterize, setup_triangle, Block, BlockShader, ClipVertex,
+    SetupTriangle, ViewportTransform, BLOCK_PIXELS, MAX_VARYINGS,
 };
 use parvo::Framebuffer;
 use std::sync::Mutex;
@@ -148,15 +148,15 @@ impl Capture {
     }
 }
 
-impl QuadShader for Capture {
-    fn shade(&self, _tile: &mut Tile, quad: &Quad) {
+impl BlockShader for Capture {
+    fn shade(&self, _tile: &mut Tile, block: &Block) {
         let mut hits = self.hits.lock().unwrap();
         let mut samples = self.samples.lock().unwrap();
-        for i in 0..4u32 {
-            if quad.mask & (1 << i) == 0 {
+        for p in 0..BLOCK_PIXELS {
+            if block.mask & (1 << p) == 0 {
                 continue;
             }
-            let (x, y) = (quad.x + (i & 1), quad.y + (i >> 1));
+            let (x, y) = (block.x + pixel_x(p), block.y + pixel_y(p));
             assert!(
                 x < self.width && y < self.height,
                 "fragment outside the target"
@@ -164,8 +164,8 @@ impl QuadShader for Capture {
             let idx = (y * self.width + x) as usize;
             hits[idx] += 1;
             samples[idx] = Some(Sample {
-                z: quad.z[i as usize],
-                varyings: std::array::from_fn(|k| quad.varyings[k][i as usize]),
+                z: block.z[p],
+                varyings: std::array::from_fn(|k| block.varyings[k][p]),
             });
         }
     }
