@@ -2,6 +2,7 @@
 //! incoming fragment colour (GL 1.5 §3.13, tables 3.22 and 3.23).
 
 use super::state::{TexEnv, TexEnvMode};
+use crate::raster::BLOCK_PIXELS;
 use crate::texture::BaseFormat;
 
 /// One environment function: the result for fragment colour `cf`, texel
@@ -20,29 +21,55 @@ pub fn function(mode: TexEnvMode) -> EnvFn {
     }
 }
 
-/// An environment function over the four pixels of a quad: `cf[i]`
-/// becomes the result for texel `ct[i]`.
-pub type EnvQuadFn = fn(BaseFormat, &mut [[f32; 4]; 4], &[[f32; 4]; 4], &[f32; 4]);
+/// Colours of a whole block, structure-of-arrays: `c[component][pixel]`.
+pub type BlockColors = [[f32; BLOCK_PIXELS]; 4];
 
-/// The quad form of `mode`'s function, resolved once per draw (one call
-/// per quad, the per-pixel function inlined into it).
-pub fn quad_function(mode: TexEnvMode) -> EnvQuadFn {
-    macro_rules! on_quad {
-        ($f:ident) => {{
-            fn quad(format: BaseFormat, cf: &mut [[f32; 4]; 4], ct: &[[f32; 4]; 4], cc: &[f32; 4]) {
-                for i in 0..4 {
-                    cf[i] = $f(format, cf[i], ct[i], cc);
+/// An environment function over a block's pixels in lanes: `cf` becomes the
+/// result for the texels `ct`, with the environment colour `cc`.
+pub type EnvBlockFn = fn(&mut BlockColors, &BlockColors, &[f32; 4]);
+
+/// The block form of `mode`'s function for a texture of base format
+/// `format`, resolved once per draw: the per-pixel function inlined with the
+/// format fixed, over every lane of the block (the compiler vectorises it;
+/// the operations and their order are the per-pixel function's, so the
+/// results are bit for bit the same).
+pub fn block_function(mode: TexEnvMode, format: BaseFormat) -> EnvBlockFn {
+    macro_rules! on_block {
+        ($f:ident, $format:expr) => {{
+            fn block(cf: &mut BlockColors, ct: &BlockColors, cc: &[f32; 4]) {
+                for p in 0..BLOCK_PIXELS {
+                    let out = $f(
+                        $format,
+                        [cf[0][p], cf[1][p], cf[2][p], cf[3][p]],
+                        [ct[0][p], ct[1][p], ct[2][p], ct[3][p]],
+                        cc,
+                    );
+                    for c in 0..4 {
+                        cf[c][p] = out[c];
+                    }
                 }
             }
-            quad
+            block
         }};
     }
+    macro_rules! per_format {
+        ($f:ident) => {
+            match format {
+                BaseFormat::Alpha => on_block!($f, BaseFormat::Alpha),
+                BaseFormat::Luminance => on_block!($f, BaseFormat::Luminance),
+                BaseFormat::LuminanceAlpha => on_block!($f, BaseFormat::LuminanceAlpha),
+                BaseFormat::Intensity => on_block!($f, BaseFormat::Intensity),
+                BaseFormat::Rgb => on_block!($f, BaseFormat::Rgb),
+                BaseFormat::Rgba => on_block!($f, BaseFormat::Rgba),
+            }
+        };
+    }
     match mode {
-        TexEnvMode::Replace => on_quad!(replace),
-        TexEnvMode::Modulate => on_quad!(modulate),
-        TexEnvMode::Decal => on_quad!(decal),
-        TexEnvMode::Blend => on_quad!(blend),
-        TexEnvMode::Add => on_quad!(add),
+        TexEnvMode::Replace => per_format!(replace),
+        TexEnvMode::Modulate => per_format!(modulate),
+        TexEnvMode::Decal => per_format!(decal),
+        TexEnvMode::Blend => per_format!(blend),
+        TexEnvMode::Add => per_format!(add),
     }
 }
 
@@ -123,14 +150,16 @@ pub fn add(format: BaseFormat, cf: [f32; 4], ct: [f32; 4], _cc: &[f32; 4]) -> [f
 }
 
 #[cfg(test)]
-mod quad_tests {
+mod block_tests {
     use super::*;
 
+    /// The block form equals the per-pixel form bit for bit, for every mode
+    /// and base format, on colours that exercise the clamps.
     #[test]
-    fn quad_form_equals_the_pixel_form() {
-        let cf: [[f32; 4]; 4] =
-            std::array::from_fn(|i| [0.1 * i as f32, 0.5, 0.9, 0.3 + 0.1 * i as f32]);
-        let ct: [[f32; 4]; 4] = std::array::from_fn(|i| [0.7, 0.2 * i as f32, 0.4, 0.6]);
+    fn block_form_equals_the_pixel_form() {
+        let value = |p: usize, k: usize| ((p * 37 + k * 11) % 23) as f32 / 17.0 - 0.1;
+        let cf: BlockColors = std::array::from_fn(|k| std::array::from_fn(|p| value(p, k)));
+        let ct: BlockColors = std::array::from_fn(|k| std::array::from_fn(|p| value(p + 5, k + 1)));
         let cc = [0.2, 0.4, 0.6, 0.8];
         for mode in [
             TexEnvMode::Replace,
@@ -148,12 +177,19 @@ mod quad_tests {
                 BaseFormat::Rgba,
             ] {
                 let mut got = cf;
-                quad_function(mode)(format, &mut got, &ct, &cc);
-                for i in 0..4 {
+                block_function(mode, format)(&mut got, &ct, &cc);
+                for p in 0..BLOCK_PIXELS {
+                    let want = function(mode)(
+                        format,
+                        std::array::from_fn(|k| cf[k][p]),
+                        std::array::from_fn(|k| ct[k][p]),
+                        &cc,
+                    );
+                    let got: [f32; 4] = std::array::from_fn(|k| got[k][p]);
                     assert_eq!(
-                        got[i],
-                        function(mode)(format, cf[i], ct[i], &cc),
-                        "{mode:?} {format:?}"
+                        got.map(f32::to_bits),
+                        want.map(f32::to_bits),
+                        "{mode:?} {format:?} pixel {p}"
                     );
                 }
             }

@@ -3,27 +3,27 @@
 //! and environment per 2x2 quad), the alpha test, the late depth test,
 //! blending and the colour write.
 
-use super::env;
+use super::env::{self, BlockColors};
 use super::state::{DrawState, TextureUnit};
 use super::vertex::slot;
 use crate::color::from_unorm8;
 use crate::framebuffer::Tile;
 use crate::raster::{Block, BlockShader, DepthTest, QuadIter, BLOCK_PIXELS, PIXEL_OFFSET};
 use crate::texture::filter::{self, ImageFilterFn};
+use crate::texture::lanes::{LaneSampler, LANES};
 use crate::texture::object::{ImageFilters, LevelChoice};
 use crate::texture::quad::QuadSampler;
 use crate::texture::simd::unorm8x4;
-use crate::texture::{lod, BaseFormat, Derivatives, Image, Texture};
+use crate::texture::{lod, Derivatives, Image, Texture};
 
 /// An enabled unit, with what the fragment stage needs resolved per draw.
 struct ActiveUnit<'a> {
     index: usize,
     unit: &'a TextureUnit,
-    format: BaseFormat,
     /// The unit's LOD bias, clamped with the texture's (equation 3.16).
     unit_bias: f32,
-    /// The unit's environment function.
-    env: env::EnvQuadFn,
+    /// The unit's environment function, for its base format.
+    env: env::EnvBlockFn,
     /// Width and height of the texture's base level.
     base_size: [f32; 2],
     /// How texels are looked up, resolved for the draw.
@@ -32,6 +32,9 @@ struct ActiveUnit<'a> {
 
 /// How a unit looks up its texels.
 enum Lookup<'a> {
+    /// λ cannot matter, neither wrap mode reaches the border and the CPU
+    /// has AVX2: eight pixels (two quads) at once, in AVX2 lanes.
+    Lanes(LaneSampler<'a>),
     /// λ cannot matter and neither wrap mode reaches the border: all four
     /// pixels at once, in vector lanes.
     Quad(QuadSampler<'a>),
@@ -82,9 +85,12 @@ impl<'a> FragmentStage<'a> {
                     Lookup::WithLambda(tex.filters()?)
                 } else {
                     let linear = tex.sampler.mag_filter.is_linear();
-                    match QuadSampler::new(base, &tex.sampler, linear) {
-                        Some(q) => Lookup::Quad(q),
-                        None => Lookup::SingleLevel {
+                    let lanes = LaneSampler::new(base, &tex.sampler, linear);
+                    let quad = QuadSampler::new(base, &tex.sampler, linear);
+                    match (lanes, quad) {
+                        (Some(l), _) => Lookup::Lanes(l),
+                        (None, Some(q)) => Lookup::Quad(q),
+                        (None, None) => Lookup::SingleLevel {
                             image: base,
                             border: filter::border_texel(format, tex.sampler.border_color),
                             filter: filter::image_filter(linear, &tex.sampler),
@@ -94,8 +100,7 @@ impl<'a> FragmentStage<'a> {
                 Some(ActiveUnit {
                     index,
                     unit,
-                    format,
-                    env: env::quad_function(unit.env.mode),
+                    env: env::block_function(unit.env.mode, format),
                     unit_bias: lod::clamped_unit_bias(unit.env.lod_bias, tex.sampler.lod_bias),
                     base_size: [base.width() as f32, base.height() as f32],
                     lookup,
@@ -134,10 +139,54 @@ fn level_quad(
 }
 
 impl ActiveUnit<'_> {
+    /// The unit's filtered texels at the live quads (bit q of `quads`) of
+    /// a block whose coordinates are `s`, `t`, into `out`.
+    #[inline]
+    fn sample_block(
+        &self,
+        s: &[f32; BLOCK_PIXELS],
+        t: &[f32; BLOCK_PIXELS],
+        quads: u16,
+        out: &mut BlockColors,
+    ) {
+        if let Lookup::Lanes(l) = &self.lookup {
+            // Pairs of quads: eight lanes a call.
+            for pair in 0..BLOCK_PIXELS / LANES {
+                if quads & (0b11 << (2 * pair)) == 0 {
+                    continue;
+                }
+                let r = pair * LANES..pair * LANES + LANES;
+                let texels = l.sample(
+                    s[r.clone()].try_into().expect("8 lanes"),
+                    t[r.clone()].try_into().expect("8 lanes"),
+                );
+                for (o, c) in out.iter_mut().zip(&texels) {
+                    o[r.clone()].copy_from_slice(c);
+                }
+            }
+            return;
+        }
+        for q in QuadIter(quads) {
+            let texels = self.lookup(Block::quad_of(s, q), Block::quad_of(t, q));
+            for (i, texel) in texels.iter().enumerate() {
+                for (o, c) in out.iter_mut().zip(texel) {
+                    o[4 * q + i] = *c;
+                }
+            }
+        }
+    }
+
     /// The unit's filtered texels at a quad's four (s, t).
     #[inline]
     fn lookup(&self, s: &[f32; 4], t: &[f32; 4]) -> [[f32; 4]; 4] {
         match &self.lookup {
+            Lookup::Lanes(l) => {
+                // `sample_block` takes whole pairs of quads; one quad alone
+                // fills the eight lanes twice over.
+                let pad = |v: &[f32; 4]| std::array::from_fn(|k| v[k % 4]);
+                let r = l.sample(&pad(s), &pad(t));
+                std::array::from_fn(|i| std::array::from_fn(|c| r[c][i]))
+            }
             Lookup::Quad(q) => q.sample(s, t),
             Lookup::SingleLevel {
                 image,
@@ -179,30 +228,25 @@ impl ActiveUnit<'_> {
 impl BlockShader for FragmentStage<'_> {
     fn shade(&self, tile: &mut Tile, block: &Block) {
         let v = &block.varyings;
-        // Colours pixel-major, so that each quad's four are one array.
-        let mut color: [[f32; 4]; BLOCK_PIXELS] =
-            std::array::from_fn(|p| std::array::from_fn(|c| v[slot::COLOR + c][p]));
+        let mut color: BlockColors = std::array::from_fn(|c| v[slot::COLOR + c]);
         let quads = block.live_quads();
-
+        let mut texels: BlockColors = [[0.0; BLOCK_PIXELS]; 4];
         for au in &self.units {
             let base = slot::texcoord(au.index);
             // The projective divide in lanes over the whole block.
             let (vs, vt, vq) = (&v[base], &v[base + 1], &v[base + 3]);
             let s: [f32; BLOCK_PIXELS] = std::array::from_fn(|p| vs[p] / vq[p]);
             let t: [f32; BLOCK_PIXELS] = std::array::from_fn(|p| vt[p] / vq[p]);
-            for q in QuadIter(quads) {
-                let texels = au.lookup(Block::quad_of(&s, q), Block::quad_of(&t, q));
-                let cf: &mut [[f32; 4]; 4] =
-                    (&mut color[4 * q..4 * q + 4]).try_into().expect("4 pixels");
-                // All four pixels: the uncovered ones are never written.
-                (au.env)(au.format, cf, &texels, &au.unit.env.color);
-            }
+            au.sample_block(&s, &t, quads, &mut texels);
+            // All lanes: those of dead quads and uncovered pixels are
+            // never written.
+            (au.env)(&mut color, &texels, &au.unit.env.color);
         }
 
         let mut mask = block.mask;
         if let Some((func, reference)) = self.state.alpha_test {
-            for (p, c) in color.iter().enumerate() {
-                if !func.passes(c[3], reference) {
+            for (p, &a) in color[3].iter().enumerate() {
+                if !func.passes(a, reference) {
                     mask &= !(1 << p);
                 }
             }
@@ -211,19 +255,26 @@ impl BlockShader for FragmentStage<'_> {
         if let Some(d) = self.late_depth {
             mask = d.apply_block(&mut tile.depth, base, &block.z, mask);
         }
+        let pixel = |p: usize| -> [f32; 4] { std::array::from_fn(|c| color[c][p]) };
+        if self.replace_all {
+            let packed: [[u8; 4]; BLOCK_PIXELS] = std::array::from_fn(|p| unorm8x4(pixel(p)));
+            let mut m = mask;
+            while m != 0 {
+                let p = m.trailing_zeros() as usize;
+                m &= m - 1;
+                tile.color[base + PIXEL_OFFSET[p] as usize] = packed[p];
+            }
+            return;
+        }
         let cmask = self.state.color_mask;
         let mut m = mask;
         while m != 0 {
             let p = m.trailing_zeros() as usize;
             m &= m - 1;
             let dst = &mut tile.color[base + PIXEL_OFFSET[p] as usize];
-            if self.replace_all {
-                *dst = unorm8x4(color[p]);
-                continue;
-            }
             let src = match &self.state.blend {
-                Some(b) => super::blend::apply(b, color[p], dst.map(from_unorm8)),
-                None => color[p],
+                Some(b) => super::blend::apply(b, pixel(p), dst.map(from_unorm8)),
+                None => pixel(p),
             };
             let out = unorm8x4(src);
             for k in 0..4 {

@@ -10,6 +10,7 @@ pub mod ewa;
 pub mod filter;
 pub mod format;
 pub mod image;
+pub mod lanes;
 pub mod lod;
 pub mod mipmap;
 pub mod object;

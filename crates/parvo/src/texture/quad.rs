@@ -17,7 +17,7 @@ pub enum EdgeWrap {
 }
 
 impl EdgeWrap {
-    fn of(w: Wrap) -> Option<EdgeWrap> {
+    pub(super) fn of(w: Wrap) -> Option<EdgeWrap> {
         match w {
             Wrap::Repeat => Some(EdgeWrap::Repeat),
             Wrap::ClampToEdge => Some(EdgeWrap::ClampToEdge),

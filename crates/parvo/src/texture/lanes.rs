@@ -1,0 +1,452 @@
+//! Sampling eight pixels at once in AVX2 lanes, with hardware gathers: the
+//! single-level GL_NEAREST and GL_LINEAR filters for GL_REPEAT and
+//! GL_CLAMP_TO_EDGE (the wrap modes that never yield the border), and the
+//! blend of two levels of the *_MIPMAP_LINEAR filters.
+//!
+//! The kernels are chosen at run time: [`LaneSampler::new`] returns `None`
+//! unless the CPU has AVX2, and the caller then takes the scalar path
+//! ([`super::quad`], [`super::filter`]), which stays the reference. Every
+//! result is, bit for bit, what the scalar functions of [`super::wrap`] and
+//! [`super::filter`] give: the same IEEE operations in the same order (no
+//! fused multiply-add), tested on random and special coordinates.
+//!
+//! Results come out structure-of-arrays: one array of eight lanes per
+//! colour component, as the fragment stage keeps its colours.
+
+use super::quad::EdgeWrap;
+use super::{Image, Sampler};
+
+/// Lanes per call.
+pub const LANES: usize = 8;
+
+/// Eight RGBA colours, one array per component.
+pub type Rgba8Lanes = [[f32; LANES]; 4];
+
+/// Whether this CPU runs the AVX2 kernels (checked once, then cached by
+/// the standard library).
+#[inline]
+pub fn available() -> bool {
+    #[cfg(target_arch = "x86_64")]
+    {
+        std::arch::is_x86_feature_detected!("avx2")
+    }
+    #[cfg(not(target_arch = "x86_64"))]
+    {
+        false
+    }
+}
+
+/// One image sampled in AVX2 lanes, resolved once per draw (or per level).
+#[derive(Debug, Clone, Copy)]
+pub struct LaneSampler<'a> {
+    image: &'a Image,
+    wrap_s: EdgeWrap,
+    wrap_t: EdgeWrap,
+    linear: bool,
+}
+
+impl<'a> LaneSampler<'a> {
+    /// The lane sampler for `image` with `sampler`'s wrap modes and
+    /// GL_LINEAR (`linear`) or GL_NEAREST, if this case is covered: the CPU
+    /// has AVX2, both wrap modes are border-free, and the image is not
+    /// empty.
+    pub fn new(image: &'a Image, sampler: &Sampler, linear: bool) -> Option<LaneSampler<'a>> {
+        if !available() || image.width() == 0 || image.height() == 0 {
+            return None;
+        }
+        Some(LaneSampler {
+            image,
+            wrap_s: EdgeWrap::of(sampler.wrap_s)?,
+            wrap_t: EdgeWrap::of(sampler.wrap_t)?,
+            linear,
+        })
+    }
+
+    /// The filtered texels at eight (s, t).
+    #[inline]
+    pub fn sample(&self, s: &[f32; LANES], t: &[f32; LANES]) -> Rgba8Lanes {
+        #[cfg(target_arch = "x86_64")]
+        {
+            // SAFETY: `new` only builds a LaneSampler when the CPU has AVX2,
+            // the target feature `avx2::sample` requires.
+            unsafe { avx2::store(avx2::sample(self, s, t)) }
+        }
+        #[cfg(not(target_arch = "x86_64"))]
+        {
+            let _ = (s, t);
+            unreachable!("LaneSampler is only built on x86_64 with AVX2")
+        }
+    }
+
+    /// The *_MIPMAP_LINEAR blend of two levels at eight (s, t):
+    /// `(1 − f)·a + f·b` per component, clamped above at 1
+    /// ([`super::filter::lerp`]), with `a` from `first`, `b` from `second`
+    /// and `f` = `weight` per lane.
+    #[inline]
+    pub fn sample_two(
+        first: &LaneSampler,
+        second: &LaneSampler,
+        weight: &[f32; LANES],
+        s: &[f32; LANES],
+        t: &[f32; LANES],
+    ) -> Rgba8Lanes {
+        #[cfg(target_arch = "x86_64")]
+        {
+            // SAFETY: as in `sample`: both samplers exist, so the CPU has
+            // AVX2.
+            unsafe { avx2::store(avx2::sample_two(first, second, weight, s, t)) }
+        }
+        #[cfg(not(target_arch = "x86_64"))]
+        {
+            let _ = (first, second, weight, s, t);
+            unreachable!("LaneSampler is only built on x86_64 with AVX2")
+        }
+    }
+}
+
+#[cfg(target_arch = "x86_64")]
+mod avx2 {
+    use super::{EdgeWrap, LaneSampler, Rgba8Lanes, LANES};
+    use std::arch::x86_64::*;
+
+    #[target_feature(enable = "avx2")]
+    pub(super) fn store(v: [__m256; 4]) -> Rgba8Lanes {
+        // SAFETY: __m256 and [f32; 8] have the same size, and every bit
+        // pattern is a valid value of both.
+        v.map(|c| unsafe { std::mem::transmute::<__m256, [f32; LANES]>(c) })
+    }
+
+    #[target_feature(enable = "avx2")]
+    fn load(v: &[f32; LANES]) -> __m256 {
+        // SAFETY: `v` is 8 readable floats; loadu has no alignment need.
+        unsafe { _mm256_loadu_ps(v.as_ptr()) }
+    }
+
+    /// `wrap::floor` in each lane.
+    #[target_feature(enable = "avx2")]
+    fn floor(x: __m256) -> __m256 {
+        let sign = _mm256_set1_ps(-0.0);
+        let two23 = _mm256_set1_ps(8_388_608.0);
+        let small = _mm256_cmp_ps::<_CMP_LT_OQ>(_mm256_andnot_ps(sign, x), two23);
+        let c = _mm256_or_ps(_mm256_and_ps(x, sign), two23);
+        let r = _mm256_sub_ps(_mm256_add_ps(x, c), c);
+        let down = _mm256_and_ps(_mm256_cmp_ps::<_CMP_GT_OQ>(r, x), _mm256_set1_ps(1.0));
+        let r = _mm256_sub_ps(r, down);
+        _mm256_blendv_ps(x, r, small)
+    }
+
+    /// `wrap::frac01` in each lane.
+    #[target_feature(enable = "avx2")]
+    fn frac01(s: __m256) -> __m256 {
+        let f = _mm256_sub_ps(s, floor(s));
+        let ok = _mm256_and_ps(
+            _mm256_cmp_ps::<_CMP_GE_OQ>(f, _mm256_setzero_ps()),
+            _mm256_cmp_ps::<_CMP_LE_OQ>(f, _mm256_set1_ps(1.0)),
+        );
+        _mm256_and_ps(ok, f)
+    }
+
+    /// `x.max(lo).min(hi)` with NaN giving `lo`, as `wrap::clamp_nan_low`.
+    #[target_feature(enable = "avx2")]
+    fn clamp_nan_low(x: __m256, lo: f32, hi: f32) -> __m256 {
+        // maxps returns its second operand when either is NaN.
+        _mm256_min_ps(_mm256_max_ps(x, _mm256_set1_ps(lo)), _mm256_set1_ps(hi))
+    }
+
+    /// The GL_NEAREST index of each lane (`wrap::*_nearest`).
+    #[target_feature(enable = "avx2")]
+    fn nearest(s: __m256, size: u32, wrap: EdgeWrap) -> __m256i {
+        let n = size as f32;
+        let ni = _mm256_set1_epi32(size as i32);
+        match wrap {
+            EdgeWrap::Repeat => {
+                let i = _mm256_cvttps_epi32(_mm256_mul_ps(frac01(s), _mm256_set1_ps(n)));
+                // i ≥ size (frac01 rounded up to 1): i − size.
+                let over = _mm256_cmpgt_epi32(i, _mm256_sub_epi32(ni, _mm256_set1_epi32(1)));
+                _mm256_sub_epi32(i, _mm256_and_si256(over, ni))
+            }
+            EdgeWrap::ClampToEdge => {
+                let u = clamp_nan_low(_mm256_mul_ps(s, _mm256_set1_ps(n)), 0.5, n - 0.5);
+                _mm256_min_epi32(_mm256_cvttps_epi32(u), _mm256_set1_epi32(size as i32 - 1))
+            }
+        }
+    }
+
+    /// The GL_LINEAR taps and weight of each lane (`wrap::*_linear`).
+    #[target_feature(enable = "avx2")]
+    fn linear(s: __m256, size: u32, wrap: EdgeWrap) -> (__m256i, __m256i, __m256) {
+        let n = size as f32;
+        let ni = _mm256_set1_epi32(size as i32);
+        let one = _mm256_set1_epi32(1);
+        let u = match wrap {
+            EdgeWrap::Repeat => _mm256_mul_ps(frac01(s), _mm256_set1_ps(n)),
+            EdgeWrap::ClampToEdge => {
+                clamp_nan_low(_mm256_mul_ps(s, _mm256_set1_ps(n)), 0.5, n - 0.5)
+            }
+        };
+        let v = _mm256_sub_ps(u, _mm256_set1_ps(0.5));
+        let fl = floor(v);
+        let alpha = _mm256_sub_ps(v, fl);
+        let i0 = _mm256_cvttps_epi32(fl);
+        match wrap {
+            EdgeWrap::Repeat => {
+                // i0 in [−1, n − 1]: add n where negative; i1 wraps to 0.
+                let neg = _mm256_cmpgt_epi32(_mm256_setzero_si256(), i0);
+                let i0 = _mm256_add_epi32(i0, _mm256_and_si256(neg, ni));
+                let i1 = _mm256_add_epi32(i0, one);
+                let i1 = _mm256_andnot_si256(_mm256_cmpeq_epi32(i1, ni), i1);
+                (i0, i1, alpha)
+            }
+            EdgeWrap::ClampToEdge => {
+                let last = _mm256_sub_epi32(ni, one);
+                let i0 = _mm256_min_epi32(_mm256_max_epi32(i0, _mm256_setzero_si256()), last);
+                (i0, _mm256_min_epi32(_mm256_add_epi32(i0, one), last), alpha)
+            }
+        }
+    }
+
+    /// The texels at row-major indices `idx`, each component as c/255.
+    #[target_feature(enable = "avx2")]
+    fn fetch(q: &LaneSampler, idx: __m256i) -> [__m256; 4] {
+        let base = q.image.texels().as_ptr() as *const i32;
+        // SAFETY: every lane of `idx` is j·width + i with i < width and
+        // j < height (the wrap functions above keep them in range), so each
+        // gathered i32 lies inside the image's texel buffer.
+        let texels = unsafe { _mm256_i32gather_epi32::<4>(base, idx) };
+        let mask = _mm256_set1_epi32(0xFF);
+        let scale = _mm256_set1_ps(1.0 / 255.0);
+        let channel = |c: __m256i| _mm256_mul_ps(_mm256_cvtepi32_ps(c), scale);
+        [
+            channel(_mm256_and_si256(texels, mask)),
+            channel(_mm256_and_si256(_mm256_srli_epi32::<8>(texels), mask)),
+            channel(_mm256_and_si256(_mm256_srli_epi32::<16>(texels), mask)),
+            channel(_mm256_srli_epi32::<24>(texels)),
+        ]
+    }
+
+    /// The filtered texels at eight (s, t), as lanes.
+    #[target_feature(enable = "avx2")]
+    pub(super) fn sample(q: &LaneSampler, s: &[f32; LANES], t: &[f32; LANES]) -> [__m256; 4] {
+        let (w, h) = (q.image.width(), q.image.height());
+        let (s, t) = (load(s), load(t));
+        let width = _mm256_set1_epi32(w as i32);
+        let index = |i: __m256i, j: __m256i| _mm256_add_epi32(_mm256_mullo_epi32(j, width), i);
+        if !q.linear {
+            let i = nearest(s, w, q.wrap_s);
+            let j = nearest(t, h, q.wrap_t);
+            return fetch(q, index(i, j));
+        }
+        let (i0, i1, a) = linear(s, w, q.wrap_s);
+        let (j0, j1, b) = linear(t, h, q.wrap_t);
+        let one = _mm256_set1_ps(1.0);
+        let (na, nb) = (_mm256_sub_ps(one, a), _mm256_sub_ps(one, b));
+        let w00 = _mm256_mul_ps(na, nb);
+        let w10 = _mm256_mul_ps(a, nb);
+        let w01 = _mm256_mul_ps(na, b);
+        let w11 = _mm256_mul_ps(a, b);
+        let t00 = fetch(q, index(i0, j0));
+        let t10 = fetch(q, index(i1, j0));
+        let t01 = fetch(q, index(i0, j1));
+        let t11 = fetch(q, index(i1, j1));
+        std::array::from_fn(|k| {
+            let sum = _mm256_add_ps(
+                _mm256_add_ps(
+                    _mm256_add_ps(_mm256_mul_ps(w00, t00[k]), _mm256_mul_ps(w10, t10[k])),
+                    _mm256_mul_ps(w01, t01[k]),
+                ),
+                _mm256_mul_ps(w11, t11[k]),
+            );
+            // minps returns its second operand (1) for a NaN sum, as
+            // f32::min does.
+            _mm256_min_ps(sum, one)
+        })
+    }
+
+    /// `filter::lerp` of two levels' samples in lanes.
+    #[target_feature(enable = "avx2")]
+    pub(super) fn sample_two(
+        first: &LaneSampler,
+        second: &LaneSampler,
+        weight: &[f32; LANES],
+        s: &[f32; LANES],
+        t: &[f32; LANES],
+    ) -> [__m256; 4] {
+        let a = sample(first, s, t);
+        let b = sample(second, s, t);
+        let f = load(weight);
+        let one = _mm256_set1_ps(1.0);
+        let nf = _mm256_sub_ps(one, f);
+        std::array::from_fn(|k| {
+            _mm256_min_ps(
+                _mm256_add_ps(_mm256_mul_ps(nf, a[k]), _mm256_mul_ps(f, b[k])),
+                one,
+            )
+        })
+    }
+}
+
+#[cfg(all(test, target_arch = "x86_64"))]
+mod tests {
+    use super::*;
+    use crate::texture::filter::{border_texel, image_filter, lerp};
+    use crate::texture::{BaseFormat, Wrap};
+
+    fn image(w: u32, h: u32) -> Image {
+        let texels = (0..w * h)
+            .map(|i| {
+                [
+                    (i * 37) as u8,
+                    (i * 101 + 7) as u8,
+                    (i * 13) as u8,
+                    (i ^ 0xA5) as u8,
+                ]
+            })
+            .collect();
+        Image::from_texels(w, h, texels).unwrap()
+    }
+
+    const SPECIALS: [f32; 16] = [
+        0.0,
+        -0.0,
+        1.0,
+        -1.0,
+        0.5,
+        1e-8,
+        -1e-8,
+        0.999_999_94,
+        1e10,
+        -1e10,
+        1e30,
+        f32::NAN,
+        f32::INFINITY,
+        f32::NEG_INFINITY,
+        8_388_607.5,
+        -8_388_609.0,
+    ];
+
+    struct Rng(u64);
+    impl Rng {
+        fn next(&mut self) -> u64 {
+            self.0 ^= self.0 << 13;
+            self.0 ^= self.0 >> 7;
+            self.0 ^= self.0 << 17;
+            self.0
+        }
+        fn coordinate(&mut self) -> f32 {
+            let r = self.next();
+            if r.is_multiple_of(7) {
+                SPECIALS[(r / 7) as usize % SPECIALS.len()]
+            } else {
+                ((r >> 11) as f64 / (1u64 << 53) as f64 * 6.0 - 2.5) as f32
+            }
+        }
+        fn lanes(&mut self) -> [f32; LANES] {
+            std::array::from_fn(|_| self.coordinate())
+        }
+    }
+
+    fn bits(c: [f32; 4]) -> [u32; 4] {
+        c.map(f32::to_bits)
+    }
+
+    fn lane(v: &Rgba8Lanes, k: usize) -> [f32; 4] {
+        std::array::from_fn(|c| v[c][k])
+    }
+
+    /// Every lane equals the scalar filter (GL 1.5 §3.8.7–3.8.8) bit for
+    /// bit: sizes from 1x1 to 16384 wide, both border-free wrap modes on
+    /// each axis, nearest and linear, random and special coordinates.
+    #[test]
+    fn lanes_equal_the_scalar_filters_bit_for_bit() {
+        if !available() {
+            eprintln!("SKIPPED: no AVX2 on this CPU");
+            return;
+        }
+        let mut rng = Rng(0x2545_F491_4F6C_DD1D);
+        for (w, h) in [
+            (1, 1),
+            (3, 2),
+            (4, 4),
+            (64, 5),
+            (256, 256),
+            (1000, 7),
+            (16384, 2),
+        ] {
+            let img = image(w, h);
+            for ws in [Wrap::Repeat, Wrap::ClampToEdge] {
+                for wt in [Wrap::Repeat, Wrap::ClampToEdge] {
+                    for linear in [false, true] {
+                        let sampler = Sampler {
+                            wrap_s: ws,
+                            wrap_t: wt,
+                            ..Sampler::default()
+                        };
+                        let q = LaneSampler::new(&img, &sampler, linear).unwrap();
+                        let scalar = image_filter(linear, &sampler);
+                        let border = border_texel(BaseFormat::Rgba, sampler.border_color);
+                        for round in 0..300 {
+                            let (s, t) = (rng.lanes(), rng.lanes());
+                            let got = q.sample(&s, &t);
+                            for k in 0..LANES {
+                                let want = scalar(&img, &border, s[k], t[k]);
+                                assert_eq!(
+                                    bits(lane(&got, k)),
+                                    bits(want),
+                                    "{w}x{h} {ws:?}/{wt:?} linear={linear} round {round} s={} t={}",
+                                    s[k],
+                                    t[k]
+                                );
+                            }
+                        }
+                    }
+                }
+            }
+        }
+    }
+
+    /// The two-level blend equals `filter::lerp` of the scalar filters.
+    #[test]
+    fn two_level_blend_equals_the_scalar_lerp() {
+        if !available() {
+            eprintln!("SKIPPED: no AVX2 on this CPU");
+            return;
+        }
+        let mut rng = Rng(0x9E37_79B9_7F4A_7C15);
+        let (a, b) = (image(64, 32), image(32, 16));
+        let sampler = Sampler::default();
+        let border = border_texel(BaseFormat::Rgba, sampler.border_color);
+        for linear in [false, true] {
+            let (qa, qb) = (
+                LaneSampler::new(&a, &sampler, linear).unwrap(),
+                LaneSampler::new(&b, &sampler, linear).unwrap(),
+            );
+            let scalar = image_filter(linear, &sampler);
+            for _ in 0..500 {
+                let (s, t) = (rng.lanes(), rng.lanes());
+                let weight: [f32; LANES] =
+                    std::array::from_fn(|_| (rng.next() >> 40) as f32 / (1u64 << 24) as f32);
+                let got = LaneSampler::sample_two(&qa, &qb, &weight, &s, &t);
+                for k in 0..LANES {
+                    let want = lerp(
+                        scalar(&a, &border, s[k], t[k]),
+                        scalar(&b, &border, s[k], t[k]),
+                        weight[k],
+                    );
+                    assert_eq!(bits(lane(&got, k)), bits(want), "s={} t={}", s[k], t[k]);
+                }
+            }
+        }
+    }
+
+    #[test]
+    fn only_border_free_modes_are_covered() {
+        let img = image(4, 4);
+        for w in [Wrap::Clamp, Wrap::ClampToBorder, Wrap::MirroredRepeat] {
+            let sampler = Sampler {
+                wrap_s: w,
+                ..Sampler::default()
+            };
+            assert!(LaneSampler::new(&img, &sampler, true).is_none());
+        }
+    }
+}
