@@ -15,6 +15,7 @@
 //! - [`framebuffer`]: colour and depth targets, stored in tiles.
 
 pub mod color;
+pub mod cpu;
 pub mod error;
 pub mod framebuffer;
 pub mod pipeline;

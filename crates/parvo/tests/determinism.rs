@@ -6,6 +6,7 @@
 mod common;
 
 use common::*;
+use parvo::cpu::Isa;
 use parvo::pipeline::{
     self, Blend, BlendFactor, CompareFunc, DrawState, Primitive, TexEnv, TexEnvMode, TextureUnit,
     VertexInput,
@@ -78,9 +79,14 @@ fn triangles(rng: &mut Rng, n: usize) -> Vec<VertexInput> {
 /// translucent blended ones without depth writes, and alpha-tested
 /// textured ones; returns colour bytes and depths.
 fn render() -> (Vec<u8>, Vec<u32>) {
+    render_with_isa(Isa::detect())
+}
+
+fn render_with_isa(isa: Isa) -> (Vec<u8>, Vec<u32>) {
     let mut rng = Rng(2024);
     let mut fb = Framebuffer::new(W, H).unwrap();
     let mut state = DrawState::new(W as i32, H as i32);
+    state.isa = isa;
     state.transforms.projection = to_mat4(&perspective(55.0, W as f64 / H as f64, 0.7, 30.0));
     state.depth_test = Some(CompareFunc::Less);
     let unit = TextureUnit {
@@ -156,5 +162,22 @@ fn thread_count_does_not_change_the_image() {
         let other = render_with_threads(n);
         assert!(one.0 == other.0, "colour differs with {n} threads");
         assert!(one.1 == other.1, "depth differs with {n} threads");
+    }
+}
+
+// The block loops compiled for SSE2, AVX2 and AVX-512 perform the same
+// operations in the same order: every instruction set the CPU has gives
+// bit-identical colour and depth buffers.
+#[test]
+fn instruction_set_does_not_change_the_image() {
+    let base = render_with_isa(Isa::Baseline);
+    for isa in [Isa::Avx2, Isa::Avx512] {
+        if !isa.is_supported() {
+            println!("{isa:?} not on this CPU");
+            continue;
+        }
+        let other = render_with_isa(isa);
+        assert!(base.0 == other.0, "colour differs under {isa:?}");
+        assert!(base.1 == other.1, "depth differs under {isa:?}");
     }
 }

@@ -100,7 +100,7 @@ pub fn draw(fb: &mut Framebuffer, state: &DrawState, mode: Primitive, vertices: 
         (depth, None)
     };
     let stage = FragmentStage::new(state, late);
-    rasterize(fb, &tris, bounds, early, &stage);
+    rasterize(fb, &tris, bounds, early, &stage, state.isa);
 }
 
 /// The winding of a window-space polygon from its signed area (GL 1.5

@@ -2,6 +2,7 @@
 //! incoming fragment colour (GL 1.5 §3.13, tables 3.22 and 3.23).
 
 use super::state::{TexEnv, TexEnvMode};
+use crate::cpu::Isa;
 use crate::raster::BLOCK_PIXELS;
 use crate::texture::BaseFormat;
 
@@ -33,10 +34,19 @@ pub type EnvBlockFn = fn(&mut BlockColors, &BlockColors, &[f32; 4]);
 /// format fixed, over every lane of the block (the compiler vectorises it;
 /// the operations and their order are the per-pixel function's, so the
 /// results are bit for bit the same).
-pub fn block_function(mode: TexEnvMode, format: BaseFormat) -> EnvBlockFn {
+///
+/// `isa` selects the instruction set the loop is compiled for; it must be
+/// one the CPU supports (else the baseline serves).
+pub fn block_function(mode: TexEnvMode, format: BaseFormat, isa: Isa) -> EnvBlockFn {
+    let isa = if isa.is_supported() {
+        isa
+    } else {
+        Isa::Baseline
+    };
     macro_rules! on_block {
         ($f:ident, $format:expr) => {{
-            fn block(cf: &mut BlockColors, ct: &BlockColors, cc: &[f32; 4]) {
+            #[inline(always)]
+            fn body(cf: &mut BlockColors, ct: &BlockColors, cc: &[f32; 4]) {
                 for p in 0..BLOCK_PIXELS {
                     let out = $f(
                         $format,
@@ -49,7 +59,36 @@ pub fn block_function(mode: TexEnvMode, format: BaseFormat) -> EnvBlockFn {
                     }
                 }
             }
-            block
+            fn baseline(cf: &mut BlockColors, ct: &BlockColors, cc: &[f32; 4]) {
+                body(cf, ct, cc)
+            }
+            #[cfg(target_arch = "x86_64")]
+            fn avx2(cf: &mut BlockColors, ct: &BlockColors, cc: &[f32; 4]) {
+                #[target_feature(enable = "avx2")]
+                fn wide(cf: &mut BlockColors, ct: &BlockColors, cc: &[f32; 4]) {
+                    body(cf, ct, cc)
+                }
+                // SAFETY: `block_function` hands this out only when the CPU
+                // supports AVX2.
+                unsafe { wide(cf, ct, cc) }
+            }
+            #[cfg(target_arch = "x86_64")]
+            fn avx512(cf: &mut BlockColors, ct: &BlockColors, cc: &[f32; 4]) {
+                #[target_feature(enable = "avx512f,avx512bw,avx512vl,avx512dq,avx2")]
+                fn wide(cf: &mut BlockColors, ct: &BlockColors, cc: &[f32; 4]) {
+                    body(cf, ct, cc)
+                }
+                // SAFETY: `block_function` hands this out only when the CPU
+                // supports AVX-512.
+                unsafe { wide(cf, ct, cc) }
+            }
+            match isa {
+                #[cfg(target_arch = "x86_64")]
+                Isa::Avx512 => avx512 as EnvBlockFn,
+                #[cfg(target_arch = "x86_64")]
+                Isa::Avx2 => avx2 as EnvBlockFn,
+                _ => baseline as EnvBlockFn,
+            }
         }};
     }
     macro_rules! per_format {
@@ -176,21 +215,23 @@ mod block_tests {
                 BaseFormat::Rgb,
                 BaseFormat::Rgba,
             ] {
-                let mut got = cf;
-                block_function(mode, format)(&mut got, &ct, &cc);
-                for p in 0..BLOCK_PIXELS {
-                    let want = function(mode)(
-                        format,
-                        std::array::from_fn(|k| cf[k][p]),
-                        std::array::from_fn(|k| ct[k][p]),
-                        &cc,
-                    );
-                    let got: [f32; 4] = std::array::from_fn(|k| got[k][p]);
-                    assert_eq!(
-                        got.map(f32::to_bits),
-                        want.map(f32::to_bits),
-                        "{mode:?} {format:?} pixel {p}"
-                    );
+                for isa in [Isa::Baseline, Isa::Avx2, Isa::Avx512] {
+                    let mut got = cf;
+                    block_function(mode, format, isa)(&mut got, &ct, &cc);
+                    for p in 0..BLOCK_PIXELS {
+                        let want = function(mode)(
+                            format,
+                            std::array::from_fn(|k| cf[k][p]),
+                            std::array::from_fn(|k| ct[k][p]),
+                            &cc,
+                        );
+                        let got: [f32; 4] = std::array::from_fn(|k| got[k][p]);
+                        assert_eq!(
+                            got.map(f32::to_bits),
+                            want.map(f32::to_bits),
+                            "{mode:?} {format:?} {isa:?} pixel {p}"
+                        );
+                    }
                 }
             }
         }

@@ -7,6 +7,7 @@ use super::env::{self, BlockColors};
 use super::state::{DrawState, TextureUnit};
 use super::vertex::slot;
 use crate::color::from_unorm8;
+use crate::cpu::Isa;
 use crate::framebuffer::Tile;
 use crate::raster::{Block, BlockShader, DepthTest, QuadIter, BLOCK_PIXELS, PIXEL_OFFSET};
 use crate::texture::filter::{self, ImageFilterFn};
@@ -64,12 +65,19 @@ pub struct FragmentStage<'a> {
     /// No blending and a full colour mask: a passing fragment replaces the
     /// whole pixel.
     replace_all: bool,
+    /// The instruction set the block loops run in (one the CPU supports).
+    isa: Isa,
 }
 
 impl<'a> FragmentStage<'a> {
     /// Resolves the fragment state of a draw. `late_depth` is the depth
     /// test when it must follow the alpha test.
     pub fn new(state: &'a DrawState, late_depth: Option<DepthTest>) -> Self {
+        let isa = if state.isa.is_supported() {
+            state.isa
+        } else {
+            Isa::Baseline
+        };
         let units = state
             .units
             .iter()
@@ -85,7 +93,7 @@ impl<'a> FragmentStage<'a> {
                     Lookup::WithLambda(tex.filters()?)
                 } else {
                     let linear = tex.sampler.mag_filter.is_linear();
-                    let lanes = LaneSampler::new(base, &tex.sampler, linear);
+                    let lanes = LaneSampler::new(base, &tex.sampler, linear, isa);
                     let quad = QuadSampler::new(base, &tex.sampler, linear);
                     match (lanes, quad) {
                         (Some(l), _) => Lookup::Lanes(l),
@@ -100,7 +108,7 @@ impl<'a> FragmentStage<'a> {
                 Some(ActiveUnit {
                     index,
                     unit,
-                    env: env::block_function(unit.env.mode, format),
+                    env: env::block_function(unit.env.mode, format, isa),
                     unit_bias: lod::clamped_unit_bias(unit.env.lod_bias, tex.sampler.lod_bias),
                     base_size: [base.width() as f32, base.height() as f32],
                     lookup,
@@ -112,6 +120,7 @@ impl<'a> FragmentStage<'a> {
             units,
             late_depth,
             replace_all: state.blend.is_none() && state.color_mask == [true; 4],
+            isa,
         }
     }
 }
@@ -227,6 +236,35 @@ impl ActiveUnit<'_> {
 
 impl BlockShader for FragmentStage<'_> {
     fn shade(&self, tile: &mut Tile, block: &Block) {
+        #[cfg(target_arch = "x86_64")]
+        {
+            #[target_feature(enable = "avx2")]
+            fn avx2(stage: &FragmentStage, tile: &mut Tile, block: &Block) {
+                stage.shade_block(tile, block)
+            }
+            #[target_feature(enable = "avx512f,avx512bw,avx512vl,avx512dq,avx2")]
+            fn avx512(stage: &FragmentStage, tile: &mut Tile, block: &Block) {
+                stage.shade_block(tile, block)
+            }
+            match self.isa {
+                // SAFETY: `FragmentStage::new` keeps the draw's Isa only if
+                // the CPU supports it, so the target features are present.
+                Isa::Avx512 => unsafe { avx512(self, tile, block) },
+                // SAFETY: as above.
+                Isa::Avx2 => unsafe { avx2(self, tile, block) },
+                Isa::Baseline => self.shade_block(tile, block),
+            }
+        }
+        #[cfg(not(target_arch = "x86_64"))]
+        self.shade_block(tile, block)
+    }
+}
+
+impl FragmentStage<'_> {
+    /// The fragment stage on one block, inlined into one function per
+    /// instruction set.
+    #[inline(always)]
+    fn shade_block(&self, tile: &mut Tile, block: &Block) {
         let v = &block.varyings;
         let mut color: BlockColors = std::array::from_fn(|c| v[slot::COLOR + c]);
         let quads = block.live_quads();
@@ -257,12 +295,12 @@ impl BlockShader for FragmentStage<'_> {
         }
         let pixel = |p: usize| -> [f32; 4] { std::array::from_fn(|c| color[c][p]) };
         if self.replace_all {
-            let packed: [[u8; 4]; BLOCK_PIXELS] = std::array::from_fn(|p| unorm8x4(pixel(p)));
+            let packed = super::pack::pack_block(&color, self.isa);
             let mut m = mask;
             while m != 0 {
                 let p = m.trailing_zeros() as usize;
                 m &= m - 1;
-                tile.color[base + PIXEL_OFFSET[p] as usize] = packed[p];
+                tile.color[base + PIXEL_OFFSET[p] as usize] = packed[p].to_le_bytes();
             }
             return;
         }

@@ -8,6 +8,7 @@ pub mod blend;
 pub mod draw;
 pub mod env;
 pub mod fragment;
+pub mod pack;
 pub mod primitive;
 pub mod state;
 pub mod vertex;

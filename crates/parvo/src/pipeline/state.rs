@@ -1,5 +1,6 @@
 //! The state a draw is made with, resolved once when the draw starts.
 
+use crate::cpu::Isa;
 use crate::texture::Texture;
 use crate::MAX_TEXTURE_UNITS;
 use glam::Mat4;
@@ -184,6 +185,9 @@ pub struct DrawState {
     /// `false` when GL_PERSPECTIVE_CORRECTION_HINT is GL_FASTEST: attributes
     /// are then interpolated linearly in screen space (affine).
     pub perspective_correct: bool,
+    /// The instruction set the draw's block loops run in ([`Isa::detect`]
+    /// by default; every choice gives the same image).
+    pub isa: Isa,
     /// glDepthFunc when GL_DEPTH_TEST is enabled, else `None`.
     pub depth_test: Option<CompareFunc>,
     /// glDepthMask.
@@ -218,6 +222,7 @@ impl DrawState {
             front_face: FrontFace::Ccw,
             shade_model: ShadeModel::Smooth,
             perspective_correct: true,
+            isa: Isa::detect(),
             depth_test: None,
             depth_write: true,
             alpha_test: None,

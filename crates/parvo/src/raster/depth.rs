@@ -57,7 +57,7 @@ impl DepthTest {
     /// at `depth[base + PIXEL_OFFSET[p]]`) whose depths are `z` against
     /// the stored depths, writes the passing ones if the mask allows, and
     /// returns the passing mask.
-    #[inline]
+    #[inline(always)]
     pub fn apply_block(
         &self,
         depth: &mut [f32],

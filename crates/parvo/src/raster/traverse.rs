@@ -13,6 +13,7 @@
 use super::depth::DepthTest;
 use super::setup::{Facing, Plane, SetupTriangle};
 use super::{MAX_VARYINGS, SUBPIXEL_BITS};
+use crate::cpu::Isa;
 use crate::framebuffer::{Framebuffer, Tile, TILE};
 use rayon::prelude::*;
 
@@ -189,13 +190,23 @@ pub trait BlockShader: Sync {
 /// Rasterizes `tris` into `fb`, clipped to `bounds` (x0, y0, x1, y1, upper
 /// bounds exclusive, within the framebuffer). With `depth`, the depth test
 /// runs before the shader (early depth) and only passing pixels are shaded.
+///
+/// `isa` selects the instruction set the block loops run in (see
+/// [`Isa`]); it must be one the CPU supports, and every choice gives the
+/// same image.
 pub fn rasterize<S: BlockShader>(
     fb: &mut Framebuffer,
     tris: &[SetupTriangle],
     bounds: [i32; 4],
     depth: Option<DepthTest>,
     shader: &S,
+    isa: Isa,
 ) {
+    let isa = if isa.is_supported() {
+        isa
+    } else {
+        Isa::Baseline
+    };
     if tris.is_empty() {
         return;
     }
@@ -216,7 +227,8 @@ pub fn rasterize<S: BlockShader>(
         .for_each(|(tile, bin)| {
             let mut block = Box::new(Block::new(Facing::Ccw, 0));
             for &n in bin {
-                raster_in_tile(tile, &tris[n as usize], bounds, depth, shader, &mut block);
+                let tri = &tris[n as usize];
+                raster_in_tile(isa, tile, tri, bounds, depth, shader, &mut block);
             }
         });
 }
@@ -224,7 +236,7 @@ pub fn rasterize<S: BlockShader>(
 /// The coverage of one block by one edge function whose value at the
 /// block's lower-left pixel centre is `e0` and whose per-pixel steps are
 /// `sx`, `sy`: bit p set when E ≥ 0 at pixel p.
-#[inline]
+#[inline(always)]
 fn edge_mask(e0: i64, sx: i64, sy: i64) -> u64 {
     let mut m = 0u64;
     for p in 0..BLOCK_PIXELS {
@@ -235,7 +247,7 @@ fn edge_mask(e0: i64, sx: i64, sy: i64) -> u64 {
 }
 
 /// The pixels of a block at (bx, by) inside [lo, hi) on both axes.
-#[inline]
+#[inline(always)]
 fn range_mask(bx: u32, by: u32, lo: [u32; 2], hi: [u32; 2]) -> u64 {
     let mut m = 0u64;
     for p in 0..BLOCK_PIXELS {
@@ -246,13 +258,64 @@ fn range_mask(bx: u32, by: u32, lo: [u32; 2], hi: [u32; 2]) -> u64 {
     m
 }
 
+/// [`raster_blocks`] compiled for `isa`.
+fn raster_in_tile<S: BlockShader>(
+    isa: Isa,
+    tile: &mut Tile,
+    tri: &SetupTriangle,
+    bounds: [i32; 4],
+    depth: Option<DepthTest>,
+    shader: &S,
+    block: &mut Block,
+) {
+    #[cfg(target_arch = "x86_64")]
+    {
+        #[target_feature(enable = "avx2")]
+        fn avx2<S: BlockShader>(
+            tile: &mut Tile,
+            tri: &SetupTriangle,
+            bounds: [i32; 4],
+            depth: Option<DepthTest>,
+            shader: &S,
+            block: &mut Block,
+        ) {
+            raster_blocks(tile, tri, bounds, depth, shader, block)
+        }
+        #[target_feature(enable = "avx512f,avx512bw,avx512vl,avx512dq,avx2")]
+        fn avx512<S: BlockShader>(
+            tile: &mut Tile,
+            tri: &SetupTriangle,
+            bounds: [i32; 4],
+            depth: Option<DepthTest>,
+            shader: &S,
+            block: &mut Block,
+        ) {
+            raster_blocks(tile, tri, bounds, depth, shader, block)
+        }
+        match isa {
+            // SAFETY: `rasterize` only passes an Isa the CPU supports, so
+            // the enabled target features are present.
+            Isa::Avx512 => unsafe { avx512(tile, tri, bounds, depth, shader, block) },
+            // SAFETY: as above.
+            Isa::Avx2 => unsafe { avx2(tile, tri, bounds, depth, shader, block) },
+            Isa::Baseline => raster_blocks(tile, tri, bounds, depth, shader, block),
+        }
+    }
+    #[cfg(not(target_arch = "x86_64"))]
+    {
+        let _ = isa;
+        raster_blocks(tile, tri, bounds, depth, shader, block)
+    }
+}
+
 /// Walks the blocks of one triangle inside one tile.
 ///
 /// A block that one edge leaves wholly outside is skipped, a block inside
 /// all three edges is covered without per-pixel tests, and only blocks on
 /// an edge test their pixels. Edge values are exact integers, so the
 /// coverage is the same as testing every pixel centre.
-fn raster_in_tile<S: BlockShader>(
+#[inline(always)]
+fn raster_blocks<S: BlockShader>(
     tile: &mut Tile,
     tri: &SetupTriangle,
     bounds: [i32; 4],
@@ -338,6 +401,7 @@ struct BlockOrigin {
 }
 
 impl BlockOrigin {
+    #[inline(always)]
     fn new(tri: &SetupTriangle, bx: u32, by: u32) -> BlockOrigin {
         BlockOrigin {
             ox: bx as f64 + 0.5 - tri.origin[0],
@@ -346,7 +410,7 @@ impl BlockOrigin {
     }
 
     /// The plane at every pixel of the block, in f32.
-    #[inline]
+    #[inline(always)]
     fn eval(&self, p: &Plane, out: &mut [f32; BLOCK_PIXELS]) {
         let base = p.at(self.ox, self.oy) as f32;
         let (dx, dy) = (p.dx as f32, p.dy as f32);
@@ -356,6 +420,7 @@ impl BlockOrigin {
     }
 
     /// Window depth, clamped to [0, 1], at every pixel.
+    #[inline(always)]
     fn interpolate_depth(&self, tri: &SetupTriangle, block: &mut Block) {
         self.eval(&tri.z, &mut block.z);
         for z in &mut block.z {
@@ -366,6 +431,7 @@ impl BlockOrigin {
     /// Perspective-correct varyings, (v/w) / (1/w) with one divide per
     /// pixel, at every pixel (in lanes: computing a dead quad costs less
     /// than deciding to skip it).
+    #[inline(always)]
     fn interpolate_varyings(&self, tri: &SetupTriangle, block: &mut Block) {
         let mut w = [0.0f32; BLOCK_PIXELS];
         self.eval(&tri.inv_w, &mut w);

@@ -15,6 +15,7 @@
 
 use super::quad::EdgeWrap;
 use super::{Image, Sampler};
+use crate::cpu::Isa;
 
 /// Lanes per call.
 pub const LANES: usize = 8;
@@ -47,11 +48,16 @@ pub struct LaneSampler<'a> {
 
 impl<'a> LaneSampler<'a> {
     /// The lane sampler for `image` with `sampler`'s wrap modes and
-    /// GL_LINEAR (`linear`) or GL_NEAREST, if this case is covered: the CPU
-    /// has AVX2, both wrap modes are border-free, and the image is not
-    /// empty.
-    pub fn new(image: &'a Image, sampler: &Sampler, linear: bool) -> Option<LaneSampler<'a>> {
-        if !available() || image.width() == 0 || image.height() == 0 {
+    /// GL_LINEAR (`linear`) or GL_NEAREST, if this case is covered: the
+    /// draw's instruction set `isa` includes AVX2 and the CPU has it, both
+    /// wrap modes are border-free, and the image is not empty.
+    pub fn new(
+        image: &'a Image,
+        sampler: &Sampler,
+        linear: bool,
+        isa: Isa,
+    ) -> Option<LaneSampler<'a>> {
+        if isa == Isa::Baseline || !available() || image.width() == 0 || image.height() == 0 {
             return None;
         }
         Some(LaneSampler {
@@ -213,6 +219,41 @@ mod avx2 {
         // j < height (the wrap functions above keep them in range), so each
         // gathered i32 lies inside the image's texel buffer.
         let texels = unsafe { _mm256_i32gather_epi32::<4>(base, idx) };
+        channels(texels)
+    }
+
+    /// The texels at row-major indices `idx` and `idx + 1` (horizontal
+    /// neighbours), each component as c/255: one 64-bit gather per four
+    /// lanes instead of two 32-bit gathers per eight.
+    ///
+    /// Every lane's `idx` must be j·width + i with i + 1 < width.
+    #[target_feature(enable = "avx2")]
+    fn fetch_pairs(q: &LaneSampler, idx: __m256i) -> ([__m256; 4], [__m256; 4]) {
+        let base = q.image.texels().as_ptr() as *const i64;
+        // SAFETY: every lane's texel idx and its right neighbour idx + 1 lie
+        // in the same row of the image (i + 1 < width), so each gathered
+        // 8-byte pair lies inside the texel buffer; the scale of 4 makes
+        // the i32 lanes texel indices.
+        let (lo, hi) = unsafe {
+            (
+                _mm256_i32gather_epi64::<4>(base, _mm256_castsi256_si128(idx)),
+                _mm256_i32gather_epi64::<4>(base, _mm256_extracti128_si256::<1>(idx)),
+            )
+        };
+        // Each half holds (left, right) pairs: even dwords first, then odd.
+        let split = _mm256_setr_epi32(0, 2, 4, 6, 1, 3, 5, 7);
+        let (lo, hi) = (
+            _mm256_permutevar8x32_epi32(lo, split),
+            _mm256_permutevar8x32_epi32(hi, split),
+        );
+        let left = _mm256_permute2x128_si256::<0x20>(lo, hi);
+        let right = _mm256_permute2x128_si256::<0x31>(lo, hi);
+        (channels(left), channels(right))
+    }
+
+    /// Packed RGBA8 texels as four lanes of c/255.
+    #[target_feature(enable = "avx2")]
+    fn channels(texels: __m256i) -> [__m256; 4] {
         let mask = _mm256_set1_epi32(0xFF);
         let scale = _mm256_set1_ps(1.0 / 255.0);
         let channel = |c: __m256i| _mm256_mul_ps(_mm256_cvtepi32_ps(c), scale);
@@ -244,10 +285,17 @@ mod avx2 {
         let w10 = _mm256_mul_ps(a, nb);
         let w01 = _mm256_mul_ps(na, b);
         let w11 = _mm256_mul_ps(a, b);
-        let t00 = fetch(q, index(i0, j0));
-        let t10 = fetch(q, index(i1, j0));
-        let t01 = fetch(q, index(i0, j1));
-        let t11 = fetch(q, index(i1, j1));
+        // Where every lane's right tap is its left tap's neighbour (all but
+        // the lanes at a wrap or clamp edge), two 64-bit gathers fetch both.
+        let adjacent = _mm256_cmpeq_epi32(i1, _mm256_add_epi32(i0, _mm256_set1_epi32(1)));
+        let ((t00, t10), (t01, t11)) = if _mm256_movemask_epi8(adjacent) == -1 {
+            (fetch_pairs(q, index(i0, j0)), fetch_pairs(q, index(i0, j1)))
+        } else {
+            (
+                (fetch(q, index(i0, j0)), fetch(q, index(i1, j0))),
+                (fetch(q, index(i0, j1)), fetch(q, index(i1, j1))),
+            )
+        };
         std::array::from_fn(|k| {
             let sum = _mm256_add_ps(
                 _mm256_add_ps(
@@ -381,7 +429,7 @@ mod tests {
                             wrap_t: wt,
                             ..Sampler::default()
                         };
-                        let q = LaneSampler::new(&img, &sampler, linear).unwrap();
+                        let q = LaneSampler::new(&img, &sampler, linear, Isa::Avx2).unwrap();
                         let scalar = image_filter(linear, &sampler);
                         let border = border_texel(BaseFormat::Rgba, sampler.border_color);
                         for round in 0..300 {
@@ -417,8 +465,8 @@ mod tests {
         let border = border_texel(BaseFormat::Rgba, sampler.border_color);
         for linear in [false, true] {
             let (qa, qb) = (
-                LaneSampler::new(&a, &sampler, linear).unwrap(),
-                LaneSampler::new(&b, &sampler, linear).unwrap(),
+                LaneSampler::new(&a, &sampler, linear, Isa::Avx2).unwrap(),
+                LaneSampler::new(&b, &sampler, linear, Isa::Avx2).unwrap(),
             );
             let scalar = image_filter(linear, &sampler);
             for _ in 0..500 {
@@ -446,7 +494,9 @@ mod tests {
                 wrap_s: w,
                 ..Sampler::default()
             };
-            assert!(LaneSampler::new(&img, &sampler, true).is_none());
+            assert!(LaneSampler::new(&img, &sampler, true, Isa::Avx2).is_none());
+            let plain = Sampler::default();
+            assert!(LaneSampler::new(&img, &plain, true, Isa::Baseline).is_none());
         }
     }
 }

@@ -220,7 +220,14 @@ pub fn raster_with(
     }
     let capture = Capture::new(width, height);
     let mut fb = Framebuffer::new(width, height).expect("valid size");
-    rasterize(&mut fb, &setup, bounds, None, &capture);
+    rasterize(
+        &mut fb,
+        &setup,
+        bounds,
+        None,
+        &capture,
+        parvo::cpu::Isa::detect(),
+    );
     capture
 }
 

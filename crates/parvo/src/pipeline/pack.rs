@@ -1,0 +1,101 @@
+//! A block's colours converted to RGBA8 in lanes: [`crate::color::unorm8`]
+//! per component (clamp to [0, 1], scale by 255, add ½, truncate), eight
+//! pixels per AVX2 instruction where the draw's instruction set has it,
+//! else the scalar form, which is the reference and gives the same bytes.
+
+use super::env::BlockColors;
+use crate::color::unorm8;
+use crate::cpu::Isa;
+use crate::raster::BLOCK_PIXELS;
+
+/// The RGBA8 texel of every pixel of `color`, as little-endian `u32`
+/// (red in the low byte).
+#[inline]
+pub fn pack_block(color: &BlockColors, isa: Isa) -> [u32; BLOCK_PIXELS] {
+    #[cfg(target_arch = "x86_64")]
+    if isa != Isa::Baseline && isa.is_supported() {
+        // SAFETY: the CPU supports `isa`, which includes AVX2.
+        return unsafe { avx2::pack_block(color) };
+    }
+    let _ = isa;
+    pack_block_scalar(color)
+}
+
+/// The scalar form of [`pack_block`].
+pub fn pack_block_scalar(color: &BlockColors) -> [u32; BLOCK_PIXELS] {
+    std::array::from_fn(|p| u32::from_le_bytes(std::array::from_fn(|c| unorm8(color[c][p]))))
+}
+
+#[cfg(target_arch = "x86_64")]
+mod avx2 {
+    use super::{BlockColors, BLOCK_PIXELS};
+    use std::arch::x86_64::*;
+
+    #[target_feature(enable = "avx2")]
+    pub(super) fn pack_block(color: &BlockColors) -> [u32; BLOCK_PIXELS] {
+        let mut out = [0u32; BLOCK_PIXELS];
+        let zero = _mm256_setzero_ps();
+        let one = _mm256_set1_ps(1.0);
+        let scale = _mm256_set1_ps(255.0);
+        let half = _mm256_set1_ps(0.5);
+        for (k, chunk) in out.chunks_exact_mut(8).enumerate() {
+            let byte = |c: usize| {
+                // SAFETY: lanes 8k..8k + 8 lie inside the 64 of the array.
+                let v = unsafe { _mm256_loadu_ps(color[c].as_ptr().add(8 * k)) };
+                // maxps returns its second operand (0) for NaN, as the
+                // scalar clamp followed by a saturating cast gives 0.
+                let v = _mm256_min_ps(_mm256_max_ps(v, zero), one);
+                _mm256_cvttps_epi32(_mm256_add_ps(_mm256_mul_ps(v, scale), half))
+            };
+            let rg = _mm256_or_si256(byte(0), _mm256_slli_epi32::<8>(byte(1)));
+            let ba = _mm256_or_si256(
+                _mm256_slli_epi32::<16>(byte(2)),
+                _mm256_slli_epi32::<24>(byte(3)),
+            );
+            let px = _mm256_or_si256(rg, ba);
+            // SAFETY: `chunk` is 8 writable u32; storeu needs no alignment.
+            unsafe { _mm256_storeu_si256(chunk.as_mut_ptr() as *mut __m256i, px) };
+        }
+        out
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// Every instruction set packs exactly as `unorm8` does, on values
+    /// around every rounding edge and on NaN and infinities.
+    #[test]
+    fn packing_equals_unorm8_on_every_isa() {
+        let special = [
+            f32::NAN,
+            f32::INFINITY,
+            f32::NEG_INFINITY,
+            -0.0,
+            0.0,
+            1.0,
+            1.0000001,
+            -1e-30,
+            0.5,
+            0.499_999_97,
+        ];
+        let mut values = Vec::new();
+        for k in 0..=255 {
+            let edge = (k as f32 + 0.5) / 255.0;
+            values.extend([edge, f32::from_bits(edge.to_bits() - 1), edge.next_up()]);
+        }
+        values.extend(special);
+        for start in (0..values.len()).step_by(7) {
+            let color: BlockColors = std::array::from_fn(|c| {
+                std::array::from_fn(|p| values[(start + p * 4 + c) % values.len()])
+            });
+            let want = pack_block_scalar(&color);
+            for isa in [Isa::Baseline, Isa::Avx2, Isa::Avx512] {
+                if isa.is_supported() {
+                    assert_eq!(pack_block(&color, isa), want, "{isa:?}");
+                }
+            }
+        }
+    }
+}
