@@ -8,46 +8,17 @@ use super::vertex::slot;
 use crate::color::from_unorm8;
 use crate::framebuffer::Tile;
 use crate::raster::{DepthTest, Quad, QuadShader};
-use crate::texture::filter::{self, ImageFilterFn};
-use crate::texture::object::{ImageFilters, LevelChoice};
-use crate::texture::quad::QuadSampler;
 use crate::texture::simd::unorm8x4;
-use crate::texture::{lod, BaseFormat, Derivatives, Image, Texture};
+use crate::texture::{lod, ResolvedSampler};
 
 /// An enabled unit, with what the fragment stage needs resolved per draw.
 struct ActiveUnit<'a> {
     index: usize,
     unit: &'a TextureUnit,
-    format: BaseFormat,
-    /// The unit's LOD bias, clamped with the texture's (equation 3.16).
-    unit_bias: f32,
     /// The unit's environment function.
     env: env::EnvQuadFn,
-    /// Width and height of the texture's base level.
-    base_size: [f32; 2],
-    /// How texels are looked up, resolved for the draw.
-    lookup: Lookup<'a>,
-}
-
-/// How a unit looks up its texels.
-enum Lookup<'a> {
-    /// λ cannot matter and neither wrap mode reaches the border: all four
-    /// pixels at once, in vector lanes.
-    Quad(QuadSampler<'a>),
-    /// λ cannot matter (the min and mag filters are the same single-level
-    /// filter): the base level through a filter specialised on the wrap
-    /// modes.
-    SingleLevel {
-        image: &'a Image,
-        border: [f32; 4],
-        filter: ImageFilterFn,
-    },
-    /// λ per quad, then [`crate::texture::Texture::sample_with`] with the
-    /// filters resolved for the draw.
-    WithLambda(ImageFilters),
-    /// The whole footprint per pixel, for anisotropic or EWA filtering
-    /// ([`crate::texture::Texture::sample_footprint`]).
-    Footprint,
+    /// The unit's texture sampling, resolved for the draw.
+    sampler: ResolvedSampler<'a>,
 }
 
 /// The fragment stage of one draw.
@@ -73,31 +44,12 @@ impl<'a> FragmentStage<'a> {
             .filter_map(|(index, u)| {
                 let unit = u.as_ref()?;
                 let tex = &unit.texture;
-                let base = tex.level(tex.sampler.base_level as usize)?;
-                let format = tex.base_format()?;
-                let lookup = if tex.needs_footprint() {
-                    Lookup::Footprint
-                } else if tex.needs_lambda() {
-                    Lookup::WithLambda(tex.filters()?)
-                } else {
-                    let linear = tex.sampler.mag_filter.is_linear();
-                    match QuadSampler::new(base, &tex.sampler, linear) {
-                        Some(q) => Lookup::Quad(q),
-                        None => Lookup::SingleLevel {
-                            image: base,
-                            border: filter::border_texel(format, tex.sampler.border_color),
-                            filter: filter::image_filter(linear, &tex.sampler),
-                        },
-                    }
-                };
+                let bias = lod::clamped_unit_bias(unit.env.lod_bias, tex.sampler.lod_bias);
                 Some(ActiveUnit {
                     index,
                     unit,
-                    format,
                     env: env::quad_function(unit.env.mode),
-                    unit_bias: lod::clamped_unit_bias(unit.env.lod_bias, tex.sampler.lod_bias),
-                    base_size: [base.width() as f32, base.height() as f32],
-                    lookup,
+                    sampler: ResolvedSampler::new(tex, bias)?,
                 })
             })
             .collect();
@@ -110,28 +62,6 @@ impl<'a> FragmentStage<'a> {
     }
 }
 
-/// One level of a texture filtered at a quad's four (s, t): in vector lanes
-/// where the wrap modes allow, else pixel by pixel.
-#[inline]
-fn level_quad(
-    tex: &Texture,
-    filters: &ImageFilters,
-    image: &Image,
-    linear: bool,
-    s: &[f32; 4],
-    t: &[f32; 4],
-) -> [[f32; 4]; 4] {
-    if let Some(q) = QuadSampler::new(image, &tex.sampler, linear) {
-        return q.sample(s, t);
-    }
-    let f = if linear {
-        filters.linear
-    } else {
-        filters.nearest
-    };
-    std::array::from_fn(|i| f(image, &filters.border, s[i], t[i]))
-}
-
 impl QuadShader for FragmentStage<'_> {
     fn shade(&self, tile: &mut Tile, quad: &Quad) {
         let mut color: [[f32; 4]; 4] =
@@ -142,44 +72,9 @@ impl QuadShader for FragmentStage<'_> {
             let q = quad.varyings[base + 3];
             let s: [f32; 4] = std::array::from_fn(|i| quad.varyings[base][i] / q[i]);
             let t: [f32; 4] = std::array::from_fn(|i| quad.varyings[base + 1][i] / q[i]);
-            let texels: [[f32; 4]; 4] = match &au.lookup {
-                Lookup::Quad(q) => q.sample(&s, &t),
-                Lookup::SingleLevel {
-                    image,
-                    border,
-                    filter,
-                } => std::array::from_fn(|i| filter(image, border, s[i], t[i])),
-                Lookup::Footprint => {
-                    let d = Derivatives::from_quad(&s, &t);
-                    let bias = au.unit_bias;
-                    std::array::from_fn(|i| au.unit.texture.sample_footprint(s[i], t[i], &d, bias))
-                }
-                Lookup::WithLambda(filters) => {
-                    // One footprint per quad, from the differences across it.
-                    let d = Derivatives::from_quad(&s, &t);
-                    let lambda = lod::lambda(&d, au.base_size[0], au.base_size[1]) + au.unit_bias;
-                    // λ is the quad's, so are the levels it picks.
-                    let tex = &au.unit.texture;
-                    match tex.choose_levels(lambda) {
-                        None => [[0.0; 4]; 4],
-                        Some(LevelChoice::One { image, linear }) => {
-                            level_quad(tex, filters, image, linear, &s, &t)
-                        }
-                        Some(LevelChoice::Two {
-                            first,
-                            second,
-                            weight,
-                            linear,
-                        }) => {
-                            let a = level_quad(tex, filters, first, linear, &s, &t);
-                            let b = level_quad(tex, filters, second, linear, &s, &t);
-                            std::array::from_fn(|i| filter::lerp(a[i], b[i], weight))
-                        }
-                    }
-                }
-            };
+            let texels = au.sampler.sample_quad(&s, &t);
             // All four pixels: the uncovered ones are never written.
-            (au.env)(au.format, &mut color, &texels, &au.unit.env.color);
+            (au.env)(au.sampler.format(), &mut color, &texels, &au.unit.env.color);
         }
 
         let mut mask = quad.mask;

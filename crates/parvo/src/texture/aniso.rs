@@ -30,7 +30,9 @@
 //!   still supersamples the footprint.
 
 use super::object::MAX_ANISOTROPY;
-use super::{Derivatives, Texture};
+#[cfg(doc)]
+use super::Texture;
+use super::{Derivatives, ResolvedSampler};
 
 /// The probes of one anisotropic sample: how many, at which λ', and the
 /// step in (s, t) from one pixel edge to the other along the major axis.
@@ -80,49 +82,62 @@ impl Probes {
     }
 }
 
-/// Anisotropic sample at (s, t) with footprint `d` and the unit's LOD bias
-/// `unit_bias`, per EXT_texture_filter_anisotropic (see the module notes).
-/// Expects finite inputs ([`Texture::sample_footprint`] checks them).
-pub fn sample_anisotropic(
-    tex: &Texture,
-    s: f32,
-    t: f32,
-    d: &Derivatives,
-    unit_bias: f32,
-) -> [f32; 4] {
-    let Some(base) = tex.level(tex.sampler.base_level as usize) else {
-        return [0.0; 4];
-    };
-    let (w, h) = (base.width() as f32, base.height() as f32);
-    let probes = Probes::new(d, w, h, tex.sampler.effective_anisotropy());
-    if probes.count <= 1 {
-        return tex.sample(s, t, tex.plain_lambda(d, unit_bias));
-    }
-    let lambda = probes.lambda + unit_bias;
-    let Some(filters) = tex.filters() else {
-        return [0.0; 4];
-    };
-    let mut sum = [0.0f32; 4];
-    for i in 1..=probes.count {
-        let o = probes.offset(i);
-        let texel = tex.sample_with(
-            &filters,
-            s + o * probes.axis[0],
-            t + o * probes.axis[1],
-            lambda,
-        );
-        for (acc, c) in sum.iter_mut().zip(texel) {
-            *acc += c;
+/// The per-footprint part of an anisotropic sample, resolved once for the
+/// four pixels of a quad: the probes, and λ' with the unit's bias.
+#[derive(Debug, Clone, Copy)]
+pub struct AnisoFootprint {
+    probes: Probes,
+    /// λ' plus the unit's bias.
+    lambda: f32,
+}
+
+impl AnisoFootprint {
+    /// The probes for footprint `d` under `rs` (its base size, degree of
+    /// anisotropy and unit bias).
+    #[inline]
+    pub fn new(rs: &ResolvedSampler, d: &Derivatives) -> AnisoFootprint {
+        let [w, h] = rs.base_size();
+        let probes = Probes::new(d, w, h, rs.max_anisotropy());
+        AnisoFootprint {
+            probes,
+            lambda: probes.lambda + rs.unit_bias(),
         }
     }
-    let inv = 1.0 / probes.count as f32;
-    sum.map(|c| (c * inv).min(1.0))
+
+    /// The anisotropic sample at (s, t); `plain` is the plain path's λ
+    /// ([`ResolvedSampler::plain_lambda`] of the same footprint), which one
+    /// probe uses.
+    #[inline]
+    pub fn sample(&self, rs: &ResolvedSampler, s: f32, t: f32, plain: f32) -> [f32; 4] {
+        let probes = &self.probes;
+        if probes.count <= 1 {
+            return rs.sample(s, t, plain);
+        }
+        let mut sum = [0.0f32; 4];
+        for i in 1..=probes.count {
+            let o = probes.offset(i);
+            let texel = rs.sample(s + o * probes.axis[0], t + o * probes.axis[1], self.lambda);
+            for (acc, c) in sum.iter_mut().zip(texel) {
+                *acc += c;
+            }
+        }
+        let inv = 1.0 / probes.count as f32;
+        sum.map(|c| (c * inv).min(1.0))
+    }
+}
+
+/// Anisotropic sample at (s, t) with footprint `d` and the unit's LOD bias
+/// of `rs`, per EXT_texture_filter_anisotropic (see the module notes).
+/// Expects finite inputs ([`ResolvedSampler::sample_footprint`] checks
+/// them).
+pub fn sample_anisotropic(rs: &ResolvedSampler, s: f32, t: f32, d: &Derivatives) -> [f32; 4] {
+    AnisoFootprint::new(rs, d).sample(rs, s, t, rs.plain_lambda(d))
 }
 
 #[cfg(test)]
 pub(crate) mod tests {
     use super::*;
-    use crate::texture::{BaseFormat, MagFilter, MinFilter, Wrap};
+    use crate::texture::{BaseFormat, MagFilter, MinFilter, Texture, Wrap};
 
     /// Derivatives of `sx` texels per pixel along x (on u) and `ty` along y
     /// (on v) on a `size` x `size` level.
@@ -238,7 +253,8 @@ pub(crate) mod tests {
                 tex.sampler.max_anisotropy = 1.0;
                 let one = tex.sample_footprint(s, t, &d, bias);
                 assert_eq!(one.map(f32::to_bits), plain.map(f32::to_bits), "{min:?}");
-                assert_eq!(sample_anisotropic(&tex, s, t, &d, bias), plain, "{min:?}");
+                let rs = ResolvedSampler::new(&tex, bias).unwrap();
+                assert_eq!(sample_anisotropic(&rs, s, t, &d), plain, "{min:?}");
                 // An isotropic footprint needs one probe at 16x too.
                 tex.sampler.max_anisotropy = 16.0;
                 let iso = Derivatives {

@@ -50,9 +50,13 @@
 //! on each of two levels: a footprint larger than that (only possible when
 //! the level is clamped, at q or by GL_TEXTURE_MAX_LOD) is shrunk to fit.
 
-use super::filter::{border_texel, lerp, sample_linear};
+#[cfg(test)]
+use super::filter::border_texel;
+use super::filter::lerp;
 use super::wrap::TexelIndex;
-use super::{BaseFormat, Derivatives, Image, MagFilter, MinFilter, Sampler, Texture, Wrap};
+use super::{Derivatives, Image, ResolvedSampler, Wrap};
+#[cfg(any(doc, test))]
+use super::{Sampler, Texture};
 use std::sync::OnceLock;
 
 /// The largest ratio of the footprint's major to minor axis EWA honours.
@@ -244,59 +248,80 @@ pub fn footprint(d: &Derivatives, width: f32, height: f32, scale: f32) -> (Sym2,
     (m, minor.sqrt())
 }
 
-/// EWA sample at (s, t) with footprint `d` and the unit's LOD bias
-/// `unit_bias` (see the module notes). Expects finite inputs
-/// ([`Texture::sample_footprint`] checks them) and a mipmap min filter.
-pub fn sample_ewa(tex: &Texture, s: f32, t: f32, d: &Derivatives, unit_bias: f32) -> [f32; 4] {
-    sample_ewa_counted(tex, s, t, d, unit_bias).0
+/// The per-footprint part of an EWA sample, resolved once for the four
+/// pixels of a quad: GL's min/mag decision and, when minifying, the
+/// footprint covariance and the levels with their blend weight.
+#[derive(Debug, Clone, Copy)]
+pub enum EwaFootprint {
+    /// λ' ≤ c: the plain mag filter at the plain path's λ.
+    Magnify(f32),
+    /// Minification: covariance `m0` in base-level texels, levels base +
+    /// `k1` and base + `k2` blended by `f`.
+    Minify {
+        /// The footprint covariance, eccentricity bounded.
+        m0: Sym2,
+        /// The finer level's offset from the base.
+        k1: usize,
+        /// The coarser level's offset from the base.
+        k2: usize,
+        /// The coarser level's weight.
+        f: f32,
+    },
+}
+
+impl EwaFootprint {
+    /// The footprint `d` under `rs`; `plain` is the plain path's λ
+    /// ([`ResolvedSampler::plain_lambda`] of `d`).
+    pub fn new(rs: &ResolvedSampler, d: &Derivatives, plain: f32) -> EwaFootprint {
+        // GL's min/mag switch on λ = log2 ρ (GL 1.5 §3.8.9).
+        if rs.magnifies(rs.biased_lambda(plain)) {
+            return EwaFootprint::Magnify(plain);
+        }
+        let [w0, h0] = rs.base_size();
+        let bias = rs.unit_bias() + rs.texture().sampler.lod_bias;
+        let scale = if bias == 0.0 { 1.0 } else { bias.exp2() };
+        let (m0, minor) = footprint(d, w0, h0, scale);
+        let lambda = rs.clamp_lod(minor.log2() - LEVEL_SHIFT);
+        let (k1, k2, f) = if lambda > 0.0 {
+            rs.linear_mips(lambda)
+        } else {
+            (0, 0, 0.0)
+        };
+        EwaFootprint::Minify { m0, k1, k2, f }
+    }
+
+    /// The EWA sample at (s, t) (finite), and the number of texels read.
+    pub fn sample(&self, rs: &ResolvedSampler, s: f32, t: f32) -> ([f32; 4], usize) {
+        let (m0, k1, k2, f) = match *self {
+            EwaFootprint::Magnify(plain) => return (rs.sample(s, t, plain), 0),
+            EwaFootprint::Minify { m0, k1, k2, f } => (m0, k1, k2, f),
+        };
+        let at = |k: usize| filter_level(rs.level_image(k), rs, s, t, &m0);
+        let (a, na) = at(k1);
+        if f == 0.0 || k1 == k2 {
+            return (a, na);
+        }
+        let (b, nb) = at(k2);
+        (lerp(a, b, f), na + nb)
+    }
+}
+
+/// EWA sample at (s, t) with footprint `d` and the unit's LOD bias of `rs`
+/// (see the module notes). Expects finite inputs
+/// ([`ResolvedSampler::sample_footprint`] checks them) and a mipmap min
+/// filter.
+pub fn sample_ewa(rs: &ResolvedSampler, s: f32, t: f32, d: &Derivatives) -> [f32; 4] {
+    sample_ewa_counted(rs, s, t, d).0
 }
 
 /// [`sample_ewa`], with the number of texels it read.
 pub fn sample_ewa_counted(
-    tex: &Texture,
+    rs: &ResolvedSampler,
     s: f32,
     t: f32,
     d: &Derivatives,
-    unit_bias: f32,
 ) -> ([f32; 4], usize) {
-    let sp = &tex.sampler;
-    let base_level = sp.base_level as usize;
-    let (Some(base), Some(format)) = (tex.level(base_level), tex.level_format(base_level)) else {
-        return ([0.0; 4], 0);
-    };
-    // GL's min/mag switch on λ = log2 ρ (GL 1.5 §3.8.9).
-    let plain = tex.plain_lambda(d, unit_bias);
-    let lambda_gl = (plain + sp.lod_bias).max(sp.min_lod).min(sp.max_lod);
-    let c = match (sp.mag_filter, sp.min_filter) {
-        (MagFilter::Linear, MinFilter::NearestMipmapNearest | MinFilter::NearestMipmapLinear) => {
-            0.5
-        }
-        _ => 0.0,
-    };
-    if lambda_gl <= c || lambda_gl.is_nan() {
-        return (tex.sample(s, t, plain), 0);
-    }
-    let (w0, h0) = (base.width() as f32, base.height() as f32);
-    let bias = unit_bias + sp.lod_bias;
-    let scale = if bias == 0.0 { 1.0 } else { bias.exp2() };
-    let (m0, minor) = footprint(d, w0, h0, scale);
-    let lambda = (minor.log2() - LEVEL_SHIFT).max(sp.min_lod).min(sp.max_lod);
-    let (d1, d2, f) = if lambda > 0.0 {
-        tex.linear_mips(lambda)
-    } else {
-        (base_level, base_level, 0.0)
-    };
-    let border = border_texel(format, sp.border_color);
-    let at = |level: usize| {
-        let img = tex.level(level).unwrap_or(base);
-        filter_level(img, format, &border, sp, s, t, &m0, [w0, h0])
-    };
-    let (a, na) = at(d1);
-    if f == 0.0 || d1 == d2 {
-        return (a, na);
-    }
-    let (b, nb) = at(d2);
-    (lerp(a, b, f), na + nb)
+    EwaFootprint::new(rs, d, rs.plain_lambda(d)).sample(rs, s, t)
 }
 
 /// `x` rounded down to an integer, saturating (NaN gives 0): `f32::floor`
@@ -616,19 +641,12 @@ thread_local! {
 }
 
 /// The Gaussian-weighted average over one level of the footprint `m0`
-/// (base-level texels, base size `base`) centred on (s, t), and the
-/// number of texels read.
-#[allow(clippy::too_many_arguments)]
-fn filter_level(
-    img: &Image,
-    format: BaseFormat,
-    border: &[f32; 4],
-    sp: &Sampler,
-    s: f32,
-    t: f32,
-    m0: &Sym2,
-    base: [f32; 2],
-) -> ([f32; 4], usize) {
+/// (base-level texels of `rs`) centred on (s, t), with `rs`'s wrap modes
+/// and border, and the number of texels read.
+fn filter_level(img: &Image, rs: &ResolvedSampler, s: f32, t: f32, m0: &Sym2) -> ([f32; 4], usize) {
+    let border = rs.border();
+    let base = rs.base_size();
+    let (wrap_s, wrap_t) = rs.wraps();
     let (w, h) = (img.width(), img.height());
     if w == 0 || h == 0 {
         return (*border, 0);
@@ -667,15 +685,15 @@ fn filter_level(
     }
     let det = scan.det();
     if det <= 0.0 || !det.is_finite() || !scan.a.is_finite() || !scan.c.is_finite() {
-        return (sample_linear(img, format, sp, s, t), 4);
+        return (rs.linear_pixel(img, s, t), 4);
     }
     let (ext_u, ext_v) = if columns {
         (e.ext_y, e.ext_x)
     } else {
         (e.ext_x, e.ext_y)
     };
-    let u = reduce(s * w as f32, sp.wrap_s, w, ext_u);
-    let v = reduce(t * h as f32, sp.wrap_t, h, ext_v);
+    let u = reduce(s * w as f32, wrap_s, w, ext_u);
+    let v = reduce(t * h as f32, wrap_t, h, ext_v);
     if columns {
         e.place(v, u);
     } else {
@@ -688,7 +706,7 @@ fn filter_level(
     };
     let (box_w, box_h) = (us.1 as i64 - us.0 as i64 + 1, vs.1 as i64 - vs.0 as i64 + 1);
     if box_w > MAX_BOX_SIDE || box_h > MAX_BOX_SIDE {
-        return (sample_linear(img, format, sp, s, t), 4);
+        return (rs.linear_pixel(img, s, t), 4);
     }
 
     let table = padded_weight_table();
@@ -721,12 +739,12 @@ fn filter_level(
             // Texel offsets in the image: x for columns, y·w for rows.
             let (col_map, row_map) = maps.split_at_mut(bw);
             let row_map = &mut row_map[..bh];
-            wrap_map(sp.wrap_s, us.0 as i64, w, 1, col_map);
-            wrap_map(sp.wrap_t, vs.0 as i64, h, w, row_map);
+            wrap_map(wrap_s, us.0 as i64, w, 1, col_map);
+            wrap_map(wrap_t, vs.0 as i64, h, w, row_map);
             let (line_map, along_map, along_wrap) = if columns {
-                (&*col_map, &*row_map, sp.wrap_t)
+                (&*col_map, &*row_map, wrap_t)
             } else {
-                (&*row_map, &*col_map, sp.wrap_s)
+                (&*row_map, &*col_map, wrap_s)
             };
             e.for_each_span(MAX_TEXELS_PER_LEVEL, |span, n| {
                 let line = line_map[(span.y - e.lines.0) as usize];
@@ -747,7 +765,7 @@ fn filter_level(
     };
     let total = sums.wsum + sums.wborder;
     if total <= 0.0 || total.is_nan() {
-        return (sample_linear(img, format, sp, s, t), count + 4);
+        return (rs.linear_pixel(img, s, t), count + 4);
     }
     let norm = 1.0 / (255.0 * total);
     let wb = sums.wborder * 255.0;
@@ -972,14 +990,20 @@ mod tests {
                         ds_dy: -minor * a.sin() / 256.0,
                         dt_dy: minor * a.cos() / 256.0,
                     };
-                    let (c, n) = sample_ewa_counted(&tex, 0.3, 0.7, &d, 0.0);
+                    let (c, n) =
+                        sample_ewa_counted(&ResolvedSampler::new(&tex, 0.0).unwrap(), 0.3, 0.7, &d);
                     assert!(n <= 2 * MAX_TEXELS_PER_LEVEL, "{n}");
                     assert!(c.iter().all(|v| (0.0..=1.0).contains(v)), "{c:?}");
                     most = most.max(n);
                 }
                 // The max LOD clamp keeps a huge footprint on level 0.
                 tex.sampler.max_lod = 0.0;
-                let (_, n) = sample_ewa_counted(&tex, 0.3, 0.7, &iso(900.0, 256.0), 0.0);
+                let (_, n) = sample_ewa_counted(
+                    &ResolvedSampler::new(&tex, 0.0).unwrap(),
+                    0.3,
+                    0.7,
+                    &iso(900.0, 256.0),
+                );
                 assert!(n <= MAX_TEXELS_PER_LEVEL, "{n}");
                 tex.sampler.max_lod = 1000.0;
             }
@@ -1223,8 +1247,12 @@ mod tests {
                     (3.0 * rng.next() - 1.0) as f32,
                     (3.0 * rng.next() - 1.0) as f32,
                 );
-                let base = [w as f32, h as f32];
-                let (got, n) = filter_level(&img, BaseFormat::Rgba, &border, &sp, s, t, &m0, base);
+                let mut tex = Texture::new();
+                tex.set_level(0, BaseFormat::Rgba, img.clone()).unwrap();
+                tex.sampler = sp;
+                let rs = ResolvedSampler::new(&tex, 0.0).unwrap();
+                assert_eq!(rs.border(), &border);
+                let (got, n) = filter_level(&img, &rs, s, t, &m0);
                 let want = reference_level(&img, &sp, s, t, &cov);
                 assert!(n > 0);
                 for (g, r) in got.iter().zip(want) {

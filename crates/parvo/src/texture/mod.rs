@@ -15,6 +15,7 @@ pub mod mipmap;
 pub mod object;
 pub mod pixel;
 pub mod quad;
+pub mod sampler;
 pub mod simd;
 pub mod wrap;
 
@@ -28,4 +29,5 @@ pub use object::{
     MAX_LEVELS,
 };
 pub use pixel::{pack, unpack, PixelFormat, PixelLayout, PixelStore, PixelType};
+pub use sampler::{FilterKind, ResolvedSampler};
 pub use wrap::{LinearTaps, TexelIndex, Wrap};

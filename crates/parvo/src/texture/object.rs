@@ -3,9 +3,9 @@
 //! (GL 1.5 §3.8.10) and sampling with level-of-detail selection
 //! (GL 1.5 §3.8.8, §3.8.9).
 
-use super::filter::{border_texel, image_filter, lerp, ImageFilterFn};
 use super::image::store_texel;
-use super::{aniso, ewa, lod, BaseFormat, Derivatives, Image, MagFilter, MinFilter, Wrap};
+use super::sampler::ResolvedSampler;
+use super::{BaseFormat, Derivatives, Image, MagFilter, MinFilter, Wrap};
 use crate::{Error, MAX_TEXTURE_SIZE};
 
 /// GL_MAX_TEXTURE_MAX_ANISOTROPY_EXT: the largest degree of anisotropy
@@ -144,43 +144,6 @@ impl Default for Sampler {
             area_filter: AreaFilter::None,
         }
     }
-}
-
-/// The level or levels one lookup reads ([`Texture::choose_levels`]).
-#[derive(Debug, Clone, Copy)]
-pub enum LevelChoice<'a> {
-    /// One image, filtered with GL_LINEAR (`linear`) or GL_NEAREST.
-    One {
-        /// The image.
-        image: &'a Image,
-        /// GL_LINEAR rather than GL_NEAREST.
-        linear: bool,
-    },
-    /// Two adjacent levels, blended `(1 − weight)·first + weight·second`
-    /// (the *_MIPMAP_LINEAR filters, `weight` > 0).
-    Two {
-        /// The finer level.
-        first: &'a Image,
-        /// The coarser level.
-        second: &'a Image,
-        /// frac(λ).
-        weight: f32,
-        /// GL_LINEAR rather than GL_NEAREST within each level.
-        linear: bool,
-    },
-}
-
-/// A texture's image filters, specialised on its wrap modes, with its
-/// border colour as a texel: what sampling needs resolved before the
-/// per-pixel work starts.
-#[derive(Debug, Clone, Copy)]
-pub struct ImageFilters {
-    /// GL_NEAREST on one image.
-    pub nearest: ImageFilterFn,
-    /// GL_LINEAR on one image.
-    pub linear: ImageFilterFn,
-    /// The border colour expanded by the base format.
-    pub border: [f32; 4],
 }
 
 /// The number of mip levels a texture can hold: log2(MAX_TEXTURE_SIZE) + 1.
@@ -406,13 +369,6 @@ impl Texture {
         })
     }
 
-    /// The image at mip level `d`, falling back to `base` if it is missing
-    /// (only reachable when sampling an incomplete texture).
-    #[inline]
-    fn mip<'a>(&'a self, d: usize, base: &'a Image) -> &'a Image {
-        self.level(d).unwrap_or(base)
-    }
-
     /// Whether λ can change what this texture's sampling returns: not when
     /// the min and mag filters are the same single-level filter.
     pub fn needs_lambda(&self) -> bool {
@@ -437,42 +393,17 @@ impl Texture {
     /// `unit_bias`. Returns expanded RGBA in [0, 1].
     ///
     /// - With the EWA area filter and a mipmap min filter: the elliptical
-    ///   weighted average of [`ewa::sample_ewa`].
+    ///   weighted average of [`super::ewa::sample_ewa`].
     /// - Else with GL_TEXTURE_MAX_ANISOTROPY_EXT > 1: the anisotropic
-    ///   filter of EXT_texture_filter_anisotropic ([`aniso::sample_anisotropic`]).
+    ///   filter of EXT_texture_filter_anisotropic ([`super::aniso::sample_anisotropic`]).
     /// - Else, and whenever a coordinate, a derivative or the bias is not
     ///   finite: exactly [`Texture::sample`] with λ = log2 ρ + `unit_bias`,
     ///   as the fragment stage's plain path computes it.
+    ///
+    /// This resolves the sampling state on every call
+    /// ([`ResolvedSampler::sample_footprint`] is the per-draw form).
     pub fn sample_footprint(&self, s: f32, t: f32, d: &Derivatives, unit_bias: f32) -> [f32; 4] {
-        let finite = [s, t, d.ds_dx, d.dt_dx, d.ds_dy, d.dt_dy, unit_bias]
-            .iter()
-            .all(|v| v.is_finite());
-        if finite {
-            if self.sampler.area_filter == AreaFilter::Ewa && self.sampler.min_filter.uses_mipmaps()
-            {
-                return ewa::sample_ewa(self, s, t, d, unit_bias);
-            }
-            if self.sampler.effective_anisotropy() > 1.0 {
-                return aniso::sample_anisotropic(self, s, t, d, unit_bias);
-            }
-        }
-        self.sample(s, t, self.plain_lambda(d, unit_bias))
-    }
-
-    /// λ as the fragment stage's plain path computes it: log2 ρ over the
-    /// base level plus the unit's bias (the object's bias and the clamps are
-    /// [`Texture::sample`]'s).
-    #[inline]
-    pub(super) fn plain_lambda(&self, d: &Derivatives, unit_bias: f32) -> f32 {
-        let (w, h) = self.base_size();
-        lod::lambda(d, w, h) + unit_bias
-    }
-
-    /// Width and height of the base level as floats (0 without one).
-    #[inline]
-    pub(super) fn base_size(&self) -> (f32, f32) {
-        self.level(self.sampler.base_level as usize)
-            .map_or((0.0, 0.0), |b| (b.width() as f32, b.height() as f32))
+        ResolvedSampler::new(self, unit_bias).map_or([0.0; 4], |r| r.sample_footprint(s, t, d))
     }
 
     /// Samples at (s, t) with level of detail `lambda`, which is
@@ -490,123 +421,11 @@ impl Texture {
     ///
     /// A texture without a base level samples as transparent black; an
     /// otherwise incomplete one never panics but its result is unspecified.
+    ///
+    /// This resolves the sampling state on every call; a draw resolves it
+    /// once ([`ResolvedSampler`]) and samples through that.
     pub fn sample(&self, s: f32, t: f32, lambda: f32) -> [f32; 4] {
-        match self.filters() {
-            Some(f) => self.sample_with(&f, s, t, lambda),
-            None => [0.0; 4],
-        }
-    }
-
-    /// The image filters of this texture's wrap modes and its border texel,
-    /// resolved once (per draw) for [`Texture::sample_with`]; `None`
-    /// without a base level.
-    pub fn filters(&self) -> Option<ImageFilters> {
-        let format = self.level_format(self.sampler.base_level as usize)?;
-        self.level(self.sampler.base_level as usize)?;
-        Some(ImageFilters {
-            nearest: image_filter(false, &self.sampler),
-            linear: image_filter(true, &self.sampler),
-            border: border_texel(format, self.sampler.border_color),
-        })
-    }
-
-    /// [`Texture::sample`] with the filters already resolved.
-    pub fn sample_with(&self, f: &ImageFilters, s: f32, t: f32, lambda: f32) -> [f32; 4] {
-        let filter = |img: &Image, linear: bool| {
-            if linear {
-                (f.linear)(img, &f.border, s, t)
-            } else {
-                (f.nearest)(img, &f.border, s, t)
-            }
-        };
-        match self.choose_levels(lambda) {
-            None => [0.0; 4],
-            Some(LevelChoice::One { image, linear }) => filter(image, linear),
-            Some(LevelChoice::Two {
-                first,
-                second,
-                weight,
-                linear,
-            }) => lerp(filter(first, linear), filter(second, linear), weight),
-        }
-    }
-
-    /// Which level or levels a lookup at level of detail `lambda` reads,
-    /// and with which filter (GL 1.5 §3.8.8–3.8.9): λ' = λ +
-    /// GL_TEXTURE_LOD_BIAS clamped to [MIN_LOD, MAX_LOD]; λ' ≤ c magnifies
-    /// (c = ½ for a GL_LINEAR mag filter with GL_NEAREST_MIPMAP_*, else 0);
-    /// otherwise the min filter's level selection. `None` without a base
-    /// level.
-    pub fn choose_levels(&self, lambda: f32) -> Option<LevelChoice<'_>> {
-        let sp = &self.sampler;
-        let base = self.level(sp.base_level as usize)?;
-        let one = |image, linear| Some(LevelChoice::One { image, linear });
-        // `max` and `min` return the non-NaN operand.
-        let lambda = (lambda + sp.lod_bias).max(sp.min_lod).min(sp.max_lod);
-        let c = match (sp.mag_filter, sp.min_filter) {
-            (
-                MagFilter::Linear,
-                MinFilter::NearestMipmapNearest | MinFilter::NearestMipmapLinear,
-            ) => 0.5,
-            _ => 0.0,
-        };
-        // Written so that a NaN λ (NaN bounds) magnifies.
-        if lambda <= c || lambda.is_nan() {
-            return one(base, sp.mag_filter == MagFilter::Linear);
-        }
-        let two = |linear: bool| {
-            let (d1, d2, weight) = self.linear_mips(lambda);
-            let first = self.mip(d1, base);
-            if weight == 0.0 {
-                return Some(LevelChoice::One {
-                    image: first,
-                    linear,
-                });
-            }
-            Some(LevelChoice::Two {
-                first,
-                second: self.mip(d2, base),
-                weight,
-                linear,
-            })
-        };
-        match sp.min_filter {
-            MinFilter::Nearest => one(base, false),
-            MinFilter::Linear => one(base, true),
-            MinFilter::NearestMipmapNearest => one(self.mip(self.nearest_mip(lambda), base), false),
-            MinFilter::LinearMipmapNearest => one(self.mip(self.nearest_mip(lambda), base), true),
-            MinFilter::NearestMipmapLinear => two(false),
-            MinFilter::LinearMipmapLinear => two(true),
-        }
-    }
-
-    /// The level of the *_MIPMAP_NEAREST filters for λ > 0 (GL 1.5 §3.8.9):
-    /// the base level if λ ≤ ½, else base + ⌈λ + ½⌉ − 1, at most q.
-    #[inline]
-    fn nearest_mip(&self, lambda: f32) -> usize {
-        let base = self.sampler.base_level as usize;
-        if lambda <= 0.5 {
-            return base;
-        }
-        let q = self.max_mip_level();
-        // Clamp in float first: λ may be huge.
-        let k = ((lambda + 0.5).ceil() - 1.0).min((q - base) as f32);
-        base + k as usize
-    }
-
-    /// The two levels and the weight of the second for the *_MIPMAP_LINEAR
-    /// filters, λ > 0 (GL 1.5 §3.8.9): d1 = base + ⌊λ⌋ and d2 = d1 + 1 with
-    /// weight frac(λ), or level q alone once λ ≥ q − base.
-    #[inline]
-    pub(super) fn linear_mips(&self, lambda: f32) -> (usize, usize, f32) {
-        let base = self.sampler.base_level as usize;
-        let q = self.max_mip_level();
-        if lambda >= (q - base) as f32 {
-            return (q, q, 0.0);
-        }
-        let fl = lambda.floor();
-        let d1 = base + fl as usize;
-        (d1, d1 + 1, lambda - fl)
+        ResolvedSampler::new(self, 0.0).map_or([0.0; 4], |r| r.sample(s, t, lambda))
     }
 }
 

@@ -1,0 +1,560 @@
+//! A texture's sampling state resolved once per draw: [`ResolvedSampler`].
+//!
+//! Everything a lookup needs that the draw fixes — the base image and
+//! format, the border texel, the image filters specialised on the wrap
+//! modes, the levels from the base to q (GL 1.5 §3.8.9), the min/mag switch
+//! point c, the LOD bias and clamps, and which kind of filter applies — is
+//! decided here when the draw starts, so the per-quad and per-pixel work
+//! is only the arithmetic of the lookup itself.
+
+use super::filter::{border_texel, image_filter, lerp, ImageFilterFn};
+use super::quad::QuadSampler;
+use super::{aniso, ewa, lod, AreaFilter, BaseFormat, Derivatives, Image, MagFilter, MinFilter};
+use super::{Texture, Wrap, MAX_LEVELS};
+
+/// One mip level as a lookup reads it: its image, the filter (GL_NEAREST
+/// or GL_LINEAR, specialised on the wrap modes) and, where the wrap modes
+/// and the image allow, the whole-quad SSE2 sampler for the same filter.
+#[derive(Debug, Clone, Copy)]
+pub struct Level<'a> {
+    image: &'a Image,
+    linear: bool,
+    filter: ImageFilterFn,
+    quad: Option<QuadSampler<'a>>,
+}
+
+impl<'a> Level<'a> {
+    fn new(image: &'a Image, linear: bool, tex: &Texture, filters: [ImageFilterFn; 2]) -> Self {
+        Level {
+            image,
+            linear,
+            filter: filters[linear as usize],
+            quad: QuadSampler::new(image, &tex.sampler, linear),
+        }
+    }
+
+    /// The image of this level.
+    pub fn image(&self) -> &'a Image {
+        self.image
+    }
+
+    /// Whether this level is filtered with GL_LINEAR (else GL_NEAREST).
+    pub fn is_linear(&self) -> bool {
+        self.linear
+    }
+
+    /// The filtered texel at (s, t), `border` the border texel.
+    #[inline]
+    fn pixel(&self, border: &[f32; 4], s: f32, t: f32) -> [f32; 4] {
+        (self.filter)(self.image, border, s, t)
+    }
+
+    /// The filtered texels at a quad's four (s, t): in SSE2 lanes where
+    /// that applies, else pixel by pixel (the same bits either way).
+    #[inline]
+    fn quad(&self, border: &[f32; 4], s: &[f32; 4], t: &[f32; 4]) -> [[f32; 4]; 4] {
+        match &self.quad {
+            Some(q) => q.sample(s, t),
+            None => std::array::from_fn(|i| self.pixel(border, s[i], t[i])),
+        }
+    }
+}
+
+/// The level or levels one lookup reads ([`ResolvedSampler::choose_levels`]).
+#[derive(Debug, Clone, Copy)]
+pub enum LevelChoice<'r> {
+    /// One level.
+    One(&'r Level<'r>),
+    /// Two adjacent levels, blended `(1 − weight)·first + weight·second`
+    /// (the *_MIPMAP_LINEAR filters, `weight` > 0).
+    Two {
+        /// The finer level.
+        first: &'r Level<'r>,
+        /// The coarser level.
+        second: &'r Level<'r>,
+        /// frac(λ).
+        weight: f32,
+    },
+}
+
+/// How a resolved sampler looks texels up, decided per draw.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum FilterKind {
+    /// λ cannot matter and neither wrap mode reaches the border: the base
+    /// level, all four pixels of a quad at once in SSE2 lanes.
+    Quad,
+    /// λ cannot matter (the min and mag filters are the same single-level
+    /// filter): the base level through a filter specialised on the wrap
+    /// modes.
+    SingleLevel,
+    /// λ per quad selects the level or levels (the GL filters).
+    Lambda,
+    /// The whole footprint per pixel: anisotropic or EWA filtering.
+    Footprint,
+}
+
+/// How the min filter uses the levels.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+enum MinLevels {
+    /// GL_NEAREST or GL_LINEAR: the base level only.
+    Base,
+    /// *_MIPMAP_NEAREST: the nearest level.
+    Nearest,
+    /// *_MIPMAP_LINEAR: the two levels around λ.
+    Linear,
+}
+
+/// A texture's sampling for one draw on one texture unit, resolved from the
+/// texture object and the unit's LOD bias when the draw starts: the one
+/// place where the draw's decisions live (base image and format, border
+/// texel, wrap-specialised filters, the levels from the base to q with the
+/// SSE2 quad sampler where it applies, the min/mag switch point c, the LOD
+/// bias and clamps, the base size, and the [`FilterKind`]). Its lookups
+/// return exactly what [`Texture::sample`] and
+/// [`Texture::sample_footprint`] define, bit for bit.
+#[derive(Debug, Clone)]
+pub struct ResolvedSampler<'a> {
+    tex: &'a Texture,
+    format: BaseFormat,
+    border: [f32; 4],
+    /// The GL_NEAREST and GL_LINEAR image filters, indexed by `linear`.
+    filters: [ImageFilterFn; 2],
+    /// The base level with the mag filter.
+    mag: Level<'a>,
+    /// Levels base, base + 1, …, q with the min filter (entries past
+    /// `last` unused); a missing level is the base image.
+    levels: [Level<'a>; MAX_LEVELS],
+    /// q − base.
+    last: usize,
+    min: MinLevels,
+    /// The min/mag switch point c (GL 1.5 §3.8.9).
+    c: f32,
+    lod_bias: f32,
+    min_lod: f32,
+    max_lod: f32,
+    /// The unit's LOD bias, clamped with the object's (equation 3.16).
+    unit_bias: f32,
+    base_size: [f32; 2],
+    /// The effective degree of anisotropy.
+    max_anisotropy: f32,
+    area: Area,
+    kind: FilterKind,
+}
+
+/// Which area filter [`ResolvedSampler::sample_footprint`] applies to
+/// finite inputs.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+enum Area {
+    /// None: the plain λ path.
+    None,
+    /// EXT_texture_filter_anisotropic.
+    Anisotropic,
+    /// parvo's EWA.
+    Ewa,
+}
+
+impl<'a> ResolvedSampler<'a> {
+    /// Resolves `tex`'s sampling for a draw on a unit whose LOD bias,
+    /// clamped with the texture's ([`lod::clamped_unit_bias`]), is
+    /// `unit_bias`. `None` when the texture has no base level (a unit that
+    /// then samples transparent black, or is not enabled at all).
+    pub fn new(tex: &'a Texture, unit_bias: f32) -> Option<ResolvedSampler<'a>> {
+        let sp = &tex.sampler;
+        let base_level = sp.base_level as usize;
+        let base = tex.level(base_level)?;
+        let format = tex.level_format(base_level)?;
+        let filters = [image_filter(false, sp), image_filter(true, sp)];
+        let mag = Level::new(base, sp.mag_filter.is_linear(), tex, filters);
+        let min_linear = matches!(
+            sp.min_filter,
+            MinFilter::Linear | MinFilter::LinearMipmapNearest | MinFilter::LinearMipmapLinear
+        );
+        let min = match sp.min_filter {
+            MinFilter::Nearest | MinFilter::Linear => MinLevels::Base,
+            MinFilter::NearestMipmapNearest | MinFilter::LinearMipmapNearest => MinLevels::Nearest,
+            MinFilter::NearestMipmapLinear | MinFilter::LinearMipmapLinear => MinLevels::Linear,
+        };
+        let first = Level::new(base, min_linear, tex, filters);
+        let mut levels = [first; MAX_LEVELS];
+        // q − base ≤ log2(MAX_TEXTURE_SIZE) < MAX_LEVELS.
+        let last = if min == MinLevels::Base {
+            0
+        } else {
+            (tex.max_mip_level() - base_level).min(MAX_LEVELS - 1)
+        };
+        for (k, level) in levels.iter_mut().enumerate().take(last + 1).skip(1) {
+            let image = tex.level(base_level + k).unwrap_or(base);
+            *level = Level::new(image, min_linear, tex, filters);
+        }
+        let c = match (sp.mag_filter, sp.min_filter) {
+            (
+                MagFilter::Linear,
+                MinFilter::NearestMipmapNearest | MinFilter::NearestMipmapLinear,
+            ) => 0.5,
+            _ => 0.0,
+        };
+        let area = if sp.area_filter == AreaFilter::Ewa && sp.min_filter.uses_mipmaps() {
+            Area::Ewa
+        } else if sp.effective_anisotropy() > 1.0 {
+            Area::Anisotropic
+        } else {
+            Area::None
+        };
+        let kind = if area != Area::None {
+            FilterKind::Footprint
+        } else if tex.needs_lambda() {
+            FilterKind::Lambda
+        } else if mag.quad.is_some() {
+            FilterKind::Quad
+        } else {
+            FilterKind::SingleLevel
+        };
+        Some(ResolvedSampler {
+            tex,
+            format,
+            border: border_texel(format, sp.border_color),
+            filters,
+            mag,
+            levels,
+            last,
+            min,
+            c,
+            lod_bias: sp.lod_bias,
+            min_lod: sp.min_lod,
+            max_lod: sp.max_lod,
+            unit_bias,
+            base_size: [base.width() as f32, base.height() as f32],
+            max_anisotropy: sp.effective_anisotropy(),
+            area,
+            kind,
+        })
+    }
+
+    /// The base format of the base level, which the texture environment
+    /// uses.
+    #[inline]
+    pub fn format(&self) -> BaseFormat {
+        self.format
+    }
+
+    /// How this sampler looks texels up.
+    #[inline]
+    pub fn kind(&self) -> FilterKind {
+        self.kind
+    }
+
+    /// The texture resolved.
+    #[inline]
+    pub fn texture(&self) -> &'a Texture {
+        self.tex
+    }
+
+    /// Width and height of the base level.
+    #[inline]
+    pub fn base_size(&self) -> [f32; 2] {
+        self.base_size
+    }
+
+    /// The unit's LOD bias, clamped with the texture object's.
+    #[inline]
+    pub fn unit_bias(&self) -> f32 {
+        self.unit_bias
+    }
+
+    /// The effective degree of anisotropy
+    /// ([`super::Sampler::effective_anisotropy`]).
+    #[inline]
+    pub fn max_anisotropy(&self) -> f32 {
+        self.max_anisotropy
+    }
+
+    /// The border colour as a texel of the base format.
+    #[inline]
+    pub fn border(&self) -> &[f32; 4] {
+        &self.border
+    }
+
+    /// The wrap modes (s, t).
+    #[inline]
+    pub fn wraps(&self) -> (Wrap, Wrap) {
+        (self.tex.sampler.wrap_s, self.tex.sampler.wrap_t)
+    }
+
+    /// GL_LINEAR on one image with the wrap modes and the border texel.
+    #[inline]
+    pub fn linear_pixel(&self, image: &Image, s: f32, t: f32) -> [f32; 4] {
+        (self.filters[1])(image, &self.border, s, t)
+    }
+
+    /// The min filter's image at level base + `k` (`k` ≤ q − base); the
+    /// base image for a level missing from an incomplete texture.
+    #[inline]
+    pub fn level_image(&self, k: usize) -> &'a Image {
+        self.levels[k.min(self.last)].image
+    }
+
+    /// The clamps GL_TEXTURE_MIN_LOD and GL_TEXTURE_MAX_LOD applied to `x`
+    /// (`max` and `min` return the non-NaN operand).
+    #[inline]
+    pub fn clamp_lod(&self, x: f32) -> f32 {
+        x.max(self.min_lod).min(self.max_lod)
+    }
+
+    /// λ with the object's LOD bias and the clamps: GL 1.5 §3.8.8's λ'.
+    #[inline]
+    pub fn biased_lambda(&self, lambda: f32) -> f32 {
+        self.clamp_lod(lambda + self.lod_bias)
+    }
+
+    /// Whether a clamped λ' magnifies: λ' ≤ c, or NaN (NaN bounds).
+    #[inline]
+    pub fn magnifies(&self, lambda_clamped: f32) -> bool {
+        lambda_clamped <= self.c || lambda_clamped.is_nan()
+    }
+
+    /// λ as the plain path computes it: log2 ρ over the base level plus
+    /// the unit's bias (the object's bias and the clamps are
+    /// [`ResolvedSampler::choose_levels`]').
+    #[inline]
+    pub fn plain_lambda(&self, d: &Derivatives) -> f32 {
+        lod::lambda(d, self.base_size[0], self.base_size[1]) + self.unit_bias
+    }
+
+    /// The four pixels of a 2x2 quad (pixel i at (i & 1, i >> 1)) at their
+    /// (s, t) after the projective divide: expanded RGBA per pixel, with
+    /// the quad's differences as the footprint where λ or the footprint
+    /// matters.
+    #[inline]
+    pub fn sample_quad(&self, s: &[f32; 4], t: &[f32; 4]) -> [[f32; 4]; 4] {
+        match self.kind {
+            FilterKind::Quad | FilterKind::SingleLevel => self.mag.quad(&self.border, s, t),
+            FilterKind::Lambda => {
+                // One footprint per quad, from the differences across it;
+                // λ is the quad's, so are the levels it picks.
+                let d = Derivatives::from_quad(s, t);
+                match self.choose_levels(self.plain_lambda(&d)) {
+                    LevelChoice::One(level) => level.quad(&self.border, s, t),
+                    LevelChoice::Two {
+                        first,
+                        second,
+                        weight,
+                    } => {
+                        let a = first.quad(&self.border, s, t);
+                        let b = second.quad(&self.border, s, t);
+                        std::array::from_fn(|i| lerp(a[i], b[i], weight))
+                    }
+                }
+            }
+            FilterKind::Footprint => self.footprint_quad(s, t),
+        }
+    }
+
+    /// The footprint filters on a quad: what [`ResolvedSampler::sample_footprint`]
+    /// gives at each pixel with the quad's differences as the footprint,
+    /// the per-quad part computed once.
+    fn footprint_quad(&self, s: &[f32; 4], t: &[f32; 4]) -> [[f32; 4]; 4] {
+        let d = Derivatives::from_quad(s, t);
+        let plain = self.plain_lambda(&d);
+        let finite = |v: f32| v.is_finite();
+        if !([d.ds_dx, d.dt_dx, d.ds_dy, d.dt_dy, self.unit_bias]
+            .into_iter()
+            .all(finite))
+        {
+            return std::array::from_fn(|i| self.sample(s[i], t[i], plain));
+        }
+        match self.area {
+            Area::Ewa => {
+                let e = ewa::EwaFootprint::new(self, &d, plain);
+                std::array::from_fn(|i| {
+                    if finite(s[i]) && finite(t[i]) {
+                        e.sample(self, s[i], t[i]).0
+                    } else {
+                        self.sample(s[i], t[i], plain)
+                    }
+                })
+            }
+            Area::Anisotropic => {
+                let a = aniso::AnisoFootprint::new(self, &d);
+                std::array::from_fn(|i| {
+                    if finite(s[i]) && finite(t[i]) {
+                        a.sample(self, s[i], t[i], plain)
+                    } else {
+                        self.sample(s[i], t[i], plain)
+                    }
+                })
+            }
+            Area::None => std::array::from_fn(|i| self.sample(s[i], t[i], plain)),
+        }
+    }
+
+    /// Samples at (s, t) given the screen-space derivatives `d` of (s, t)
+    /// there, with the unit's LOD bias: [`Texture::sample_footprint`].
+    pub fn sample_footprint(&self, s: f32, t: f32, d: &Derivatives) -> [f32; 4] {
+        let finite = [s, t, d.ds_dx, d.dt_dx, d.ds_dy, d.dt_dy, self.unit_bias]
+            .iter()
+            .all(|v| v.is_finite());
+        if finite {
+            match self.area {
+                Area::Ewa => return ewa::sample_ewa(self, s, t, d),
+                Area::Anisotropic => return aniso::sample_anisotropic(self, s, t, d),
+                Area::None => {}
+            }
+        }
+        self.sample(s, t, self.plain_lambda(d))
+    }
+
+    /// Samples at (s, t) with level of detail `lambda` (log2 ρ plus the
+    /// unit's bias): [`Texture::sample`].
+    #[inline]
+    pub fn sample(&self, s: f32, t: f32, lambda: f32) -> [f32; 4] {
+        match self.choose_levels(lambda) {
+            LevelChoice::One(level) => level.pixel(&self.border, s, t),
+            LevelChoice::Two {
+                first,
+                second,
+                weight,
+            } => lerp(
+                first.pixel(&self.border, s, t),
+                second.pixel(&self.border, s, t),
+                weight,
+            ),
+        }
+    }
+
+    /// Which level or levels a lookup at level of detail `lambda` reads,
+    /// and with which filter (GL 1.5 §3.8.8–3.8.9): λ' = λ +
+    /// GL_TEXTURE_LOD_BIAS clamped to [MIN_LOD, MAX_LOD]; λ' ≤ c magnifies
+    /// (c = ½ for a GL_LINEAR mag filter with GL_NEAREST_MIPMAP_*, else 0),
+    /// and so does a NaN λ' (NaN bounds); otherwise the min filter's level
+    /// selection.
+    #[inline]
+    pub fn choose_levels(&self, lambda: f32) -> LevelChoice<'_> {
+        let lambda = self.biased_lambda(lambda);
+        if self.magnifies(lambda) {
+            return LevelChoice::One(&self.mag);
+        }
+        match self.min {
+            MinLevels::Base => LevelChoice::One(&self.levels[0]),
+            MinLevels::Nearest => LevelChoice::One(&self.levels[self.nearest_mip(lambda)]),
+            MinLevels::Linear => {
+                let (k1, k2, weight) = self.linear_mips(lambda);
+                let first = &self.levels[k1];
+                if weight == 0.0 {
+                    LevelChoice::One(first)
+                } else {
+                    LevelChoice::Two {
+                        first,
+                        second: &self.levels[k2],
+                        weight,
+                    }
+                }
+            }
+        }
+    }
+
+    /// The level (as base + k, this returns k) of the *_MIPMAP_NEAREST
+    /// filters for λ > 0 (GL 1.5 §3.8.9): the base level if λ ≤ ½, else
+    /// base + ⌈λ + ½⌉ − 1, at most q. Not for a NaN λ.
+    #[inline]
+    fn nearest_mip(&self, lambda: f32) -> usize {
+        if lambda <= 0.5 {
+            return 0;
+        }
+        let x = lambda + 0.5;
+        // ⌈x⌉ − 1 ≥ last exactly when x > last; below that x is in
+        // (1, 15), where truncation is exact and ⌈x⌉ is one more unless x
+        // is whole (`f32::ceil` is a library call on baseline x86-64).
+        if x > self.last as f32 {
+            return self.last;
+        }
+        let k = x as usize;
+        k + ((k as f32) < x) as usize - 1
+    }
+
+    /// The two levels (as offsets from the base) and the weight of the
+    /// second for the *_MIPMAP_LINEAR filters, λ > 0 (GL 1.5 §3.8.9):
+    /// ⌊λ⌋ and ⌊λ⌋ + 1 with weight frac(λ), or level q alone once
+    /// λ ≥ q − base. Not for a NaN λ.
+    #[inline]
+    pub fn linear_mips(&self, lambda: f32) -> (usize, usize, f32) {
+        if lambda >= self.last as f32 {
+            return (self.last, self.last, 0.0);
+        }
+        // 0 < λ < last < 15: truncation is ⌊λ⌋, exactly (and `f32::floor`
+        // is a library call on baseline x86-64).
+        let k = lambda as usize;
+        (k, k + 1, lambda - k as f32)
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::texture::aniso::tests::pyramid;
+
+    /// The levels' quad samplers exist exactly where the wrap modes allow
+    /// them, and the kinds follow the filters.
+    #[test]
+    fn kinds_and_levels_resolved_per_draw() {
+        let mut tex = pyramid(64, |i, j| ((i / 4 + j / 4) % 2) as f32);
+        let rs = ResolvedSampler::new(&tex, 0.0).unwrap();
+        assert_eq!(rs.kind(), FilterKind::Lambda);
+        assert_eq!(rs.last, 6);
+        assert!(rs.levels[..=6].iter().all(|l| l.quad.is_some()));
+        assert_eq!(rs.levels[6].image().width(), 1);
+        tex.sampler.min_filter = MinFilter::Linear;
+        assert_eq!(
+            ResolvedSampler::new(&tex, 0.0).unwrap().kind(),
+            FilterKind::Quad
+        );
+        tex.sampler.wrap_t = Wrap::ClampToBorder;
+        let rs = ResolvedSampler::new(&tex, 0.0).unwrap();
+        assert_eq!(rs.kind(), FilterKind::SingleLevel);
+        assert!(rs.mag.quad.is_none());
+        tex.sampler.max_anisotropy = 4.0;
+        assert_eq!(
+            ResolvedSampler::new(&tex, 0.0).unwrap().kind(),
+            FilterKind::Footprint
+        );
+        assert!(ResolvedSampler::new(&Texture::new(), 0.0).is_none());
+    }
+
+    /// The integer forms of ⌈λ + ½⌉ − 1 and ⌊λ⌋ agree with the float ones
+    /// over λ in (0, 16], across every level count.
+    #[test]
+    fn level_selection_without_floor_and_ceil() {
+        let tex = pyramid(4, |_, _| 0.5);
+        let rs = ResolvedSampler::new(&tex, 0.0).unwrap();
+        let mut specials = vec![0.5f32, 1.0, 1.5, 2.0, 10.0, f32::INFINITY, 1e30];
+        for k in 0..=16 {
+            for x in [k as f32, k as f32 + 0.5] {
+                specials.extend([x, f32::from_bits(x.to_bits() + 1)]);
+                if x > 0.0 {
+                    specials.push(f32::from_bits(x.to_bits() - 1));
+                }
+            }
+        }
+        let many = (1..20_000).map(|i| i as f32 * 0.0008);
+        for last in 0..MAX_LEVELS {
+            let r = ResolvedSampler { last, ..rs.clone() };
+            for l in specials.iter().copied().chain(many.clone()) {
+                if l <= 0.0 {
+                    continue;
+                }
+                let want_near = if l <= 0.5 {
+                    0
+                } else {
+                    ((l + 0.5).ceil() - 1.0).min(last as f32) as usize
+                };
+                assert_eq!(r.nearest_mip(l), want_near, "{l} {last}");
+                let want_lin = if l >= last as f32 {
+                    (last, last, 0.0)
+                } else {
+                    let fl = l.floor();
+                    (fl as usize, fl as usize + 1, l - fl)
+                };
+                assert_eq!(r.linear_mips(l), want_lin, "{l} {last}");
+            }
+        }
+    }
+}
