@@ -67,17 +67,117 @@ pub fn rho(d: &Derivatives, width: f32, height: f32) -> f32 {
 
 /// λ = log2 ρ (GL 1.5 equation 3.17), before biases and clamping. ρ = 0
 /// (constant coordinates) gives −∞, which magnifies.
+///
+/// Computed as [`log2`]`(√max(|∂x|², |∂y|²))`: one square root (an
+/// instruction, not a library call) rather than [`rho`]'s two, which is
+/// the same ρ bit for bit (the rounded square root is monotonic, so the
+/// larger square has the larger root; `max` returns the non-NaN operand
+/// in both forms), and the logarithm written here rather than libm's.
 #[inline]
 pub fn lambda(d: &Derivatives, width: f32, height: f32) -> f32 {
-    let r = rho(d, width, height);
-    if r > 0.0 {
-        r.log2()
-    } else if r == 0.0 {
-        f32::NEG_INFINITY
-    } else {
-        f32::NAN
-    }
+    let [dudx, dvdx, dudy, dvdy] = d.in_texels(width, height);
+    log2(
+        (dudx * dudx + dvdx * dvdx)
+            .max(dudy * dudy + dvdy * dvdy)
+            .sqrt(),
+    )
 }
+
+/// log2 x rounded to f32: −∞ for ±0, +∞ for +∞, NaN for NaN and
+/// negative x; for positive finite x (denormals included), the exact
+/// value up to a relative error of 2⁻³⁴ before the one rounding to f32,
+/// so correctly rounded but for values within 2⁻³⁴ of a rounding
+/// boundary, and exact at powers of two (x = 2ᵏ gives k). Against
+/// glibc's `log2f` (which errs by up to 0.75 ulp), over every positive
+/// finite f32: they differ on 313 553 of 2 139 095 039 inputs (0.015 %),
+/// by one ulp, and glibc's is the nearer to the exact value on 3 of them
+/// (`log2_against_libm_exhaustively`).
+///
+/// In f64: x = 2ᵏ·z with z in [0.71875, 1.4375), split into 32 intervals
+/// by the leading mantissa bits of z; each has a short reciprocal 1/c of
+/// its centre (1 for the interval starting at 1) with log2 c tabulated,
+/// so that r = z/c − 1 is exact, |r| ≤ 1/32, and log2 x = k + log2 c +
+/// log2(1 + r), the last by its Taylor polynomial of degree 7
+/// (truncation error ≤ |r|⁷/8 ≈ 2⁻³⁸ relative; the f64 roundings where
+/// log2 c and log2(1 + r) nearly cancel, just below x = 2ᵏ, bring the
+/// bound to 2⁻³⁴, which the tests check).
+#[inline]
+pub fn log2(x: f32) -> f32 {
+    if !(x > 0.0 && x < f32::INFINITY) {
+        return if x == 0.0 {
+            f32::NEG_INFINITY
+        } else if x == f32::INFINITY {
+            f32::INFINITY
+        } else {
+            f32::NAN
+        };
+    }
+    // Exact, denormals becoming normal f64 values.
+    let bits = (x as f64).to_bits();
+    let tmp = bits.wrapping_sub(LOG2_OFF);
+    let i = ((tmp >> 47) & 31) as usize;
+    let k = (tmp as i64) >> 52;
+    let z = f64::from_bits(bits.wrapping_sub(tmp & (0xfff << 52)));
+    let (invc, logc) = LOG2_TABLE[i];
+    // z has 24 significant bits and invc at most 21: the product is exact,
+    // and so is the difference from 1 (Sterbenz).
+    let r = z * invc - 1.0;
+    // log2(1 + r) = (r − r²/2 + r³/3 − … + r⁷/7) / ln 2, by Estrin.
+    let r2 = r * r;
+    let a = C[0] + C[1] * r;
+    let b = C[2] + C[3] * r;
+    let c = C[4] + C[5] * r;
+    let p = r * (a + r2 * (b + r2 * (c + r2 * C[6])));
+    ((logc + k as f64) + p) as f32
+}
+
+/// The bits of the start of z's range in [`log2`], 0.71875.
+const LOG2_OFF: u64 = 0x3fe7_0000_0000_0000;
+
+/// The Taylor coefficients of log2(1 + r) = Σ (−1)ⁿ⁺¹ rⁿ / (n ln 2),
+/// n = 1..7.
+const C: [f64; 7] = {
+    let l = std::f64::consts::LOG2_E;
+    [l, -l / 2.0, l / 3.0, -l / 4.0, l / 5.0, -l / 6.0, l / 7.0]
+};
+
+/// Per interval of z in [`log2`]: (1/c with at most 21 significant
+/// bits, log2 c = −log2(1/c)).
+#[allow(clippy::excessive_precision)]
+const LOG2_TABLE: [(f64, f64); 32] = [
+    (1.3763446807861328, -0.4608418123289433), // [0.71875, 0.734375)
+    (1.3473682403564453, -0.430144198188557),  // [0.734375, 0.75)
+    (1.3195877075195312, -0.4000872438041952), // [0.75, 0.765625)
+    (1.292928695678711, -0.37064271348746436), // [0.765625, 0.78125)
+    (1.2673263549804688, -0.34178808729151405), // [0.78125, 0.796875)
+    (1.2427177429199219, -0.31349865589895876), // [0.796875, 0.8125)
+    (1.2190475463867188, -0.28575439634254934), // [0.8125, 0.828125)
+    (1.1962623596191406, -0.25853383051621337), // [0.828125, 0.84375)
+    (1.1743125915527344, -0.23181649214043396), // [0.84375, 0.859375)
+    (1.1531524658203125, -0.20558327373638344), // [0.859375, 0.875)
+    (1.1327438354492188, -0.17982163952396474), // [0.875, 0.890625)
+    (1.1130428314208984, -0.1545091106399582), // [0.890625, 0.90625)
+    (1.0940170288085938, -0.12963519442526747), // [0.90625, 0.921875)
+    (1.0756301879882812, -0.10518215070072849), // [0.921875, 0.9375)
+    (1.057851791381836, -0.0811375151493068),  // [0.9375, 0.953125)
+    (1.0406513214111328, -0.05748676303225268), // [0.953125, 0.96875)
+    (1.0240001678466797, -0.03421595181403851), // [0.96875, 0.984375)
+    (1.00787353515625, -0.01131462529706668),  // [0.984375, 1.0)
+    (1.0, -0.0),                               // [1.0, 1.03125)
+    (0.9552240371704102, 0.06608895398164688), // [1.03125, 1.0625)
+    (0.9275360107421875, 0.10852480074351178), // [1.0625, 1.09375)
+    (0.9014081954956055, 0.1497475279635357),  // [1.09375, 1.125)
+    (0.8767127990722656, 0.18982378495829594), // [1.125, 1.15625)
+    (0.8533334732055664, 0.2288184540197553),  // [1.15625, 1.1875)
+    (0.8311691284179688, 0.26678602474704105), // [1.1875, 1.21875)
+    (0.8101263046264648, 0.3037812426273089),  // [1.21875, 1.25)
+    (0.7901229858398438, 0.3398508627981353),  // [1.25, 1.28125)
+    (0.7710847854614258, 0.3750385929317454),  // [1.28125, 1.3125)
+    (0.7529411315917969, 0.4093910221290297),  // [1.3125, 1.34375)
+    (0.7356319427490234, 0.4429439688010957),  // [1.34375, 1.375)
+    (0.7191009521484375, 0.47573377493174046), // [1.375, 1.40625)
+    (0.7032966613769531, 0.5077947261900243),  // [1.40625, 1.4375)
+];
 
 #[cfg(test)]
 mod tests {
@@ -105,6 +205,152 @@ mod tests {
         };
         assert_eq!(rho(&d, 32.0, 16.0), 8.0);
         assert_eq!(lambda(&Derivatives::default(), 4.0, 4.0), f32::NEG_INFINITY);
+    }
+
+    /// `log2` against f64's log2 over random and special inputs: within
+    /// half an f32 ulp plus 2⁻³⁴ relative, exact at powers of two, and the
+    /// special values.
+    #[test]
+    fn log2_is_correctly_rounded_up_to_2_pow_minus_34() {
+        let check = |x: f32| {
+            if x == 0.0 {
+                return;
+            }
+            let got = log2(x);
+            let want = (x as f64).log2();
+            let ulp = (f32::from_bits(got.abs().to_bits() + 1) - got.abs()) as f64;
+            let err = (got as f64 - want).abs();
+            assert!(
+                err <= 0.5 * ulp + want.abs() * 2f64.powi(-34),
+                "x {x:e} ({:#x}): {got:e} vs {want:e}, {} ulp",
+                x.to_bits(),
+                err / ulp
+            );
+        };
+        let mut seed = 0x9E37_79B9_7F4A_7C15u64;
+        let mut next = move || {
+            seed ^= seed << 13;
+            seed ^= seed >> 7;
+            seed ^= seed << 17;
+            seed
+        };
+        for _ in 0..2_000_000 {
+            let r = next();
+            // Any positive finite f32, and values near 1 and near powers of
+            // two, where log2 c and the polynomial nearly cancel.
+            let x = f32::from_bits((r as u32) & 0x7fff_ffff);
+            if x.is_finite() && x > 0.0 {
+                check(x);
+            }
+            let near = 1.0f32.to_bits() as i64 + ((r >> 32) as i64 % 4096) - 2048;
+            let e = ((r >> 50) as i32 % 60) - 30;
+            check(f32::from_bits(near as u32) * 2f32.powi(e));
+        }
+        for b in 1..=0x7f_ffffu32 {
+            if b % 97 == 0 || b < 4096 {
+                check(f32::from_bits(b)); // denormals
+            }
+        }
+        for k in -149..=127 {
+            let x = 2f64.powi(k) as f32;
+            assert_eq!(log2(x), k as f32, "2^{k}");
+            check(f32::from_bits(x.to_bits() + 1));
+            check(f32::from_bits(x.to_bits() - 1));
+        }
+        check(f32::MAX);
+        check(f32::MIN_POSITIVE);
+        assert_eq!(log2(0.0), f32::NEG_INFINITY);
+        assert_eq!(log2(-0.0), f32::NEG_INFINITY);
+        assert_eq!(log2(f32::INFINITY), f32::INFINITY);
+        assert!(log2(f32::NAN).is_nan());
+        assert!(log2(-1.0).is_nan());
+        assert!(log2(f32::NEG_INFINITY).is_nan());
+    }
+
+    /// Every positive finite f32 against libm's `log2f` (run with
+    /// `--ignored --nocapture`; 15 s in release): within one ulp
+    /// everywhere, how many differ, and at how many of those libm's is the
+    /// nearer to the exact value (f64's log2).
+    #[test]
+    #[ignore]
+    fn log2_against_libm_exhaustively() {
+        let (mut differ, mut total, mut libm_nearer) = (0u64, 0u64, 0u64);
+        for b in 1..0x7f80_0000u32 {
+            let x = f32::from_bits(b);
+            let (got, want) = (log2(x), x.log2());
+            total += 1;
+            if got != want {
+                differ += 1;
+                let ulps = (got.to_bits() as i64 - want.to_bits() as i64).abs();
+                assert!(
+                    ulps <= 1 && got.signum() == want.signum(),
+                    "{x:e}: {got} {want}"
+                );
+                let exact = (x as f64).log2();
+                if (want as f64 - exact).abs() < (got as f64 - exact).abs() {
+                    libm_nearer += 1;
+                }
+            }
+        }
+        eprintln!(
+            "log2 differs from libm's log2f on {differ} of {total} inputs, by 1 ulp; \
+             libm's nearer the exact value on {libm_nearer}"
+        );
+    }
+
+    /// λ is log2 ρ up to the rounding of the logarithm, and keeps ρ's
+    /// special values.
+    #[test]
+    fn lambda_is_log2_rho() {
+        let mut seed = 0x2545_F491u32;
+        let mut rnd = move || {
+            seed ^= seed << 13;
+            seed ^= seed >> 17;
+            seed ^= seed << 5;
+            seed as f32 / u32::MAX as f32 - 0.5
+        };
+        for _ in 0..100_000 {
+            let d = Derivatives {
+                ds_dx: rnd(),
+                dt_dx: rnd() * 0.1,
+                ds_dy: rnd() * 0.01,
+                dt_dy: rnd(),
+            };
+            let (w, h) = (256.0, 64.0);
+            // One square root of the larger square is ρ's larger root.
+            let r = rho(&d, w, h);
+            assert_eq!(lambda(&d, w, h).to_bits(), log2(r).to_bits(), "{d:?}");
+            let want = (r as f64).log2();
+            let got = lambda(&d, w, h) as f64;
+            assert!((got - want).abs() <= 1.2e-7 * want.abs().max(0.5), "{d:?}");
+        }
+        // Non-finite derivatives: the same special values as log2 ρ.
+        let specials = [0.0, -0.0, 0.5, -3.0, 1e-30, 1e30, f32::NAN, f32::INFINITY];
+        for &a in &specials {
+            for &b in &specials {
+                for &c in &specials {
+                    let d = Derivatives {
+                        ds_dx: a,
+                        dt_dx: b,
+                        ds_dy: c,
+                        dt_dy: 0.25,
+                    };
+                    let r = rho(&d, 4.0, 4.0);
+                    let want = if r > 0.0 {
+                        log2(r)
+                    } else if r == 0.0 {
+                        f32::NEG_INFINITY
+                    } else {
+                        f32::NAN
+                    };
+                    let got = lambda(&d, 4.0, 4.0);
+                    assert!(
+                        got.to_bits() == want.to_bits() || (got.is_nan() && want.is_nan()),
+                        "{d:?}: {got} {want}"
+                    );
+                }
+            }
+        }
     }
 
     #[test]
