@@ -10,49 +10,18 @@ use crate::color::from_unorm8;
 use crate::cpu::Isa;
 use crate::framebuffer::Tile;
 use crate::raster::{Block, BlockShader, DepthTest, QuadIter, BLOCK_PIXELS, PIXEL_OFFSET};
-use crate::texture::filter::{self, ImageFilterFn};
-use crate::texture::lanes::{LaneSampler, LANES};
-use crate::texture::object::{ImageFilters, LevelChoice};
-use crate::texture::quad::QuadSampler;
+use crate::texture::lanes::LANES;
 use crate::texture::simd::unorm8x4;
-use crate::texture::{lod, Derivatives, Image, Texture};
+use crate::texture::{lod, ResolvedSampler};
 
 /// An enabled unit, with what the fragment stage needs resolved per draw.
 struct ActiveUnit<'a> {
     index: usize,
     unit: &'a TextureUnit,
-    /// The unit's LOD bias, clamped with the texture's (equation 3.16).
-    unit_bias: f32,
     /// The unit's environment function, for its base format.
     env: env::EnvBlockFn,
-    /// Width and height of the texture's base level.
-    base_size: [f32; 2],
-    /// How texels are looked up, resolved for the draw.
-    lookup: Lookup<'a>,
-}
-
-/// How a unit looks up its texels.
-enum Lookup<'a> {
-    /// λ cannot matter, neither wrap mode reaches the border and the CPU
-    /// has AVX2: eight pixels (two quads) at once, in AVX2 lanes.
-    Lanes(LaneSampler<'a>),
-    /// λ cannot matter and neither wrap mode reaches the border: all four
-    /// pixels at once, in vector lanes.
-    Quad(QuadSampler<'a>),
-    /// λ cannot matter (the min and mag filters are the same single-level
-    /// filter): the base level through a filter specialised on the wrap
-    /// modes.
-    SingleLevel {
-        image: &'a Image,
-        border: [f32; 4],
-        filter: ImageFilterFn,
-    },
-    /// λ per quad, then [`crate::texture::Texture::sample_with`] with the
-    /// filters resolved for the draw.
-    WithLambda(ImageFilters),
-    /// The whole footprint per pixel, for anisotropic or EWA filtering
-    /// ([`crate::texture::Texture::sample_footprint`]).
-    Footprint,
+    /// The unit's texture sampling, resolved for the draw.
+    sampler: ResolvedSampler<'a>,
 }
 
 /// The fragment stage of one draw.
@@ -85,33 +54,13 @@ impl<'a> FragmentStage<'a> {
             .filter_map(|(index, u)| {
                 let unit = u.as_ref()?;
                 let tex = &unit.texture;
-                let base = tex.level(tex.sampler.base_level as usize)?;
-                let format = tex.base_format()?;
-                let lookup = if tex.needs_footprint() {
-                    Lookup::Footprint
-                } else if tex.needs_lambda() {
-                    Lookup::WithLambda(tex.filters()?)
-                } else {
-                    let linear = tex.sampler.mag_filter.is_linear();
-                    let lanes = LaneSampler::new(base, &tex.sampler, linear, isa);
-                    let quad = QuadSampler::new(base, &tex.sampler, linear);
-                    match (lanes, quad) {
-                        (Some(l), _) => Lookup::Lanes(l),
-                        (None, Some(q)) => Lookup::Quad(q),
-                        (None, None) => Lookup::SingleLevel {
-                            image: base,
-                            border: filter::border_texel(format, tex.sampler.border_color),
-                            filter: filter::image_filter(linear, &tex.sampler),
-                        },
-                    }
-                };
+                let bias = lod::clamped_unit_bias(unit.env.lod_bias, tex.sampler.lod_bias);
+                let sampler = ResolvedSampler::with_isa(tex, bias, isa)?;
                 Some(ActiveUnit {
                     index,
                     unit,
-                    env: env::block_function(unit.env.mode, format, isa),
-                    unit_bias: lod::clamped_unit_bias(unit.env.lod_bias, tex.sampler.lod_bias),
-                    base_size: [base.width() as f32, base.height() as f32],
-                    lookup,
+                    env: env::block_function(unit.env.mode, sampler.format(), isa),
+                    sampler,
                 })
             })
             .collect();
@@ -125,31 +74,10 @@ impl<'a> FragmentStage<'a> {
     }
 }
 
-/// One level of a texture filtered at a quad's four (s, t): in vector lanes
-/// where the wrap modes allow, else pixel by pixel.
-#[inline]
-fn level_quad(
-    tex: &Texture,
-    filters: &ImageFilters,
-    image: &Image,
-    linear: bool,
-    s: &[f32; 4],
-    t: &[f32; 4],
-) -> [[f32; 4]; 4] {
-    if let Some(q) = QuadSampler::new(image, &tex.sampler, linear) {
-        return q.sample(s, t);
-    }
-    let f = if linear {
-        filters.linear
-    } else {
-        filters.nearest
-    };
-    std::array::from_fn(|i| f(image, &filters.border, s[i], t[i]))
-}
-
 impl ActiveUnit<'_> {
     /// The unit's filtered texels at the live quads (bit q of `quads`) of
-    /// a block whose coordinates are `s`, `t`, into `out`.
+    /// a block whose coordinates are `s`, `t`, into `out`: pairs of quads
+    /// in eight lanes where the sampler can, else quad by quad.
     #[inline]
     fn sample_block(
         &self,
@@ -158,75 +86,29 @@ impl ActiveUnit<'_> {
         quads: u16,
         out: &mut BlockColors,
     ) {
-        if let Lookup::Lanes(l) = &self.lookup {
-            // Pairs of quads: eight lanes a call.
-            for pair in 0..BLOCK_PIXELS / LANES {
-                if quads & (0b11 << (2 * pair)) == 0 {
-                    continue;
-                }
-                let r = pair * LANES..pair * LANES + LANES;
-                let texels = l.sample(
-                    s[r.clone()].try_into().expect("8 lanes"),
-                    t[r.clone()].try_into().expect("8 lanes"),
-                );
+        for pair in 0..BLOCK_PIXELS / LANES {
+            let live = (quads >> (2 * pair)) & 0b11;
+            if live == 0 {
+                continue;
+            }
+            let r = pair * LANES..pair * LANES + LANES;
+            let lanes = self.sampler.sample_lanes(
+                s[r.clone()].try_into().expect("8 lanes"),
+                t[r.clone()].try_into().expect("8 lanes"),
+            );
+            if let Some(texels) = lanes {
                 for (o, c) in out.iter_mut().zip(&texels) {
                     o[r.clone()].copy_from_slice(c);
                 }
+                continue;
             }
-            return;
-        }
-        for q in QuadIter(quads) {
-            let texels = self.lookup(Block::quad_of(s, q), Block::quad_of(t, q));
-            for (i, texel) in texels.iter().enumerate() {
-                for (o, c) in out.iter_mut().zip(texel) {
-                    o[4 * q + i] = *c;
-                }
-            }
-        }
-    }
-
-    /// The unit's filtered texels at a quad's four (s, t).
-    #[inline]
-    fn lookup(&self, s: &[f32; 4], t: &[f32; 4]) -> [[f32; 4]; 4] {
-        match &self.lookup {
-            Lookup::Lanes(l) => {
-                // `sample_block` takes whole pairs of quads; one quad alone
-                // fills the eight lanes twice over.
-                let pad = |v: &[f32; 4]| std::array::from_fn(|k| v[k % 4]);
-                let r = l.sample(&pad(s), &pad(t));
-                std::array::from_fn(|i| std::array::from_fn(|c| r[c][i]))
-            }
-            Lookup::Quad(q) => q.sample(s, t),
-            Lookup::SingleLevel {
-                image,
-                border,
-                filter,
-            } => std::array::from_fn(|i| filter(image, border, s[i], t[i])),
-            Lookup::Footprint => {
-                let d = Derivatives::from_quad(s, t);
-                let bias = self.unit_bias;
-                std::array::from_fn(|i| self.unit.texture.sample_footprint(s[i], t[i], &d, bias))
-            }
-            Lookup::WithLambda(filters) => {
-                // One footprint per quad, from the differences across it.
-                let d = Derivatives::from_quad(s, t);
-                let lambda = lod::lambda(&d, self.base_size[0], self.base_size[1]) + self.unit_bias;
-                // λ is the quad's, so are the levels it picks.
-                let tex = &self.unit.texture;
-                match tex.choose_levels(lambda) {
-                    None => [[0.0; 4]; 4],
-                    Some(LevelChoice::One { image, linear }) => {
-                        level_quad(tex, filters, image, linear, s, t)
-                    }
-                    Some(LevelChoice::Two {
-                        first,
-                        second,
-                        weight,
-                        linear,
-                    }) => {
-                        let a = level_quad(tex, filters, first, linear, s, t);
-                        let b = level_quad(tex, filters, second, linear, s, t);
-                        std::array::from_fn(|i| filter::lerp(a[i], b[i], weight))
+            for q in QuadIter(live << (2 * pair)) {
+                let texels = self
+                    .sampler
+                    .sample_quad(Block::quad_of(s, q), Block::quad_of(t, q));
+                for (i, texel) in texels.iter().enumerate() {
+                    for (o, c) in out.iter_mut().zip(texel) {
+                        o[4 * q + i] = *c;
                     }
                 }
             }
@@ -328,6 +210,7 @@ impl FragmentStage<'_> {
 mod tests {
     use super::super::{draw, DrawState, Primitive, TexEnv, TexEnvMode, VertexInput};
     use super::*;
+    use crate::cpu::Isa;
     use crate::framebuffer::Framebuffer;
     use crate::texture::aniso::tests::pyramid;
     use crate::texture::{AreaFilter, Texture};
@@ -339,8 +222,13 @@ mod tests {
     /// corners (bottom left first, counter-clockwise) and q = `q_top` on the
     /// top edge, 1 on the bottom: a plane receding upwards when q_top < 1.
     fn render(tex: &Texture, st: [[f32; 2]; 4], q_top: f32) -> Vec<[u8; 4]> {
+        render_with(tex, st, q_top, Isa::detect())
+    }
+
+    fn render_with(tex: &Texture, st: [[f32; 2]; 4], q_top: f32, isa: Isa) -> Vec<[u8; 4]> {
         let mut fb = Framebuffer::new(SIZE, SIZE).unwrap();
         let mut state = DrawState::new(SIZE as i32, SIZE as i32);
+        state.isa = isa;
         state.units[0] = Some(TextureUnit {
             texture: Arc::new(tex.clone()),
             env: TexEnv {
@@ -393,6 +281,40 @@ mod tests {
         assert_eq!(render(&tex, square, 1.0), tri);
         tex.sampler.max_anisotropy = 1.0;
         assert!(!tex.needs_footprint());
+    }
+
+    /// The lane paths (single level, and two quads on the same levels
+    /// under every mipmap filter) give the bytes of the per-quad path, on a
+    /// receding plane whose λ crosses many level boundaries, for every wrap
+    /// mode (the border modes take the per-quad path throughout).
+    #[test]
+    fn lanes_match_the_per_quad_path_under_every_filter() {
+        use crate::texture::{MagFilter, MinFilter, Wrap};
+        let mut tex = pyramid(64, |i, j| ((i * 7 + j * 3) % 11) as f32 / 10.0);
+        for wrap in [Wrap::Repeat, Wrap::ClampToEdge, Wrap::MirroredRepeat] {
+            for min in [
+                MinFilter::Nearest,
+                MinFilter::Linear,
+                MinFilter::NearestMipmapNearest,
+                MinFilter::LinearMipmapNearest,
+                MinFilter::NearestMipmapLinear,
+                MinFilter::LinearMipmapLinear,
+            ] {
+                for mag in [MagFilter::Nearest, MagFilter::Linear] {
+                    tex.sampler.wrap_s = wrap;
+                    tex.sampler.wrap_t = wrap;
+                    tex.sampler.min_filter = min;
+                    tex.sampler.mag_filter = mag;
+                    let base = render_with(&tex, RECEDING, 0.05, Isa::Baseline);
+                    for isa in [Isa::Avx2, Isa::Avx512] {
+                        if isa.is_supported() {
+                            let got = render_with(&tex, RECEDING, 0.05, isa);
+                            assert!(got == base, "{wrap:?} {min:?} {mag:?} {isa:?}");
+                        }
+                    }
+                }
+            }
+        }
     }
 
     /// A constant texture renders the same under every area filter (to the

@@ -16,6 +16,7 @@ pub mod mipmap;
 pub mod object;
 pub mod pixel;
 pub mod quad;
+pub mod sampler;
 pub mod simd;
 pub mod wrap;
 
@@ -29,4 +30,5 @@ pub use object::{
     MAX_LEVELS,
 };
 pub use pixel::{pack, unpack, PixelFormat, PixelLayout, PixelStore, PixelType};
+pub use sampler::{FilterKind, ResolvedSampler};
 pub use wrap::{LinearTaps, TexelIndex, Wrap};
