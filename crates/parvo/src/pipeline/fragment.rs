@@ -10,7 +10,7 @@ use crate::color::from_unorm8;
 use crate::cpu::Isa;
 use crate::framebuffer::Tile;
 use crate::raster::{Block, BlockShader, DepthTest, QuadIter, BLOCK_PIXELS, PIXEL_OFFSET};
-use crate::texture::lanes::LANES;
+use crate::texture::lanes::{LANES, WIDE};
 use crate::texture::simd::unorm8x4;
 use crate::texture::{lod, ResolvedSampler};
 
@@ -86,29 +86,51 @@ impl ActiveUnit<'_> {
         quads: u16,
         out: &mut BlockColors,
     ) {
-        for pair in 0..BLOCK_PIXELS / LANES {
-            let live = (quads >> (2 * pair)) & 0b11;
+        // Groups of four quads in sixteen lanes, else pairs in eight, else
+        // quad by quad.
+        for group in 0..BLOCK_PIXELS / WIDE {
+            let live = ((quads >> (4 * group)) & 0xF) as u8;
             if live == 0 {
                 continue;
             }
-            let r = pair * LANES..pair * LANES + LANES;
-            let lanes = self.sampler.sample_lanes(
-                s[r.clone()].try_into().expect("8 lanes"),
-                t[r.clone()].try_into().expect("8 lanes"),
+            let r = group * WIDE..group * WIDE + WIDE;
+            let wide = self.sampler.sample_lanes_wide(
+                s[r.clone()].try_into().expect("16 lanes"),
+                t[r.clone()].try_into().expect("16 lanes"),
+                live,
             );
-            if let Some(texels) = lanes {
+            if let Some(texels) = wide {
                 for (o, c) in out.iter_mut().zip(&texels) {
                     o[r.clone()].copy_from_slice(c);
                 }
                 continue;
             }
-            for q in QuadIter(live << (2 * pair)) {
-                let texels = self
-                    .sampler
-                    .sample_quad(Block::quad_of(s, q), Block::quad_of(t, q));
-                for (i, texel) in texels.iter().enumerate() {
-                    for (o, c) in out.iter_mut().zip(texel) {
-                        o[4 * q + i] = *c;
+            for half in 0..2 {
+                let pair = 2 * group + half;
+                let live = (live >> (2 * half)) & 0b11;
+                if live == 0 {
+                    continue;
+                }
+                let r = pair * LANES..pair * LANES + LANES;
+                let lanes = self.sampler.sample_lanes(
+                    s[r.clone()].try_into().expect("8 lanes"),
+                    t[r.clone()].try_into().expect("8 lanes"),
+                    live,
+                );
+                if let Some(texels) = lanes {
+                    for (o, c) in out.iter_mut().zip(&texels) {
+                        o[r.clone()].copy_from_slice(c);
+                    }
+                    continue;
+                }
+                for q in QuadIter((live as u16) << (2 * pair)) {
+                    let texels = self
+                        .sampler
+                        .sample_quad(Block::quad_of(s, q), Block::quad_of(t, q));
+                    for (i, texel) in texels.iter().enumerate() {
+                        for (o, c) in out.iter_mut().zip(texel) {
+                            o[4 * q + i] = *c;
+                        }
                     }
                 }
             }

@@ -10,18 +10,27 @@
 //! [`super::filter`] give: the same IEEE operations in the same order (no
 //! fused multiply-add), tested on random and special coordinates.
 //!
-//! Results come out structure-of-arrays: one array of eight lanes per
-//! colour component, as the fragment stage keeps its colours.
+//! Results come out structure-of-arrays: one array of lanes per colour
+//! component, as the fragment stage keeps its colours. Where the draw's
+//! instruction set is AVX-512, the wide calls run sixteen lanes in one
+//! AVX-512 kernel, the same operations again, tested against the scalar
+//! filters the same way.
 
 use super::quad::EdgeWrap;
 use super::{Image, Sampler};
 use crate::cpu::Isa;
 
-/// Lanes per call.
+/// Lanes per AVX2 call.
 pub const LANES: usize = 8;
+
+/// Lanes per wide call: AVX-512 where the draw has it, else two AVX2 calls.
+pub const WIDE: usize = 16;
 
 /// Eight RGBA colours, one array per component.
 pub type Rgba8Lanes = [[f32; LANES]; 4];
+
+/// Sixteen RGBA colours, one array per component.
+pub type Rgba16Lanes = [[f32; WIDE]; 4];
 
 /// Whether this CPU runs the AVX2 kernels (checked once, then cached by
 /// the standard library).
@@ -44,6 +53,8 @@ pub struct LaneSampler<'a> {
     wrap_s: EdgeWrap,
     wrap_t: EdgeWrap,
     linear: bool,
+    /// The AVX-512 kernels serve the wide calls.
+    wide: bool,
 }
 
 impl<'a> LaneSampler<'a> {
@@ -65,7 +76,46 @@ impl<'a> LaneSampler<'a> {
             wrap_s: EdgeWrap::of(sampler.wrap_s)?,
             wrap_t: EdgeWrap::of(sampler.wrap_t)?,
             linear,
+            wide: isa == Isa::Avx512 && Isa::Avx512.is_supported(),
         })
+    }
+
+    /// The filtered texels at sixteen (s, t): one AVX-512 call, or two
+    /// AVX2 calls, the same bits either way.
+    #[inline]
+    pub fn sample_wide(&self, s: &[f32; WIDE], t: &[f32; WIDE]) -> Rgba16Lanes {
+        #[cfg(target_arch = "x86_64")]
+        if self.wide {
+            // SAFETY: `wide` is set only when the CPU has the AVX-512
+            // features `avx512::sample` requires.
+            return unsafe { avx512::store(avx512::sample(self, s, t)) };
+        }
+        let (s0, s1) = split(s);
+        let (t0, t1) = split(t);
+        join(self.sample(s0, t0), self.sample(s1, t1))
+    }
+
+    /// [`LaneSampler::sample_two`] on sixteen lanes.
+    #[inline]
+    pub fn sample_two_wide(
+        first: &LaneSampler,
+        second: &LaneSampler,
+        weight: &[f32; WIDE],
+        s: &[f32; WIDE],
+        t: &[f32; WIDE],
+    ) -> Rgba16Lanes {
+        #[cfg(target_arch = "x86_64")]
+        if first.wide && second.wide {
+            // SAFETY: as in `sample_wide`.
+            return unsafe { avx512::store(avx512::sample_two(first, second, weight, s, t)) };
+        }
+        let (s0, s1) = split(s);
+        let (t0, t1) = split(t);
+        let (w0, w1) = split(weight);
+        join(
+            LaneSampler::sample_two(first, second, w0, s0, t0),
+            LaneSampler::sample_two(first, second, w1, s1, t1),
+        )
     }
 
     /// The filtered texels at eight (s, t).
@@ -110,6 +160,230 @@ impl<'a> LaneSampler<'a> {
     }
 }
 
+/// The two halves of sixteen lanes.
+#[inline]
+fn split(v: &[f32; WIDE]) -> (&[f32; LANES], &[f32; LANES]) {
+    let (a, b) = v.split_at(LANES);
+    (
+        a.try_into().expect("8 lanes"),
+        b.try_into().expect("8 lanes"),
+    )
+}
+
+/// Sixteen lanes from two halves.
+#[inline]
+fn join(a: Rgba8Lanes, b: Rgba8Lanes) -> Rgba16Lanes {
+    std::array::from_fn(|c| {
+        std::array::from_fn(|k| if k < LANES { a[c][k] } else { b[c][k - LANES] })
+    })
+}
+
+#[cfg(target_arch = "x86_64")]
+mod avx512 {
+    use super::{EdgeWrap, LaneSampler, Rgba16Lanes, WIDE};
+    use std::arch::x86_64::*;
+
+    #[target_feature(enable = "avx512f")]
+    pub(super) fn store(v: [__m512; 4]) -> Rgba16Lanes {
+        // SAFETY: __m512 and [f32; 16] have the same size, and every bit
+        // pattern is a valid value of both.
+        v.map(|c| unsafe { std::mem::transmute::<__m512, [f32; WIDE]>(c) })
+    }
+
+    #[target_feature(enable = "avx512f")]
+    fn load(v: &[f32; WIDE]) -> __m512 {
+        // SAFETY: `v` is 16 readable floats; loadu has no alignment need.
+        unsafe { _mm512_loadu_ps(v.as_ptr()) }
+    }
+
+    /// `wrap::floor` in each lane (as in the AVX2 kernel: the same but for
+    /// the sign of a −0 result, which never reaches an index or weight).
+    #[target_feature(enable = "avx512f")]
+    fn floor(x: __m512) -> __m512 {
+        _mm512_roundscale_ps::<{ _MM_FROUND_TO_NEG_INF | _MM_FROUND_NO_EXC }>(x)
+    }
+
+    /// `wrap::frac01` in each lane.
+    #[target_feature(enable = "avx512f")]
+    fn frac01(s: __m512) -> __m512 {
+        let f = _mm512_sub_ps(s, floor(s));
+        let ok = _mm512_cmp_ps_mask::<_CMP_GE_OQ>(f, _mm512_setzero_ps())
+            & _mm512_cmp_ps_mask::<_CMP_LE_OQ>(f, _mm512_set1_ps(1.0));
+        _mm512_maskz_mov_ps(ok, f)
+    }
+
+    /// `x.max(lo).min(hi)` with NaN giving `lo`, as `wrap::clamp_nan_low`.
+    #[target_feature(enable = "avx512f")]
+    fn clamp_nan_low(x: __m512, lo: f32, hi: f32) -> __m512 {
+        // vmaxps returns its second operand when either is NaN.
+        _mm512_min_ps(_mm512_max_ps(x, _mm512_set1_ps(lo)), _mm512_set1_ps(hi))
+    }
+
+    /// The GL_NEAREST index of each lane (`wrap::*_nearest`).
+    #[target_feature(enable = "avx512f")]
+    fn nearest(s: __m512, size: u32, wrap: EdgeWrap) -> __m512i {
+        let n = size as f32;
+        let ni = _mm512_set1_epi32(size as i32);
+        match wrap {
+            EdgeWrap::Repeat => {
+                let i = _mm512_cvttps_epi32(_mm512_mul_ps(frac01(s), _mm512_set1_ps(n)));
+                // i ≥ size (frac01 rounded up to 1): i − size.
+                let over = _mm512_cmpgt_epi32_mask(i, _mm512_set1_epi32(size as i32 - 1));
+                _mm512_mask_sub_epi32(i, over, i, ni)
+            }
+            EdgeWrap::ClampToEdge => {
+                let u = clamp_nan_low(_mm512_mul_ps(s, _mm512_set1_ps(n)), 0.5, n - 0.5);
+                _mm512_min_epi32(_mm512_cvttps_epi32(u), _mm512_set1_epi32(size as i32 - 1))
+            }
+        }
+    }
+
+    /// The GL_LINEAR taps and weight of each lane (`wrap::*_linear`).
+    #[target_feature(enable = "avx512f")]
+    fn linear(s: __m512, size: u32, wrap: EdgeWrap) -> (__m512i, __m512i, __m512) {
+        let n = size as f32;
+        let ni = _mm512_set1_epi32(size as i32);
+        let one = _mm512_set1_epi32(1);
+        let u = match wrap {
+            EdgeWrap::Repeat => _mm512_mul_ps(frac01(s), _mm512_set1_ps(n)),
+            EdgeWrap::ClampToEdge => {
+                clamp_nan_low(_mm512_mul_ps(s, _mm512_set1_ps(n)), 0.5, n - 0.5)
+            }
+        };
+        let v = _mm512_sub_ps(u, _mm512_set1_ps(0.5));
+        let fl = floor(v);
+        let alpha = _mm512_sub_ps(v, fl);
+        let i0 = _mm512_cvttps_epi32(fl);
+        match wrap {
+            EdgeWrap::Repeat => {
+                // i0 in [−1, n − 1]: add n where negative; i1 wraps to 0.
+                let neg = _mm512_cmplt_epi32_mask(i0, _mm512_setzero_si512());
+                let i0 = _mm512_mask_add_epi32(i0, neg, i0, ni);
+                let i1 = _mm512_add_epi32(i0, one);
+                let i1 = _mm512_maskz_mov_epi32(_mm512_cmpneq_epi32_mask(i1, ni), i1);
+                (i0, i1, alpha)
+            }
+            EdgeWrap::ClampToEdge => {
+                let last = _mm512_sub_epi32(ni, one);
+                let i0 = _mm512_min_epi32(_mm512_max_epi32(i0, _mm512_setzero_si512()), last);
+                (i0, _mm512_min_epi32(_mm512_add_epi32(i0, one), last), alpha)
+            }
+        }
+    }
+
+    /// Packed RGBA8 texels as four lanes of c/255.
+    #[target_feature(enable = "avx512f")]
+    fn channels(texels: __m512i) -> [__m512; 4] {
+        let mask = _mm512_set1_epi32(0xFF);
+        let scale = _mm512_set1_ps(1.0 / 255.0);
+        let channel = |c: __m512i| _mm512_mul_ps(_mm512_cvtepi32_ps(c), scale);
+        [
+            channel(_mm512_and_si512(texels, mask)),
+            channel(_mm512_and_si512(_mm512_srli_epi32::<8>(texels), mask)),
+            channel(_mm512_and_si512(_mm512_srli_epi32::<16>(texels), mask)),
+            channel(_mm512_srli_epi32::<24>(texels)),
+        ]
+    }
+
+    /// The texels at row-major indices `idx`.
+    #[target_feature(enable = "avx512f")]
+    fn fetch(q: &LaneSampler, idx: __m512i) -> [__m512; 4] {
+        let base = q.image.texels().as_ptr() as *const i32;
+        // SAFETY: every lane of `idx` is j·width + i with i < width and
+        // j < height (the wrap functions keep them in range), so each
+        // gathered i32 lies inside the image's texel buffer.
+        let texels = unsafe { _mm512_i32gather_epi32::<4>(idx, base) };
+        channels(texels)
+    }
+
+    /// The texels at `idx` and `idx + 1`, one 64-bit gather per eight
+    /// lanes. Every lane's `idx` must be j·width + i with i + 1 < width.
+    #[target_feature(enable = "avx512f")]
+    fn fetch_pairs(q: &LaneSampler, idx: __m512i) -> ([__m512; 4], [__m512; 4]) {
+        let base = q.image.texels().as_ptr() as *const i64;
+        // SAFETY: every lane's texel idx and its right neighbour idx + 1 lie
+        // in the same row of the image (i + 1 < width), so each gathered
+        // 8-byte pair lies inside the texel buffer; the scale of 4 makes
+        // the i32 lanes texel indices.
+        let (lo, hi) = unsafe {
+            (
+                _mm512_i32gather_epi64::<4>(_mm512_castsi512_si256(idx), base),
+                _mm512_i32gather_epi64::<4>(_mm512_extracti64x4_epi64::<1>(idx), base),
+            )
+        };
+        // lo holds lanes 0..8 as (left, right) dword pairs, hi lanes 8..16.
+        let evens = _mm512_setr_epi32(0, 2, 4, 6, 8, 10, 12, 14, 16, 18, 20, 22, 24, 26, 28, 30);
+        let odds = _mm512_setr_epi32(1, 3, 5, 7, 9, 11, 13, 15, 17, 19, 21, 23, 25, 27, 29, 31);
+        let left = _mm512_permutex2var_epi32(lo, evens, hi);
+        let right = _mm512_permutex2var_epi32(lo, odds, hi);
+        (channels(left), channels(right))
+    }
+
+    /// The filtered texels at sixteen (s, t), as lanes.
+    #[target_feature(enable = "avx512f")]
+    pub(super) fn sample(q: &LaneSampler, s: &[f32; WIDE], t: &[f32; WIDE]) -> [__m512; 4] {
+        let (w, h) = (q.image.width(), q.image.height());
+        let (s, t) = (load(s), load(t));
+        let width = _mm512_set1_epi32(w as i32);
+        let index = |i: __m512i, j: __m512i| _mm512_add_epi32(_mm512_mullo_epi32(j, width), i);
+        if !q.linear {
+            let i = nearest(s, w, q.wrap_s);
+            let j = nearest(t, h, q.wrap_t);
+            return fetch(q, index(i, j));
+        }
+        let (i0, i1, a) = linear(s, w, q.wrap_s);
+        let (j0, j1, b) = linear(t, h, q.wrap_t);
+        let one = _mm512_set1_ps(1.0);
+        let (na, nb) = (_mm512_sub_ps(one, a), _mm512_sub_ps(one, b));
+        let w00 = _mm512_mul_ps(na, nb);
+        let w10 = _mm512_mul_ps(a, nb);
+        let w01 = _mm512_mul_ps(na, b);
+        let w11 = _mm512_mul_ps(a, b);
+        let adjacent = _mm512_cmpeq_epi32_mask(i1, _mm512_add_epi32(i0, _mm512_set1_epi32(1)));
+        let ((t00, t10), (t01, t11)) = if adjacent == 0xFFFF {
+            (fetch_pairs(q, index(i0, j0)), fetch_pairs(q, index(i0, j1)))
+        } else {
+            (
+                (fetch(q, index(i0, j0)), fetch(q, index(i1, j0))),
+                (fetch(q, index(i0, j1)), fetch(q, index(i1, j1))),
+            )
+        };
+        std::array::from_fn(|k| {
+            let sum = _mm512_add_ps(
+                _mm512_add_ps(
+                    _mm512_add_ps(_mm512_mul_ps(w00, t00[k]), _mm512_mul_ps(w10, t10[k])),
+                    _mm512_mul_ps(w01, t01[k]),
+                ),
+                _mm512_mul_ps(w11, t11[k]),
+            );
+            // vminps returns its second operand (1) for a NaN sum.
+            _mm512_min_ps(sum, one)
+        })
+    }
+
+    /// `filter::lerp` of two levels' samples in sixteen lanes.
+    #[target_feature(enable = "avx512f")]
+    pub(super) fn sample_two(
+        first: &LaneSampler,
+        second: &LaneSampler,
+        weight: &[f32; WIDE],
+        s: &[f32; WIDE],
+        t: &[f32; WIDE],
+    ) -> [__m512; 4] {
+        let a = sample(first, s, t);
+        let b = sample(second, s, t);
+        let f = load(weight);
+        let one = _mm512_set1_ps(1.0);
+        let nf = _mm512_sub_ps(one, f);
+        std::array::from_fn(|k| {
+            _mm512_min_ps(
+                _mm512_add_ps(_mm512_mul_ps(nf, a[k]), _mm512_mul_ps(f, b[k])),
+                one,
+            )
+        })
+    }
+}
+
 #[cfg(target_arch = "x86_64")]
 mod avx2 {
     use super::{EdgeWrap, LaneSampler, Rgba8Lanes, LANES};
@@ -130,15 +404,14 @@ mod avx2 {
 
     /// `wrap::floor` in each lane.
     #[target_feature(enable = "avx2")]
+    ///
+    /// The rounding instruction gives the floor of every value, as
+    /// `wrap::floor` does, but for −0, where it keeps the sign and
+    /// `wrap::floor` gives +0: the difference cannot reach a texel index or
+    /// weight (s − floor(s) is then ±0, which scales to index 0, and
+    /// ±0 − ½ is −½ either way), which the tests check bit for bit.
     fn floor(x: __m256) -> __m256 {
-        let sign = _mm256_set1_ps(-0.0);
-        let two23 = _mm256_set1_ps(8_388_608.0);
-        let small = _mm256_cmp_ps::<_CMP_LT_OQ>(_mm256_andnot_ps(sign, x), two23);
-        let c = _mm256_or_ps(_mm256_and_ps(x, sign), two23);
-        let r = _mm256_sub_ps(_mm256_add_ps(x, c), c);
-        let down = _mm256_and_ps(_mm256_cmp_ps::<_CMP_GT_OQ>(r, x), _mm256_set1_ps(1.0));
-        let r = _mm256_sub_ps(r, down);
-        _mm256_blendv_ps(x, r, small)
+        _mm256_round_ps::<{ _MM_FROUND_TO_NEG_INF | _MM_FROUND_NO_EXC }>(x)
     }
 
     /// `wrap::frac01` in each lane.
@@ -481,6 +754,61 @@ mod tests {
                         weight[k],
                     );
                     assert_eq!(bits(lane(&got, k)), bits(want), "s={} t={}", s[k], t[k]);
+                }
+            }
+        }
+    }
+
+    /// The wide calls (AVX-512 where the CPU has it) equal the scalar
+    /// filters bit for bit, single level and two levels.
+    #[test]
+    fn wide_lanes_equal_the_scalar_filters_bit_for_bit() {
+        if !available() {
+            eprintln!("SKIPPED: no AVX2 on this CPU");
+            return;
+        }
+        let mut rng = Rng(0xD1B5_4A32_D192_ED03);
+        let wide16 = |r: &mut Rng| -> [f32; WIDE] { std::array::from_fn(|_| r.coordinate()) };
+        for isa in [Isa::Avx2, Isa::Avx512] {
+            if !isa.is_supported() {
+                continue;
+            }
+            for (w, h) in [(1, 1), (3, 2), (64, 5), (256, 256), (16384, 2)] {
+                let (img, coarse) = (image(w, h), image((w / 2).max(1), (h / 2).max(1)));
+                for ws in [Wrap::Repeat, Wrap::ClampToEdge] {
+                    for wt in [Wrap::Repeat, Wrap::ClampToEdge] {
+                        for linear in [false, true] {
+                            let sampler = Sampler {
+                                wrap_s: ws,
+                                wrap_t: wt,
+                                ..Sampler::default()
+                            };
+                            let q = LaneSampler::new(&img, &sampler, linear, isa).unwrap();
+                            let qc = LaneSampler::new(&coarse, &sampler, linear, isa).unwrap();
+                            let scalar = image_filter(linear, &sampler);
+                            let border = border_texel(BaseFormat::Rgba, sampler.border_color);
+                            for _ in 0..200 {
+                                let (s, t) = (wide16(&mut rng), wide16(&mut rng));
+                                let weight: [f32; WIDE] = std::array::from_fn(|_| {
+                                    (rng.next() >> 40) as f32 / (1u64 << 24) as f32
+                                });
+                                let one = q.sample_wide(&s, &t);
+                                let two = LaneSampler::sample_two_wide(&q, &qc, &weight, &s, &t);
+                                for k in 0..WIDE {
+                                    let a = scalar(&img, &border, s[k], t[k]);
+                                    let b = scalar(&coarse, &border, s[k], t[k]);
+                                    let got1: [f32; 4] = std::array::from_fn(|c| one[c][k]);
+                                    let got2: [f32; 4] = std::array::from_fn(|c| two[c][k]);
+                                    let ctx = format!(
+                                        "{isa:?} {w}x{h} {ws:?}/{wt:?} linear={linear} s={} t={}",
+                                        s[k], t[k]
+                                    );
+                                    assert_eq!(bits(got1), bits(a), "{ctx}");
+                                    assert_eq!(bits(got2), bits(lerp(a, b, weight[k])), "{ctx}");
+                                }
+                            }
+                        }
+                    }
                 }
             }
         }

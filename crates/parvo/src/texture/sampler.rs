@@ -8,7 +8,7 @@
 //! is only the arithmetic of the lookup itself.
 
 use super::filter::{border_texel, image_filter, lerp, ImageFilterFn};
-use super::lanes::{LaneSampler, Rgba8Lanes, LANES};
+use super::lanes::{LaneSampler, Rgba16Lanes, Rgba8Lanes, LANES, WIDE};
 use super::quad::QuadSampler;
 use super::{aniso, ewa, lod, AreaFilter, BaseFormat, Derivatives, Image, MagFilter, MinFilter};
 use super::{Texture, Wrap, MAX_LEVELS};
@@ -102,6 +102,16 @@ pub enum FilterKind {
     Lambda,
     /// The whole footprint per pixel: anisotropic or EWA filtering.
     Footprint,
+}
+
+/// The level choice a group of `Q` quads shares (see
+/// [`ResolvedSampler::sample_lanes_wide`]).
+#[derive(Clone, Copy)]
+enum Shared<'r, const Q: usize> {
+    /// One level for all.
+    One(&'r Level<'r>),
+    /// Two levels for all, each quad with its weight.
+    Two(&'r Level<'r>, &'r Level<'r>, [f32; Q]),
 }
 
 /// How the min filter uses the levels.
@@ -370,48 +380,107 @@ impl<'a> ResolvedSampler<'a> {
 
     /// Two quads at once (lanes 0–3 the first quad's pixels, 4–7 the
     /// second's, each in [`ResolvedSampler::sample_quad`]'s order) in AVX2
-    /// lanes, or `None` where that path does not apply: the draw's
-    /// instruction set lacks AVX2, a wrap mode can reach the border, the
-    /// filter needs the footprint, or the two quads' λ pick different
-    /// levels. When it returns texels they are, bit for bit, what
-    /// `sample_quad` gives for each quad.
+    /// lanes: [`ResolvedSampler::sample_lanes_wide`] on eight lanes.
     #[inline]
-    pub fn sample_lanes(&self, s: &[f32; LANES], t: &[f32; LANES]) -> Option<Rgba8Lanes> {
-        match self.kind {
-            FilterKind::Quad | FilterKind::SingleLevel => Some(self.mag.lanes?.sample(s, t)),
-            FilterKind::Lambda => {
-                let half = |v: &[f32; LANES], k: usize| -> [f32; 4] {
-                    std::array::from_fn(|i| v[4 * k + i])
-                };
-                let choice = |k: usize| {
-                    let d = Derivatives::from_quad(&half(s, k), &half(t, k));
-                    self.choose_levels(self.plain_lambda(&d))
-                };
-                match (choice(0), choice(1)) {
-                    (LevelChoice::One(a), LevelChoice::One(b)) if std::ptr::eq(a, b) => {
-                        Some(a.lanes?.sample(s, t))
-                    }
-                    (
-                        LevelChoice::Two {
-                            first: a1,
-                            second: a2,
-                            weight: wa,
-                        },
-                        LevelChoice::Two {
-                            first: b1,
-                            second: b2,
-                            weight: wb,
-                        },
-                    ) if std::ptr::eq(a1, b1) && std::ptr::eq(a2, b2) => {
-                        let weight = std::array::from_fn(|i| if i < 4 { wa } else { wb });
-                        Some(LaneSampler::sample_two(
-                            &a1.lanes?, &a2.lanes?, &weight, s, t,
-                        ))
-                    }
-                    _ => None,
-                }
+    pub fn sample_lanes(&self, s: &[f32; LANES], t: &[f32; LANES], live: u8) -> Option<Rgba8Lanes> {
+        match self.shared_choice::<2>(s, t, live)? {
+            Shared::One(level) => Some(level.lanes?.sample(s, t)),
+            Shared::Two(first, second, w) => {
+                let weight = std::array::from_fn(|i| w[i / 4]);
+                Some(LaneSampler::sample_two(
+                    &first.lanes?,
+                    &second.lanes?,
+                    &weight,
+                    s,
+                    t,
+                ))
             }
+        }
+    }
+
+    /// Four quads at once (lanes 4k..4k + 4 quad k's pixels, each in
+    /// [`ResolvedSampler::sample_quad`]'s order) in sixteen lanes (one
+    /// AVX-512 call where the draw has it, else two AVX2 calls), or `None`
+    /// where that path does not apply: the draw's instruction set lacks
+    /// AVX2, a wrap mode can reach the border, the filter needs the
+    /// footprint, or the live quads (bit k of `live`) pick different
+    /// levels by their λ. Lanes of quads not in `live` get values that mean
+    /// nothing. When it returns texels, those of the live quads are, bit
+    /// for bit, what `sample_quad` gives for each quad.
+    #[inline]
+    pub fn sample_lanes_wide(
+        &self,
+        s: &[f32; WIDE],
+        t: &[f32; WIDE],
+        live: u8,
+    ) -> Option<Rgba16Lanes> {
+        match self.shared_choice::<4>(s, t, live)? {
+            Shared::One(level) => Some(level.lanes?.sample_wide(s, t)),
+            Shared::Two(first, second, w) => {
+                let weight = std::array::from_fn(|i| w[i / 4]);
+                Some(LaneSampler::sample_two_wide(
+                    &first.lanes?,
+                    &second.lanes?,
+                    &weight,
+                    s,
+                    t,
+                ))
+            }
+        }
+    }
+
+    /// The level choice the live ones (bit k of `live`) of `Q` quads share,
+    /// with each quad's weight, or `None` if they choose differently, no
+    /// quad is live, or the filter kind has no lane path.
+    #[inline]
+    fn shared_choice<const Q: usize>(
+        &self,
+        s: &[f32],
+        t: &[f32],
+        live: u8,
+    ) -> Option<Shared<'_, Q>> {
+        match self.kind {
+            FilterKind::Quad | FilterKind::SingleLevel => Some(Shared::One(&self.mag)),
             FilterKind::Footprint => None,
+            FilterKind::Lambda => {
+                let mut shared: Option<Shared<'_, Q>> = None;
+                for k in (0..Q).filter(|k| live & (1 << k) != 0) {
+                    let quad = |v: &[f32]| -> [f32; 4] { std::array::from_fn(|i| v[4 * k + i]) };
+                    let d = Derivatives::from_quad(&quad(s), &quad(t));
+                    let choice = self.choose_levels(self.plain_lambda(&d));
+                    shared = Some(match (shared, choice) {
+                        (None, LevelChoice::One(a)) => Shared::One(a),
+                        (
+                            None,
+                            LevelChoice::Two {
+                                first,
+                                second,
+                                weight,
+                            },
+                        ) => {
+                            let mut w = [0.0; Q];
+                            w[k] = weight;
+                            Shared::Two(first, second, w)
+                        }
+                        (Some(Shared::One(a)), LevelChoice::One(b)) if std::ptr::eq(a, b) => {
+                            Shared::One(a)
+                        }
+                        (
+                            Some(Shared::Two(a1, a2, mut w)),
+                            LevelChoice::Two {
+                                first,
+                                second,
+                                weight,
+                            },
+                        ) if std::ptr::eq(a1, first) && std::ptr::eq(a2, second) => {
+                            w[k] = weight;
+                            Shared::Two(a1, a2, w)
+                        }
+                        _ => return None,
+                    });
+                }
+                shared
+            }
         }
     }
 
