@@ -9,7 +9,9 @@ use super::vertex::slot;
 use crate::color::from_unorm8;
 use crate::cpu::Isa;
 use crate::framebuffer::Tile;
-use crate::raster::{Block, BlockShader, DepthTest, QuadIter, BLOCK_PIXELS, PIXEL_OFFSET};
+use crate::raster::{
+    Block, BlockShader, DepthTest, QuadIter, BLOCK_PIXELS, BLOCK_QUADS, PIXEL_OFFSET,
+};
 use crate::texture::lanes::{LANES, WIDE};
 use crate::texture::simd::unorm8x4;
 use crate::texture::{lod, ResolvedSampler};
@@ -77,8 +79,9 @@ impl<'a> FragmentStage<'a> {
 impl ActiveUnit<'_> {
     /// The unit's filtered texels at the live quads (bit q of `quads`) of
     /// a block whose coordinates are `s`, `t`, into `out`: pairs of quads
-    /// in eight lanes where the sampler can, else quad by quad.
-    #[inline]
+    /// in eight lanes where the sampler can, else quad by quad. Inlined
+    /// into the fragment stage's per-instruction-set functions.
+    #[inline(always)]
     fn sample_block(
         &self,
         s: &[f32; BLOCK_PIXELS],
@@ -86,6 +89,9 @@ impl ActiveUnit<'_> {
         quads: u16,
         out: &mut BlockColors,
     ) {
+        // The levels of every quad at once, in lanes (for the λ filters).
+        let picks = self.sampler.pick_levels::<BLOCK_QUADS>(s, t);
+        let picks = picks.as_ref();
         // Groups of four quads in sixteen lanes, else pairs in eight, else
         // quad by quad.
         for group in 0..BLOCK_PIXELS / WIDE {
@@ -98,6 +104,8 @@ impl ActiveUnit<'_> {
                 s[r.clone()].try_into().expect("16 lanes"),
                 t[r.clone()].try_into().expect("16 lanes"),
                 live,
+                picks,
+                4 * group,
             );
             if let Some(texels) = wide {
                 for (o, c) in out.iter_mut().zip(&texels) {
@@ -116,6 +124,8 @@ impl ActiveUnit<'_> {
                     s[r.clone()].try_into().expect("8 lanes"),
                     t[r.clone()].try_into().expect("8 lanes"),
                     live,
+                    picks,
+                    2 * pair,
                 );
                 if let Some(texels) = lanes {
                     for (o, c) in out.iter_mut().zip(&texels) {

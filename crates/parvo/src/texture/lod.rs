@@ -131,6 +131,64 @@ pub fn log2(x: f32) -> f32 {
     ((logc + k as f64) + p) as f32
 }
 
+/// [`log2`] without branches, so that a loop of it over lanes vectorises
+/// (the table lookup becoming a gather): the same operations on every
+/// input, the special inputs replaced by a harmless 1 and their results
+/// selected at the end. Equal to [`log2`] bit for bit (tested).
+#[inline(always)]
+pub fn log2_lanes(x: f32) -> f32 {
+    let normal = x > 0.0 && x < f32::INFINITY;
+    let special = if x == 0.0 {
+        f32::NEG_INFINITY
+    } else if x == f32::INFINITY {
+        f32::INFINITY
+    } else {
+        f32::NAN
+    };
+    let y = if normal { x } else { 1.0 };
+    let bits = (y as f64).to_bits();
+    let tmp = bits.wrapping_sub(LOG2_OFF);
+    let i = ((tmp >> 47) & 31) as usize;
+    let k = (tmp as i64) >> 52;
+    let z = f64::from_bits(bits.wrapping_sub(tmp & (0xfff << 52)));
+    let (invc, logc) = LOG2_TABLE[i];
+    let r = z * invc - 1.0;
+    let r2 = r * r;
+    let a = C[0] + C[1] * r;
+    let b = C[2] + C[3] * r;
+    let c = C[4] + C[5] * r;
+    let p = r * (a + r2 * (b + r2 * (c + r2 * C[6])));
+    let v = ((logc + k as f64) + p) as f32;
+    if normal {
+        v
+    } else {
+        special
+    }
+}
+
+/// λ = log2 ρ ([`lambda`], bit for bit) of `Q` quads at once, from their
+/// coordinates in quad-major lanes (quad k's pixel i at lane 4k + i, pixel
+/// i at (i & 1, i >> 1), as [`Derivatives::from_quad`] takes them), over a
+/// `width` x `height` base level: written as plain loops over the quads so
+/// that they run in SIMD lanes.
+#[inline(always)]
+pub fn lambda_quads<const Q: usize>(s: &[f32], t: &[f32], width: f32, height: f32) -> [f32; Q] {
+    std::array::from_fn(|k| {
+        let d = Derivatives {
+            ds_dx: s[4 * k + 1] - s[4 * k],
+            dt_dx: t[4 * k + 1] - t[4 * k],
+            ds_dy: s[4 * k + 2] - s[4 * k],
+            dt_dy: t[4 * k + 2] - t[4 * k],
+        };
+        let [dudx, dvdx, dudy, dvdy] = d.in_texels(width, height);
+        log2_lanes(
+            (dudx * dudx + dvdx * dvdx)
+                .max(dudy * dudy + dvdy * dvdy)
+                .sqrt(),
+        )
+    })
+}
+
 /// The bits of the start of z's range in [`log2`], 0.71875.
 const LOG2_OFF: u64 = 0x3fe7_0000_0000_0000;
 
@@ -205,6 +263,67 @@ mod tests {
         };
         assert_eq!(rho(&d, 32.0, 16.0), 8.0);
         assert_eq!(lambda(&Derivatives::default(), 4.0, 4.0), f32::NEG_INFINITY);
+    }
+
+    /// The branch-free log2 and the per-quad λ equal their scalar forms
+    /// bit for bit, on random, special and denormal inputs.
+    #[test]
+    fn lane_forms_equal_the_scalar_forms() {
+        let mut x = 0x1234_5678_9ABC_DEF0u64;
+        let mut next = || {
+            x ^= x << 13;
+            x ^= x >> 7;
+            x ^= x << 17;
+            x
+        };
+        let specials = [
+            0.0,
+            -0.0,
+            f32::INFINITY,
+            f32::NEG_INFINITY,
+            f32::NAN,
+            -1.0,
+            f32::MIN_POSITIVE,
+            1e-45,
+            f32::MAX,
+            1.0,
+            2.0,
+            0.5,
+        ];
+        for v in specials {
+            assert_eq!(log2_lanes(v).to_bits(), log2(v).to_bits(), "{v}");
+        }
+        for _ in 0..200_000 {
+            let v = f32::from_bits(next() as u32);
+            let (a, b) = (log2_lanes(v), log2(v));
+            assert!(
+                a.to_bits() == b.to_bits() || (a.is_nan() && b.is_nan()),
+                "{v}"
+            );
+        }
+        for _ in 0..20_000 {
+            let mut lane = || {
+                let r = next();
+                if r % 11 == 0 {
+                    specials[(r / 11) as usize % specials.len()]
+                } else {
+                    ((r >> 11) as f64 / (1u64 << 53) as f64 * 4.0 - 2.0) as f32
+                        * [1e-6f32, 1e-2, 1.0, 1e3][(r % 4) as usize]
+                }
+            };
+            let s: [f32; 16] = std::array::from_fn(|_| lane());
+            let t: [f32; 16] = std::array::from_fn(|_| lane());
+            let got = lambda_quads::<4>(&s, &t, 256.0, 64.0);
+            for k in 0..4 {
+                let q = |v: &[f32; 16]| -> [f32; 4] { std::array::from_fn(|i| v[4 * k + i]) };
+                let want = lambda(&Derivatives::from_quad(&q(&s), &q(&t)), 256.0, 64.0);
+                assert!(
+                    got[k].to_bits() == want.to_bits() || (got[k].is_nan() && want.is_nan()),
+                    "{} vs {want}",
+                    got[k]
+                );
+            }
+        }
     }
 
     /// `log2` against f64's log2 over random and special inputs: within

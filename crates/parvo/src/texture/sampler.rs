@@ -104,6 +104,23 @@ pub enum FilterKind {
     Footprint,
 }
 
+/// The levels each of `Q` quads reads ([`ResolvedSampler::pick_levels`]):
+/// per quad the first level (an offset from the base level, or the
+/// magnification level), the second of a two-level blend (or none) and
+/// the blend weight.
+#[derive(Debug, Clone, Copy)]
+pub struct LevelPicks<const Q: usize> {
+    first: [i32; Q],
+    second: [i32; Q],
+    weight: [f32; Q],
+}
+
+/// [`LevelPicks`]' number for the base level with the mag filter.
+const MAG_LEVEL: i32 = -2;
+
+/// [`LevelPicks`]' number for no second level.
+const NO_LEVEL: i32 = -1;
+
 /// The level choice a group of `Q` quads shares (see
 /// [`ResolvedSampler::sample_lanes_wide`]).
 #[derive(Clone, Copy)]
@@ -378,108 +395,158 @@ impl<'a> ResolvedSampler<'a> {
         }
     }
 
+    /// The levels each of `Q` quads reads, from their coordinates in
+    /// quad-major lanes (quad k's pixel i at lane 4k + i): what
+    /// [`ResolvedSampler::choose_levels`] picks for each quad's λ, as
+    /// numbers, computed in plain loops over the quads so that they run in
+    /// SIMD lanes. `None` unless the filter kind is [`FilterKind::Lambda`].
+    #[inline(always)]
+    pub fn pick_levels<const Q: usize>(&self, s: &[f32], t: &[f32]) -> Option<LevelPicks<Q>> {
+        if self.kind != FilterKind::Lambda {
+            return None;
+        }
+        let [w, h] = self.base_size;
+        let lambda = lod::lambda_quads::<Q>(s, t, w, h);
+        let last = self.last as i32;
+        let lastf = self.last as f32;
+        let mut picks = LevelPicks {
+            first: [0; Q],
+            second: [NO_LEVEL; Q],
+            weight: [0.0; Q],
+        };
+        for k in 0..Q {
+            // choose_levels, branch-free: the same operations on every lane.
+            let l = self.biased_lambda(lambda[k] + self.unit_bias);
+            let magnify = l <= self.c || l.is_nan();
+            let (first, second, weight) = match self.min {
+                MinLevels::Base => (0, NO_LEVEL, 0.0),
+                MinLevels::Nearest => {
+                    let x = l + 0.5;
+                    let ki = x as i32;
+                    let up = ki + ((ki as f32) < x) as i32 - 1;
+                    let k = if l <= 0.5 {
+                        0
+                    } else if x > lastf {
+                        last
+                    } else {
+                        up
+                    };
+                    (k, NO_LEVEL, 0.0)
+                }
+                MinLevels::Linear => {
+                    let ki = l as i32;
+                    let frac = l - ki as f32;
+                    if l >= lastf {
+                        (last, NO_LEVEL, 0.0)
+                    } else if frac == 0.0 {
+                        (ki, NO_LEVEL, 0.0)
+                    } else {
+                        (ki, ki + 1, frac)
+                    }
+                }
+            };
+            picks.first[k] = if magnify { MAG_LEVEL } else { first };
+            picks.second[k] = if magnify { NO_LEVEL } else { second };
+            picks.weight[k] = if magnify { 0.0 } else { weight };
+        }
+        Some(picks)
+    }
+
+    /// The level a pick number names.
+    #[inline]
+    fn picked(&self, n: i32) -> &Level<'a> {
+        if n == MAG_LEVEL {
+            &self.mag
+        } else {
+            &self.levels[n as usize]
+        }
+    }
+
     /// Two quads at once (lanes 0–3 the first quad's pixels, 4–7 the
     /// second's, each in [`ResolvedSampler::sample_quad`]'s order) in AVX2
-    /// lanes: [`ResolvedSampler::sample_lanes_wide`] on eight lanes.
+    /// lanes: [`ResolvedSampler::sample_lanes_wide`] on eight lanes, the
+    /// quads being `picks`' quads `first` and `first + 1`.
     #[inline]
-    pub fn sample_lanes(&self, s: &[f32; LANES], t: &[f32; LANES], live: u8) -> Option<Rgba8Lanes> {
-        match self.shared_choice::<2>(s, t, live)? {
+    pub fn sample_lanes<const Q: usize>(
+        &self,
+        s: &[f32; LANES],
+        t: &[f32; LANES],
+        live: u8,
+        picks: Option<&LevelPicks<Q>>,
+        first: usize,
+    ) -> Option<Rgba8Lanes> {
+        match self.shared_choice::<2, Q>(live, picks, first)? {
             Shared::One(level) => Some(level.lanes?.sample(s, t)),
-            Shared::Two(first, second, w) => {
+            Shared::Two(a, b, w) => {
                 let weight = std::array::from_fn(|i| w[i / 4]);
-                Some(LaneSampler::sample_two(
-                    &first.lanes?,
-                    &second.lanes?,
-                    &weight,
-                    s,
-                    t,
-                ))
+                Some(LaneSampler::sample_two(&a.lanes?, &b.lanes?, &weight, s, t))
             }
         }
     }
 
     /// Four quads at once (lanes 4k..4k + 4 quad k's pixels, each in
-    /// [`ResolvedSampler::sample_quad`]'s order) in sixteen lanes (one
-    /// AVX-512 call where the draw has it, else two AVX2 calls), or `None`
-    /// where that path does not apply: the draw's instruction set lacks
-    /// AVX2, a wrap mode can reach the border, the filter needs the
-    /// footprint, or the live quads (bit k of `live`) pick different
-    /// levels by their λ. Lanes of quads not in `live` get values that mean
-    /// nothing. When it returns texels, those of the live quads are, bit
-    /// for bit, what `sample_quad` gives for each quad.
+    /// [`ResolvedSampler::sample_quad`]'s order), being `picks`' quads
+    /// `first`..`first + 4`, in sixteen lanes (one AVX-512 call where the
+    /// draw has it, else two AVX2 calls), or `None` where that path does
+    /// not apply: the draw's instruction set lacks AVX2, a wrap mode can
+    /// reach the border, the filter needs the footprint, or the live quads
+    /// (bit k of `live`) pick different levels. `picks` are
+    /// [`ResolvedSampler::pick_levels`]' for the filter kind that has them.
+    /// Lanes of quads not in `live` get values that mean nothing; those of
+    /// the live quads are, bit for bit, what `sample_quad` gives.
     #[inline]
-    pub fn sample_lanes_wide(
+    pub fn sample_lanes_wide<const Q: usize>(
         &self,
         s: &[f32; WIDE],
         t: &[f32; WIDE],
         live: u8,
+        picks: Option<&LevelPicks<Q>>,
+        first: usize,
     ) -> Option<Rgba16Lanes> {
-        match self.shared_choice::<4>(s, t, live)? {
+        match self.shared_choice::<4, Q>(live, picks, first)? {
             Shared::One(level) => Some(level.lanes?.sample_wide(s, t)),
-            Shared::Two(first, second, w) => {
+            Shared::Two(a, b, w) => {
                 let weight = std::array::from_fn(|i| w[i / 4]);
                 Some(LaneSampler::sample_two_wide(
-                    &first.lanes?,
-                    &second.lanes?,
-                    &weight,
-                    s,
-                    t,
+                    &a.lanes?, &b.lanes?, &weight, s, t,
                 ))
             }
         }
     }
 
-    /// The level choice the live ones (bit k of `live`) of `Q` quads share,
-    /// with each quad's weight, or `None` if they choose differently, no
-    /// quad is live, or the filter kind has no lane path.
+    /// The level choice the live ones (bit k of `live`) of `N` quads,
+    /// `picks`' quads `first`.., share, with each quad's weight; `None` if
+    /// they choose differently or the filter kind has no lane path.
     #[inline]
-    fn shared_choice<const Q: usize>(
+    fn shared_choice<const N: usize, const Q: usize>(
         &self,
-        s: &[f32],
-        t: &[f32],
         live: u8,
-    ) -> Option<Shared<'_, Q>> {
+        picks: Option<&LevelPicks<Q>>,
+        first: usize,
+    ) -> Option<Shared<'_, N>> {
         match self.kind {
             FilterKind::Quad | FilterKind::SingleLevel => Some(Shared::One(&self.mag)),
             FilterKind::Footprint => None,
             FilterKind::Lambda => {
-                let mut shared: Option<Shared<'_, Q>> = None;
-                for k in (0..Q).filter(|k| live & (1 << k) != 0) {
-                    let quad = |v: &[f32]| -> [f32; 4] { std::array::from_fn(|i| v[4 * k + i]) };
-                    let d = Derivatives::from_quad(&quad(s), &quad(t));
-                    let choice = self.choose_levels(self.plain_lambda(&d));
-                    shared = Some(match (shared, choice) {
-                        (None, LevelChoice::One(a)) => Shared::One(a),
-                        (
-                            None,
-                            LevelChoice::Two {
-                                first,
-                                second,
-                                weight,
-                            },
-                        ) => {
-                            let mut w = [0.0; Q];
-                            w[k] = weight;
-                            Shared::Two(first, second, w)
-                        }
-                        (Some(Shared::One(a)), LevelChoice::One(b)) if std::ptr::eq(a, b) => {
-                            Shared::One(a)
-                        }
-                        (
-                            Some(Shared::Two(a1, a2, mut w)),
-                            LevelChoice::Two {
-                                first,
-                                second,
-                                weight,
-                            },
-                        ) if std::ptr::eq(a1, first) && std::ptr::eq(a2, second) => {
-                            w[k] = weight;
-                            Shared::Two(a1, a2, w)
-                        }
-                        _ => return None,
-                    });
+                let p = picks?;
+                let lead = first + live.trailing_zeros() as usize;
+                let (a, b) = (p.first[lead], p.second[lead]);
+                let mut w = [0.0; N];
+                for k in 0..N {
+                    if live & (1 << k) == 0 {
+                        continue;
+                    }
+                    let q = first + k;
+                    if p.first[q] != a || p.second[q] != b {
+                        return None;
+                    }
+                    w[k] = p.weight[q];
                 }
-                shared
+                Some(if b == NO_LEVEL {
+                    Shared::One(self.picked(a))
+                } else {
+                    Shared::Two(self.picked(a), self.picked(b), w)
+                })
             }
         }
     }
