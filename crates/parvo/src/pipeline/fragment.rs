@@ -180,15 +180,25 @@ impl FragmentStage<'_> {
     #[inline(always)]
     fn shade_block(&self, tile: &mut Tile, block: &Block) {
         let v = &block.varyings;
-        let mut color: BlockColors = std::array::from_fn(|c| v[slot::COLOR + c]);
+        // Plain loops rather than `std::array::from_fn`, whose closures are
+        // not inlined into the per-instruction-set functions.
+        let mut color: BlockColors = [
+            v[slot::COLOR],
+            v[slot::COLOR + 1],
+            v[slot::COLOR + 2],
+            v[slot::COLOR + 3],
+        ];
         let quads = block.live_quads();
         let mut texels: BlockColors = [[0.0; BLOCK_PIXELS]; 4];
         for au in &self.units {
             let base = slot::texcoord(au.index);
             // The projective divide in lanes over the whole block.
             let (vs, vt, vq) = (&v[base], &v[base + 1], &v[base + 3]);
-            let s: [f32; BLOCK_PIXELS] = std::array::from_fn(|p| vs[p] / vq[p]);
-            let t: [f32; BLOCK_PIXELS] = std::array::from_fn(|p| vt[p] / vq[p]);
+            let (mut s, mut t) = ([0.0f32; BLOCK_PIXELS], [0.0f32; BLOCK_PIXELS]);
+            for p in 0..BLOCK_PIXELS {
+                s[p] = vs[p] / vq[p];
+                t[p] = vt[p] / vq[p];
+            }
             au.sample_block(&s, &t, quads, &mut texels);
             // All lanes: those of dead quads and uncovered pixels are
             // never written.

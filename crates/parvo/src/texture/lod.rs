@@ -173,7 +173,10 @@ pub fn log2_lanes(x: f32) -> f32 {
 /// that they run in SIMD lanes.
 #[inline(always)]
 pub fn lambda_quads<const Q: usize>(s: &[f32], t: &[f32], width: f32, height: f32) -> [f32; Q] {
-    std::array::from_fn(|k| {
+    // A plain loop rather than `std::array::from_fn`, whose closure is not
+    // inlined into the callers' per-instruction-set functions.
+    let mut out = [0.0; Q];
+    for (k, o) in out.iter_mut().enumerate() {
         let d = Derivatives {
             ds_dx: s[4 * k + 1] - s[4 * k],
             dt_dx: t[4 * k + 1] - t[4 * k],
@@ -181,12 +184,13 @@ pub fn lambda_quads<const Q: usize>(s: &[f32], t: &[f32], width: f32, height: f3
             dt_dy: t[4 * k + 2] - t[4 * k],
         };
         let [dudx, dvdx, dudy, dvdy] = d.in_texels(width, height);
-        log2_lanes(
+        *o = log2_lanes(
             (dudx * dudx + dvdx * dvdx)
                 .max(dudy * dudy + dvdy * dvdy)
                 .sqrt(),
-        )
-    })
+        );
+    }
+    out
 }
 
 /// The bits of the start of z's range in [`log2`], 0.71875.

@@ -414,9 +414,9 @@ impl<'a> ResolvedSampler<'a> {
             second: [NO_LEVEL; Q],
             weight: [0.0; Q],
         };
-        for k in 0..Q {
+        for (k, &lambda) in lambda.iter().enumerate() {
             // choose_levels, branch-free: the same operations on every lane.
-            let l = self.biased_lambda(lambda[k] + self.unit_bias);
+            let l = self.biased_lambda(lambda + self.unit_bias);
             let magnify = l <= self.c || l.is_nan();
             let (first, second, weight) = match self.min {
                 MinLevels::Base => (0, NO_LEVEL, 0.0),
@@ -532,7 +532,7 @@ impl<'a> ResolvedSampler<'a> {
                 let lead = first + live.trailing_zeros() as usize;
                 let (a, b) = (p.first[lead], p.second[lead]);
                 let mut w = [0.0; N];
-                for k in 0..N {
+                for (k, w) in w.iter_mut().enumerate() {
                     if live & (1 << k) == 0 {
                         continue;
                     }
@@ -540,7 +540,7 @@ impl<'a> ResolvedSampler<'a> {
                     if p.first[q] != a || p.second[q] != b {
                         return None;
                     }
-                    w[k] = p.weight[q];
+                    *w = p.weight[q];
                 }
                 Some(if b == NO_LEVEL {
                     Shared::One(self.picked(a))
