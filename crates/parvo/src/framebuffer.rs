@@ -2,8 +2,15 @@
 //!
 //! Pixels are stored in square tiles of [`TILE`] x [`TILE`] so that each tile
 //! can be handed to one thread as a disjoint `&mut` (no locks, no `unsafe`),
-//! and so that one tile's colour and depth stay together in cache. Window
-//! coordinates are GL's: (0, 0) is the lower-left pixel.
+//! and so that one tile's colour and depth stay together in cache. Within a
+//! tile, pixels are stored the way the rasterizer hands them to the fragment
+//! stage: in [`BLOCK`] x [`BLOCK`] blocks (row-major within the tile), each
+//! block's 64 pixels in quad-major order (its 2x2 quads row-major, each
+//! quad's pixels row-major; see [`crate::raster::pixel_x`]), so that a
+//! block's depths and colours are 64 consecutive values the depth test and
+//! the colour write take in SIMD lanes. [`Tile::index`] maps a pixel to its
+//! place, [`Tile::read_row`] reads a row back in order. Window coordinates
+//! are GL's: (0, 0) is the lower-left pixel.
 
 pub use crate::color::unorm8;
 use crate::Error;
@@ -23,17 +30,56 @@ pub struct Tile {
     pub width: u32,
     /// Pixels of the tile inside the framebuffer, vertically.
     pub height: u32,
-    /// RGBA8 colour, row-major with stride [`TILE`], bottom row first.
+    /// RGBA8 colour of TILE x TILE pixels in block order (see the module
+    /// notes and [`Tile::index`]).
     pub color: Vec<[u8; 4]>,
     /// Depth in [0, 1], same layout as `color`.
     pub depth: Vec<f32>,
 }
 
+/// Side of the blocks a tile stores its pixels in (the rasterizer's block).
+pub const BLOCK: u32 = 8;
+
+const _: () = assert!(TILE.is_multiple_of(BLOCK) && BLOCK == 8);
+
 impl Tile {
-    /// The index into `color`/`depth` of window pixel (x, y) in this tile.
+    /// The index into `color`/`depth` of window pixel (x, y) in this tile:
+    /// the block's, times 64, plus the pixel's place in the block in
+    /// quad-major order.
     #[inline]
     pub fn index(&self, x: u32, y: u32) -> usize {
-        ((y - self.y0) * TILE + (x - self.x0)) as usize
+        let (dx, dy) = (x - self.x0, y - self.y0);
+        let block = (dy / BLOCK) * (TILE / BLOCK) + dx / BLOCK;
+        let (px, py) = (dx % BLOCK, dy % BLOCK);
+        let quad = (py / 2) * (BLOCK / 2) + px / 2;
+        ((block * BLOCK * BLOCK) + quad * 4 + (py & 1) * 2 + (px & 1)) as usize
+    }
+
+    /// Copies row `y` (window coordinates) of the tile, its `width` pixels
+    /// left to right, into `out[..width]`.
+    pub fn read_row(&self, y: u32, out: &mut [[u8; 4]]) {
+        let dy = y - self.y0;
+        let per_block = (BLOCK * BLOCK) as usize;
+        let first = (dy / BLOCK) as usize * (TILE / BLOCK) as usize * per_block;
+        // Within each block the row is four horizontal pixel pairs, one in
+        // each quad of the block's quad row.
+        let within = ((dy % BLOCK / 2) * (BLOCK / 2) * 4 + (dy & 1) * 2) as usize;
+        let width = (self.width as usize).min(out.len());
+        let (whole, rest) = (width / 8, width % 8);
+        for b in 0..whole {
+            let src: &[[u8; 4]; 14] = self.color[first + b * per_block + within..][..14]
+                .try_into()
+                .expect("a block row");
+            let dst: &mut [[u8; 4]; 8] = (&mut out[8 * b..8 * b + 8]).try_into().expect("8");
+            for k in 0..4 {
+                dst[2 * k] = src[4 * k];
+                dst[2 * k + 1] = src[4 * k + 1];
+            }
+        }
+        let block = first + whole * per_block + within;
+        for x in 0..rest {
+            out[8 * whole + x] = self.color[block + (x / 2) * 4 + (x & 1)];
+        }
     }
 }
 
@@ -220,12 +266,63 @@ impl Framebuffer {
 
     /// The whole colour buffer, top row first (as image files store it).
     pub fn to_rgba8_top_down(&self) -> Vec<u8> {
-        let mut out = Vec::with_capacity((self.width * self.height * 4) as usize);
-        for y in (0..self.height).rev() {
-            for x in 0..self.width {
-                out.extend_from_slice(&self.pixel(x, y));
+        let mut out = vec![0u8; (self.width * self.height * 4) as usize];
+        let mut row = vec![[0u8; 4]; TILE as usize];
+        let stride = self.width as usize * 4;
+        for tile in &self.tiles {
+            for y in tile.y0..tile.y0 + tile.height {
+                tile.read_row(y, &mut row);
+                let at = (self.height - 1 - y) as usize * stride + tile.x0 as usize * 4;
+                out[at..at + tile.width as usize * 4]
+                    .copy_from_slice(row[..tile.width as usize].as_flattened());
             }
         }
         out
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// Every pixel of a tile has its own index, the blocks are contiguous
+    /// runs of 64 in quad-major order, and rows read back in order.
+    #[test]
+    fn block_order_is_a_permutation_and_rows_read_back() {
+        let mut fb = Framebuffer::new(100, 70).unwrap();
+        for tile in fb.tiles_mut() {
+            let mut seen = vec![false; (TILE * TILE) as usize];
+            for y in tile.y0..tile.y0 + TILE {
+                for x in tile.x0..tile.x0 + TILE {
+                    let i = tile.index(x, y);
+                    assert!(!seen[i]);
+                    seen[i] = true;
+                    let (dx, dy) = (x - tile.x0, y - tile.y0);
+                    let p = i % 64;
+                    assert_eq!(i / 64, ((dy / 8) * 8 + dx / 8) as usize);
+                    assert_eq!(crate::raster::pixel_x(p), dx % 8);
+                    assert_eq!(crate::raster::pixel_y(p), dy % 8);
+                }
+            }
+            for y in tile.y0..tile.y0 + tile.height {
+                for x in tile.x0..tile.x0 + tile.width {
+                    let i = tile.index(x, y);
+                    tile.color[i] = [x as u8, y as u8, 7, 9];
+                }
+            }
+        }
+        for tile in fb.tiles() {
+            let mut row = vec![[0u8; 4]; TILE as usize];
+            for y in tile.y0..tile.y0 + tile.height {
+                tile.read_row(y, &mut row);
+                for x in 0..tile.width {
+                    assert_eq!(row[x as usize], [(tile.x0 + x) as u8, y as u8, 7, 9]);
+                }
+            }
+        }
+        let img = fb.to_rgba8_top_down();
+        assert_eq!(&img[..4], &[0, 69, 7, 9]);
+        let last = img.len() - 4;
+        assert_eq!(&img[last..], &[99, 0, 7, 9]);
     }
 }

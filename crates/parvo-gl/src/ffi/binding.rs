@@ -221,19 +221,20 @@ impl OsContext {
         // non-NULL and the caller keeps it valid while bound.
         let bytes = unsafe { client_bytes(&buf, stride, bpp) };
         let rgba = comps == [0, 1, 2, 3];
+        let mut texels = [[0u8; 4]; TILE as usize];
         for tile in fb.tiles() {
             for y in tile.y0..tile.y0 + tile.height {
                 let row = self.buffer_row(&buf, y) * stride;
-                let src = ((y - tile.y0) * TILE) as usize;
+                tile.read_row(y, &mut texels);
                 if rgba {
                     // The common layout: a tile row is the buffer's bytes.
                     let at = row + tile.x0 as usize * 4;
-                    let texels = &tile.color[src..src + tile.width as usize];
+                    let texels = &texels[..tile.width as usize];
                     bytes[at..at + texels.len() * 4].copy_from_slice(texels.as_flattened());
                     continue;
                 }
                 for dx in 0..tile.width {
-                    let c = tile.color[src + dx as usize];
+                    let c = texels[dx as usize];
                     let at = row + (tile.x0 + dx) as usize * bpp;
                     for (k, &comp) in comps.iter().enumerate() {
                         bytes[at + k] = c[comp];
@@ -260,14 +261,14 @@ impl OsContext {
         for tile in fb.tiles_mut() {
             for y in tile.y0..tile.y0 + tile.height {
                 let row = rows[y as usize] * stride;
-                let dst = ((y - tile.y0) * TILE) as usize;
                 for dx in 0..tile.width {
                     let at = row + (tile.x0 + dx) as usize * bpp;
                     let mut c = [0, 0, 0, 255];
                     for (k, &comp) in comps.iter().enumerate() {
                         c[comp] = bytes[at + k];
                     }
-                    tile.color[dst + dx as usize] = c;
+                    let i = tile.index(tile.x0 + dx, y);
+                    tile.color[i] = c;
                 }
             }
         }

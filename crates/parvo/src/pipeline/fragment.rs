@@ -9,9 +9,7 @@ use super::vertex::slot;
 use crate::color::from_unorm8;
 use crate::cpu::Isa;
 use crate::framebuffer::Tile;
-use crate::raster::{
-    Block, BlockShader, DepthTest, QuadIter, BLOCK_PIXELS, BLOCK_QUADS, PIXEL_OFFSET,
-};
+use crate::raster::{Block, BlockShader, DepthTest, QuadIter, BLOCK_PIXELS, BLOCK_QUADS};
 use crate::texture::lanes::{LANES, WIDE};
 use crate::texture::simd::unorm8x4;
 use crate::texture::{lod, ResolvedSampler};
@@ -220,11 +218,14 @@ impl FragmentStage<'_> {
         let pixel = |p: usize| -> [f32; 4] { std::array::from_fn(|c| color[c][p]) };
         if self.replace_all {
             let packed = super::pack::pack_block(&color, self.isa);
-            let mut m = mask;
-            while m != 0 {
-                let p = m.trailing_zeros() as usize;
-                m &= m - 1;
-                tile.color[base + PIXEL_OFFSET[p] as usize] = packed[p].to_le_bytes();
+            let dst: &mut [[u8; 4]; BLOCK_PIXELS] = (&mut tile.color[base..base + BLOCK_PIXELS])
+                .try_into()
+                .expect("a block of pixels");
+            // The block is 64 consecutive pixels of the tile, in lane order.
+            for (p, (d, px)) in dst.iter_mut().zip(packed).enumerate() {
+                if mask & (1 << p) != 0 {
+                    *d = px.to_le_bytes();
+                }
             }
             return;
         }
@@ -233,7 +234,7 @@ impl FragmentStage<'_> {
         while m != 0 {
             let p = m.trailing_zeros() as usize;
             m &= m - 1;
-            let dst = &mut tile.color[base + PIXEL_OFFSET[p] as usize];
+            let dst = &mut tile.color[base + p];
             let src = match &self.state.blend {
                 Some(b) => super::blend::apply(b, pixel(p), dst.map(from_unorm8)),
                 None => pixel(p),

@@ -1,7 +1,7 @@
 //! The depth test (GL 1.5 §4.1.5) and the comparison functions it shares
 //! with the alpha test.
 
-use super::traverse::{BLOCK_PIXELS, PIXEL_OFFSET};
+use super::traverse::BLOCK_PIXELS;
 
 /// A comparison function (glDepthFunc, glAlphaFunc).
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Default)]
@@ -42,6 +42,36 @@ impl CompareFunc {
     }
 }
 
+impl CompareFunc {
+    /// Bit p set when `incoming[p]` passes against `stored[p]`: the
+    /// function chosen once, then one comparison per lane.
+    #[inline(always)]
+    pub fn pass_mask(self, incoming: &[f32; BLOCK_PIXELS], stored: &[f32; BLOCK_PIXELS]) -> u64 {
+        #[inline(always)]
+        fn lanes(
+            a: &[f32; BLOCK_PIXELS],
+            b: &[f32; BLOCK_PIXELS],
+            f: impl Fn(f32, f32) -> bool,
+        ) -> u64 {
+            let mut m = 0u64;
+            for p in 0..BLOCK_PIXELS {
+                m |= (f(a[p], b[p]) as u64) << p;
+            }
+            m
+        }
+        match self {
+            CompareFunc::Never => 0,
+            CompareFunc::Less => lanes(incoming, stored, |a, b| a < b),
+            CompareFunc::Equal => lanes(incoming, stored, |a, b| a == b),
+            CompareFunc::LessEqual => lanes(incoming, stored, |a, b| a <= b),
+            CompareFunc::Greater => lanes(incoming, stored, |a, b| a > b),
+            CompareFunc::NotEqual => lanes(incoming, stored, |a, b| a != b),
+            CompareFunc::GreaterEqual => lanes(incoming, stored, |a, b| a >= b),
+            CompareFunc::Always => u64::MAX,
+        }
+    }
+}
+
 /// The depth test of a draw: the function, and whether passing fragments
 /// write their depth (glDepthMask).
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -54,9 +84,10 @@ pub struct DepthTest {
 
 impl DepthTest {
     /// Tests the pixels of a block in `mask` (bit p for pixel p, stored
-    /// at `depth[base + PIXEL_OFFSET[p]]`) whose depths are `z` against
-    /// the stored depths, writes the passing ones if the mask allows, and
-    /// returns the passing mask.
+    /// at `depth[base + p]`) whose depths are `z` against the stored
+    /// depths, writes the passing ones if the mask allows, and returns the
+    /// passing mask. In lanes: every pixel is compared, the mask then
+    /// selects.
     #[inline(always)]
     pub fn apply_block(
         &self,
@@ -65,16 +96,14 @@ impl DepthTest {
         z: &[f32; BLOCK_PIXELS],
         mask: u64,
     ) -> u64 {
-        let mut out = 0;
-        let mut m = mask;
-        while m != 0 {
-            let p = m.trailing_zeros() as usize;
-            m &= m - 1;
-            let d = &mut depth[base + PIXEL_OFFSET[p] as usize];
-            if self.func.passes(z[p], *d) {
-                out |= 1 << p;
-                if self.write {
-                    *d = z[p];
+        let stored: &mut [f32; BLOCK_PIXELS] = (&mut depth[base..base + BLOCK_PIXELS])
+            .try_into()
+            .expect("a block of depths");
+        let out = self.func.pass_mask(z, stored) & mask;
+        if self.write {
+            for (p, (d, &z)) in stored.iter_mut().zip(z.iter()).enumerate() {
+                if out & (1 << p) != 0 {
+                    *d = z;
                 }
             }
         }

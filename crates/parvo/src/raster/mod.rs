@@ -13,7 +13,7 @@ pub use depth::{CompareFunc, DepthTest};
 pub use setup::{setup_triangle, Facing, SetupTriangle, ViewportTransform, WindowVertex};
 pub use traverse::{
     live_quads, pixel_x, pixel_y, rasterize, Block, BlockShader, QuadIter, BLOCK, BLOCK_PIXELS,
-    BLOCK_QUADS, PIXEL_OFFSET,
+    BLOCK_QUADS,
 };
 
 /// The most varyings (interpolated attributes) a vertex can carry.

@@ -26,9 +26,9 @@ pub const BLOCK_PIXELS: usize = (BLOCK * BLOCK) as usize;
 /// 2x2 quads in a block.
 pub const BLOCK_QUADS: usize = BLOCK_PIXELS / 4;
 
-// A block must tile a framebuffer tile exactly, so that blocks never
-// straddle tiles.
-const _: () = assert!(TILE.is_multiple_of(BLOCK) && BLOCK.is_multiple_of(2));
+// The rasterizer's block is the framebuffer's storage block: a block's
+// pixels are 64 consecutive values of its tile, in the block's lane order.
+const _: () = assert!(BLOCK == crate::framebuffer::BLOCK);
 
 /// x offset within its block of pixel `p` (quad-major order: pixel p is
 /// pixel `p % 4` of quad `p / 4`; quad q is at (2·(q % 4), 2·(q / 4));
@@ -45,18 +45,6 @@ pub const fn pixel_y(p: usize) -> u32 {
     let q = p / 4;
     (2 * (q / 4) + ((p >> 1) & 1)) as u32
 }
-
-/// Offset of pixel `p` from its block's lower-left pixel in a tile's
-/// row-major buffers (stride [`TILE`]).
-pub const PIXEL_OFFSET: [u32; BLOCK_PIXELS] = {
-    let mut o = [0; BLOCK_PIXELS];
-    let mut p = 0;
-    while p < BLOCK_PIXELS {
-        o[p] = pixel_y(p) * TILE + pixel_x(p);
-        p += 1;
-    }
-    o
-};
 
 /// [`pixel_x`] of every pixel, as floats.
 const PX: [f32; BLOCK_PIXELS] = {
@@ -142,7 +130,7 @@ impl Block {
     }
 
     /// The index in `tile`'s buffers of the block's lower-left pixel; pixel
-    /// p is at this plus [`PIXEL_OFFSET`]`[p]`.
+    /// p is at this plus p (tiles store blocks in lane order).
     #[inline]
     pub fn tile_base(&self, tile: &Tile) -> usize {
         tile.index(self.x, self.y)
