@@ -217,16 +217,11 @@ impl FragmentStage<'_> {
         }
         let pixel = |p: usize| -> [f32; 4] { std::array::from_fn(|c| color[c][p]) };
         if self.replace_all {
-            let packed = super::pack::pack_block(&color, self.isa);
+            // The block is 64 consecutive pixels of the tile, in lane order.
             let dst: &mut [[u8; 4]; BLOCK_PIXELS] = (&mut tile.color[base..base + BLOCK_PIXELS])
                 .try_into()
                 .expect("a block of pixels");
-            // The block is 64 consecutive pixels of the tile, in lane order.
-            for (p, (d, px)) in dst.iter_mut().zip(packed).enumerate() {
-                if mask & (1 << p) != 0 {
-                    *d = px.to_le_bytes();
-                }
-            }
+            super::pack::pack_store(&color, dst, mask, self.isa);
             return;
         }
         let cmask = self.state.color_mask;

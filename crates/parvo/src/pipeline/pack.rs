@@ -21,9 +21,71 @@ pub fn pack_block(color: &BlockColors, isa: Isa) -> [u32; BLOCK_PIXELS] {
     pack_block_scalar(color)
 }
 
+/// Packs `color` ([`pack_block`]) and stores the pixels of `mask` (bit
+/// p for pixel p) into `dst`, leaving the others: sixteen lanes per
+/// masked AVX-512 store where the draw has AVX-512.
+#[inline]
+pub fn pack_store(color: &BlockColors, dst: &mut [[u8; 4]; BLOCK_PIXELS], mask: u64, isa: Isa) {
+    #[cfg(target_arch = "x86_64")]
+    if isa == Isa::Avx512 && isa.is_supported() {
+        // SAFETY: the CPU supports AVX-512 (checked just above).
+        unsafe { avx512::pack_store(color, dst, mask) };
+        return;
+    }
+    let packed = pack_block(color, isa);
+    if mask == u64::MAX {
+        for (d, p) in dst.iter_mut().zip(packed) {
+            *d = p.to_le_bytes();
+        }
+        return;
+    }
+    for (p, (d, px)) in dst.iter_mut().zip(packed).enumerate() {
+        if mask & (1 << p) != 0 {
+            *d = px.to_le_bytes();
+        }
+    }
+}
+
 /// The scalar form of [`pack_block`].
 pub fn pack_block_scalar(color: &BlockColors) -> [u32; BLOCK_PIXELS] {
     std::array::from_fn(|p| u32::from_le_bytes(std::array::from_fn(|c| unorm8(color[c][p]))))
+}
+
+#[cfg(target_arch = "x86_64")]
+mod avx512 {
+    use super::{BlockColors, BLOCK_PIXELS};
+    use std::arch::x86_64::*;
+
+    #[target_feature(enable = "avx512f")]
+    pub(super) fn pack_store(color: &BlockColors, dst: &mut [[u8; 4]; BLOCK_PIXELS], mask: u64) {
+        let zero = _mm512_setzero_ps();
+        let one = _mm512_set1_ps(1.0);
+        let scale = _mm512_set1_ps(255.0);
+        let half = _mm512_set1_ps(0.5);
+        for k in 0..BLOCK_PIXELS / 16 {
+            let byte = |c: usize| {
+                // SAFETY: lanes 16k..16k + 16 lie inside the 64 of the array.
+                let v = unsafe { _mm512_loadu_ps(color[c].as_ptr().add(16 * k)) };
+                // vmaxps returns its second operand (0) for NaN, as the
+                // scalar clamp followed by a saturating cast gives 0.
+                let v = _mm512_min_ps(_mm512_max_ps(v, zero), one);
+                _mm512_cvttps_epi32(_mm512_add_ps(_mm512_mul_ps(v, scale), half))
+            };
+            let rg = _mm512_or_si512(byte(0), _mm512_slli_epi32::<8>(byte(1)));
+            let ba = _mm512_or_si512(
+                _mm512_slli_epi32::<16>(byte(2)),
+                _mm512_slli_epi32::<24>(byte(3)),
+            );
+            let px = _mm512_or_si512(rg, ba);
+            let lanes = (mask >> (16 * k)) as u16;
+            // SAFETY: pixels 16k..16k + 16 of `dst` are 16 writable u32
+            // (a [u8; 4] is 4 bytes, alignment 1: the store is unaligned);
+            // the mask stores only the lanes of `mask`.
+            unsafe {
+                _mm512_mask_storeu_epi32(dst.as_mut_ptr().add(16 * k) as *mut i32, lanes, px)
+            };
+        }
+    }
 }
 
 #[cfg(target_arch = "x86_64")]
@@ -94,6 +156,18 @@ mod tests {
             for isa in [Isa::Baseline, Isa::Avx2, Isa::Avx512] {
                 if isa.is_supported() {
                     assert_eq!(pack_block(&color, isa), want, "{isa:?}");
+                    for mask in [u64::MAX, 0, 0x0123_4567_89AB_CDEF, 1 << 63, 0xF0] {
+                        let mut dst = [[7u8; 4]; BLOCK_PIXELS];
+                        pack_store(&color, &mut dst, mask, isa);
+                        for p in 0..BLOCK_PIXELS {
+                            let expect = if mask & (1 << p) != 0 {
+                                want[p].to_le_bytes()
+                            } else {
+                                [7; 4]
+                            };
+                            assert_eq!(dst[p], expect, "{isa:?} mask {mask:x} pixel {p}");
+                        }
+                    }
                 }
             }
         }
