@@ -321,10 +321,11 @@ mod tests {
         assert!(!tex.needs_footprint());
     }
 
-    /// The lane paths (single level, and two quads on the same levels
-    /// under every mipmap filter) give the bytes of the per-quad path, on a
-    /// receding plane whose λ crosses many level boundaries, for every wrap
-    /// mode (the border modes take the per-quad path throughout).
+    /// The lane paths (single level, groups of quads on the same levels
+    /// under every mipmap filter, anisotropic probes) give the bytes of the
+    /// per-quad path, on receding planes whose λ crosses many level
+    /// boundaries, for every wrap mode (the border modes take the per-quad
+    /// path throughout).
     #[test]
     fn lanes_match_the_per_quad_path_under_every_filter() {
         use crate::texture::{MagFilter, MinFilter, Wrap};
@@ -338,16 +339,24 @@ mod tests {
                 MinFilter::NearestMipmapLinear,
                 MinFilter::LinearMipmapLinear,
             ] {
-                for mag in [MagFilter::Nearest, MagFilter::Linear] {
+                for (mag, aniso) in [
+                    (MagFilter::Nearest, 1.0),
+                    (MagFilter::Linear, 1.0),
+                    (MagFilter::Linear, 16.0),
+                    (MagFilter::Nearest, 3.5),
+                ] {
                     tex.sampler.wrap_s = wrap;
                     tex.sampler.wrap_t = wrap;
                     tex.sampler.min_filter = min;
                     tex.sampler.mag_filter = mag;
-                    let base = render_with(&tex, RECEDING, 0.05, Isa::Baseline);
-                    for isa in [Isa::Avx2, Isa::Avx512] {
-                        if isa.is_supported() {
-                            let got = render_with(&tex, RECEDING, 0.05, isa);
-                            assert!(got == base, "{wrap:?} {min:?} {mag:?} {isa:?}");
+                    tex.sampler.max_anisotropy = aniso;
+                    for st in [RECEDING, [[0.0, 0.0], [1.5, 0.0], [1.5, 1.5], [0.0, 1.5]]] {
+                        let base = render_with(&tex, st, 0.05, Isa::Baseline);
+                        for isa in [Isa::Avx2, Isa::Avx512] {
+                            if isa.is_supported() {
+                                let got = render_with(&tex, st, 0.05, isa);
+                                assert!(got == base, "{wrap:?} {min:?} {mag:?} {aniso} {isa:?}");
+                            }
                         }
                     }
                 }

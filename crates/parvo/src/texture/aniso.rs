@@ -32,7 +32,18 @@
 use super::object::MAX_ANISOTROPY;
 #[cfg(doc)]
 use super::Texture;
-use super::{Derivatives, ResolvedSampler};
+use super::{lod, Derivatives, ResolvedSampler};
+
+/// The most probes a degree of anisotropy `max_aniso` allows: clamped to
+/// [1, [`MAX_ANISOTROPY`]], NaN as 1, rounded down.
+#[inline]
+pub fn probe_cap(max_aniso: f32) -> f32 {
+    if max_aniso.is_nan() {
+        1.0
+    } else {
+        max_aniso.clamp(1.0, MAX_ANISOTROPY).floor()
+    }
+}
 
 /// The probes of one anisotropic sample: how many, at which λ', and the
 /// step in (s, t) from one pixel edge to the other along the major axis.
@@ -51,6 +62,12 @@ impl Probes {
     /// degree of anisotropy `max_aniso` (clamped to [1, MAX_ANISOTROPY],
     /// NaN as 1, rounded down).
     pub fn new(d: &Derivatives, width: f32, height: f32, max_aniso: f32) -> Probes {
+        Probes::new_with_cap(d, width, height, probe_cap(max_aniso))
+    }
+
+    /// [`Probes::new`] with the cap on N already resolved ([`probe_cap`]).
+    #[inline(always)]
+    pub fn new_with_cap(d: &Derivatives, width: f32, height: f32, cap: f32) -> Probes {
         let [dudx, dvdx, dudy, dvdy] = d.in_texels(width, height);
         let px = (dudx * dudx + dvdx * dvdx).sqrt();
         let py = (dudy * dudy + dvdy * dvdy).sqrt();
@@ -59,17 +76,13 @@ impl Probes {
         } else {
             (py, px, [d.ds_dy, d.dt_dy])
         };
-        let cap = if max_aniso.is_nan() {
-            1.0
-        } else {
-            max_aniso.clamp(1.0, MAX_ANISOTROPY).floor()
-        };
         // ⌈Pmax / Pmin⌉ capped in float first: the ratio may be ∞ or NaN
         // (0 / 0, which `max` maps to 1).
         let count = (pmax / pmin).ceil().max(1.0).min(cap) as u32;
         Probes {
             count,
-            lambda: (pmax / count as f32).log2(),
+            // The engine's log2 (as λ = log2 ρ uses), not libm's.
+            lambda: lod::log2(pmax / count as f32),
             axis,
         }
     }

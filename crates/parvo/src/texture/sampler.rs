@@ -113,6 +113,12 @@ pub struct LevelPicks<const Q: usize> {
     first: [i32; Q],
     second: [i32; Q],
     weight: [f32; Q],
+    /// Anisotropic probes per quad: 1 for the plain λ path, N > 1 for N
+    /// probes along `axis` at the probes' λ, 0 for a quad the lanes do not
+    /// take (non-finite input: it goes the per-quad way).
+    probes: [u32; Q],
+    /// (∂s, ∂t) along the probes' axis, per quad.
+    axis: [[f32; 2]; Q],
 }
 
 /// [`LevelPicks`]' number for the base level with the mag filter.
@@ -402,21 +408,55 @@ impl<'a> ResolvedSampler<'a> {
     /// SIMD lanes. `None` unless the filter kind is [`FilterKind::Lambda`].
     #[inline(always)]
     pub fn pick_levels<const Q: usize>(&self, s: &[f32], t: &[f32]) -> Option<LevelPicks<Q>> {
-        if self.kind != FilterKind::Lambda {
-            return None;
-        }
+        let aniso = match (self.kind, self.area) {
+            (FilterKind::Lambda, _) => false,
+            (FilterKind::Footprint, Area::Anisotropic) => true,
+            _ => return None,
+        };
         let [w, h] = self.base_size;
-        let lambda = lod::lambda_quads::<Q>(s, t, w, h);
+        let plain = lod::lambda_quads::<Q>(s, t, w, h);
         let last = self.last as i32;
         let lastf = self.last as f32;
         let mut picks = LevelPicks {
             first: [0; Q],
             second: [NO_LEVEL; Q],
             weight: [0.0; Q],
+            probes: [1; Q],
+            axis: [[0.0; 2]; Q],
         };
+        let mut lambda = [0.0f32; Q];
+        for (k, l) in lambda.iter_mut().enumerate() {
+            *l = plain[k] + self.unit_bias;
+        }
+        if aniso {
+            let cap = aniso::probe_cap(self.max_anisotropy);
+            for k in 0..Q {
+                // aniso::Probes::new and footprint_quad's finiteness rule,
+                // as plain lanes.
+                let d = Derivatives {
+                    ds_dx: s[4 * k + 1] - s[4 * k],
+                    dt_dx: t[4 * k + 1] - t[4 * k],
+                    ds_dy: s[4 * k + 2] - s[4 * k],
+                    dt_dy: t[4 * k + 2] - t[4 * k],
+                };
+                let p = aniso::Probes::new_with_cap(&d, w, h, cap);
+                let mut finite = [d.ds_dx, d.dt_dx, d.ds_dy, d.dt_dy, self.unit_bias]
+                    .iter()
+                    .all(|v| v.is_finite());
+                for i in 0..4 {
+                    finite &= s[4 * k + i].is_finite() && t[4 * k + i].is_finite();
+                }
+                let n = if finite { p.count.max(1) } else { 0 };
+                picks.probes[k] = n;
+                picks.axis[k] = p.axis;
+                if n > 1 {
+                    lambda[k] = p.lambda + self.unit_bias;
+                }
+            }
+        }
         for (k, &lambda) in lambda.iter().enumerate() {
             // choose_levels, branch-free: the same operations on every lane.
-            let l = self.biased_lambda(lambda + self.unit_bias);
+            let l = self.biased_lambda(lambda);
             let magnify = l <= self.c || l.is_nan();
             let (first, second, weight) = match self.min {
                 MinLevels::Base => (0, NO_LEVEL, 0.0),
@@ -475,7 +515,11 @@ impl<'a> ResolvedSampler<'a> {
         picks: Option<&LevelPicks<Q>>,
         first: usize,
     ) -> Option<Rgba8Lanes> {
-        match self.shared_choice::<2, Q>(live, picks, first)? {
+        let (shared, n) = self.shared_choice::<2, Q>(live, picks, first)?;
+        if n != 1 {
+            return None;
+        }
+        match shared {
             Shared::One(level) => Some(level.lanes?.sample(s, t)),
             Shared::Two(a, b, w) => {
                 let weight = std::array::from_fn(|i| w[i / 4]);
@@ -503,50 +547,87 @@ impl<'a> ResolvedSampler<'a> {
         picks: Option<&LevelPicks<Q>>,
         first: usize,
     ) -> Option<Rgba16Lanes> {
-        match self.shared_choice::<4, Q>(live, picks, first)? {
-            Shared::One(level) => Some(level.lanes?.sample_wide(s, t)),
+        let (shared, n) = self.shared_choice::<4, Q>(live, picks, first)?;
+        let (one, two) = match shared {
+            Shared::One(level) => (Some(level.lanes?), None),
             Shared::Two(a, b, w) => {
-                let weight = std::array::from_fn(|i| w[i / 4]);
-                Some(LaneSampler::sample_two_wide(
-                    &a.lanes?, &b.lanes?, &weight, s, t,
-                ))
+                let weight: [f32; WIDE] = std::array::from_fn(|i| w[i / 4]);
+                (None, Some((a.lanes?, b.lanes?, weight)))
+            }
+        };
+        let at = |s: &[f32; WIDE], t: &[f32; WIDE]| match (&one, &two) {
+            (Some(l), _) => l.sample_wide(s, t),
+            (None, Some((a, b, w))) => LaneSampler::sample_two_wide(a, b, w, s, t),
+            (None, None) => unreachable!("one of the two is set above"),
+        };
+        if n == 1 {
+            return Some(at(s, t));
+        }
+        // EXT_texture_filter_anisotropic's N probes along each quad's axis,
+        // as aniso::AnisoFootprint::sample takes them, in lanes.
+        let p = picks?;
+        let mut sum = [[0.0f32; WIDE]; 4];
+        for i in 1..=n {
+            let o = i as f32 / (n + 1) as f32 - 0.5;
+            let (mut ps, mut pt) = ([0.0f32; WIDE], [0.0f32; WIDE]);
+            for l in 0..WIDE {
+                let axis = p.axis[first + l / 4];
+                ps[l] = s[l] + o * axis[0];
+                pt[l] = t[l] + o * axis[1];
+            }
+            let texel = at(&ps, &pt);
+            for (acc, c) in sum.iter_mut().zip(&texel) {
+                for (a, v) in acc.iter_mut().zip(c) {
+                    *a += v;
+                }
             }
         }
+        let inv = 1.0 / n as f32;
+        for acc in &mut sum {
+            for a in acc.iter_mut() {
+                *a = (*a * inv).min(1.0);
+            }
+        }
+        Some(sum)
     }
 
     /// The level choice the live ones (bit k of `live`) of `N` quads,
-    /// `picks`' quads `first`.., share, with each quad's weight; `None` if
-    /// they choose differently or the filter kind has no lane path.
+    /// `picks`' quads `first`.., share, with each quad's weight, and their
+    /// common number of anisotropic probes (1: none); `None` if they choose
+    /// differently or the filter kind has no lane path.
     #[inline]
     fn shared_choice<const N: usize, const Q: usize>(
         &self,
         live: u8,
         picks: Option<&LevelPicks<Q>>,
         first: usize,
-    ) -> Option<Shared<'_, N>> {
+    ) -> Option<(Shared<'_, N>, u32)> {
         match self.kind {
-            FilterKind::Quad | FilterKind::SingleLevel => Some(Shared::One(&self.mag)),
-            FilterKind::Footprint => None,
-            FilterKind::Lambda => {
+            FilterKind::Quad | FilterKind::SingleLevel => Some((Shared::One(&self.mag), 1)),
+            FilterKind::Lambda | FilterKind::Footprint => {
                 let p = picks?;
                 let lead = first + live.trailing_zeros() as usize;
-                let (a, b) = (p.first[lead], p.second[lead]);
+                let (a, b, n) = (p.first[lead], p.second[lead], p.probes[lead]);
+                if n == 0 {
+                    return None;
+                }
                 let mut w = [0.0; N];
                 for (k, w) in w.iter_mut().enumerate() {
                     if live & (1 << k) == 0 {
                         continue;
                     }
                     let q = first + k;
-                    if p.first[q] != a || p.second[q] != b {
+                    if p.first[q] != a || p.second[q] != b || p.probes[q] != n {
                         return None;
                     }
                     *w = p.weight[q];
                 }
-                Some(if b == NO_LEVEL {
+                let shared = if b == NO_LEVEL {
                     Shared::One(self.picked(a))
                 } else {
                     Shared::Two(self.picked(a), self.picked(b), w)
-                })
+                };
+                Some((shared, n))
             }
         }
     }
