@@ -158,17 +158,20 @@ pub fn run(scene: &str, frames: usize, size: u32) -> Result<()> {
     let pixels = size as f64 * size as f64;
     println!(
         "{scene}: median {:.3} ms/frame, {:.1} Mpix/s of framebuffer, {:.1} Mpix/s drawn \
-         ({:.0}% covered; {} frames, {} threads)",
+         ({:.0}% covered; {} frames, {} threads, {:?} kernels)",
         median * 1e3,
         pixels / median / 1e6,
         covered / median / 1e6,
         100.0 * covered / pixels,
         times.len(),
-        rayon_threads()
+        rayon_threads(),
+        parvo::cpu::Isa::detect()
     );
     Ok(())
 }
 
+/// The threads the renderer's pool has (RAYON_NUM_THREADS, else one per
+/// core).
 fn rayon_threads() -> usize {
-    std::thread::available_parallelism().map_or(1, |n| n.get())
+    rayon::current_num_threads()
 }
