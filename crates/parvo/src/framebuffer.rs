@@ -6,6 +6,7 @@
 //! coordinates are GL's: (0, 0) is the lower-left pixel.
 
 pub use crate::color::unorm8;
+use crate::pipeline::draw::DrawScratch;
 use crate::Error;
 use rayon::prelude::*;
 
@@ -44,6 +45,8 @@ pub struct Framebuffer {
     height: u32,
     tiles_x: u32,
     tiles: Vec<Tile>,
+    /// The draws' buffers, kept for the next draw.
+    scratch: DrawScratch,
 }
 
 /// What glClear clears, and with what.
@@ -95,6 +98,7 @@ impl Framebuffer {
             height,
             tiles_x,
             tiles,
+            scratch: DrawScratch::default(),
         })
     }
 
@@ -121,6 +125,16 @@ impl Framebuffer {
     /// All tiles, mutable, for the rasterizer.
     pub fn tiles_mut(&mut self) -> &mut [Tile] {
         &mut self.tiles
+    }
+
+    /// The draw buffers, taken out for a draw (and left empty here).
+    pub(crate) fn take_scratch(&mut self) -> DrawScratch {
+        std::mem::take(&mut self.scratch)
+    }
+
+    /// Gives the draw buffers back for the next draw.
+    pub(crate) fn put_scratch(&mut self, scratch: DrawScratch) {
+        self.scratch = scratch;
     }
 
     fn tile_of(&self, x: u32, y: u32) -> &Tile {

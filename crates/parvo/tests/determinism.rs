@@ -181,3 +181,105 @@ fn instruction_set_does_not_change_the_image() {
         assert!(base.1 == other.1, "depth differs under {isa:?}");
     }
 }
+
+/// `n` small translucent triangles blended over each other (their order
+/// shows in every overlap), some crossing the near plane and the window.
+fn blended_scene(rng: &mut Rng, n: usize) -> (DrawState, Vec<VertexInput>) {
+    let mut state = DrawState::new(W as i32, H as i32);
+    state.transforms.projection = to_mat4(&perspective(55.0, W as f64 / H as f64, 0.7, 30.0));
+    state.blend = Some(Blend {
+        src: BlendFactor::SrcAlpha,
+        dst: BlendFactor::OneMinusSrcAlpha,
+    });
+    let mut out = Vec::new();
+    for _ in 0..n {
+        let c = [
+            rng.range(-8.0, 8.0),
+            rng.range(-6.0, 6.0),
+            rng.range(-12.0, -0.2),
+        ];
+        let s = rng.range(0.05, 1.5);
+        for _ in 0..3 {
+            out.push(VertexInput {
+                position: [
+                    (c[0] + rng.range(-s, s)) as f32,
+                    (c[1] + rng.range(-s, s)) as f32,
+                    (c[2] + rng.range(-s, s)) as f32,
+                    1.0,
+                ],
+                color: std::array::from_fn(|_| rng.unit() as f32),
+                ..Default::default()
+            });
+        }
+    }
+    (state, out)
+}
+
+fn with_threads<T: Send>(n: usize, f: impl FnOnce() -> T + Send) -> T {
+    rayon::ThreadPoolBuilder::new()
+        .num_threads(n)
+        .build()
+        .unwrap()
+        .install(f)
+}
+
+// A draw large enough for the geometry to run in many parallel chunks
+// still reaches every pixel in submission order: one draw with 1, 2 and 7
+// threads, and the same triangles as many small draws, are bit-identical.
+#[test]
+fn chunked_geometry_keeps_submission_order() {
+    let (state, vertices) = blended_scene(&mut Rng(7), 20_000);
+    let one_draw = || {
+        let mut fb = Framebuffer::new(W, H).unwrap();
+        pipeline::draw(&mut fb, &state, Primitive::Triangles, &vertices);
+        // A second draw reuses the first one's buffers.
+        pipeline::draw(&mut fb, &state, Primitive::Triangles, &vertices[..3000]);
+        fb.to_rgba8_top_down()
+    };
+    let reference = with_threads(1, || {
+        let mut fb = Framebuffer::new(W, H).unwrap();
+        for small in vertices.chunks(300).chain(vertices[..3000].chunks(300)) {
+            pipeline::draw(&mut fb, &state, Primitive::Triangles, small);
+        }
+        fb.to_rgba8_top_down()
+    });
+    let distinct: std::collections::HashSet<&[u8]> = reference.chunks(4).collect();
+    assert!(distinct.len() > 1000, "busy ({} colours)", distinct.len());
+    for n in [1, 2, 7] {
+        assert!(
+            with_threads(n, one_draw) == reference,
+            "differs with {n} threads"
+        );
+    }
+}
+
+// draw_indexed transforms each vertex once; the picture is the one the
+// expanded vertex list gives, flat shading's provoking vertex included.
+#[test]
+fn indexed_draw_matches_the_expanded_vertices() {
+    let mut rng = Rng(99);
+    let (mut state, vertices) = blended_scene(&mut rng, 3000);
+    let indices: Vec<u32> = (0..12_000)
+        .map(|_| (rng.unit() * vertices.len() as f64) as u32 % vertices.len() as u32)
+        .collect();
+    let expanded: Vec<VertexInput> = indices.iter().map(|&i| vertices[i as usize]).collect();
+    for (mode, flat) in [
+        (Primitive::Triangles, false),
+        (Primitive::TriangleStrip, true),
+        (Primitive::Quads, true),
+    ] {
+        state.shade_model = if flat {
+            pipeline::ShadeModel::Flat
+        } else {
+            pipeline::ShadeModel::Smooth
+        };
+        let mut a = Framebuffer::new(W, H).unwrap();
+        pipeline::draw_indexed(&mut a, &state, mode, &vertices, &indices);
+        let mut b = Framebuffer::new(W, H).unwrap();
+        pipeline::draw(&mut b, &state, mode, &expanded);
+        assert!(
+            a.to_rgba8_top_down() == b.to_rgba8_top_down(),
+            "{mode:?} differs"
+        );
+    }
+}

@@ -1,5 +1,13 @@
 //! One draw: vertex stage → primitive assembly → clipping → setup →
 //! rasterization with the fragment stage.
+//!
+//! The geometry runs in parallel: the vertex stage over chunks of
+//! vertices, assembly, clipping, setup and binning over chunks of
+//! triangles, each chunk into its own [`TriangleBatch`]. The rasterizer
+//! walks the batches in order, so every tile sees its triangles in
+//! submission order and the image is the same for any thread count. The
+//! buffers live in a [`DrawScratch`] the framebuffer keeps, so that a draw
+//! in steady state allocates nothing.
 
 use super::fragment::FragmentStage;
 use super::primitive::Primitive;
@@ -7,26 +15,113 @@ use super::state::{CullFace, DrawState, FrontFace, ShadeModel};
 use super::vertex::{slot, transform, VertexInput};
 use crate::framebuffer::Framebuffer;
 use crate::raster::{
-    clip_triangle, rasterize, setup_triangle, DepthTest, Facing, SetupTriangle, ViewportTransform,
-    WindowVertex,
+    clip_triangle, inside_view_volume, rasterize, ClipVertex, DepthTest, Facing, TriangleBatch,
+    Varyings, ViewportTransform, MAX_VARYINGS,
 };
 use crate::MAX_TEXTURE_UNITS;
+use rayon::prelude::*;
+
+/// The fewest vertices or triangles worth a parallel chunk of their own.
+const MIN_CHUNK: usize = 1024;
+
+/// A vertex after the vertex stage, with its window position when it is
+/// inside the view volume.
+#[derive(Debug, Clone, Copy)]
+struct Transformed {
+    clip: ClipVertex,
+    /// Window (x, y, z, 1/w); meaningful only when `inside`.
+    window: [f32; 4],
+    /// Whether the vertex is inside the view volume (see
+    /// [`inside_view_volume`]): a triangle of three such vertices needs no
+    /// clipping and can use the window positions as they are.
+    inside: bool,
+}
+
+const UNTRANSFORMED: Transformed = Transformed {
+    clip: ClipVertex {
+        position: [0.0; 4],
+        varyings: [0.0; MAX_VARYINGS],
+    },
+    window: [0.0; 4],
+    inside: false,
+};
+
+/// The buffers of a draw, kept from one draw to the next (a framebuffer
+/// owns one): transformed vertices, and one batch of set-up, binned
+/// triangles per chunk of triangles with its clipper polygon.
+#[derive(Default)]
+pub struct DrawScratch {
+    vertices: Vec<Transformed>,
+    chunks: Vec<Chunk>,
+    /// The chunks' batches, in order, as the rasterizer takes them.
+    batches: Vec<TriangleBatch>,
+}
+
+/// The reusable per-chunk buffers besides the batch.
+#[derive(Default)]
+struct Chunk {
+    /// The clipped polygon.
+    polygon: Vec<ClipVertex>,
+    /// Its window positions.
+    window: Vec<[f32; 4]>,
+}
+
+impl Clone for DrawScratch {
+    /// A fresh, empty scratch: the buffers hold nothing worth copying.
+    fn clone(&self) -> DrawScratch {
+        DrawScratch::default()
+    }
+}
+
+impl std::fmt::Debug for DrawScratch {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.debug_struct("DrawScratch")
+            .field("vertices", &self.vertices.capacity())
+            .field("batches", &self.batches.len())
+            .finish_non_exhaustive()
+    }
+}
 
 /// Draws `vertices` as primitives of `mode` into `fb` with `state`.
 ///
 /// Incomplete primitives (trailing vertices) are ignored as GL ignores them;
 /// vertices with non-finite coordinates drop their triangles.
 pub fn draw(fb: &mut Framebuffer, state: &DrawState, mode: Primitive, vertices: &[VertexInput]) {
+    draw_impl(fb, state, mode, vertices, None)
+}
+
+/// Draws the vertices `indices` names, in that order, as primitives of
+/// `mode` (glDrawElements): each vertex of `vertices` runs through the
+/// vertex stage once, however many indices name it. A triangle with an
+/// index past the end of `vertices` is dropped.
+pub fn draw_indexed(
+    fb: &mut Framebuffer,
+    state: &DrawState,
+    mode: Primitive,
+    vertices: &[VertexInput],
+    indices: &[u32],
+) {
+    draw_impl(fb, state, mode, vertices, Some(indices))
+}
+
+/// The chunk length that splits `n` items into a few chunks per thread,
+/// no shorter than [`MIN_CHUNK`]. The image does not depend on it.
+fn chunk_len(n: usize) -> usize {
+    n.div_ceil(4 * rayon::current_num_threads()).max(MIN_CHUNK)
+}
+
+fn draw_impl(
+    fb: &mut Framebuffer,
+    state: &DrawState,
+    mode: Primitive,
+    vertices: &[VertexInput],
+    indices: Option<&[u32]>,
+) {
     let enabled: [bool; MAX_TEXTURE_UNITS] = std::array::from_fn(|u| state.units[u].is_some());
     let nvary = match enabled.iter().rposition(|&e| e) {
         Some(u) => slot::texcoord(u) + 4,
         None => slot::COLOR + 4,
     };
-    let clip: Vec<_> = vertices
-        .iter()
-        .map(|v| transform(v, &state.transforms, &enabled))
-        .collect();
-
     let vp = &state.viewport;
     let viewport = ViewportTransform {
         x: vp.x as f32,
@@ -48,44 +143,73 @@ pub fn draw(fb: &mut Framebuffer, state: &DrawState, mode: Primitive, vertices: 
             return;
         }
     }
+    let ntri = mode.triangle_count(indices.map_or(vertices.len(), <[u32]>::len));
+    if ntri == 0 {
+        return;
+    }
 
-    let mut tris: Vec<SetupTriangle> = Vec::new();
-    let mut polygon = Vec::new();
-    for prim in mode.assemble(vertices.len()) {
-        let mut tri = prim.v.map(|i| clip[i]);
-        if state.shade_model == ShadeModel::Flat {
-            let c = clip[prim.provoking].varyings;
-            for v in &mut tri {
-                v.varyings[slot::COLOR..slot::COLOR + 4]
-                    .copy_from_slice(&c[slot::COLOR..slot::COLOR + 4]);
+    let mut scratch = fb.take_scratch();
+
+    // The vertex stage, in parallel chunks.
+    let out = &mut scratch.vertices;
+    out.resize(vertices.len(), UNTRANSFORMED);
+    let vertex_stage = |(out, inp): (&mut [Transformed], &[VertexInput])| {
+        for (o, v) in out.iter_mut().zip(inp) {
+            let clip = transform(v, &state.transforms, &enabled);
+            let inside = inside_view_volume(&clip.position);
+            o.clip = clip;
+            o.inside = inside;
+            if inside {
+                o.window = viewport.position(&clip.position);
             }
         }
-        clip_triangle(&tri, nvary, &mut polygon);
-        if polygon.len() < 3 {
-            continue;
+    };
+    let vchunk = chunk_len(vertices.len());
+    if vertices.len() <= vchunk {
+        vertex_stage((out, vertices));
+    } else {
+        out.par_chunks_mut(vchunk)
+            .zip(vertices.par_chunks(vchunk))
+            .for_each(vertex_stage);
+    }
+
+    // Assembly, clipping, setup and binning, in parallel chunks of
+    // triangles, each into its own batch.
+    let tchunk = chunk_len(ntri);
+    let nchunks = ntri.div_ceil(tchunk);
+    if scratch.batches.len() < nchunks {
+        scratch.batches.resize_with(nchunks, TriangleBatch::default);
+        scratch.chunks.resize_with(nchunks, Chunk::default);
+    }
+    let tiles_x = fb.tiles_x();
+    let tiles_y = fb.tiles().len() as u32 / tiles_x;
+    let geometry = Geometry {
+        state,
+        mode,
+        vertices: &scratch.vertices,
+        indices,
+        nvary,
+        viewport,
+        bounds,
+    };
+    let job = |(c, (batch, chunk)): (usize, (&mut TriangleBatch, &mut Chunk))| {
+        batch.clear();
+        let end = ((c + 1) * tchunk).min(ntri);
+        for i in c * tchunk..end {
+            geometry.triangle(i, batch, chunk);
         }
-        let window: Vec<_> = polygon.iter().map(|v| viewport.apply(v)).collect();
-        // GL 1.5 §2.14.1: facing is a property of the whole (clipped)
-        // polygon, from its signed area in window coordinates; the fan's
-        // thin slivers must not decide it on their own.
-        let Some(facing) = polygon_facing(&window) else {
-            continue;
-        };
-        if culled(state, facing) {
-            continue;
-        }
-        for k in 1..window.len() - 1 {
-            let Some(mut t) = setup_triangle(
-                [&window[0], &window[k], &window[k + 1]],
-                nvary,
-                state.perspective_correct,
-                bounds,
-            ) else {
-                continue;
-            };
-            t.facing = facing;
-            tris.push(t);
-        }
+        batch.bin(tiles_x, tiles_y);
+    };
+    let batches = &mut scratch.batches[..nchunks];
+    let chunks = &mut scratch.chunks[..nchunks];
+    if nchunks == 1 {
+        batches.iter_mut().zip(chunks).enumerate().for_each(job);
+    } else {
+        batches
+            .par_iter_mut()
+            .zip(chunks.par_iter_mut())
+            .enumerate()
+            .for_each(job);
     }
 
     let depth = state.depth_test.map(|func| DepthTest {
@@ -100,17 +224,143 @@ pub fn draw(fb: &mut Framebuffer, state: &DrawState, mode: Primitive, vertices: 
         (depth, None)
     };
     let stage = FragmentStage::new(state, late);
-    rasterize(fb, &tris, bounds, early, &stage, state.isa);
+    rasterize(fb, batches, bounds, early, &stage, state.isa);
+    fb.put_scratch(scratch);
 }
 
-/// The winding of a window-space polygon from its signed area (GL 1.5
-/// equation 2.6), or `None` for zero area.
-fn polygon_facing(window: &[WindowVertex]) -> Option<Facing> {
+/// What assembling, clipping and setting up a triangle reads.
+struct Geometry<'a> {
+    state: &'a DrawState,
+    mode: Primitive,
+    vertices: &'a [Transformed],
+    indices: Option<&'a [u32]>,
+    nvary: usize,
+    viewport: ViewportTransform,
+    bounds: [i32; 4],
+}
+
+impl Geometry<'_> {
+    /// The transformed vertex at position `k` of the draw's sequence.
+    #[inline]
+    fn vertex(&self, k: usize) -> Option<&Transformed> {
+        match self.indices {
+            None => self.vertices.get(k),
+            Some(ix) => self.vertices.get(ix[k] as usize),
+        }
+    }
+
+    /// Assembles triangle `i` of the draw, clips it, and sets up what is
+    /// left into `batch`.
+    #[inline]
+    fn triangle(&self, i: usize, batch: &mut TriangleBatch, chunk: &mut Chunk) {
+        let prim = self.mode.triangle(i);
+        let (Some(a), Some(b), Some(c)) = (
+            self.vertex(prim.v[0]),
+            self.vertex(prim.v[1]),
+            self.vertex(prim.v[2]),
+        ) else {
+            return;
+        };
+        let tv = [a, b, c];
+        let flat = match self.state.shade_model {
+            ShadeModel::Flat => match self.vertex(prim.provoking) {
+                Some(p) => Some(p.clip.varyings),
+                None => return,
+            },
+            ShadeModel::Smooth => None,
+        };
+        let flatten = |v: &mut Varyings, c: &Varyings| {
+            v[slot::COLOR..slot::COLOR + 4].copy_from_slice(&c[slot::COLOR..slot::COLOR + 4]);
+        };
+        let perspective = self.state.perspective_correct;
+        if tv.iter().all(|v| v.inside) {
+            // Inside the view volume: clipping would return the triangle
+            // as it is.
+            let window = tv.map(|v| v.window);
+            let Some(facing) = self.facing(&window) else {
+                return;
+            };
+            match &flat {
+                None => {
+                    batch.push_parts(
+                        window,
+                        tv.map(|v| &v.clip.varyings),
+                        self.nvary,
+                        perspective,
+                        self.bounds,
+                        Some(facing),
+                    );
+                }
+                Some(c) => {
+                    let mut vary = tv.map(|v| v.clip.varyings);
+                    for v in &mut vary {
+                        flatten(v, c);
+                    }
+                    let [v0, v1, v2] = &vary;
+                    batch.push_parts(
+                        window,
+                        [v0, v1, v2],
+                        self.nvary,
+                        perspective,
+                        self.bounds,
+                        Some(facing),
+                    );
+                }
+            }
+            return;
+        }
+        let mut tri = tv.map(|v| v.clip);
+        if let Some(c) = &flat {
+            for v in &mut tri {
+                flatten(&mut v.varyings, c);
+            }
+        }
+        let polygon = &mut chunk.polygon;
+        clip_triangle(&tri, self.nvary, polygon);
+        if polygon.len() < 3 {
+            return;
+        }
+        let window = &mut chunk.window;
+        window.clear();
+        window.extend(polygon.iter().map(|v| self.viewport.position(&v.position)));
+        let Some(facing) = self.facing(window) else {
+            return;
+        };
+        for k in 1..window.len() - 1 {
+            batch.push_parts(
+                [window[0], window[k], window[k + 1]],
+                [
+                    &polygon[0].varyings,
+                    &polygon[k].varyings,
+                    &polygon[k + 1].varyings,
+                ],
+                self.nvary,
+                perspective,
+                self.bounds,
+                Some(facing),
+            );
+        }
+    }
+
+    /// GL 1.5 §2.14.1: facing is a property of the whole (clipped)
+    /// polygon, from its signed area in window coordinates; the fan's thin
+    /// slivers must not decide it on their own. `None` for a polygon of
+    /// zero area or one face culling removes.
+    #[inline]
+    fn facing(&self, window: &[[f32; 4]]) -> Option<Facing> {
+        let facing = polygon_facing(window)?;
+        (!culled(self.state, facing)).then_some(facing)
+    }
+}
+
+/// The winding of a window-space polygon (positions x, y, z, 1/w) from its
+/// signed area (GL 1.5 equation 2.6), or `None` for zero area.
+fn polygon_facing(window: &[[f32; 4]]) -> Option<Facing> {
     let n = window.len();
     let mut area = 0.0f64;
     for i in 0..n {
         let (a, b) = (&window[i], &window[(i + 1) % n]);
-        area += a.x as f64 * b.y as f64 - b.x as f64 * a.y as f64;
+        area += a[0] as f64 * b[1] as f64 - b[0] as f64 * a[1] as f64;
     }
     if area > 0.0 {
         Some(Facing::Ccw)

@@ -13,7 +13,7 @@ pub mod primitive;
 pub mod state;
 pub mod vertex;
 
-pub use draw::draw;
+pub use draw::{draw, draw_indexed};
 pub use primitive::Primitive;
 pub use state::*;
 pub use vertex::VertexInput;

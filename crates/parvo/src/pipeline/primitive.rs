@@ -34,83 +34,146 @@ impl Primitive {
     /// Trailing vertices that make no whole primitive are ignored, as GL
     /// ignores them.
     pub fn assemble(self, n: usize) -> Vec<Assembled> {
-        let mut out = Vec::new();
+        (0..self.triangle_count(n))
+            .map(|i| self.triangle(i))
+            .collect()
+    }
+
+    /// How many triangles `n` vertices make in this mode.
+    pub fn triangle_count(self, n: usize) -> usize {
+        match self {
+            Primitive::Triangles => n / 3,
+            Primitive::TriangleStrip | Primitive::TriangleFan | Primitive::Polygon => {
+                n.saturating_sub(2)
+            }
+            Primitive::Quads => n / 4 * 2,
+            Primitive::QuadStrip => n.saturating_sub(2) / 2 * 2,
+        }
+    }
+
+    /// Triangle `i` (below [`Primitive::triangle_count`]) of this mode's
+    /// sequence: vertex indices in winding order and the provoking vertex.
+    #[inline]
+    pub fn triangle(self, i: usize) -> Assembled {
         match self {
             Primitive::Triangles => {
-                for i in (0..n / 3 * 3).step_by(3) {
-                    out.push(Assembled {
-                        v: [i, i + 1, i + 2],
-                        provoking: i + 2,
-                    });
+                let b = 3 * i;
+                Assembled {
+                    v: [b, b + 1, b + 2],
+                    provoking: b + 2,
                 }
             }
-            Primitive::TriangleStrip => {
-                for i in 0..n.saturating_sub(2) {
-                    // Every other triangle is reversed to keep the strip's winding.
-                    let v = if i % 2 == 0 {
-                        [i, i + 1, i + 2]
-                    } else {
-                        [i + 1, i, i + 2]
-                    };
-                    out.push(Assembled {
-                        v,
-                        provoking: i + 2,
-                    });
-                }
-            }
-            Primitive::TriangleFan => {
-                for i in 1..n.saturating_sub(1) {
-                    out.push(Assembled {
-                        v: [0, i, i + 1],
-                        provoking: i + 1,
-                    });
-                }
-            }
+            Primitive::TriangleStrip => Assembled {
+                // Every other triangle is reversed to keep the strip's winding.
+                v: if i % 2 == 0 {
+                    [i, i + 1, i + 2]
+                } else {
+                    [i + 1, i, i + 2]
+                },
+                provoking: i + 2,
+            },
+            Primitive::TriangleFan => Assembled {
+                v: [0, i + 1, i + 2],
+                provoking: i + 2,
+            },
             Primitive::Quads => {
-                for i in (0..n / 4 * 4).step_by(4) {
-                    out.push(Assembled {
-                        v: [i, i + 1, i + 2],
-                        provoking: i + 3,
-                    });
-                    out.push(Assembled {
-                        v: [i, i + 2, i + 3],
-                        provoking: i + 3,
-                    });
+                let b = 4 * (i / 2);
+                Assembled {
+                    v: if i % 2 == 0 {
+                        [b, b + 1, b + 2]
+                    } else {
+                        [b, b + 2, b + 3]
+                    },
+                    provoking: b + 3,
                 }
             }
             Primitive::QuadStrip => {
-                let quads = n.saturating_sub(2) / 2;
-                for k in 0..quads {
-                    let i = 2 * k;
-                    // Quad (i, i+1, i+3, i+2) in winding order.
-                    out.push(Assembled {
-                        v: [i, i + 1, i + 3],
-                        provoking: i + 3,
-                    });
-                    out.push(Assembled {
-                        v: [i, i + 3, i + 2],
-                        provoking: i + 3,
-                    });
+                // Quad (b, b+1, b+3, b+2) in winding order.
+                let b = 2 * (i / 2);
+                Assembled {
+                    v: if i % 2 == 0 {
+                        [b, b + 1, b + 3]
+                    } else {
+                        [b, b + 3, b + 2]
+                    },
+                    provoking: b + 3,
                 }
             }
-            Primitive::Polygon => {
-                if n >= 3 {
-                    for i in 1..n - 1 {
-                        out.push(Assembled {
-                            v: [0, i, i + 1],
-                            provoking: 0,
-                        });
-                    }
-                }
-            }
+            Primitive::Polygon => Assembled {
+                v: [0, i + 1, i + 2],
+                provoking: 0,
+            },
         }
-        out
     }
 }
 
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    /// The sequences of GL 1.5 §2.6.1, written out as loops.
+    fn reference(mode: Primitive, n: usize) -> Vec<Assembled> {
+        let mut out = Vec::new();
+        let mut push = |v: [usize; 3], provoking| out.push(Assembled { v, provoking });
+        match mode {
+            Primitive::Triangles => {
+                for i in (0..n / 3 * 3).step_by(3) {
+                    push([i, i + 1, i + 2], i + 2);
+                }
+            }
+            Primitive::TriangleStrip => {
+                for i in 0..n.saturating_sub(2) {
+                    let v = if i % 2 == 0 {
+                        [i, i + 1, i + 2]
+                    } else {
+                        [i + 1, i, i + 2]
+                    };
+                    push(v, i + 2);
+                }
+            }
+            Primitive::TriangleFan => {
+                for i in 1..n.saturating_sub(1) {
+                    push([0, i, i + 1], i + 1);
+                }
+            }
+            Primitive::Quads => {
+                for i in (0..n / 4 * 4).step_by(4) {
+                    push([i, i + 1, i + 2], i + 3);
+                    push([i, i + 2, i + 3], i + 3);
+                }
+            }
+            Primitive::QuadStrip => {
+                for k in 0..n.saturating_sub(2) / 2 {
+                    let i = 2 * k;
+                    push([i, i + 1, i + 3], i + 3);
+                    push([i, i + 3, i + 2], i + 3);
+                }
+            }
+            Primitive::Polygon => {
+                for i in 1..n.saturating_sub(1) {
+                    push([0, i, i + 1], 0);
+                }
+            }
+        }
+        out
+    }
+
+    #[test]
+    fn random_access_matches_the_sequences() {
+        use Primitive::*;
+        for mode in [
+            Triangles,
+            TriangleStrip,
+            TriangleFan,
+            Quads,
+            QuadStrip,
+            Polygon,
+        ] {
+            for n in 0..24 {
+                assert_eq!(mode.assemble(n), reference(mode, n), "{mode:?} n={n}");
+            }
+        }
+    }
 
     #[test]
     fn counts_follow_gl_2_6_1() {

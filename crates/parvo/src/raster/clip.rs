@@ -80,6 +80,14 @@ fn finite(v: &ClipVertex) -> bool {
     v.position.iter().all(|c| c.is_finite())
 }
 
+/// Whether clip position `p` is finite, strictly in front of the eye
+/// (w > 0) and inside all six planes: a triangle of three such vertices
+/// passes [`clip_triangle`] unchanged.
+#[inline]
+pub fn inside_view_volume(p: &[f32; 4]) -> bool {
+    p.iter().all(|c| c.is_finite()) && outcode(p) == 0 && p[3] > 0.0
+}
+
 /// Clips triangle `tri` to the view volume and returns the resulting convex
 /// polygon (0 or 3..=9 vertices, in the triangle's winding) in `out`.
 /// `nvary` is how many varyings are live. A triangle with a non-finite
@@ -101,35 +109,92 @@ pub fn clip_triangle(tri: &[ClipVertex; 3], nvary: usize, out: &mut Vec<ClipVert
         }
         return;
     }
-    let mut poly: Vec<ClipVertex> = tri.to_vec();
-    let mut next: Vec<ClipVertex> = Vec::with_capacity(MAX_CLIPPED + 1);
+    // Sutherland–Hodgman in two fixed buffers: against a convex polygon
+    // each plane adds at most one vertex, so MAX_CLIPPED would do; rounding
+    // may bend a polygon a little, and should it ever outgrow the buffers,
+    // the same steps run again in growable ones.
+    const ZERO: ClipVertex = ClipVertex {
+        position: [0.0; 4],
+        varyings: [0.0; MAX_VARYINGS],
+    };
+    let mut bufs = [[ZERO; CLIP_BUFFER], [ZERO; CLIP_BUFFER]];
+    let [poly, next] = &mut bufs;
+    let (mut poly, mut next) = (&mut poly[..], &mut next[..]);
+    poly[..3].copy_from_slice(tri);
+    let mut len = 3;
     let any = codes[0] | codes[1] | codes[2];
     for p in 0..6 {
         if any & (1 << p) == 0 {
             continue;
         }
-        next.clear();
-        for i in 0..poly.len() {
-            let a = &poly[i];
-            let b = &poly[(i + 1) % poly.len()];
-            let da = distance(p, &a.position);
-            let db = distance(p, &b.position);
-            if da >= 0.0 {
-                next.push(*a);
-                if db < 0.0 {
-                    next.push(intersect(p, a, b, nvary));
-                }
-            } else if db >= 0.0 {
-                next.push(intersect(p, b, a, nvary));
-            }
+        if 2 * len > CLIP_BUFFER {
+            return clip_growable(tri, any, nvary, out);
         }
+        len = clip_plane(p, &poly[..len], nvary, |i, v| next[i] = v);
+        std::mem::swap(&mut poly, &mut next);
+        if len < 3 {
+            return;
+        }
+    }
+    let poly = &poly[..len];
+    // A point on every plane at once has w = 0 (x = y = z = w = 0): refuse it.
+    if poly.iter().all(|v| v.position[3] > 0.0) {
+        out.extend_from_slice(poly);
+    }
+}
+
+/// Room in the clipper's fixed buffers.
+const CLIP_BUFFER: usize = 16;
+
+/// One Sutherland–Hodgman step: `poly` clipped to plane `p`, the vertices
+/// handed in order to `put` (index, vertex); returns how many. At most
+/// twice `poly.len()`.
+#[inline]
+fn clip_plane(
+    p: usize,
+    poly: &[ClipVertex],
+    nvary: usize,
+    mut put: impl FnMut(usize, ClipVertex),
+) -> usize {
+    let mut n = 0;
+    for i in 0..poly.len() {
+        let a = &poly[i];
+        let b = &poly[(i + 1) % poly.len()];
+        let da = distance(p, &a.position);
+        let db = distance(p, &b.position);
+        if da >= 0.0 {
+            put(n, *a);
+            n += 1;
+            if db < 0.0 {
+                put(n, intersect(p, a, b, nvary));
+                n += 1;
+            }
+        } else if db >= 0.0 {
+            put(n, intersect(p, b, a, nvary));
+            n += 1;
+        }
+    }
+    n
+}
+
+/// [`clip_triangle`]'s steps in growable buffers, for a polygon that
+/// outgrows the fixed ones.
+#[cold]
+fn clip_growable(tri: &[ClipVertex; 3], any: u8, nvary: usize, out: &mut Vec<ClipVertex>) {
+    let mut poly: Vec<ClipVertex> = tri.to_vec();
+    let mut next: Vec<ClipVertex> = Vec::new();
+    for p in 0..6 {
+        if any & (1 << p) == 0 {
+            continue;
+        }
+        next.clear();
+        clip_plane(p, &poly, nvary, |_, v| next.push(v));
         std::mem::swap(&mut poly, &mut next);
         if poly.len() < 3 {
             return;
         }
     }
-    // A point on every plane at once has w = 0 (x = y = z = w = 0): refuse it.
-    if poly.iter().all(inside_w) {
+    if poly.iter().all(|v| v.position[3] > 0.0) {
         out.extend_from_slice(&poly);
     }
 }

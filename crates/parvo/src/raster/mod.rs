@@ -8,9 +8,12 @@ pub mod depth;
 pub mod setup;
 pub mod traverse;
 
-pub use clip::{clip_triangle, ClipVertex};
+pub use clip::{clip_triangle, inside_view_volume, ClipVertex};
 pub use depth::{CompareFunc, DepthTest};
-pub use setup::{setup_triangle, Facing, SetupTriangle, ViewportTransform, WindowVertex};
+pub use setup::{
+    setup_triangle, Edge, Facing, Plane, SetupTriangle, TriangleBatch, TriangleHeader,
+    ViewportTransform, WindowVertex,
+};
 pub use traverse::{
     live_quads, pixel_x, pixel_y, rasterize, Block, BlockShader, QuadIter, BLOCK, BLOCK_PIXELS,
     BLOCK_QUADS, PIXEL_OFFSET,

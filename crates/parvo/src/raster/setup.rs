@@ -4,6 +4,7 @@
 
 use super::clip::ClipVertex;
 use super::{Varyings, MAX_VARYINGS, SUBPIXEL_BITS};
+use crate::framebuffer::TILE;
 
 /// The viewport transform of GL 1.5 §2.11.1.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -41,16 +42,28 @@ impl ViewportTransform {
     /// Divides by w and maps to window coordinates. `v` must have w > 0,
     /// which clipping guarantees.
     pub fn apply(&self, v: &ClipVertex) -> WindowVertex {
-        let [x, y, z, w] = v.position;
-        let inv_w = 1.0 / w;
-        let (xd, yd, zd) = (x * inv_w, y * inv_w, z * inv_w);
+        let [x, y, z, inv_w] = self.position(&v.position);
         WindowVertex {
-            x: self.x + (xd + 1.0) * 0.5 * self.width,
-            y: self.y + (yd + 1.0) * 0.5 * self.height,
-            z: (self.near + (zd + 1.0) * 0.5 * (self.far - self.near)).clamp(0.0, 1.0),
+            x,
+            y,
+            z,
             inv_w,
             varyings: v.varyings,
         }
+    }
+
+    /// The window position (x, y, z, 1/w) of clip position `p` (w > 0).
+    #[inline]
+    pub fn position(&self, p: &[f32; 4]) -> [f32; 4] {
+        let [x, y, z, w] = *p;
+        let inv_w = 1.0 / w;
+        let (xd, yd, zd) = (x * inv_w, y * inv_w, z * inv_w);
+        [
+            self.x + (xd + 1.0) * 0.5 * self.width,
+            self.y + (yd + 1.0) * 0.5 * self.height,
+            (self.near + (zd + 1.0) * 0.5 * (self.far - self.near)).clamp(0.0, 1.0),
+            inv_w,
+        ]
     }
 }
 
@@ -104,9 +117,11 @@ impl Plane {
     }
 }
 
-/// A triangle ready to rasterize.
-#[derive(Debug, Clone)]
-pub struct SetupTriangle {
+/// A set-up triangle as a [`TriangleBatch`] stores it: coverage, bounding
+/// box and plane reference point; its planes live in the batch's plane
+/// arena, only as many as it has live varyings.
+#[derive(Debug, Clone, Copy)]
+pub struct TriangleHeader {
     /// The three edge functions.
     pub edges: [Edge; 3],
     /// Inclusive pixel bounding box (x_min, y_min, x_max, y_max), already
@@ -114,16 +129,200 @@ pub struct SetupTriangle {
     pub bbox: [i32; 4],
     /// Reference point of the planes, window coordinates.
     pub origin: [f64; 2],
-    /// Window depth.
-    pub z: Plane,
-    /// 1/w (perspective) or the constant 1 (affine).
-    pub inv_w: Plane,
-    /// Varyings divided by w (perspective) or as they are (affine).
-    pub varyings: [Plane; MAX_VARYINGS],
+    /// Index in the batch's plane arena of the triangle's first plane:
+    /// depth, then 1/w, then its live varyings.
+    pub planes: u32,
     /// How many varyings are live.
-    pub nvary: usize,
+    pub live: u8,
     /// Winding in window coordinates.
     pub facing: Facing,
+}
+
+/// A triangle ready to rasterize, as the rasterizer reads it from its
+/// [`TriangleBatch`]: the [`TriangleHeader`] (through `Deref`) and the
+/// triangle's planes.
+#[derive(Debug, Clone, Copy)]
+pub struct SetupTriangle<'a> {
+    /// Edges, bounding box, origin and facing.
+    pub header: &'a TriangleHeader,
+    /// Window depth.
+    pub z: &'a Plane,
+    /// 1/w (perspective) or the constant 1 (affine).
+    pub inv_w: &'a Plane,
+    /// Varyings divided by w (perspective) or as they are (affine), the
+    /// live ones only.
+    pub varyings: &'a [Plane],
+    /// How many varyings are live (`varyings.len()`).
+    pub nvary: usize,
+}
+
+impl std::ops::Deref for SetupTriangle<'_> {
+    type Target = TriangleHeader;
+    #[inline]
+    fn deref(&self) -> &TriangleHeader {
+        self.header
+    }
+}
+
+/// Set-up triangles in submission order with their planes in one arena,
+/// and their bins: for each framebuffer tile, the triangles whose bounding
+/// box touches it, in submission order. Kept and reused across draws, so
+/// that a draw in steady state allocates nothing.
+#[derive(Debug, Clone, Default)]
+pub struct TriangleBatch {
+    tris: Vec<TriangleHeader>,
+    planes: Vec<Plane>,
+    /// `bin_items[bin_start[t]..bin_start[t + 1]]` are tile t's triangles.
+    bin_start: Vec<u32>,
+    bin_items: Vec<u32>,
+    /// (tiles across, tiles up, triangles) the bins were made for.
+    binned: Option<(u32, u32, usize)>,
+}
+
+impl TriangleBatch {
+    /// An empty batch.
+    pub fn new() -> TriangleBatch {
+        TriangleBatch::default()
+    }
+
+    /// Empties the batch, keeping its memory.
+    pub fn clear(&mut self) {
+        self.tris.clear();
+        self.planes.clear();
+        self.binned = None;
+    }
+
+    /// How many triangles the batch holds.
+    pub fn len(&self) -> usize {
+        self.tris.len()
+    }
+
+    /// Whether the batch holds no triangle.
+    pub fn is_empty(&self) -> bool {
+        self.tris.is_empty()
+    }
+
+    /// Triangle `n`, in submission order.
+    #[inline]
+    pub fn triangle(&self, n: usize) -> SetupTriangle<'_> {
+        let header = &self.tris[n];
+        let first = header.planes as usize;
+        let nvary = header.live as usize;
+        let planes = &self.planes[first..first + 2 + nvary];
+        SetupTriangle {
+            header,
+            z: &planes[0],
+            inv_w: &planes[1],
+            varyings: &planes[2..],
+            nvary,
+        }
+    }
+
+    /// Sets up the triangle (v0, v1, v2) at the end of the batch (see
+    /// [`setup_triangle`]); returns whether it was kept.
+    pub fn push(
+        &mut self,
+        v: [&WindowVertex; 3],
+        nvary: usize,
+        perspective: bool,
+        bounds: [i32; 4],
+    ) -> bool {
+        self.push_parts(
+            v.map(|p| [p.x, p.y, p.z, p.inv_w]),
+            v.map(|p| &p.varyings),
+            nvary,
+            perspective,
+            bounds,
+            None,
+        )
+    }
+
+    /// [`TriangleBatch::push`] with the window positions (x, y, z, 1/w) and
+    /// the varyings apart, and the facing given (the whole polygon's)
+    /// rather than taken from the snapped triangle.
+    pub(crate) fn push_parts(
+        &mut self,
+        pos: [[f32; 4]; 3],
+        varyings: [&Varyings; 3],
+        nvary: usize,
+        perspective: bool,
+        bounds: [i32; 4],
+        facing: Option<Facing>,
+    ) -> bool {
+        let nvary = nvary.min(MAX_VARYINGS);
+        let first = self.planes.len();
+        let Some(mut header) =
+            setup_parts(pos, varyings, nvary, perspective, bounds, &mut self.planes)
+        else {
+            return false;
+        };
+        header.planes = u32::try_from(first).expect("batch plane arena under 2^32");
+        if let Some(f) = facing {
+            header.facing = f;
+        }
+        self.tris.push(header);
+        self.binned = None;
+        true
+    }
+
+    /// Bins the triangles into the `tiles_x` x `tiles_y` tiles of a
+    /// framebuffer (tile t at column t % tiles_x, row t / tiles_x), unless
+    /// they already are. Every bounding box must lie in the framebuffer.
+    pub fn bin(&mut self, tiles_x: u32, tiles_y: u32) {
+        let key = (tiles_x, tiles_y, self.tris.len());
+        if self.binned == Some(key) {
+            return;
+        }
+        let ntiles = (tiles_x * tiles_y) as usize;
+        let start = &mut self.bin_start;
+        start.clear();
+        start.resize(ntiles + 1, 0);
+        let tiles_of = |t: &TriangleHeader| {
+            let [x0, y0, x1, y1] = t.bbox;
+            let (tx0, tx1) = (x0 as u32 / TILE, x1 as u32 / TILE);
+            let (ty0, ty1) = (y0 as u32 / TILE, y1 as u32 / TILE);
+            (ty0..=ty1).flat_map(move |ty| (tx0..=tx1).map(move |tx| (ty * tiles_x + tx) as usize))
+        };
+        for t in &self.tris {
+            for tile in tiles_of(t) {
+                start[tile + 1] += 1;
+            }
+        }
+        for i in 1..=ntiles {
+            start[i] += start[i - 1];
+        }
+        self.bin_items.clear();
+        self.bin_items.resize(start[ntiles] as usize, 0);
+        // Fill, using each bin's start as its cursor; afterwards start[t]
+        // is bin t's end, which is bin t + 1's start: shift back by one.
+        for (n, t) in self.tris.iter().enumerate() {
+            for tile in tiles_of(t) {
+                self.bin_items[start[tile] as usize] = n as u32;
+                start[tile] += 1;
+            }
+        }
+        for i in (1..=ntiles).rev() {
+            start[i] = start[i - 1];
+        }
+        start[0] = 0;
+        self.binned = Some(key);
+    }
+
+    /// Whether the bins are current for a `tiles_x` x `tiles_y` grid.
+    pub fn is_binned(&self, tiles_x: u32, tiles_y: u32) -> bool {
+        self.binned == Some((tiles_x, tiles_y, self.tris.len()))
+    }
+
+    /// The triangles binned into tile `t`, in submission order (empty
+    /// before [`TriangleBatch::bin`]).
+    #[inline]
+    pub fn bin_of(&self, t: usize) -> &[u32] {
+        if self.binned.is_none() {
+            return &[];
+        }
+        let (a, b) = (self.bin_start[t] as usize, self.bin_start[t + 1] as usize);
+        &self.bin_items[a..b]
+    }
 }
 
 /// Snaps a window coordinate to fixed point, clamped to ±2^21 pixels (far
@@ -136,18 +335,35 @@ fn snap(v: f32) -> i64 {
     (v.clamp(-LIMIT, LIMIT) * (1 << SUBPIXEL_BITS) as f32).round() as i64
 }
 
-/// Sets up the triangle (v0, v1, v2). Returns `None` for a triangle of zero
-/// area, or one whose bounding box misses `bounds` (x0, y0, x1, y1 with the
-/// upper bounds exclusive). `perspective` selects perspective-correct
-/// interpolation; `false` gives affine (screen-linear) varyings.
+/// Sets up the triangle (v0, v1, v2) into `out`. Returns `false` (and
+/// leaves `out` as it was) for a triangle of zero area, or one whose
+/// bounding box misses `bounds` (x0, y0, x1, y1 with the upper bounds
+/// exclusive). `perspective` selects perspective-correct interpolation;
+/// `false` gives affine (screen-linear) varyings.
 pub fn setup_triangle(
     v: [&WindowVertex; 3],
     nvary: usize,
     perspective: bool,
     bounds: [i32; 4],
-) -> Option<SetupTriangle> {
-    let fx = v.map(|p| snap(p.x));
-    let fy = v.map(|p| snap(p.y));
+    out: &mut TriangleBatch,
+) -> bool {
+    out.push(v, nvary, perspective, bounds)
+}
+
+/// The setup of one triangle from its window positions (x, y, z, 1/w) and
+/// varyings: the header (its `planes` index left 0), its planes (depth,
+/// 1/w, then `nvary` varyings) appended to `planes`.
+#[inline]
+fn setup_parts(
+    win: [[f32; 4]; 3],
+    varyings: [&Varyings; 3],
+    nvary: usize,
+    perspective: bool,
+    bounds: [i32; 4],
+    planes: &mut Vec<Plane>,
+) -> Option<TriangleHeader> {
+    let fx = win.map(|p| snap(p[0]));
+    let fy = win.map(|p| snap(p[1]));
     let area = (fx[1] - fx[0]) * (fy[2] - fy[0]) - (fx[2] - fx[0]) * (fy[1] - fy[0]);
     if area == 0 {
         return None;
@@ -192,7 +408,7 @@ pub fn setup_triangle(
     // of a texel. Coverage alone uses the snapped positions. Should
     // snapping have made a degenerate or flipped triangle of a sliver, the
     // snapped positions serve (the sliver covers next to nothing).
-    let unsnapped = v.map(|p| [p.x as f64, p.y as f64]);
+    let unsnapped = win.map(|p| [p[0] as f64, p[1] as f64]);
     let to_f = |m: i64| m as f64 / one as f64;
     let snapped: [[f64; 2]; 3] = std::array::from_fn(|i| [to_f(fx[i]), to_f(fy[i])]);
     let cross = |p: &[[f64; 2]; 3]| {
@@ -216,26 +432,21 @@ pub fn setup_triangle(
         }
     };
     let w = if perspective {
-        v.map(|p| p.inv_w as f64)
+        win.map(|p| p[3] as f64)
     } else {
         [1.0; 3]
     };
-    let mut varyings = [Plane::default(); MAX_VARYINGS];
-    for (k, pl) in varyings
-        .iter_mut()
-        .enumerate()
-        .take(nvary.min(MAX_VARYINGS))
-    {
-        *pl = plane([0, 1, 2].map(|i| v[i].varyings[k] as f64 * w[i]));
+    planes.push(plane(win.map(|p| p[2] as f64)));
+    planes.push(plane(w));
+    for k in 0..nvary {
+        planes.push(plane([0, 1, 2].map(|i| varyings[i][k] as f64 * w[i])));
     }
-    Some(SetupTriangle {
+    Some(TriangleHeader {
         edges,
         bbox: [min_x as i32, min_y as i32, max_x as i32, max_y as i32],
         origin: [x0, y0],
-        z: plane(v.map(|p| p.z as f64)),
-        inv_w: plane(w),
-        varyings,
-        nvary: nvary.min(MAX_VARYINGS),
+        planes: 0,
+        live: nvary as u8,
         facing,
     })
 }

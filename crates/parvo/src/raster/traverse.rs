@@ -11,7 +11,7 @@
 //! so the image is bit-identical for any number of threads.
 
 use super::depth::DepthTest;
-use super::setup::{Facing, Plane, SetupTriangle};
+use super::setup::{Facing, Plane, SetupTriangle, TriangleBatch};
 use super::{MAX_VARYINGS, SUBPIXEL_BITS};
 use crate::cpu::Isa;
 use crate::framebuffer::{Framebuffer, Tile, TILE};
@@ -187,16 +187,18 @@ pub trait BlockShader: Sync {
     fn shade(&self, tile: &mut Tile, block: &Block);
 }
 
-/// Rasterizes `tris` into `fb`, clipped to `bounds` (x0, y0, x1, y1, upper
-/// bounds exclusive, within the framebuffer). With `depth`, the depth test
-/// runs before the shader (early depth) and only passing pixels are shaded.
+/// Rasterizes the triangles of `batches`, in order (batch by batch, each
+/// in its submission order), into `fb`, clipped to `bounds` (x0, y0, x1,
+/// y1, upper bounds exclusive, within the framebuffer). With `depth`, the
+/// depth test runs before the shader (early depth) and only passing pixels
+/// are shaded. Batches not yet binned for `fb`'s tiles are binned here.
 ///
 /// `isa` selects the instruction set the block loops run in (see
 /// [`Isa`]); it must be one the CPU supports, and every choice gives the
 /// same image.
 pub fn rasterize<S: BlockShader>(
     fb: &mut Framebuffer,
-    tris: &[SetupTriangle],
+    batches: &mut [TriangleBatch],
     bounds: [i32; 4],
     depth: Option<DepthTest>,
     shader: &S,
@@ -207,30 +209,44 @@ pub fn rasterize<S: BlockShader>(
     } else {
         Isa::Baseline
     };
-    if tris.is_empty() {
+    if batches.iter().all(TriangleBatch::is_empty) {
         return;
     }
-    let tiles_x = fb.tiles_x() as usize;
-    let tiles = fb.tiles_mut();
-    let mut bins: Vec<Vec<u32>> = vec![Vec::new(); tiles.len()];
-    for (n, t) in tris.iter().enumerate() {
-        let [x0, y0, x1, y1] = t.bbox;
-        for ty in (y0 as u32 / TILE)..=(y1 as u32 / TILE) {
-            for tx in (x0 as u32 / TILE)..=(x1 as u32 / TILE) {
-                bins[ty as usize * tiles_x + tx as usize].push(n as u32);
+    let tiles_x = fb.tiles_x();
+    let tiles_y = fb.tiles().len() as u32 / tiles_x;
+    if batches.iter().any(|b| !b.is_binned(tiles_x, tiles_y)) {
+        batches.par_iter_mut().for_each(|b| b.bin(tiles_x, tiles_y));
+    }
+    let batches = &*batches;
+    fb.tiles_mut()
+        .par_iter_mut()
+        .enumerate()
+        .for_each(|(t, tile)| {
+            if batches.iter().all(|b| b.bin_of(t).is_empty()) {
+                return;
             }
+            let mut block = Block::new(Facing::Ccw, 0);
+            raster_tile(isa, tile, t, batches, bounds, depth, shader, &mut block);
+        });
+}
+
+/// Every triangle binned into tile `t`, in order.
+#[inline(always)]
+fn tile_triangles<S: BlockShader>(
+    tile: &mut Tile,
+    t: usize,
+    batches: &[TriangleBatch],
+    bounds: [i32; 4],
+    depth: Option<DepthTest>,
+    shader: &S,
+    block: &mut Block,
+) {
+    for batch in batches {
+        for &n in batch.bin_of(t) {
+            let tri = batch.triangle(n as usize);
+            raster_blocks(tile, &tri, bounds, depth, shader, block);
         }
     }
-    tiles
-        .par_iter_mut()
-        .zip(bins.par_iter())
-        .for_each(|(tile, bin)| {
-            let mut block = Box::new(Block::new(Facing::Ccw, 0));
-            for &n in bin {
-                let tri = &tris[n as usize];
-                raster_in_tile(isa, tile, tri, bounds, depth, shader, &mut block);
-            }
-        });
 }
 
 /// The coverage of one block by one edge function whose value at the
@@ -258,11 +274,14 @@ fn range_mask(bx: u32, by: u32, lo: [u32; 2], hi: [u32; 2]) -> u64 {
     m
 }
 
-/// [`raster_blocks`] compiled for `isa`.
-fn raster_in_tile<S: BlockShader>(
+/// Tile `t`'s triangles ([`tile_triangles`], and with it
+/// [`raster_blocks`]) compiled for `isa`, chosen once per tile.
+#[allow(clippy::too_many_arguments)]
+fn raster_tile<S: BlockShader>(
     isa: Isa,
     tile: &mut Tile,
-    tri: &SetupTriangle,
+    t: usize,
+    batches: &[TriangleBatch],
     bounds: [i32; 4],
     depth: Option<DepthTest>,
     shader: &S,
@@ -273,38 +292,40 @@ fn raster_in_tile<S: BlockShader>(
         #[target_feature(enable = "avx2")]
         fn avx2<S: BlockShader>(
             tile: &mut Tile,
-            tri: &SetupTriangle,
+            t: usize,
+            batches: &[TriangleBatch],
             bounds: [i32; 4],
             depth: Option<DepthTest>,
             shader: &S,
             block: &mut Block,
         ) {
-            raster_blocks(tile, tri, bounds, depth, shader, block)
+            tile_triangles(tile, t, batches, bounds, depth, shader, block)
         }
         #[target_feature(enable = "avx512f,avx512bw,avx512vl,avx512dq,avx2")]
         fn avx512<S: BlockShader>(
             tile: &mut Tile,
-            tri: &SetupTriangle,
+            t: usize,
+            batches: &[TriangleBatch],
             bounds: [i32; 4],
             depth: Option<DepthTest>,
             shader: &S,
             block: &mut Block,
         ) {
-            raster_blocks(tile, tri, bounds, depth, shader, block)
+            tile_triangles(tile, t, batches, bounds, depth, shader, block)
         }
         match isa {
             // SAFETY: `rasterize` only passes an Isa the CPU supports, so
             // the enabled target features are present.
-            Isa::Avx512 => unsafe { avx512(tile, tri, bounds, depth, shader, block) },
+            Isa::Avx512 => unsafe { avx512(tile, t, batches, bounds, depth, shader, block) },
             // SAFETY: as above.
-            Isa::Avx2 => unsafe { avx2(tile, tri, bounds, depth, shader, block) },
-            Isa::Baseline => raster_blocks(tile, tri, bounds, depth, shader, block),
+            Isa::Avx2 => unsafe { avx2(tile, t, batches, bounds, depth, shader, block) },
+            Isa::Baseline => tile_triangles(tile, t, batches, bounds, depth, shader, block),
         }
     }
     #[cfg(not(target_arch = "x86_64"))]
     {
         let _ = isa;
-        raster_blocks(tile, tri, bounds, depth, shader, block)
+        tile_triangles(tile, t, batches, bounds, depth, shader, block)
     }
 }
 

@@ -7,7 +7,7 @@
 use parvo::framebuffer::Tile;
 use parvo::raster::{
     clip_triangle, pixel_x, pixel_y, rasterize, setup_triangle, Block, BlockShader, ClipVertex,
-    SetupTriangle, ViewportTransform, BLOCK_PIXELS, MAX_VARYINGS,
+    TriangleBatch, ViewportTransform, BLOCK_PIXELS, MAX_VARYINGS,
 };
 use parvo::Framebuffer;
 use std::sync::Mutex;
@@ -202,7 +202,7 @@ pub fn raster_with(
     perspective: bool,
 ) -> Capture {
     let bounds = [0, 0, width as i32, height as i32];
-    let mut setup: Vec<SetupTriangle> = Vec::new();
+    let mut setup = TriangleBatch::new();
     let mut poly = Vec::new();
     for tri in tris {
         clip_triangle(tri, nvary, &mut poly);
@@ -211,18 +211,20 @@ pub fn raster_with(
         }
         let win: Vec<_> = poly.iter().map(|v| viewport.apply(v)).collect();
         for k in 1..win.len() - 1 {
-            if let Some(t) =
-                setup_triangle([&win[0], &win[k], &win[k + 1]], nvary, perspective, bounds)
-            {
-                setup.push(t);
-            }
+            setup_triangle(
+                [&win[0], &win[k], &win[k + 1]],
+                nvary,
+                perspective,
+                bounds,
+                &mut setup,
+            );
         }
     }
     let capture = Capture::new(width, height);
     let mut fb = Framebuffer::new(width, height).expect("valid size");
     rasterize(
         &mut fb,
-        &setup,
+        std::slice::from_mut(&mut setup),
         bounds,
         None,
         &capture,
