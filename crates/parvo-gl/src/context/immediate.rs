@@ -9,7 +9,9 @@ impl Context {
     /// glBegin: GL_INVALID_OPERATION inside another glBegin.
     pub fn begin(&mut self, mode: Primitive) -> GlResult {
         self.command(|c| {
-            c.begin = Some((mode, Vec::new()));
+            let mut vertices = std::mem::take(&mut c.spare_vertices);
+            vertices.clear();
+            c.begin = Some((mode, vertices));
             Ok(())
         })
     }
@@ -21,6 +23,7 @@ impl Context {
             None => Err(GlError::InvalidOperation),
             Some((mode, vertices)) => {
                 self.draw(mode, &vertices);
+                self.spare_vertices = vertices;
                 Ok(())
             }
         };
@@ -198,46 +201,96 @@ impl Context {
                 return Err(GlError::InvalidValue);
             }
             let (first, count) = (first as usize, count as usize);
-            c.draw_indexed(
-                mode,
-                (first..first + count).map(|i| i as u32),
-                count,
-                arrays,
-            )
+            if arrays.vertex.is_none() {
+                // GL 1.5 §2.8: without the vertex array enabled nothing is drawn.
+                return Ok(());
+            }
+            let mut vertices = std::mem::take(&mut c.spare_vertices);
+            let r = c.fetch_vertices(&mut vertices, first..first + count, arrays);
+            if r.is_ok() {
+                c.draw(mode, &vertices);
+            }
+            c.spare_vertices = vertices;
+            r
         })
     }
 
     /// glDrawElements with the indices already widened to u32.
+    ///
+    /// When the indices name a range of elements not much longer than
+    /// themselves (as a mesh's do), each element of the range is fetched
+    /// and transformed once, however many indices name it; otherwise each
+    /// index fetches its own copy.
     pub fn draw_elements(
         &mut self,
         mode: Primitive,
         indices: &[u32],
         arrays: &VertexArrays,
     ) -> GlResult {
-        self.command(|c| c.draw_indexed(mode, indices.iter().copied(), indices.len(), arrays))
+        self.command(|c| {
+            if arrays.vertex.is_none() {
+                return Ok(());
+            }
+            let (Some(&lo), Some(&hi)) = (indices.iter().min(), indices.iter().max()) else {
+                return Ok(());
+            };
+            let (lo, hi) = (lo as usize, hi as usize);
+            let mut vertices = std::mem::take(&mut c.spare_vertices);
+            let mut rebased = std::mem::take(&mut c.spare_indices);
+            let r = if hi - lo < 2 * indices.len() + 1024 {
+                c.fetch_vertices(&mut vertices, lo..hi + 1, arrays)
+                    .and_then(|()| {
+                        if lo == 0 {
+                            return Ok(indices);
+                        }
+                        rebased.clear();
+                        rebased
+                            .try_reserve(indices.len())
+                            .map_err(|_| GlError::OutOfMemory)?;
+                        rebased.extend(indices.iter().map(|&i| i - lo as u32));
+                        Ok(&rebased[..])
+                    })
+                    .map(|indices| {
+                        let d = c.draw_state();
+                        parvo::pipeline::draw_indexed(
+                            &mut c.framebuffer,
+                            &d,
+                            mode,
+                            &vertices,
+                            indices,
+                        );
+                    })
+            } else {
+                let elements = indices.iter().map(|&i| i as usize);
+                c.fetch_vertices(&mut vertices, elements, arrays)
+                    .map(|()| c.draw(mode, &vertices))
+            };
+            c.spare_vertices = vertices;
+            c.spare_indices = rebased;
+            r
+        })
     }
 
-    /// Draws the `count` array elements `indices` names. An element past
-    /// the end of an enabled array is GL_INVALID_OPERATION, and a count too
-    /// large to hold is GL_OUT_OF_MEMORY, both before anything is drawn.
-    fn draw_indexed(
-        &mut self,
-        mode: Primitive,
-        indices: impl Iterator<Item = u32>,
-        count: usize,
+    /// Fills `vertices` with the vertices of array elements `elements`. An
+    /// element past the end of an enabled array is GL_INVALID_OPERATION,
+    /// and more elements than memory can hold GL_OUT_OF_MEMORY, both before
+    /// anything is drawn.
+    fn fetch_vertices(
+        &self,
+        vertices: &mut Vec<VertexInput>,
+        elements: impl ExactSizeIterator<Item = usize>,
         arrays: &VertexArrays,
     ) -> GlResult {
+        vertices.clear();
+        vertices
+            .try_reserve(elements.len())
+            .map_err(|_| GlError::OutOfMemory)?;
         let Some(position) = &arrays.vertex else {
-            // GL 1.5 §2.8: without the vertex array enabled nothing is drawn.
             return Ok(());
         };
-        let mut vertices = Vec::new();
-        vertices
-            .try_reserve_exact(count)
-            .map_err(|_| GlError::OutOfMemory)?;
-        for i in indices {
-            let i = i as usize;
-            let mut v = self.current_vertex([0.0, 0.0, 0.0, 1.0]);
+        let base = self.current_vertex([0.0, 0.0, 0.0, 1.0]);
+        for i in elements {
+            let mut v = base;
             v.position = position
                 .fetch(i, [0.0, 0.0, 0.0, 1.0])
                 .ok_or(GlError::InvalidOperation)?;
@@ -259,7 +312,6 @@ impl Context {
             }
             vertices.push(v);
         }
-        self.draw(mode, &vertices);
         Ok(())
     }
 }

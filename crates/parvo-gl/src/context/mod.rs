@@ -75,6 +75,10 @@ pub struct Context {
     reserved_names: HashSet<u32>,
     /// Vertices of the open glBegin, and its mode.
     begin: Option<(Primitive, Vec<VertexInput>)>,
+    /// A vertex buffer kept between draws (glBegin's, the arrays').
+    spare_vertices: Vec<VertexInput>,
+    /// An index buffer kept between draws (rebased glDrawElements indices).
+    spare_indices: Vec<u32>,
 }
 
 impl Context {
@@ -92,6 +96,8 @@ impl Context {
             next_texture_name: 1,
             reserved_names: HashSet::new(),
             begin: None,
+            spare_vertices: Vec::new(),
+            spare_indices: Vec::new(),
         })
     }
 

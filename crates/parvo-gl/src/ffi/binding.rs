@@ -130,6 +130,9 @@ pub(crate) struct OsContext {
     pub skipped_begin: bool,
     /// The `internalformat` each texture level was specified with.
     pub internal_formats: super::internal_format::InternalFormats,
+    /// The converted arrays and indices of the last vertex-array draw, kept
+    /// for the next one.
+    pub converted: super::draw::Converted,
 }
 
 impl OsContext {
@@ -149,6 +152,7 @@ impl OsContext {
             other_caps: BTreeSet::new(),
             skipped_begin: false,
             internal_formats: Default::default(),
+            converted: Default::default(),
         }
     }
 

@@ -144,7 +144,8 @@ pub extern "C" fn glNormalPointer(ty: GLenum, stride: GLsizei, ptr: *const c_voi
 }
 
 /// Converts elements `first .. first + count` of an active array to
-/// tightly packed floats; `None` when memory for them cannot be had.
+/// tightly packed floats in `out`; `false` when memory for them cannot be
+/// had.
 ///
 /// # Safety
 /// Those elements must be readable (GL's contract for client arrays).
@@ -153,69 +154,86 @@ unsafe fn convert(
     first: usize,
     count: usize,
     conv: Conversion,
-) -> Option<Vec<f32>> {
+    out: &mut Vec<f32>,
+) -> bool {
     let size = arr.size as usize;
-    let mut out = Vec::new();
-    out.try_reserve_exact(count.checked_mul(size)?).ok()?;
+    out.clear();
+    let Some(len) = count.checked_mul(size) else {
+        return false;
+    };
+    if out.try_reserve(len).is_err() {
+        return false;
+    }
     for i in first..first + count {
         // SAFETY: element i is readable, per the contract.
         let v = unsafe { arr.read(i, conv, [0.0, 0.0, 0.0, 1.0]) };
         out.extend_from_slice(&v[..size]);
     }
-    Some(out)
+    true
 }
 
-/// The enabled arrays' elements `first .. first + count`, converted.
-struct Converted {
-    vertex: Option<(usize, Vec<f32>)>,
-    normal: Option<(usize, Vec<f32>)>,
-    color: Option<(usize, Vec<f32>)>,
-    texcoord: [Option<(usize, Vec<f32>)>; parvo::MAX_TEXTURE_UNITS],
+/// The enabled arrays' elements of a draw, converted to floats: for each
+/// array (vertex, normal, colour, then the texture units' coordinates) its
+/// size when enabled, and its data. Kept in the context between draws, so
+/// that the buffers are reused.
+#[derive(Default)]
+pub(crate) struct Converted {
+    size: [Option<usize>; 3 + parvo::MAX_TEXTURE_UNITS],
+    data: [Vec<f32>; 3 + parvo::MAX_TEXTURE_UNITS],
+    /// The draw's indices, widened to u32 (glDrawElements).
+    indices: Vec<u32>,
 }
 
 impl Converted {
+    /// Converts the enabled arrays' elements `first .. first + count`;
+    /// `false` when memory for them cannot be had.
+    ///
     /// # Safety
     /// The enabled arrays' elements `first .. first + count` must be readable.
-    unsafe fn new(os: &OsContext, first: usize, count: usize) -> Option<Converted> {
-        let a = &os.arrays;
-        let one = |arr: &ArrayPointer, conv| -> Option<Option<(usize, Vec<f32>)>> {
+    unsafe fn fill(&mut self, os: &OsContext, first: usize, count: usize) -> bool {
+        for (k, (arr, conv)) in arrays_in_order(&os.arrays).into_iter().enumerate() {
+            self.size[k] = None;
             if !arr.active() {
-                return Some(None);
+                continue;
             }
             // SAFETY: the array is active and its elements in range are
             // readable, per this function's contract.
-            let data = unsafe { convert(arr, first, count, conv) }?;
-            Some(Some((arr.size as usize, data)))
-        };
-        let mut texcoord: [Option<(usize, Vec<f32>)>; parvo::MAX_TEXTURE_UNITS] =
-            Default::default();
-        for (slot, arr) in texcoord.iter_mut().zip(&a.texcoord) {
-            *slot = one(arr, Conversion::Direct)?;
+            if !unsafe { convert(arr, first, count, conv, &mut self.data[k]) } {
+                return false;
+            }
+            self.size[k] = Some(arr.size as usize);
         }
-        Some(Converted {
-            vertex: one(&a.vertex, Conversion::Direct)?,
-            normal: one(&a.normal, Conversion::Normalized)?,
-            color: one(&a.color, Conversion::Normalized)?,
-            texcoord,
-        })
+        true
     }
 
     /// The arrays as the Context takes them.
     fn arrays(&self) -> VertexArrays<'_> {
-        fn view(a: &Option<(usize, Vec<f32>)>) -> Option<ClientArray<'_>> {
-            a.as_ref().map(|(size, data)| ClientArray {
-                size: *size,
+        let view = |k: usize| {
+            self.size[k].map(|size| ClientArray {
+                size,
                 stride: 0,
-                data,
+                data: &self.data[k],
             })
-        }
+        };
         VertexArrays {
-            vertex: view(&self.vertex),
-            color: view(&self.color),
-            normal: view(&self.normal),
-            texcoord: std::array::from_fn(|u| view(&self.texcoord[u])),
+            vertex: view(0),
+            normal: view(1),
+            color: view(2),
+            texcoord: std::array::from_fn(|u| view(3 + u)),
         }
     }
+}
+
+/// The client arrays in [`Converted`]'s order, with their conversions.
+fn arrays_in_order(
+    a: &super::arrays::ClientArrays,
+) -> [(&ArrayPointer, Conversion); 3 + parvo::MAX_TEXTURE_UNITS] {
+    std::array::from_fn(|k| match k {
+        0 => (&a.vertex, Conversion::Direct),
+        1 => (&a.normal, Conversion::Normalized),
+        2 => (&a.color, Conversion::Normalized),
+        _ => (&a.texcoord[k - 3], Conversion::Direct),
+    })
 }
 
 /// The primitive of a draw mode: `Ok(None)` for points and lines (valid,
@@ -252,24 +270,35 @@ pub unsafe extern "C" fn glDrawArrays(mode: GLenum, first: GLint, count: GLsizei
         if count == 0 || !os.arrays.vertex.active() {
             return;
         }
+        let mut conv = std::mem::take(&mut os.converted);
         // SAFETY: the caller guarantees the enabled arrays hold elements
         // first .. first + count.
-        let Some(conv) = (unsafe { Converted::new(os, first as usize, count as usize) }) else {
+        if !unsafe { conv.fill(os, first as usize, count as usize) } {
+            os.converted = conv;
             return fail(os, GlError::OutOfMemory);
-        };
+        }
         if os.gl.draw_arrays(prim, 0, count, &conv.arrays()).is_ok() {
             os.dirty = true;
         }
+        os.converted = conv;
     })
 }
 
-/// Reads `count` indices of type `ty` from `indices`.
+/// Reads `count` indices of type `ty` from `indices` into `out`; `false`
+/// when memory for them cannot be had.
 ///
 /// # Safety
 /// `indices` must point to `count` readable indices of `ty`.
-unsafe fn read_indices(ty: GLenum, count: usize, indices: *const c_void) -> Option<Vec<u32>> {
-    let mut out = Vec::new();
-    out.try_reserve_exact(count).ok()?;
+unsafe fn read_indices(
+    ty: GLenum,
+    count: usize,
+    indices: *const c_void,
+    out: &mut Vec<u32>,
+) -> bool {
+    out.clear();
+    if out.try_reserve(count).is_err() {
+        return false;
+    }
     for i in 0..count {
         // SAFETY: index i of `count` is readable, per the contract; reads
         // are unaligned-safe.
@@ -282,7 +311,7 @@ unsafe fn read_indices(ty: GLenum, count: usize, indices: *const c_void) -> Opti
         };
         out.push(v);
     }
-    Some(out)
+    true
 }
 
 /// `glDrawElements`: the elements named by `count` indices of type
@@ -318,24 +347,29 @@ pub unsafe extern "C" fn glDrawElements(
         if count == 0 || indices.is_null() || !os.arrays.vertex.active() {
             return;
         }
+        let mut conv = std::mem::take(&mut os.converted);
+        let mut idx = std::mem::take(&mut conv.indices);
         // SAFETY: `indices` holds `count` indices of `ty`, per the contract.
-        let Some(mut idx) = (unsafe { read_indices(ty, count as usize, indices) }) else {
-            return fail(os, GlError::OutOfMemory);
+        let ok = unsafe { read_indices(ty, count as usize, indices, &mut idx) } && {
+            let lo = idx.iter().copied().min().unwrap_or(0);
+            let hi = idx.iter().copied().max().unwrap_or(0);
+            for i in &mut idx {
+                *i -= lo;
+            }
+            // SAFETY: the caller guarantees every indexed element is
+            // readable; lo ..= hi spans exactly the indexed range.
+            unsafe { conv.fill(os, lo as usize, (hi - lo) as usize + 1) }
         };
-        let lo = idx.iter().copied().min().unwrap_or(0);
-        let hi = idx.iter().copied().max().unwrap_or(0);
-        // SAFETY: the caller guarantees every indexed element is readable;
-        // lo ..= hi spans exactly the indexed range.
-        let Some(conv) = (unsafe { Converted::new(os, lo as usize, (hi - lo) as usize + 1) })
-        else {
+        if !ok {
+            conv.indices = idx;
+            os.converted = conv;
             return fail(os, GlError::OutOfMemory);
-        };
-        for i in &mut idx {
-            *i -= lo;
         }
         if os.gl.draw_elements(prim, &idx, &conv.arrays()).is_ok() {
             os.dirty = true;
         }
+        conv.indices = idx;
+        os.converted = conv;
     })
 }
 
