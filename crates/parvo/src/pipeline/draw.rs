@@ -13,6 +13,7 @@ use super::fragment::FragmentStage;
 use super::primitive::Primitive;
 use super::state::{CullFace, DrawState, FrontFace, ShadeModel};
 use super::vertex::{slot, transform, VertexInput};
+use crate::cpu::Isa;
 use crate::framebuffer::Framebuffer;
 use crate::raster::{
     clip_triangle, inside_view_volume, rasterize, ClipVertex, DepthTest, Facing, TriangleBatch,
@@ -23,6 +24,11 @@ use rayon::prelude::*;
 
 /// The fewest vertices or triangles worth a parallel chunk of their own.
 const MIN_CHUNK: usize = 1024;
+
+/// The fewest triangles a draw sets up before rasterizing them (about 6 MB
+/// of set-up triangles with a colour and one unit's coordinates, so that
+/// the tiles find them in cache).
+const SEGMENT: usize = 1 << 14;
 
 /// A vertex after the vertex stage, with its window position when it is
 /// inside the view volume.
@@ -173,16 +179,7 @@ fn draw_impl(
             .for_each(vertex_stage);
     }
 
-    // Assembly, clipping, setup and binning, in parallel chunks of
-    // triangles, each into its own batch.
-    let tchunk = chunk_len(ntri);
-    let nchunks = ntri.div_ceil(tchunk);
-    if scratch.batches.len() < nchunks {
-        scratch.batches.resize_with(nchunks, TriangleBatch::default);
-        scratch.chunks.resize_with(nchunks, Chunk::default);
-    }
     let tiles_x = fb.tiles_x();
-    let tiles_y = fb.tiles().len() as u32 / tiles_x;
     let geometry = Geometry {
         state,
         mode,
@@ -191,27 +188,9 @@ fn draw_impl(
         nvary,
         viewport,
         bounds,
+        tiles_x,
+        tiles_y: fb.tiles().len() as u32 / tiles_x,
     };
-    let job = |(c, (batch, chunk)): (usize, (&mut TriangleBatch, &mut Chunk))| {
-        batch.clear();
-        let end = ((c + 1) * tchunk).min(ntri);
-        for i in c * tchunk..end {
-            geometry.triangle(i, batch, chunk);
-        }
-        batch.bin(tiles_x, tiles_y);
-    };
-    let batches = &mut scratch.batches[..nchunks];
-    let chunks = &mut scratch.chunks[..nchunks];
-    if nchunks == 1 {
-        batches.iter_mut().zip(chunks).enumerate().for_each(job);
-    } else {
-        batches
-            .par_iter_mut()
-            .zip(chunks.par_iter_mut())
-            .enumerate()
-            .for_each(job);
-    }
-
     let depth = state.depth_test.map(|func| DepthTest {
         func,
         write: state.depth_write,
@@ -224,8 +203,50 @@ fn draw_impl(
         (depth, None)
     };
     let stage = FragmentStage::new(state, late);
-    rasterize(fb, batches, bounds, early, &stage, state.isa);
+    let isa = if state.isa.is_supported() {
+        state.isa
+    } else {
+        Isa::Baseline
+    };
+
+    // Segment by segment, so that a segment's triangles are still in cache
+    // when the tiles read them: assembly, clipping, setup and binning in
+    // parallel chunks, each into its own batch; then the segment's
+    // rasterization.
+    let segment = segment_len();
+    for first in (0..ntri).step_by(segment) {
+        let end = (first + segment).min(ntri);
+        let tchunk = chunk_len(end - first);
+        let nchunks = (end - first).div_ceil(tchunk);
+        if scratch.batches.len() < nchunks {
+            scratch.batches.resize_with(nchunks, TriangleBatch::default);
+            scratch.chunks.resize_with(nchunks, Chunk::default);
+        }
+        let job = |(c, (batch, chunk)): (usize, (&mut TriangleBatch, &mut Chunk))| {
+            let start = first + c * tchunk;
+            geometry.chunk(isa, start..(start + tchunk).min(end), batch, chunk);
+        };
+        let batches = &mut scratch.batches[..nchunks];
+        let chunks = &mut scratch.chunks[..nchunks];
+        if nchunks == 1 {
+            batches.iter_mut().zip(chunks).enumerate().for_each(job);
+        } else {
+            batches
+                .par_iter_mut()
+                .zip(chunks.par_iter_mut())
+                .enumerate()
+                .for_each(job);
+        }
+        rasterize(fb, batches, bounds, early, &stage, isa);
+    }
     fb.put_scratch(scratch);
+}
+
+/// The most triangles set up before they are rasterized: [`SEGMENT`], or
+/// more with many threads, so that each has enough tiles to work on. The
+/// image does not depend on it.
+fn segment_len() -> usize {
+    SEGMENT.max(SEGMENT / 2 * rayon::current_num_threads())
 }
 
 /// What assembling, clipping and setting up a triangle reads.
@@ -237,9 +258,70 @@ struct Geometry<'a> {
     nvary: usize,
     viewport: ViewportTransform,
     bounds: [i32; 4],
+    /// The framebuffer's tile grid.
+    tiles_x: u32,
+    tiles_y: u32,
 }
 
 impl Geometry<'_> {
+    /// Triangles `range` of the draw into `batch` (emptied first), binned,
+    /// in the block loops' instruction set `isa` (one the CPU supports).
+    fn chunk(
+        &self,
+        isa: Isa,
+        range: std::ops::Range<usize>,
+        batch: &mut TriangleBatch,
+        chunk: &mut Chunk,
+    ) {
+        #[inline(always)]
+        fn run(
+            g: &Geometry,
+            range: std::ops::Range<usize>,
+            batch: &mut TriangleBatch,
+            chunk: &mut Chunk,
+        ) {
+            batch.clear();
+            for i in range {
+                g.triangle(i, batch, chunk);
+            }
+            batch.bin(g.tiles_x, g.tiles_y);
+        }
+        #[cfg(target_arch = "x86_64")]
+        {
+            #[target_feature(enable = "avx2")]
+            fn avx2(
+                g: &Geometry,
+                range: std::ops::Range<usize>,
+                batch: &mut TriangleBatch,
+                chunk: &mut Chunk,
+            ) {
+                run(g, range, batch, chunk)
+            }
+            #[target_feature(enable = "avx512f,avx512bw,avx512vl,avx512dq,avx2")]
+            fn avx512(
+                g: &Geometry,
+                range: std::ops::Range<usize>,
+                batch: &mut TriangleBatch,
+                chunk: &mut Chunk,
+            ) {
+                run(g, range, batch, chunk)
+            }
+            match isa {
+                // SAFETY: `draw_impl` only passes an Isa the CPU supports,
+                // so the enabled target features are present.
+                Isa::Avx512 => unsafe { avx512(self, range, batch, chunk) },
+                // SAFETY: as above.
+                Isa::Avx2 => unsafe { avx2(self, range, batch, chunk) },
+                Isa::Baseline => run(self, range, batch, chunk),
+            }
+        }
+        #[cfg(not(target_arch = "x86_64"))]
+        {
+            let _ = isa;
+            run(self, range, batch, chunk)
+        }
+    }
+
     /// The transformed vertex at position `k` of the draw's sequence.
     #[inline]
     fn vertex(&self, k: usize) -> Option<&Transformed> {
@@ -251,7 +333,7 @@ impl Geometry<'_> {
 
     /// Assembles triangle `i` of the draw, clips it, and sets up what is
     /// left into `batch`.
-    #[inline]
+    #[inline(always)]
     fn triangle(&self, i: usize, batch: &mut TriangleBatch, chunk: &mut Chunk) {
         let prim = self.mode.triangle(i);
         let (Some(a), Some(b), Some(c)) = (
@@ -261,7 +343,6 @@ impl Geometry<'_> {
         ) else {
             return;
         };
-        let tv = [a, b, c];
         let flat = match self.state.shade_model {
             ShadeModel::Flat => match self.vertex(prim.provoking) {
                 Some(p) => Some(p.clip.varyings),
@@ -273,10 +354,10 @@ impl Geometry<'_> {
             v[slot::COLOR..slot::COLOR + 4].copy_from_slice(&c[slot::COLOR..slot::COLOR + 4]);
         };
         let perspective = self.state.perspective_correct;
-        if tv.iter().all(|v| v.inside) {
+        if a.inside && b.inside && c.inside {
             // Inside the view volume: clipping would return the triangle
             // as it is.
-            let window = tv.map(|v| v.window);
+            let window = [a.window, b.window, c.window];
             let Some(facing) = self.facing(&window) else {
                 return;
             };
@@ -284,17 +365,17 @@ impl Geometry<'_> {
                 None => {
                     batch.push_parts(
                         window,
-                        tv.map(|v| &v.clip.varyings),
+                        [&a.clip.varyings, &b.clip.varyings, &c.clip.varyings],
                         self.nvary,
                         perspective,
                         self.bounds,
                         Some(facing),
                     );
                 }
-                Some(c) => {
-                    let mut vary = tv.map(|v| v.clip.varyings);
+                Some(colour) => {
+                    let mut vary = [a.clip.varyings, b.clip.varyings, c.clip.varyings];
                     for v in &mut vary {
-                        flatten(v, c);
+                        flatten(v, colour);
                     }
                     let [v0, v1, v2] = &vary;
                     batch.push_parts(
@@ -309,10 +390,10 @@ impl Geometry<'_> {
             }
             return;
         }
-        let mut tri = tv.map(|v| v.clip);
-        if let Some(c) = &flat {
+        let mut tri = [a.clip, b.clip, c.clip];
+        if let Some(colour) = &flat {
             for v in &mut tri {
-                flatten(&mut v.varyings, c);
+                flatten(&mut v.varyings, colour);
             }
         }
         let polygon = &mut chunk.polygon;

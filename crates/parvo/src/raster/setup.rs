@@ -240,6 +240,7 @@ impl TriangleBatch {
     /// [`TriangleBatch::push`] with the window positions (x, y, z, 1/w) and
     /// the varyings apart, and the facing given (the whole polygon's)
     /// rather than taken from the snapped triangle.
+    #[inline(always)]
     pub(crate) fn push_parts(
         &mut self,
         pos: [[f32; 4]; 3],
@@ -268,6 +269,7 @@ impl TriangleBatch {
     /// Bins the triangles into the `tiles_x` x `tiles_y` tiles of a
     /// framebuffer (tile t at column t % tiles_x, row t / tiles_x), unless
     /// they already are. Every bounding box must lie in the framebuffer.
+    #[inline]
     pub fn bin(&mut self, tiles_x: u32, tiles_y: u32) {
         let key = (tiles_x, tiles_y, self.tris.len());
         if self.binned == Some(key) {
@@ -277,16 +279,8 @@ impl TriangleBatch {
         let start = &mut self.bin_start;
         start.clear();
         start.resize(ntiles + 1, 0);
-        let tiles_of = |t: &TriangleHeader| {
-            let [x0, y0, x1, y1] = t.bbox;
-            let (tx0, tx1) = (x0 as u32 / TILE, x1 as u32 / TILE);
-            let (ty0, ty1) = (y0 as u32 / TILE, y1 as u32 / TILE);
-            (ty0..=ty1).flat_map(move |ty| (tx0..=tx1).map(move |tx| (ty * tiles_x + tx) as usize))
-        };
         for t in &self.tris {
-            for tile in tiles_of(t) {
-                start[tile + 1] += 1;
-            }
+            for_tiles(t.bbox, tiles_x, |tile| start[tile + 1] += 1);
         }
         for i in 1..=ntiles {
             start[i] += start[i - 1];
@@ -295,11 +289,12 @@ impl TriangleBatch {
         self.bin_items.resize(start[ntiles] as usize, 0);
         // Fill, using each bin's start as its cursor; afterwards start[t]
         // is bin t's end, which is bin t + 1's start: shift back by one.
+        let items = &mut self.bin_items;
         for (n, t) in self.tris.iter().enumerate() {
-            for tile in tiles_of(t) {
-                self.bin_items[start[tile] as usize] = n as u32;
+            for_tiles(t.bbox, tiles_x, |tile| {
+                items[start[tile] as usize] = n as u32;
                 start[tile] += 1;
-            }
+            });
         }
         for i in (1..=ntiles).rev() {
             start[i] = start[i - 1];
@@ -322,6 +317,27 @@ impl TriangleBatch {
         }
         let (a, b) = (self.bin_start[t] as usize, self.bin_start[t + 1] as usize);
         &self.bin_items[a..b]
+    }
+}
+
+/// `[f(&a[0]), f(&a[1]), f(&a[2])]`, always inlined (`[T; 3]::map` may
+/// not be).
+#[inline(always)]
+fn map3<T, U>(a: &[T; 3], f: impl Fn(&T) -> U) -> [U; 3] {
+    [f(&a[0]), f(&a[1]), f(&a[2])]
+}
+
+/// Calls `f` with the index of every tile (in a grid `tiles_x` across)
+/// that pixel box `bbox` touches, row by row.
+#[inline(always)]
+fn for_tiles(bbox: [i32; 4], tiles_x: u32, mut f: impl FnMut(usize)) {
+    let [x0, y0, x1, y1] = bbox;
+    let (tx0, tx1) = (x0 as u32 / TILE, x1 as u32 / TILE);
+    let (ty0, ty1) = (y0 as u32 / TILE, y1 as u32 / TILE);
+    for ty in ty0..=ty1 {
+        for tx in tx0..=tx1 {
+            f((ty * tiles_x + tx) as usize);
+        }
     }
 }
 
@@ -353,7 +369,7 @@ pub fn setup_triangle(
 /// The setup of one triangle from its window positions (x, y, z, 1/w) and
 /// varyings: the header (its `planes` index left 0), its planes (depth,
 /// 1/w, then `nvary` varyings) appended to `planes`.
-#[inline]
+#[inline(always)]
 fn setup_parts(
     win: [[f32; 4]; 3],
     varyings: [&Varyings; 3],
@@ -362,8 +378,8 @@ fn setup_parts(
     bounds: [i32; 4],
     planes: &mut Vec<Plane>,
 ) -> Option<TriangleHeader> {
-    let fx = win.map(|p| snap(p[0]));
-    let fy = win.map(|p| snap(p[1]));
+    let fx = map3(&win, |p| snap(p[0]));
+    let fy = map3(&win, |p| snap(p[1]));
     let area = (fx[1] - fx[0]) * (fy[2] - fy[0]) - (fx[2] - fx[0]) * (fy[1] - fy[0]);
     if area == 0 {
         return None;
@@ -371,7 +387,7 @@ fn setup_parts(
     let facing = if area > 0 { Facing::Ccw } else { Facing::Cw };
     // Orient counter-clockwise so that the inside is E ≥ 0 on every edge.
     let order = if area > 0 { [0, 1, 2] } else { [0, 2, 1] };
-    let (px, py) = (order.map(|i| fx[i]), order.map(|i| fy[i]));
+    let (px, py) = (map3(&order, |&i| fx[i]), map3(&order, |&i| fy[i]));
 
     let mut edges = [Edge { a: 0, b: 0, c: 0 }; 3];
     for (k, edge) in edges.iter_mut().enumerate() {
@@ -408,9 +424,9 @@ fn setup_parts(
     // of a texel. Coverage alone uses the snapped positions. Should
     // snapping have made a degenerate or flipped triangle of a sliver, the
     // snapped positions serve (the sliver covers next to nothing).
-    let unsnapped = win.map(|p| [p[0] as f64, p[1] as f64]);
+    let unsnapped = map3(&win, |p| [p[0] as f64, p[1] as f64]);
     let to_f = |m: i64| m as f64 / one as f64;
-    let snapped: [[f64; 2]; 3] = std::array::from_fn(|i| [to_f(fx[i]), to_f(fy[i])]);
+    let snapped: [[f64; 2]; 3] = map3(&[0, 1, 2], |&i| [to_f(fx[i]), to_f(fy[i])]);
     let cross = |p: &[[f64; 2]; 3]| {
         (p[1][0] - p[0][0]) * (p[2][1] - p[0][1]) - (p[2][0] - p[0][0]) * (p[1][1] - p[0][1])
     };
@@ -432,15 +448,17 @@ fn setup_parts(
         }
     };
     let w = if perspective {
-        win.map(|p| p[3] as f64)
+        map3(&win, |p| p[3] as f64)
     } else {
         [1.0; 3]
     };
-    planes.push(plane(win.map(|p| p[2] as f64)));
-    planes.push(plane(w));
-    for k in 0..nvary {
-        planes.push(plane([0, 1, 2].map(|i| varyings[i][k] as f64 * w[i])));
+    let mut out = [Plane::default(); MAX_VARYINGS + 2];
+    out[0] = plane(map3(&win, |p| p[2] as f64));
+    out[1] = plane(w);
+    for (k, o) in out[2..2 + nvary].iter_mut().enumerate() {
+        *o = plane(map3(&[0, 1, 2], |&i| varyings[i][k] as f64 * w[i]));
     }
+    planes.extend_from_slice(&out[..2 + nvary]);
     Some(TriangleHeader {
         edges,
         bbox: [min_x as i32, min_y as i32, max_x as i32, max_y as i32],
