@@ -1,0 +1,117 @@
+//! A draw in steady state allocates nothing: the framebuffer keeps the
+//! draw's buffers (transformed vertices, set-up triangles and their
+//! planes, bins, clipper polygons) from one draw to the next.
+
+mod common;
+
+use common::*;
+use parvo::pipeline::{self, CompareFunc, DrawState, Primitive, TexEnv, TextureUnit, VertexInput};
+use parvo::texture::{BaseFormat, Image, Texture};
+use parvo::Framebuffer;
+use std::alloc::{GlobalAlloc, Layout, System};
+use std::sync::atomic::{AtomicUsize, Ordering};
+use std::sync::Arc;
+
+/// The system allocator, counting the bytes asked for.
+struct Counting;
+
+static BYTES: AtomicUsize = AtomicUsize::new(0);
+
+// SAFETY: every call is forwarded unchanged to the system allocator.
+unsafe impl GlobalAlloc for Counting {
+    unsafe fn alloc(&self, layout: Layout) -> *mut u8 {
+        BYTES.fetch_add(layout.size(), Ordering::Relaxed);
+        // SAFETY: the caller's contract is System's.
+        unsafe { System.alloc(layout) }
+    }
+    unsafe fn dealloc(&self, ptr: *mut u8, layout: Layout) {
+        // SAFETY: as above.
+        unsafe { System.dealloc(ptr, layout) }
+    }
+    unsafe fn realloc(&self, ptr: *mut u8, layout: Layout, new_size: usize) -> *mut u8 {
+        BYTES.fetch_add(new_size, Ordering::Relaxed);
+        // SAFETY: as above.
+        unsafe { System.realloc(ptr, layout, new_size) }
+    }
+}
+
+#[global_allocator]
+static ALLOCATOR: Counting = Counting;
+
+/// A grid of `n` x `n` quads as an indexed triangle list over the window,
+/// a little in perspective, some of it off screen (clipped).
+fn grid(n: usize) -> (Vec<VertexInput>, Vec<u32>) {
+    let mut vertices = Vec::new();
+    for j in 0..=n {
+        for i in 0..=n {
+            let (u, v) = (i as f32 / n as f32, j as f32 / n as f32);
+            vertices.push(VertexInput {
+                position: [u * 2.6 - 1.3, v * 2.0 - 1.0, -2.0 - v, 1.0],
+                texcoords: [[u, v, 0.0, 1.0]; 4],
+                ..Default::default()
+            });
+        }
+    }
+    let mut indices = Vec::new();
+    let at = |i: usize, j: usize| (j * (n + 1) + i) as u32;
+    for j in 0..n {
+        for i in 0..n {
+            indices.extend([at(i, j), at(i + 1, j), at(i + 1, j + 1)]);
+            indices.extend([at(i, j), at(i + 1, j + 1), at(i, j + 1)]);
+        }
+    }
+    (vertices, indices)
+}
+
+/// Bytes allocated while `f` runs.
+fn allocated(f: impl FnOnce()) -> usize {
+    let before = BYTES.load(Ordering::Relaxed);
+    f();
+    BYTES.load(Ordering::Relaxed) - before
+}
+
+#[test]
+fn a_repeated_draw_allocates_nothing_for_its_geometry() {
+    let (w, h) = (300, 200);
+    let mut fb = Framebuffer::new(w, h).unwrap();
+    let mut state = DrawState::new(w as i32, h as i32);
+    state.transforms.projection = to_mat4(&perspective(60.0, 1.5, 0.5, 10.0));
+    state.depth_test = Some(CompareFunc::Less);
+    // 2 · 120² = 28 800 triangles: several segments and parallel chunks.
+    let (vertices, indices) = grid(120);
+    let expanded: Vec<VertexInput> = indices.iter().map(|&i| vertices[i as usize]).collect();
+    let mut draw = |fb: &mut Framebuffer, state: &DrawState| {
+        pipeline::draw_indexed(fb, state, Primitive::Triangles, &vertices, &indices);
+        pipeline::draw(fb, state, Primitive::Triangles, &expanded);
+    };
+    draw(&mut fb, &state);
+    let untextured = allocated(|| draw(&mut fb, &state));
+    assert_eq!(
+        untextured, 0,
+        "bytes allocated by a repeated untextured draw"
+    );
+
+    let mut tex = Texture::new();
+    let texels = (0..64u32)
+        .map(|i| [i as u8 * 4, 255 - i as u8, 0, 255])
+        .collect();
+    tex.set_level(
+        0,
+        BaseFormat::Rgba,
+        Image::from_texels(8, 8, texels).unwrap(),
+    )
+    .unwrap();
+    state.units[0] = Some(TextureUnit {
+        texture: Arc::new(tex),
+        env: TexEnv::default(),
+    });
+    draw(&mut fb, &state);
+    let textured = allocated(|| draw(&mut fb, &state));
+    // The fragment stage resolves its units per draw (one Vec of a few KB
+    // per draw, here two draws); the geometry, megabytes of it, allocates
+    // nothing.
+    assert!(
+        textured <= 2 * 8192,
+        "{textured} bytes allocated by two repeated textured draws"
+    );
+}
