@@ -169,6 +169,7 @@ pub fn run(scene: &str, frames: usize, size: u32) -> Result<()> {
     Ok(())
 }
 
+/// The threads the tiles are drawn on (RAYON_NUM_THREADS, else the cores).
 fn rayon_threads() -> usize {
-    std::thread::available_parallelism().map_or(1, |n| n.get())
+    rayon::current_num_threads()
 }

@@ -80,7 +80,7 @@ fn a_repeated_draw_allocates_nothing_for_its_geometry() {
     // 2 · 120² = 28 800 triangles: several segments and parallel chunks.
     let (vertices, indices) = grid(120);
     let expanded: Vec<VertexInput> = indices.iter().map(|&i| vertices[i as usize]).collect();
-    let mut draw = |fb: &mut Framebuffer, state: &DrawState| {
+    let draw = |fb: &mut Framebuffer, state: &DrawState| {
         pipeline::draw_indexed(fb, state, Primitive::Triangles, &vertices, &indices);
         pipeline::draw(fb, state, Primitive::Triangles, &expanded);
     };

@@ -65,7 +65,7 @@ impl Primitive {
             }
             Primitive::TriangleStrip => Assembled {
                 // Every other triangle is reversed to keep the strip's winding.
-                v: if i % 2 == 0 {
+                v: if i.is_multiple_of(2) {
                     [i, i + 1, i + 2]
                 } else {
                     [i + 1, i, i + 2]
@@ -79,7 +79,7 @@ impl Primitive {
             Primitive::Quads => {
                 let b = 4 * (i / 2);
                 Assembled {
-                    v: if i % 2 == 0 {
+                    v: if i.is_multiple_of(2) {
                         [b, b + 1, b + 2]
                     } else {
                         [b, b + 2, b + 3]
@@ -91,7 +91,7 @@ impl Primitive {
                 // Quad (b, b+1, b+3, b+2) in winding order.
                 let b = 2 * (i / 2);
                 Assembled {
-                    v: if i % 2 == 0 {
+                    v: if i.is_multiple_of(2) {
                         [b, b + 1, b + 3]
                     } else {
                         [b, b + 3, b + 2]

@@ -146,9 +146,9 @@ pub struct SetupTriangle<'a> {
     /// Edges, bounding box, origin and facing.
     pub header: &'a TriangleHeader,
     /// Window depth.
-    pub z: &'a Plane,
+    pub z: Plane,
     /// 1/w (perspective) or the constant 1 (affine).
-    pub inv_w: &'a Plane,
+    pub inv_w: Plane,
     /// Varyings divided by w (perspective) or as they are (affine), the
     /// live ones only.
     pub varyings: &'a [Plane],
@@ -211,8 +211,8 @@ impl TriangleBatch {
         let planes = &self.planes[first..first + 2 + nvary];
         SetupTriangle {
             header,
-            z: &planes[0],
-            inv_w: &planes[1],
+            z: planes[0],
+            inv_w: planes[1],
             varyings: &planes[2..],
             nvary,
         }
