@@ -170,8 +170,7 @@ pub fn run(scene: &str, frames: usize, size: u32) -> Result<()> {
     Ok(())
 }
 
-/// The threads the renderer's pool has (RAYON_NUM_THREADS, else one per
-/// core).
+/// The threads the tiles are drawn on (RAYON_NUM_THREADS, else the cores).
 fn rayon_threads() -> usize {
     rayon::current_num_threads()
 }
