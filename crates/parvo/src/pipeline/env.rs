@@ -3,7 +3,7 @@
 
 use super::state::{TexEnv, TexEnvMode};
 use crate::cpu::Isa;
-use crate::raster::BLOCK_PIXELS;
+use crate::raster::{GroupIter, BLOCK_PIXELS, GROUP};
 use crate::texture::BaseFormat;
 
 /// One environment function: the result for fragment colour `cf`, texel
@@ -26,8 +26,10 @@ pub fn function(mode: TexEnvMode) -> EnvFn {
 pub type BlockColors = [[f32; BLOCK_PIXELS]; 4];
 
 /// An environment function over a block's pixels in lanes: `cf` becomes the
-/// result for the texels `ct`, with the environment colour `cc`.
-pub type EnvBlockFn = fn(&mut BlockColors, &BlockColors, &[f32; 4]);
+/// result for the texels `ct`, with the environment colour `cc`, in the
+/// groups of sixteen lanes whose bit is set in the last argument (see
+/// [`crate::raster::GROUP`]).
+pub type EnvBlockFn = fn(&mut BlockColors, &BlockColors, &[f32; 4], u8);
 
 /// The block form of `mode`'s function for a texture of base format
 /// `format`, resolved once per draw: the per-pixel function inlined with the
@@ -46,41 +48,43 @@ pub fn block_function(mode: TexEnvMode, format: BaseFormat, isa: Isa) -> EnvBloc
     macro_rules! on_block {
         ($f:ident, $format:expr) => {{
             #[inline(always)]
-            fn body(cf: &mut BlockColors, ct: &BlockColors, cc: &[f32; 4]) {
-                for p in 0..BLOCK_PIXELS {
-                    let out = $f(
-                        $format,
-                        [cf[0][p], cf[1][p], cf[2][p], cf[3][p]],
-                        [ct[0][p], ct[1][p], ct[2][p], ct[3][p]],
-                        cc,
-                    );
-                    for c in 0..4 {
-                        cf[c][p] = out[c];
+            fn body(cf: &mut BlockColors, ct: &BlockColors, cc: &[f32; 4], groups: u8) {
+                for g in GroupIter(groups) {
+                    for p in g * GROUP..g * GROUP + GROUP {
+                        let out = $f(
+                            $format,
+                            [cf[0][p], cf[1][p], cf[2][p], cf[3][p]],
+                            [ct[0][p], ct[1][p], ct[2][p], ct[3][p]],
+                            cc,
+                        );
+                        for c in 0..4 {
+                            cf[c][p] = out[c];
+                        }
                     }
                 }
             }
-            fn baseline(cf: &mut BlockColors, ct: &BlockColors, cc: &[f32; 4]) {
-                body(cf, ct, cc)
+            fn baseline(cf: &mut BlockColors, ct: &BlockColors, cc: &[f32; 4], groups: u8) {
+                body(cf, ct, cc, groups)
             }
             #[cfg(target_arch = "x86_64")]
-            fn avx2(cf: &mut BlockColors, ct: &BlockColors, cc: &[f32; 4]) {
+            fn avx2(cf: &mut BlockColors, ct: &BlockColors, cc: &[f32; 4], groups: u8) {
                 #[target_feature(enable = "avx2")]
-                fn wide(cf: &mut BlockColors, ct: &BlockColors, cc: &[f32; 4]) {
-                    body(cf, ct, cc)
+                fn wide(cf: &mut BlockColors, ct: &BlockColors, cc: &[f32; 4], groups: u8) {
+                    body(cf, ct, cc, groups)
                 }
                 // SAFETY: `block_function` hands this out only when the CPU
                 // supports AVX2.
-                unsafe { wide(cf, ct, cc) }
+                unsafe { wide(cf, ct, cc, groups) }
             }
             #[cfg(target_arch = "x86_64")]
-            fn avx512(cf: &mut BlockColors, ct: &BlockColors, cc: &[f32; 4]) {
+            fn avx512(cf: &mut BlockColors, ct: &BlockColors, cc: &[f32; 4], groups: u8) {
                 #[target_feature(enable = "avx512f,avx512bw,avx512vl,avx512dq,avx2")]
-                fn wide(cf: &mut BlockColors, ct: &BlockColors, cc: &[f32; 4]) {
-                    body(cf, ct, cc)
+                fn wide(cf: &mut BlockColors, ct: &BlockColors, cc: &[f32; 4], groups: u8) {
+                    body(cf, ct, cc, groups)
                 }
                 // SAFETY: `block_function` hands this out only when the CPU
                 // supports AVX-512.
-                unsafe { wide(cf, ct, cc) }
+                unsafe { wide(cf, ct, cc, groups) }
             }
             match isa {
                 #[cfg(target_arch = "x86_64")]
@@ -217,7 +221,7 @@ mod block_tests {
             ] {
                 for isa in [Isa::Baseline, Isa::Avx2, Isa::Avx512] {
                     let mut got = cf;
-                    block_function(mode, format, isa)(&mut got, &ct, &cc);
+                    block_function(mode, format, isa)(&mut got, &ct, &cc, 0xF);
                     for p in 0..BLOCK_PIXELS {
                         let want = function(mode)(
                             format,

@@ -9,7 +9,9 @@ use super::vertex::slot;
 use crate::color::from_unorm8;
 use crate::cpu::Isa;
 use crate::framebuffer::Tile;
-use crate::raster::{Block, BlockShader, DepthTest, QuadIter, BLOCK_PIXELS, BLOCK_QUADS};
+use crate::raster::{
+    groups_of, Block, BlockShader, DepthTest, GroupIter, QuadIter, BLOCK_PIXELS, BLOCK_QUADS, GROUP,
+};
 use crate::texture::lanes::{LANES, WIDE};
 use crate::texture::simd::unorm8x4;
 use crate::texture::{lod, ResolvedSampler};
@@ -178,29 +180,34 @@ impl FragmentStage<'_> {
     #[inline(always)]
     fn shade_block(&self, tile: &mut Tile, block: &Block) {
         let v = &block.varyings;
-        // Plain loops rather than `std::array::from_fn`, whose closures are
-        // not inlined into the per-instruction-set functions.
-        let mut color: BlockColors = [
-            v[slot::COLOR],
-            v[slot::COLOR + 1],
-            v[slot::COLOR + 2],
-            v[slot::COLOR + 3],
-        ];
+        // Only the groups of sixteen lanes with a covered pixel are worked
+        // on; the other lanes hold values that mean nothing. Plain loops
+        // rather than `std::array::from_fn`, whose closures are not inlined
+        // into the per-instruction-set functions.
+        let groups = groups_of(block.mask);
+        let mut color: BlockColors = [[0.0; BLOCK_PIXELS]; 4];
+        for g in GroupIter(groups) {
+            let r = g * GROUP..g * GROUP + GROUP;
+            for (c, out) in color.iter_mut().enumerate() {
+                out[r.clone()].copy_from_slice(&v[slot::COLOR + c][r.clone()]);
+            }
+        }
         let quads = block.live_quads();
         let mut texels: BlockColors = [[0.0; BLOCK_PIXELS]; 4];
         for au in &self.units {
             let base = slot::texcoord(au.index);
-            // The projective divide in lanes over the whole block.
+            // The projective divide in lanes.
             let (vs, vt, vq) = (&v[base], &v[base + 1], &v[base + 3]);
             let (mut s, mut t) = ([0.0f32; BLOCK_PIXELS], [0.0f32; BLOCK_PIXELS]);
-            for p in 0..BLOCK_PIXELS {
-                s[p] = vs[p] / vq[p];
-                t[p] = vt[p] / vq[p];
+            for g in GroupIter(groups) {
+                for p in g * GROUP..g * GROUP + GROUP {
+                    s[p] = vs[p] / vq[p];
+                    t[p] = vt[p] / vq[p];
+                }
             }
             au.sample_block(&s, &t, quads, &mut texels);
-            // All lanes: those of dead quads and uncovered pixels are
-            // never written.
-            (au.env)(&mut color, &texels, &au.unit.env.color);
+            // The uncovered pixels of live groups are never written.
+            (au.env)(&mut color, &texels, &au.unit.env.color, groups);
         }
 
         let mut mask = block.mask;

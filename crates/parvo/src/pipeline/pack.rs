@@ -78,6 +78,9 @@ mod avx512 {
             );
             let px = _mm512_or_si512(rg, ba);
             let lanes = (mask >> (16 * k)) as u16;
+            if lanes == 0 {
+                continue;
+            }
             // SAFETY: pixels 16k..16k + 16 of `dst` are 16 writable u32
             // (a [u8; 4] is 4 bytes, alignment 1: the store is unaligned);
             // the mask stores only the lanes of `mask`.

@@ -15,8 +15,8 @@ pub use setup::{
     ViewportTransform, WindowVertex,
 };
 pub use traverse::{
-    live_quads, pixel_x, pixel_y, rasterize, Block, BlockShader, QuadIter, BLOCK, BLOCK_PIXELS,
-    BLOCK_QUADS,
+    groups_of, live_quads, pixel_x, pixel_y, rasterize, Block, BlockShader, GroupIter, QuadIter,
+    BLOCK, BLOCK_PIXELS, BLOCK_QUADS, GROUP,
 };
 
 /// The most varyings (interpolated attributes) a vertex can carry.

@@ -143,6 +143,39 @@ impl Block {
     }
 }
 
+/// Lanes in a group: four quads, sixteen pixels (one AVX-512 register of
+/// f32). The block's loops skip whole groups without a covered pixel, so
+/// small triangles cost a quarter block, not a whole one.
+pub const GROUP: usize = 16;
+
+/// Bit g set when group g (pixels 16g..16g + 16) of a block has a bit in
+/// `mask`.
+#[inline]
+pub fn groups_of(mask: u64) -> u8 {
+    let mut g = 0u8;
+    for k in 0..BLOCK_PIXELS / GROUP {
+        g |= (((mask >> (GROUP * k)) & 0xFFFF != 0) as u8) << k;
+    }
+    g
+}
+
+/// The set bits of a group mask, lowest first.
+#[derive(Debug, Clone, Copy)]
+pub struct GroupIter(pub u8);
+
+impl Iterator for GroupIter {
+    type Item = usize;
+    #[inline]
+    fn next(&mut self) -> Option<usize> {
+        if self.0 == 0 {
+            return None;
+        }
+        let g = self.0.trailing_zeros() as usize;
+        self.0 &= self.0 - 1;
+        Some(g)
+    }
+}
+
 /// Bit mask of the 4 pixels of each quad whose quad has a bit in `mask`.
 #[inline]
 pub fn live_quads(mask: u64) -> u64 {
@@ -239,13 +272,19 @@ fn tile_triangles<S: BlockShader>(
 
 /// The coverage of one block by one edge function whose value at the
 /// block's lower-left pixel centre is `e0` and whose per-pixel steps are
-/// `sx`, `sy`: bit p set when E ≥ 0 at pixel p.
+/// `sx`, `sy`: bit p set when E ≥ 0 at pixel p. For an edge that crosses
+/// the block: E changes sign inside it, so |E| ≤ 7·(|sx| + |sy|) < 2^42
+/// everywhere in it (snapped coordinates are within ±2^29, steps within
+/// ±2^38), and the sums are exact in f64 (integers below 2^53), where they
+/// run as lanes of multiplies rather than 64-bit integer multiplies.
 #[inline(always)]
 fn edge_mask(e0: i64, sx: i64, sy: i64) -> u64 {
+    debug_assert!(e0.unsigned_abs() < 1 << 45);
+    let (e0, sx, sy) = (e0 as f64, sx as f64, sy as f64);
     let mut m = 0u64;
     for p in 0..BLOCK_PIXELS {
-        let e = e0 + sx * pixel_x(p) as i64 + sy * pixel_y(p) as i64;
-        m |= ((e >= 0) as u64) << p;
+        let e = e0 + sx * PX[p] as f64 + sy * PY[p] as f64;
+        m |= ((e >= 0.0) as u64) << p;
     }
     m
 }
@@ -354,22 +393,20 @@ fn raster_blocks<S: BlockShader>(
         for bx in (bx0..hi_x).step_by(BLOCK as usize) {
             let (cx, cy) = (bx as i64 * one + half, by as i64 * one + half);
             let e0: [i64; 3] = std::array::from_fn(|k| edges[k].at(cx, cy));
-            let mut inside = true;
             let mut outside = false;
+            let mut mask = u64::MAX;
             for k in 0..3 {
                 let lo = e0[k] + (sx[k] * span).min(0) + (sy[k] * span).min(0);
                 let hi = e0[k] + (sx[k] * span).max(0) + (sy[k] * span).max(0);
                 outside |= hi < 0;
-                inside &= lo >= 0;
+                // An edge the block lies wholly inside adds no test.
+                if lo < 0 && hi >= 0 {
+                    mask &= edge_mask(e0[k], sx[k], sy[k]);
+                }
             }
             if outside {
                 continue;
             }
-            let mut mask = if inside {
-                u64::MAX
-            } else {
-                (0..3).fold(u64::MAX, |m, k| m & edge_mask(e0[k], sx[k], sy[k]))
-            };
             let in_range = bx >= lo_x && by >= lo_y && bx + BLOCK <= hi_x && by + BLOCK <= hi_y;
             if !in_range {
                 mask &= range_mask(bx, by, [lo_x, lo_y], [hi_x, hi_y]);
@@ -381,7 +418,7 @@ fn raster_blocks<S: BlockShader>(
             block.y = by;
             block.full = mask == u64::MAX;
             let origin = BlockOrigin::new(tri, bx, by);
-            origin.interpolate_depth(tri, block);
+            origin.interpolate_depth(tri, block, groups_of(mask));
             if let Some(d) = depth {
                 let base = block.tile_base(tile);
                 mask = d.apply_block(&mut tile.depth, base, &block.z, mask);
@@ -390,7 +427,7 @@ fn raster_blocks<S: BlockShader>(
                 }
             }
             block.mask = mask;
-            origin.interpolate_varyings(tri, block);
+            origin.interpolate_varyings(tri, block, groups_of(mask));
             shader.shade(tile, block);
         }
     }
@@ -420,38 +457,53 @@ impl BlockOrigin {
 
     /// The plane at every pixel of the block, in f32.
     #[inline(always)]
-    fn eval(&self, p: &Plane, out: &mut [f32; BLOCK_PIXELS]) {
+    fn eval(&self, p: &Plane, out: &mut [f32; BLOCK_PIXELS], groups: u8) {
         let base = p.at(self.ox, self.oy) as f32;
         let (dx, dy) = (p.dx as f32, p.dy as f32);
-        for (o, (x, y)) in out.iter_mut().zip(PX.iter().zip(PY.iter())) {
-            *o = base + dx * x + dy * y;
+        for g in GroupIter(groups) {
+            let r = g * GROUP..g * GROUP + GROUP;
+            for ((o, x), y) in out[r.clone()].iter_mut().zip(&PX[r.clone()]).zip(&PY[r]) {
+                *o = base + dx * x + dy * y;
+            }
         }
     }
 
-    /// Window depth, clamped to [0, 1], at every pixel.
+    /// Window depth, clamped to [0, 1], at every pixel of the groups in
+    /// `groups`.
     #[inline(always)]
-    fn interpolate_depth(&self, tri: &SetupTriangle, block: &mut Block) {
-        self.eval(&tri.z, &mut block.z);
-        for z in &mut block.z {
-            *z = z.clamp(0.0, 1.0);
+    fn interpolate_depth(&self, tri: &SetupTriangle, block: &mut Block, groups: u8) {
+        self.eval(&tri.z, &mut block.z, groups);
+        for g in GroupIter(groups) {
+            for z in &mut block.z[g * GROUP..g * GROUP + GROUP] {
+                *z = z.clamp(0.0, 1.0);
+            }
         }
     }
 
     /// Perspective-correct varyings, (v/w) / (1/w) with one divide per
-    /// pixel, at every pixel (in lanes: computing a dead quad costs less
-    /// than deciding to skip it).
+    /// pixel, at every pixel of the groups in `groups` (in lanes: a dead
+    /// quad in a live group costs less than deciding to skip it).
     #[inline(always)]
-    fn interpolate_varyings(&self, tri: &SetupTriangle, block: &mut Block) {
+    fn interpolate_varyings(&self, tri: &SetupTriangle, block: &mut Block, groups: u8) {
         let mut w = [0.0f32; BLOCK_PIXELS];
-        self.eval(&tri.inv_w, &mut w);
-        for v in &mut w {
-            *v = 1.0 / *v;
+        self.eval(&tri.inv_w, &mut w, groups);
+        for g in GroupIter(groups) {
+            for v in &mut w[g * GROUP..g * GROUP + GROUP] {
+                *v = 1.0 / *v;
+            }
         }
         let mut v = [0.0f32; BLOCK_PIXELS];
         for k in 0..tri.nvary {
-            self.eval(&tri.varyings[k], &mut v);
-            for ((o, a), b) in block.varyings[k].iter_mut().zip(&v).zip(&w) {
-                *o = a * b;
+            self.eval(&tri.varyings[k], &mut v, groups);
+            for g in GroupIter(groups) {
+                let r = g * GROUP..g * GROUP + GROUP;
+                for ((o, a), b) in block.varyings[k][r.clone()]
+                    .iter_mut()
+                    .zip(&v[r.clone()])
+                    .zip(&w[r])
+                {
+                    *o = a * b;
+                }
             }
         }
     }
