@@ -1,18 +1,21 @@
 //! # parvo — the engine
 //!
 //! A CPU implementation of the fixed-function OpenGL 1.x texture-mapping
-//! pipeline, with explicit state and no globals. The layers follow
-//! `DESIGN.md`:
+//! pipeline, with explicit state and no globals. The layers (the
+//! repository's `docs/ARCHITECTURE.md` draws them):
 //!
 //! - [`raster`]: homogeneous clipping, fixed-point triangle setup with the
-//!   top-left rule, tile binning and 2x2-quad traversal. Knows nothing of
-//!   textures.
-//! - [`texture`]: images and pixel formats, wrap modes, filters. Knows nothing
-//!   of triangles.
+//!   top-left rule, tile binning and 8x8-block traversal with the depth
+//!   test. Knows nothing of textures.
+//! - [`texture`]: images and pixel formats, wrap modes, filters, λ, mipmaps,
+//!   area filters, and their SIMD lanes. Knows nothing of triangles.
 //! - [`pipeline`]: the vertex stage (transforms, texture matrices), primitive
-//!   assembly, and the fragment stage (texturing, texture environment, alpha
-//!   test, depth test, blending) that joins the two leaves.
-//! - [`framebuffer`]: colour and depth targets, stored in tiles.
+//!   assembly, the draw, and the fragment stage (texturing, texture
+//!   environment, alpha test, depth test, blending) that joins the two
+//!   leaves.
+//! - [`framebuffer`]: colour and depth targets, stored in tiles of blocks.
+//! - [`cpu`]: the SIMD instruction set the block loops run in, chosen at
+//!   run time.
 
 pub mod color;
 pub mod cpu;
