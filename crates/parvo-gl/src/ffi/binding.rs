@@ -24,6 +24,7 @@ use crate::gl::*;
 use crate::Context;
 use parvo::framebuffer::TILE;
 use parvo::Framebuffer;
+use rayon::prelude::*;
 use std::collections::BTreeSet;
 
 /// The byte layout of one pixel in the caller's buffer (the OSMesa format).
@@ -225,27 +226,43 @@ impl OsContext {
         // non-NULL and the caller keeps it valid while bound.
         let bytes = unsafe { client_bytes(&buf, stride, bpp) };
         let rgba = comps == [0, 1, 2, 3];
-        let mut texels = [[0u8; 4]; TILE as usize];
-        for tile in fb.tiles() {
-            for y in tile.y0..tile.y0 + tile.height {
-                let row = self.buffer_row(&buf, y) * stride;
-                tile.read_row(y, &mut texels);
-                if rgba {
-                    // The common layout: a tile row is the buffer's bytes.
-                    let at = row + tile.x0 as usize * 4;
-                    let texels = &texels[..tile.width as usize];
-                    bytes[at..at + texels.len() * 4].copy_from_slice(texels.as_flattened());
-                    continue;
-                }
-                for dx in 0..tile.width {
-                    let c = texels[dx as usize];
-                    let at = row + (tile.x0 + dx) as usize * bpp;
-                    for (k, &comp) in comps.iter().enumerate() {
-                        bytes[at + k] = c[comp];
+        let (height, y_up) = (buf.height, self.y_up);
+        let tiles_x = fb.tiles_x() as usize;
+        let tiles = fb.tiles();
+        // Bands of TILE buffer rows in parallel: each band is its own
+        // disjoint part of the buffer.
+        bytes
+            .par_chunks_mut(stride * TILE as usize)
+            .enumerate()
+            .for_each(|(band, rows)| {
+                let mut texels = [[0u8; 4]; TILE as usize];
+                for (k, row) in rows.chunks_mut(stride).enumerate() {
+                    let r = band * TILE as usize + k;
+                    let y = if y_up {
+                        r as u32
+                    } else {
+                        height - 1 - r as u32
+                    };
+                    let first = (y / TILE) as usize * tiles_x;
+                    for tile in &tiles[first..first + tiles_x] {
+                        tile.read_row(y, &mut texels);
+                        let texels = &texels[..tile.width as usize];
+                        if rgba {
+                            // The common layout: a tile row is the buffer's
+                            // bytes.
+                            let at = tile.x0 as usize * 4;
+                            row[at..at + texels.len() * 4].copy_from_slice(texels.as_flattened());
+                            continue;
+                        }
+                        for (dx, c) in texels.iter().enumerate() {
+                            let at = (tile.x0 as usize + dx) * bpp;
+                            for (k, &comp) in comps.iter().enumerate() {
+                                row[at + k] = c[comp];
+                            }
+                        }
                     }
                 }
-            }
-        }
+            });
     }
 
     /// Loads the bound buffer's pixels into the framebuffer's colour.
