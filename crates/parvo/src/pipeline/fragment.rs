@@ -148,16 +148,20 @@ impl ActiveUnit<'_> {
     }
 }
 
+// The colour is combined in place in varyings 0..4 and the coordinates
+// follow them.
+const _: () = assert!(slot::COLOR == 0 && slot::texcoord(0) == 4);
+
 impl BlockShader for FragmentStage<'_> {
-    fn shade(&self, tile: &mut Tile, block: &Block) {
+    fn shade(&self, tile: &mut Tile, block: &mut Block) {
         #[cfg(target_arch = "x86_64")]
         {
             #[target_feature(enable = "avx2")]
-            fn avx2(stage: &FragmentStage, tile: &mut Tile, block: &Block) {
+            fn avx2(stage: &FragmentStage, tile: &mut Tile, block: &mut Block) {
                 stage.shade_block(tile, block)
             }
             #[target_feature(enable = "avx512f,avx512bw,avx512vl,avx512dq,avx2")]
-            fn avx512(stage: &FragmentStage, tile: &mut Tile, block: &Block) {
+            fn avx512(stage: &FragmentStage, tile: &mut Tile, block: &mut Block) {
                 stage.shade_block(tile, block)
             }
             match self.isa {
@@ -178,39 +182,48 @@ impl FragmentStage<'_> {
     /// The fragment stage on one block, inlined into one function per
     /// instruction set.
     #[inline(always)]
-    fn shade_block(&self, tile: &mut Tile, block: &Block) {
-        let v = &block.varyings;
+    fn shade_block(&self, tile: &mut Tile, block: &mut Block) {
         // Only the groups of sixteen lanes with a covered pixel are worked
-        // on; the other lanes hold values that mean nothing. Plain loops
-        // rather than `std::array::from_fn`, whose closures are not inlined
-        // into the per-instruction-set functions.
+        // on; the other lanes hold values that mean nothing. The colour is
+        // combined in place in the block's colour varyings, the coordinates
+        // and texels live in its scratch lanes: nothing is cleared or
+        // copied per block. Plain loops rather than `std::array::from_fn`,
+        // whose closures are not inlined into the per-instruction-set
+        // functions.
         let groups = groups_of(block.mask);
-        let mut color: BlockColors = [[0.0; BLOCK_PIXELS]; 4];
-        for g in GroupIter(groups) {
-            let r = g * GROUP..g * GROUP + GROUP;
-            for (c, out) in color.iter_mut().enumerate() {
-                out[r.clone()].copy_from_slice(&v[slot::COLOR + c][r.clone()]);
-            }
-        }
         let quads = block.live_quads();
-        let mut texels: BlockColors = [[0.0; BLOCK_PIXELS]; 4];
+        let Block {
+            varyings,
+            scratch,
+            z,
+            mask: block_mask,
+            ..
+        } = block;
+        let (color, coords) = varyings.split_at_mut(4);
+        let color: &mut BlockColors = color.try_into().expect("four colour varyings");
+        let (st, texels) = scratch.split_at_mut(2);
+        let texels: &mut BlockColors = texels.try_into().expect("four texel lanes");
+        let [s, t] = st else {
+            unreachable!("two coordinate lanes")
+        };
         for au in &self.units {
-            let base = slot::texcoord(au.index);
+            let base = slot::texcoord(au.index) - 4;
             // The projective divide in lanes.
-            let (vs, vt, vq) = (&v[base], &v[base + 1], &v[base + 3]);
-            let (mut s, mut t) = ([0.0f32; BLOCK_PIXELS], [0.0f32; BLOCK_PIXELS]);
+            let (vs, vt, vq) = (&coords[base], &coords[base + 1], &coords[base + 3]);
             for g in GroupIter(groups) {
                 for p in g * GROUP..g * GROUP + GROUP {
                     s[p] = vs[p] / vq[p];
                     t[p] = vt[p] / vq[p];
                 }
             }
-            au.sample_block(&s, &t, quads, &mut texels);
+            au.sample_block(s, t, quads, texels);
             // The uncovered pixels of live groups are never written.
-            (au.env)(&mut color, &texels, &au.unit.env.color, groups);
+            (au.env)(color, texels, &au.unit.env.color, groups);
         }
+        let (color, z, block_mask) = (&*color, &*z, *block_mask);
+        let base = tile.index(block.x, block.y);
 
-        let mut mask = block.mask;
+        let mut mask = block_mask;
         if let Some((func, reference)) = self.state.alpha_test {
             for (p, &a) in color[3].iter().enumerate() {
                 if !func.passes(a, reference) {
@@ -218,9 +231,8 @@ impl FragmentStage<'_> {
                 }
             }
         }
-        let base = block.tile_base(tile);
         if let Some(d) = self.late_depth {
-            mask = d.apply_block(&mut tile.depth, base, &block.z, mask);
+            mask = d.apply_block(&mut tile.depth, base, z, mask);
         }
         let pixel = |p: usize| -> [f32; 4] { std::array::from_fn(|c| color[c][p]) };
         if self.replace_all {
@@ -228,7 +240,7 @@ impl FragmentStage<'_> {
             let dst: &mut [[u8; 4]; BLOCK_PIXELS] = (&mut tile.color[base..base + BLOCK_PIXELS])
                 .try_into()
                 .expect("a block of pixels");
-            super::pack::pack_store(&color, dst, mask, self.isa);
+            super::pack::pack_store(color, dst, mask, self.isa);
             return;
         }
         let cmask = self.state.color_mask;

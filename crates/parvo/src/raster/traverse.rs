@@ -95,7 +95,15 @@ pub struct Block {
     pub nvary: usize,
     /// The triangle's winding.
     pub facing: Facing,
+    /// Lanes the shader may use as it likes while it shades the block (its
+    /// texture coordinates and texels): kept with the block so that they
+    /// are neither allocated nor cleared per block. The rasterizer never
+    /// reads them.
+    pub scratch: [[f32; BLOCK_PIXELS]; SCRATCH_LANES],
 }
+
+/// Arrays of lanes in [`Block::scratch`].
+pub const SCRATCH_LANES: usize = 6;
 
 impl Block {
     fn new(facing: Facing, nvary: usize) -> Block {
@@ -108,6 +116,7 @@ impl Block {
             varyings: [[0.0; BLOCK_PIXELS]; MAX_VARYINGS],
             nvary,
             facing,
+            scratch: [[0.0; BLOCK_PIXELS]; SCRATCH_LANES],
         }
     }
 
@@ -204,8 +213,10 @@ impl Iterator for QuadIter {
 
 /// What runs for each block with covered pixels: the fragment stage.
 pub trait BlockShader: Sync {
-    /// Shades the covered pixels of `block` into `tile`.
-    fn shade(&self, tile: &mut Tile, block: &Block);
+    /// Shades the covered pixels of `block` into `tile`. The shader may
+    /// overwrite the block's varyings (they are not used again) and use
+    /// its scratch lanes.
+    fn shade(&self, tile: &mut Tile, block: &mut Block);
 }
 
 /// Rasterizes the triangles of `batches`, in order (batch by batch, each

@@ -149,7 +149,7 @@ impl Capture {
 }
 
 impl BlockShader for Capture {
-    fn shade(&self, _tile: &mut Tile, block: &Block) {
+    fn shade(&self, _tile: &mut Tile, block: &mut Block) {
         let mut hits = self.hits.lock().unwrap();
         let mut samples = self.samples.lock().unwrap();
         for p in 0..BLOCK_PIXELS {
