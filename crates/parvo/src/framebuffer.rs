@@ -32,10 +32,23 @@ pub struct Tile {
     /// Pixels of the tile inside the framebuffer, vertically.
     pub height: u32,
     /// RGBA8 colour of TILE x TILE pixels in block order (see the module
-    /// notes and [`Tile::index`]).
-    pub color: Vec<[u8; 4]>,
+    /// notes and [`Tile::index`]); read it through [`Tile::color_at`] or
+    /// [`Tile::read_row`], which see a deferred clear.
+    pub(crate) color: Vec<[u8; 4]>,
     /// Depth in [0, 1], same layout as `color`.
-    pub depth: Vec<f32>,
+    pub(crate) depth: Vec<f32>,
+    /// A glClear of the whole tile not yet written into its pixels: the
+    /// rasterizer writes it when it first draws into the tile, while the
+    /// tile is about to be in cache anyway; a tile nothing draws into is
+    /// never written at all.
+    pending: Option<PendingClear>,
+}
+
+/// A whole-tile clear not yet written ([`Tile::flush_clear`]).
+#[derive(Debug, Clone, Copy, PartialEq)]
+struct PendingClear {
+    color: Option<[u8; 4]>,
+    depth: Option<f32>,
 }
 
 /// Side of the blocks a tile stores its pixels in (the rasterizer's block).
@@ -56,9 +69,58 @@ impl Tile {
         ((block * BLOCK * BLOCK) + quad * 4 + (py & 1) * 2 + (px & 1)) as usize
     }
 
+    /// Writes a deferred clear into the tile's pixels. The rasterizer calls
+    /// it before it draws into the tile; every other access goes through
+    /// [`Framebuffer::tiles_mut`] (which flushes) or the readers here
+    /// (which see the clear).
+    #[inline]
+    pub fn flush_clear(&mut self) {
+        if let Some(p) = self.pending.take() {
+            if let Some(c) = p.color {
+                self.color.fill(c);
+            }
+            if let Some(d) = p.depth {
+                self.depth.fill(d);
+            }
+        }
+    }
+
+    /// The colour at buffer index `i` ([`Tile::index`]).
+    #[inline]
+    pub fn color_at(&self, i: usize) -> [u8; 4] {
+        match self.pending {
+            Some(PendingClear { color: Some(c), .. }) => c,
+            _ => self.color[i],
+        }
+    }
+
+    /// The depth at buffer index `i` ([`Tile::index`]).
+    #[inline]
+    pub fn depth_at(&self, i: usize) -> f32 {
+        match self.pending {
+            Some(PendingClear { depth: Some(d), .. }) => d,
+            _ => self.depth[i],
+        }
+    }
+
+    /// Sets the colour of window pixel (x, y), which must be in the tile
+    /// (the tile has no deferred clear: it comes from
+    /// [`Framebuffer::tiles_mut`]).
+    #[inline]
+    pub fn set_color(&mut self, x: u32, y: u32, c: [u8; 4]) {
+        self.flush_clear();
+        let i = self.index(x, y);
+        self.color[i] = c;
+    }
+
     /// Copies row `y` (window coordinates) of the tile, its `width` pixels
     /// left to right, into `out[..width]`.
     pub fn read_row(&self, y: u32, out: &mut [[u8; 4]]) {
+        if let Some(PendingClear { color: Some(c), .. }) = self.pending {
+            let width = (self.width as usize).min(out.len());
+            out[..width].fill(c);
+            return;
+        }
         let dy = y - self.y0;
         let per_block = (BLOCK * BLOCK) as usize;
         let first = (dy / BLOCK) as usize * (TILE / BLOCK) as usize * per_block;
@@ -136,6 +198,7 @@ impl Framebuffer {
                     height: TILE.min(height - y0),
                     color: vec![[0; 4]; (TILE * TILE) as usize],
                     depth: vec![1.0; (TILE * TILE) as usize],
+                    pending: None,
                 });
             }
         }
@@ -168,8 +231,18 @@ impl Framebuffer {
         &self.tiles
     }
 
-    /// All tiles, mutable, for the rasterizer.
+    /// All tiles, mutable, with any deferred clear written.
     pub fn tiles_mut(&mut self) -> &mut [Tile] {
+        if self.tiles.iter().any(|t| t.pending.is_some()) {
+            self.tiles.par_iter_mut().for_each(Tile::flush_clear);
+        }
+        &mut self.tiles
+    }
+
+    /// All tiles, mutable, deferred clears left pending: for the
+    /// rasterizer, which flushes each tile it draws into
+    /// ([`Tile::flush_clear`]).
+    pub(crate) fn tiles_mut_deferred(&mut self) -> &mut [Tile] {
         &mut self.tiles
     }
 
@@ -190,13 +263,13 @@ impl Framebuffer {
     /// The colour of window pixel (x, y); (0, 0) is the lower left.
     pub fn pixel(&self, x: u32, y: u32) -> [u8; 4] {
         let t = self.tile_of(x, y);
-        t.color[t.index(x, y)]
+        t.color_at(t.index(x, y))
     }
 
     /// The depth of window pixel (x, y).
     pub fn depth_at(&self, x: u32, y: u32) -> f32 {
         let t = self.tile_of(x, y);
-        t.depth[t.index(x, y)]
+        t.depth_at(t.index(x, y))
     }
 
     /// glClear.
@@ -207,15 +280,19 @@ impl Framebuffer {
         let scissor = clear.scissor;
         self.tiles.par_iter_mut().for_each(|tile| {
             if scissor.is_none() && (full_mask || color.is_none()) {
-                // The whole tile (its padding too, which nothing reads).
-                if let Some(c) = color {
-                    tile.color.fill(c);
-                }
-                if let Some(d) = clear.depth {
-                    tile.depth.fill(d.clamp(0.0, 1.0));
-                }
+                // The whole tile (its padding too, which nothing reads):
+                // deferred until something draws into it or reads it.
+                let old = tile.pending.unwrap_or(PendingClear {
+                    color: None,
+                    depth: None,
+                });
+                tile.pending = Some(PendingClear {
+                    color: color.or(old.color),
+                    depth: clear.depth.map(|d| d.clamp(0.0, 1.0)).or(old.depth),
+                });
                 return;
             }
+            tile.flush_clear();
             let (xa, ya, xb, yb) = match scissor {
                 None => (
                     tile.x0,
@@ -338,5 +415,42 @@ mod tests {
         assert_eq!(&img[..4], &[0, 69, 7, 9]);
         let last = img.len() - 4;
         assert_eq!(&img[last..], &[99, 0, 7, 9]);
+    }
+
+    /// A deferred glClear reads back as written, merges with a later clear
+    /// of the other buffer, and is written before a scissored clear, a
+    /// mutable access or a draw touches the tile (GL 1.5 §4.2.3).
+    #[test]
+    fn deferred_clears_read_back_and_merge() {
+        let mut fb = Framebuffer::new(70, 70).unwrap();
+        let clear = |color: Option<[f32; 4]>, depth: Option<f32>, scissor| Clear {
+            color,
+            color_mask: [true; 4],
+            depth,
+            scissor,
+        };
+        fb.clear(&clear(Some([1.0, 0.0, 0.0, 1.0]), Some(0.25), None));
+        assert_eq!(fb.pixel(5, 66), [255, 0, 0, 255]);
+        assert_eq!(fb.depth_at(69, 0), 0.25);
+        // Colour only: the depth clear stays.
+        fb.clear(&clear(Some([0.0, 1.0, 0.0, 1.0]), None, None));
+        assert_eq!(fb.pixel(0, 0), [0, 255, 0, 255]);
+        assert_eq!(fb.depth_at(0, 0), 0.25);
+        // A scissored clear writes the deferred one first.
+        fb.clear(&clear(Some([0.0, 0.0, 1.0, 1.0]), None, Some([0, 0, 2, 2])));
+        assert_eq!(fb.pixel(1, 1), [0, 0, 255, 255]);
+        assert_eq!(fb.pixel(2, 2), [0, 255, 0, 255]);
+        assert_eq!(fb.depth_at(1, 1), 0.25);
+        // A mutable access sees the cleared pixels.
+        fb.clear(&clear(None, Some(0.75), None));
+        let tile = &mut fb.tiles_mut()[3];
+        assert_eq!(tile.depth[0], 0.75);
+        assert_eq!(tile.color[0], [0, 255, 0, 255]);
+        let mut row = vec![[0u8; 4]; TILE as usize];
+        fb.tiles()[0].read_row(1, &mut row);
+        assert_eq!(
+            &row[..3],
+            &[[0, 0, 255, 255], [0, 0, 255, 255], [0, 255, 0, 255]]
+        );
     }
 }

@@ -288,8 +288,7 @@ impl OsContext {
                     for (k, &comp) in comps.iter().enumerate() {
                         c[comp] = bytes[at + k];
                     }
-                    let i = tile.index(tile.x0 + dx, y);
-                    tile.color[i] = c;
+                    tile.set_color(tile.x0 + dx, y, c);
                 }
             }
         }

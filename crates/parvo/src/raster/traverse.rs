@@ -250,13 +250,16 @@ pub fn rasterize<S: BlockShader>(
         batches.par_iter_mut().for_each(|b| b.bin(tiles_x, tiles_y));
     }
     let batches = &*batches;
-    fb.tiles_mut()
+    fb.tiles_mut_deferred()
         .par_iter_mut()
         .enumerate()
         .for_each(|(t, tile)| {
             if batches.iter().all(|b| b.bin_of(t).is_empty()) {
                 return;
             }
+            // A deferred glClear is written now, into the tile about to be
+            // drawn (and so in cache).
+            tile.flush_clear();
             let mut block = Block::new(Facing::Ccw, 0);
             raster_tile(isa, tile, t, batches, bounds, depth, shader, &mut block);
         });
