@@ -7,7 +7,7 @@
  *   GALLIUM_DRIVER=llvmpipe LP_NUM_THREADS=2 ./scenes_mesa plane-trilinear
  *   RAYON_NUM_THREADS=2 ./scenes_parvo plane-trilinear
  *
- * Usage: scenes ROW [--frames N] [--budget SECONDS] [--ppm FILE] [--info]
+ * Usage: scenes ROW [--frames N] [--budget SECONDS] [--grid N] [--ppm FILE] [--info]
  *        scenes --list
  *
  * A frame is glClear + the draw + glFinish, on a 1024x1024 RGBA8 OSMesa
@@ -40,8 +40,9 @@
 #define GL_TEXTURE_AREA_FILTER_PARVO 0x6A00
 #define GL_EWA_PARVO 0x6A01
 
-/* The mesh row: a GRID x GRID grid of quads, two triangles each. */
-#define GRID 360
+/* The mesh row: a GRID x GRID grid of quads, two triangles each (360 by
+ * default; --grid N for the triangle-count scaling runs). */
+static int GRID = 360;
 
 enum scene { QUAD1, QUAD3, PLANE, MESH };
 enum filter { NEAREST, LINEAR, TRILINEAR, ANISO16, EWA };
@@ -210,6 +211,12 @@ int main(int argc, char **argv) {
             return 0;
         } else if (strcmp(argv[i], "--frames") == 0 && i + 1 < argc) {
             frames = atoi(argv[++i]);
+        } else if (strcmp(argv[i], "--grid") == 0 && i + 1 < argc) {
+            GRID = atoi(argv[++i]);
+            if (GRID < 1 || GRID > 2048) {
+                fprintf(stderr, "--grid must be 1..2048\n");
+                return 1;
+            }
         } else if (strcmp(argv[i], "--budget") == 0 && i + 1 < argc) {
             budget = atof(argv[++i]);
         } else if (strcmp(argv[i], "--ppm") == 0 && i + 1 < argc) {
@@ -228,7 +235,7 @@ int main(int argc, char **argv) {
     for (int k = 0; k < NROWS; k++)
         if (row_name && strcmp(row_name, ROWS[k].name) == 0) r = &ROWS[k];
     if (!r) {
-        fprintf(stderr, "usage: %s ROW [--frames N] [--budget SECONDS] [--ppm FILE] [--info]\n"
+        fprintf(stderr, "usage: %s ROW [--frames N] [--budget SECONDS] [--grid N] [--ppm FILE] [--info]\n"
                         "       %s --list\n",
                 argv[0], argv[0]);
         return 2;
