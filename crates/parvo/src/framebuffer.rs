@@ -116,9 +116,18 @@ impl Tile {
     /// Copies row `y` (window coordinates) of the tile, its `width` pixels
     /// left to right, into `out[..width]`.
     pub fn read_row(&self, y: u32, out: &mut [[u8; 4]]) {
+        let width = (self.width as usize).min(out.len());
+        self.read_row_bytes(y, out[..width].as_flattened_mut());
+    }
+
+    /// [`Tile::read_row`] as RGBA bytes: row `y`'s first `out.len() / 4`
+    /// pixels (at most `width`) into `out`.
+    pub fn read_row_bytes(&self, y: u32, out: &mut [u8]) {
+        let width = (self.width as usize).min(out.len() / 4);
         if let Some(PendingClear { color: Some(c), .. }) = self.pending {
-            let width = (self.width as usize).min(out.len());
-            out[..width].fill(c);
+            for px in out[..4 * width].chunks_exact_mut(4) {
+                px.copy_from_slice(&c);
+            }
             return;
         }
         let dy = y - self.y0;
@@ -127,21 +136,19 @@ impl Tile {
         // Within each block the row is four horizontal pixel pairs, one in
         // each quad of the block's quad row.
         let within = ((dy % BLOCK / 2) * (BLOCK / 2) * 4 + (dy & 1) * 2) as usize;
-        let width = (self.width as usize).min(out.len());
+        let row = self.color[first..first + (TILE / BLOCK) as usize * per_block].as_flattened();
         let (whole, rest) = (width / 8, width % 8);
-        for b in 0..whole {
-            let src: &[[u8; 4]; 14] = self.color[first + b * per_block + within..][..14]
-                .try_into()
-                .expect("a block row");
-            let dst: &mut [[u8; 4]; 8] = (&mut out[8 * b..8 * b + 8]).try_into().expect("8");
+        for (b, dst) in out[..32 * whole].chunks_exact_mut(32).enumerate() {
+            let src = &row[4 * (b * per_block + within)..];
             for k in 0..4 {
-                dst[2 * k] = src[4 * k];
-                dst[2 * k + 1] = src[4 * k + 1];
+                let pair: &[u8; 8] = src[16 * k..16 * k + 8].try_into().expect("a pair");
+                dst[8 * k..8 * k + 8].copy_from_slice(pair);
             }
         }
-        let block = first + whole * per_block + within;
+        let block = 4 * (whole * per_block + within);
         for x in 0..rest {
-            out[8 * whole + x] = self.color[block + (x / 2) * 4 + (x & 1)];
+            let at = block + 4 * ((x / 2) * 4 + (x & 1));
+            out[4 * (8 * whole + x)..4 * (8 * whole + x) + 4].copy_from_slice(&row[at..at + 4]);
         }
     }
 }

@@ -245,15 +245,15 @@ impl OsContext {
                     };
                     let first = (y / TILE) as usize * tiles_x;
                     for tile in &tiles[first..first + tiles_x] {
-                        tile.read_row(y, &mut texels);
-                        let texels = &texels[..tile.width as usize];
                         if rgba {
                             // The common layout: a tile row is the buffer's
                             // bytes.
                             let at = tile.x0 as usize * 4;
-                            row[at..at + texels.len() * 4].copy_from_slice(texels.as_flattened());
+                            tile.read_row_bytes(y, &mut row[at..at + tile.width as usize * 4]);
                             continue;
                         }
+                        tile.read_row(y, &mut texels);
+                        let texels = &texels[..tile.width as usize];
                         for (dx, c) in texels.iter().enumerate() {
                             let at = (tile.x0 as usize + dx) * bpp;
                             for (k, &comp) in comps.iter().enumerate() {

@@ -159,9 +159,15 @@ fn draw_impl(
     // The vertex stage, in parallel chunks.
     let out = &mut scratch.vertices;
     out.resize(vertices.len(), UNTRANSFORMED);
+    // Each chunk also says, per unit, whether a vertex has q ≠ 1 (then the
+    // fragment stage divides by the interpolated q; else s/q is s, exactly).
     let vertex_stage = |(out, inp): (&mut [Transformed], &[VertexInput])| {
+        let mut projective = [false; MAX_TEXTURE_UNITS];
         for (o, v) in out.iter_mut().zip(inp) {
             let clip = transform(v, &state.transforms, &enabled);
+            for (u, p) in projective.iter_mut().enumerate() {
+                *p |= enabled[u] && clip.varyings[slot::texcoord(u) + 3] != 1.0;
+            }
             let inside = inside_view_volume(&clip.position);
             o.clip = clip;
             o.inside = inside;
@@ -169,15 +175,20 @@ fn draw_impl(
                 o.window = viewport.position(&clip.position);
             }
         }
+        projective
     };
     let vchunk = chunk_len(vertices.len());
-    if vertices.len() <= vchunk {
-        vertex_stage((out, vertices));
+    let projective = if vertices.len() <= vchunk {
+        vertex_stage((out, vertices))
     } else {
         out.par_chunks_mut(vchunk)
             .zip(vertices.par_chunks(vchunk))
-            .for_each(vertex_stage);
-    }
+            .map(vertex_stage)
+            .reduce(
+                || [false; MAX_TEXTURE_UNITS],
+                |a, b| std::array::from_fn(|u| a[u] | b[u]),
+            )
+    };
 
     let tiles_x = fb.tiles_x();
     let geometry = Geometry {
@@ -202,7 +213,7 @@ fn draw_impl(
     } else {
         (depth, None)
     };
-    let stage = FragmentStage::new(state, late);
+    let stage = FragmentStage::new(state, late, projective);
     let isa = if state.isa.is_supported() {
         state.isa
     } else {

@@ -3,7 +3,7 @@
 
 use super::state::{TexEnv, TexEnvMode};
 use crate::cpu::Isa;
-use crate::raster::{GroupIter, BLOCK_PIXELS, GROUP};
+use crate::raster::{group, group_mut, GroupIter, ALL_GROUPS, BLOCK_PIXELS};
 use crate::texture::BaseFormat;
 
 /// One environment function: the result for fragment colour `cf`, texel
@@ -49,18 +49,48 @@ pub fn block_function(mode: TexEnvMode, format: BaseFormat, isa: Isa) -> EnvBloc
         ($f:ident, $format:expr) => {{
             #[inline(always)]
             fn body(cf: &mut BlockColors, ct: &BlockColors, cc: &[f32; 4], groups: u8) {
-                for g in GroupIter(groups) {
-                    for p in g * GROUP..g * GROUP + GROUP {
+                #[inline(always)]
+                fn lanes<const N: usize>(
+                    cf: [&mut [f32; N]; 4],
+                    ct: [&[f32; N]; 4],
+                    cc: &[f32; 4],
+                ) {
+                    let [c0, c1, c2, c3] = cf;
+                    for p in 0..N {
                         let out = $f(
                             $format,
-                            [cf[0][p], cf[1][p], cf[2][p], cf[3][p]],
+                            [c0[p], c1[p], c2[p], c3[p]],
                             [ct[0][p], ct[1][p], ct[2][p], ct[3][p]],
                             cc,
                         );
-                        for c in 0..4 {
-                            cf[c][p] = out[c];
-                        }
+                        c0[p] = out[0];
+                        c1[p] = out[1];
+                        c2[p] = out[2];
+                        c3[p] = out[3];
                     }
+                }
+                if groups == ALL_GROUPS {
+                    let [c0, c1, c2, c3] = cf;
+                    lanes([c0, c1, c2, c3], [&ct[0], &ct[1], &ct[2], &ct[3]], cc);
+                    return;
+                }
+                for g in GroupIter(groups) {
+                    let [c0, c1, c2, c3] = &mut *cf;
+                    lanes(
+                        [
+                            group_mut(c0, g),
+                            group_mut(c1, g),
+                            group_mut(c2, g),
+                            group_mut(c3, g),
+                        ],
+                        [
+                            group(&ct[0], g),
+                            group(&ct[1], g),
+                            group(&ct[2], g),
+                            group(&ct[3], g),
+                        ],
+                        cc,
+                    );
                 }
             }
             fn baseline(cf: &mut BlockColors, ct: &BlockColors, cc: &[f32; 4], groups: u8) {

@@ -10,11 +10,13 @@ use crate::color::from_unorm8;
 use crate::cpu::Isa;
 use crate::framebuffer::Tile;
 use crate::raster::{
-    groups_of, Block, BlockShader, DepthTest, GroupIter, QuadIter, BLOCK_PIXELS, BLOCK_QUADS, GROUP,
+    group, group_mut, groups_of, Block, BlockShader, DepthTest, GroupIter, QuadIter, ALL_GROUPS,
+    BLOCK_PIXELS, BLOCK_QUADS, GROUP,
 };
 use crate::texture::lanes::{LANES, WIDE};
 use crate::texture::simd::unorm8x4;
 use crate::texture::{lod, ResolvedSampler};
+use crate::MAX_TEXTURE_UNITS;
 
 /// An enabled unit, with what the fragment stage needs resolved per draw.
 struct ActiveUnit<'a> {
@@ -24,6 +26,10 @@ struct ActiveUnit<'a> {
     env: env::EnvBlockFn,
     /// The unit's texture sampling, resolved for the draw.
     sampler: ResolvedSampler<'a>,
+    /// Whether q varies over the draw: else every vertex has q = 1
+    /// exactly, and s/q, t/q are s, t (the interpolated q would only add
+    /// rounding).
+    projective: bool,
 }
 
 /// The fragment stage of one draw.
@@ -43,7 +49,14 @@ pub struct FragmentStage<'a> {
 impl<'a> FragmentStage<'a> {
     /// Resolves the fragment state of a draw. `late_depth` is the depth
     /// test when it must follow the alpha test.
-    pub fn new(state: &'a DrawState, late_depth: Option<DepthTest>) -> Self {
+    ///
+    /// `projective[u]` is false when every vertex of the draw has q = 1 on
+    /// unit u (after the texture matrix): the divide is then skipped.
+    pub fn new(
+        state: &'a DrawState,
+        late_depth: Option<DepthTest>,
+        projective: [bool; MAX_TEXTURE_UNITS],
+    ) -> Self {
         let isa = if state.isa.is_supported() {
             state.isa
         } else {
@@ -63,6 +76,7 @@ impl<'a> FragmentStage<'a> {
                     unit,
                     env: env::block_function(unit.env.mode, sampler.format(), isa),
                     sampler,
+                    projective: projective[index],
                 })
             })
             .collect();
@@ -208,12 +222,26 @@ impl FragmentStage<'_> {
         };
         for au in &self.units {
             let base = slot::texcoord(au.index) - 4;
-            // The projective divide in lanes.
+            // The projective divide in lanes (where q varies).
             let (vs, vt, vq) = (&coords[base], &coords[base + 1], &coords[base + 3]);
-            for g in GroupIter(groups) {
-                for p in g * GROUP..g * GROUP + GROUP {
+            if !au.projective {
+                *s = *vs;
+                *t = *vt;
+            } else if groups == ALL_GROUPS {
+                for p in 0..BLOCK_PIXELS {
                     s[p] = vs[p] / vq[p];
                     t[p] = vt[p] / vq[p];
+                }
+            } else {
+                for g in GroupIter(groups) {
+                    let (sg, vsg, vqg) = (group_mut(s, g), group(vs, g), group(vq, g));
+                    for l in 0..GROUP {
+                        sg[l] = vsg[l] / vqg[l];
+                    }
+                    let (tg, vtg) = (group_mut(t, g), group(vt, g));
+                    for l in 0..GROUP {
+                        tg[l] = vtg[l] / vqg[l];
+                    }
                 }
             }
             au.sample_block(s, t, quads, texels);

@@ -168,6 +168,26 @@ pub fn groups_of(mask: u64) -> u8 {
     g
 }
 
+/// Every group of a block.
+pub const ALL_GROUPS: u8 = (1 << (BLOCK_PIXELS / GROUP)) - 1;
+
+/// Group g of a block's lanes, as a fixed-size array (so that loops over
+/// it vectorise without bounds checks).
+#[inline(always)]
+pub fn group(lanes: &[f32; BLOCK_PIXELS], g: usize) -> &[f32; GROUP] {
+    lanes[g * GROUP..g * GROUP + GROUP]
+        .try_into()
+        .expect("a group of lanes")
+}
+
+/// [`group`], mutable.
+#[inline(always)]
+pub fn group_mut(lanes: &mut [f32; BLOCK_PIXELS], g: usize) -> &mut [f32; GROUP] {
+    (&mut lanes[g * GROUP..g * GROUP + GROUP])
+        .try_into()
+        .expect("a group of lanes")
+}
+
 /// The set bits of a group mask, lowest first.
 #[derive(Debug, Clone, Copy)]
 pub struct GroupIter(pub u8);
@@ -474,10 +494,16 @@ impl BlockOrigin {
     fn eval(&self, p: &Plane, out: &mut [f32; BLOCK_PIXELS], groups: u8) {
         let base = p.at(self.ox, self.oy) as f32;
         let (dx, dy) = (p.dx as f32, p.dy as f32);
-        for g in GroupIter(groups) {
-            let r = g * GROUP..g * GROUP + GROUP;
-            for ((o, x), y) in out[r.clone()].iter_mut().zip(&PX[r.clone()]).zip(&PY[r]) {
+        if groups == ALL_GROUPS {
+            for ((o, x), y) in out.iter_mut().zip(&PX).zip(&PY) {
                 *o = base + dx * x + dy * y;
+            }
+            return;
+        }
+        for g in GroupIter(groups) {
+            let (o, x, y) = (group_mut(out, g), group(&PX, g), group(&PY, g));
+            for l in 0..GROUP {
+                o[l] = base + dx * x[l] + dy * y[l];
             }
         }
     }
@@ -487,8 +513,14 @@ impl BlockOrigin {
     #[inline(always)]
     fn interpolate_depth(&self, tri: &SetupTriangle, block: &mut Block, groups: u8) {
         self.eval(&tri.z, &mut block.z, groups);
+        if groups == ALL_GROUPS {
+            for z in &mut block.z {
+                *z = z.clamp(0.0, 1.0);
+            }
+            return;
+        }
         for g in GroupIter(groups) {
-            for z in &mut block.z[g * GROUP..g * GROUP + GROUP] {
+            for z in group_mut(&mut block.z, g) {
                 *z = z.clamp(0.0, 1.0);
             }
         }
@@ -501,22 +533,34 @@ impl BlockOrigin {
     fn interpolate_varyings(&self, tri: &SetupTriangle, block: &mut Block, groups: u8) {
         let mut w = [0.0f32; BLOCK_PIXELS];
         self.eval(&tri.inv_w, &mut w, groups);
+        let mut v = [0.0f32; BLOCK_PIXELS];
+        if groups == ALL_GROUPS {
+            for x in &mut w {
+                *x = 1.0 / *x;
+            }
+            for k in 0..tri.nvary {
+                self.eval(&tri.varyings[k], &mut v, groups);
+                for ((o, a), b) in block.varyings[k].iter_mut().zip(&v).zip(&w) {
+                    *o = a * b;
+                }
+            }
+            return;
+        }
         for g in GroupIter(groups) {
-            for v in &mut w[g * GROUP..g * GROUP + GROUP] {
-                *v = 1.0 / *v;
+            for x in group_mut(&mut w, g) {
+                *x = 1.0 / *x;
             }
         }
-        let mut v = [0.0f32; BLOCK_PIXELS];
         for k in 0..tri.nvary {
             self.eval(&tri.varyings[k], &mut v, groups);
             for g in GroupIter(groups) {
-                let r = g * GROUP..g * GROUP + GROUP;
-                for ((o, a), b) in block.varyings[k][r.clone()]
-                    .iter_mut()
-                    .zip(&v[r.clone()])
-                    .zip(&w[r])
-                {
-                    *o = a * b;
+                let (o, a, b) = (
+                    group_mut(&mut block.varyings[k], g),
+                    group(&v, g),
+                    group(&w, g),
+                );
+                for l in 0..GROUP {
+                    o[l] = a[l] * b[l];
                 }
             }
         }
