@@ -171,12 +171,21 @@ pub fn log2_lanes(x: f32) -> f32 {
 /// i at (i & 1, i >> 1), as [`Derivatives::from_quad`] takes them), over a
 /// `width` x `height` base level: written as plain loops over the quads so
 /// that they run in SIMD lanes.
+///
+/// `isa` chooses the logarithm's kernel: with AVX-512, sixteen quads' log2
+/// in one AVX-512 kernel ([`log2_16`]); every kernel gives the same bits.
 #[inline(always)]
-pub fn lambda_quads<const Q: usize>(s: &[f32], t: &[f32], width: f32, height: f32) -> [f32; Q] {
+pub fn lambda_quads<const Q: usize>(
+    s: &[f32],
+    t: &[f32],
+    width: f32,
+    height: f32,
+    isa: crate::cpu::Isa,
+) -> [f32; Q] {
     // A plain loop rather than `std::array::from_fn`, whose closure is not
     // inlined into the callers' per-instruction-set functions.
-    let mut out = [0.0; Q];
-    for (k, o) in out.iter_mut().enumerate() {
+    let mut rho = [0.0f32; Q];
+    for (k, o) in rho.iter_mut().enumerate() {
         let d = Derivatives {
             ds_dx: s[4 * k + 1] - s[4 * k],
             dt_dx: t[4 * k + 1] - t[4 * k],
@@ -184,13 +193,106 @@ pub fn lambda_quads<const Q: usize>(s: &[f32], t: &[f32], width: f32, height: f3
             dt_dy: t[4 * k + 2] - t[4 * k],
         };
         let [dudx, dvdx, dudy, dvdy] = d.in_texels(width, height);
-        *o = log2_lanes(
-            (dudx * dudx + dvdx * dvdx)
-                .max(dudy * dudy + dvdy * dvdy)
-                .sqrt(),
-        );
+        *o = (dudx * dudx + dvdx * dvdx)
+            .max(dudy * dudy + dvdy * dvdy)
+            .sqrt();
+    }
+    #[cfg(target_arch = "x86_64")]
+    if Q == 16 && isa == crate::cpu::Isa::Avx512 && isa.is_supported() {
+        let x: &[f32; 16] = rho[..].try_into().expect("16 lanes");
+        // SAFETY: the CPU supports AVX-512 (checked just above).
+        let l = unsafe { log2_16(x) };
+        let mut out = [0.0f32; Q];
+        out.copy_from_slice(&l);
+        return out;
+    }
+    let _ = isa;
+    let mut out = [0.0f32; Q];
+    for (o, &r) in out.iter_mut().zip(&rho) {
+        *o = log2_lanes(r);
     }
     out
+}
+
+/// [`log2`] of sixteen values in one AVX-512 kernel: the same f64
+/// operations in the same order (no fused multiply-add), the table read by
+/// two-register permutes; equal to [`log2`] bit for bit (tested).
+///
+/// # Safety
+/// The CPU must support AVX-512 F and DQ.
+#[cfg(target_arch = "x86_64")]
+#[target_feature(enable = "avx512f,avx512dq")]
+pub unsafe fn log2_16(x: &[f32; 16]) -> [f32; 16] {
+    use std::arch::x86_64::*;
+    // SAFETY: `x` is 16 readable floats; loadu needs no alignment.
+    let v = unsafe { _mm512_loadu_ps(x.as_ptr()) };
+    let normal = _mm512_cmp_ps_mask::<_CMP_GT_OQ>(v, _mm512_setzero_ps())
+        & _mm512_cmp_ps_mask::<_CMP_LT_OQ>(v, _mm512_set1_ps(f32::INFINITY));
+    let zero = _mm512_cmp_ps_mask::<_CMP_EQ_OQ>(v, _mm512_setzero_ps());
+    let inf = _mm512_cmp_ps_mask::<_CMP_EQ_OQ>(v, _mm512_set1_ps(f32::INFINITY));
+    let special = _mm512_mask_blend_ps(
+        inf,
+        _mm512_mask_blend_ps(
+            zero,
+            _mm512_set1_ps(f32::NAN),
+            _mm512_set1_ps(f32::NEG_INFINITY),
+        ),
+        _mm512_set1_ps(f32::INFINITY),
+    );
+    let y = _mm512_mask_blend_ps(normal, _mm512_set1_ps(1.0), v);
+    let table = |column: usize| -> [__m512d; 4] {
+        std::array::from_fn(|q| {
+            let e: [f64; 8] = std::array::from_fn(|j| {
+                let (invc, logc) = LOG2_TABLE[8 * q + j];
+                if column == 0 {
+                    invc
+                } else {
+                    logc
+                }
+            });
+            // SAFETY: `e` is 8 readable f64.
+            unsafe { _mm512_loadu_pd(e.as_ptr()) }
+        })
+    };
+    let (invc_t, logc_t) = (table(0), table(1));
+    let lookup = |t: &[__m512d; 4], i: __m512i| {
+        let lo = _mm512_permutex2var_pd(t[0], i, t[1]);
+        let hi = _mm512_permutex2var_pd(t[2], i, t[3]);
+        _mm512_mask_blend_pd(_mm512_test_epi64_mask(i, _mm512_set1_epi64(16)), lo, hi)
+    };
+    let c = |k: usize| _mm512_set1_pd(C[k]);
+    let one = _mm512_set1_pd(1.0);
+    let half = |h: __m256| -> __m256 {
+        let d = _mm512_cvtps_pd(h);
+        let bits = _mm512_castpd_si512(d);
+        let tmp = _mm512_sub_epi64(bits, _mm512_set1_epi64(LOG2_OFF as i64));
+        let i = _mm512_and_si512(_mm512_srli_epi64::<47>(tmp), _mm512_set1_epi64(31));
+        let k = _mm512_srai_epi64::<52>(tmp);
+        let z = _mm512_castsi512_pd(_mm512_sub_epi64(
+            bits,
+            _mm512_and_si512(tmp, _mm512_set1_epi64(0xfff << 52)),
+        ));
+        let (invc, logc) = (lookup(&invc_t, i), lookup(&logc_t, i));
+        let r = _mm512_sub_pd(_mm512_mul_pd(z, invc), one);
+        let r2 = _mm512_mul_pd(r, r);
+        let a = _mm512_add_pd(c(0), _mm512_mul_pd(c(1), r));
+        let b = _mm512_add_pd(c(2), _mm512_mul_pd(c(3), r));
+        let cc = _mm512_add_pd(c(4), _mm512_mul_pd(c(5), r));
+        let inner = _mm512_add_pd(cc, _mm512_mul_pd(r2, c(6)));
+        let inner = _mm512_add_pd(b, _mm512_mul_pd(r2, inner));
+        let p = _mm512_mul_pd(r, _mm512_add_pd(a, _mm512_mul_pd(r2, inner)));
+        let v = _mm512_add_pd(_mm512_add_pd(logc, _mm512_cvtepi64_pd(k)), p);
+        _mm512_cvtpd_ps(v)
+    };
+    let lo = half(_mm512_castps512_ps256(y));
+    let hi = half(_mm256_castpd_ps(_mm512_extractf64x4_pd::<1>(
+        _mm512_castps_pd(y),
+    )));
+    let both = _mm512_insertf32x8::<1>(_mm512_castps256_ps512(lo), hi);
+    let out = _mm512_mask_blend_ps(normal, special, both);
+    // SAFETY: __m512 and [f32; 16] have the same size, and every bit
+    // pattern is a valid value of both.
+    unsafe { std::mem::transmute::<__m512, [f32; 16]>(out) }
 }
 
 /// The bits of the start of z's range in [`log2`], 0.71875.
@@ -297,6 +399,30 @@ mod tests {
         for v in specials {
             assert_eq!(log2_lanes(v).to_bits(), log2(v).to_bits(), "{v}");
         }
+        #[cfg(target_arch = "x86_64")]
+        if crate::cpu::Isa::Avx512.is_supported() {
+            for _ in 0..20_000 {
+                let x: [f32; 16] = std::array::from_fn(|k| {
+                    let r = next();
+                    if k % 5 == 0 {
+                        specials[(r % specials.len() as u64) as usize]
+                    } else {
+                        f32::from_bits(r as u32)
+                    }
+                });
+                // SAFETY: the CPU supports AVX-512 (checked above).
+                let got = unsafe { log2_16(&x) };
+                for k in 0..16 {
+                    let want = log2(x[k]);
+                    assert!(
+                        got[k].to_bits() == want.to_bits() || (got[k].is_nan() && want.is_nan()),
+                        "{} → {} vs {want}",
+                        x[k],
+                        got[k]
+                    );
+                }
+            }
+        }
         for _ in 0..200_000 {
             let v = f32::from_bits(next() as u32);
             let (a, b) = (log2_lanes(v), log2(v));
@@ -317,7 +443,22 @@ mod tests {
             };
             let s: [f32; 16] = std::array::from_fn(|_| lane());
             let t: [f32; 16] = std::array::from_fn(|_| lane());
-            let got = lambda_quads::<4>(&s, &t, 256.0, 64.0);
+            let got = lambda_quads::<4>(&s, &t, 256.0, 64.0, crate::cpu::Isa::Baseline);
+            let s16: [f32; 64] = std::array::from_fn(|i| s[i % 16] * (1.0 + (i / 16) as f32));
+            let t16: [f32; 64] = std::array::from_fn(|i| t[i % 16] * (1.0 + (i / 16) as f32));
+            let base = lambda_quads::<16>(&s16, &t16, 256.0, 64.0, crate::cpu::Isa::Baseline);
+            for isa in [crate::cpu::Isa::Avx2, crate::cpu::Isa::Avx512] {
+                if isa.is_supported() {
+                    let wide = lambda_quads::<16>(&s16, &t16, 256.0, 64.0, isa);
+                    for k in 0..16 {
+                        assert!(
+                            wide[k].to_bits() == base[k].to_bits()
+                                || (wide[k].is_nan() && base[k].is_nan()),
+                            "{isa:?}"
+                        );
+                    }
+                }
+            }
             for k in 0..4 {
                 let q = |v: &[f32; 16]| -> [f32; 4] { std::array::from_fn(|i| v[4 * k + i]) };
                 let want = lambda(&Derivatives::from_quad(&q(&s), &q(&t)), 256.0, 64.0);

@@ -183,6 +183,8 @@ pub struct ResolvedSampler<'a> {
     max_anisotropy: f32,
     area: Area,
     kind: FilterKind,
+    /// The draw's instruction set (for the λ kernel).
+    isa: Isa,
 }
 
 /// Which area filter [`ResolvedSampler::sample_footprint`] applies to
@@ -279,6 +281,7 @@ impl<'a> ResolvedSampler<'a> {
             max_anisotropy: sp.effective_anisotropy(),
             area,
             kind,
+            isa,
         })
     }
 
@@ -414,7 +417,7 @@ impl<'a> ResolvedSampler<'a> {
             _ => return None,
         };
         let [w, h] = self.base_size;
-        let plain = lod::lambda_quads::<Q>(s, t, w, h);
+        let plain = lod::lambda_quads::<Q>(s, t, w, h, self.isa);
         let last = self.last as i32;
         let lastf = self.last as f32;
         let mut picks = LevelPicks {
