@@ -494,6 +494,16 @@ impl BlockOrigin {
     fn eval(&self, p: &Plane, out: &mut [f32; BLOCK_PIXELS], groups: u8) {
         let base = p.at(self.ox, self.oy) as f32;
         let (dx, dy) = (p.dx as f32, p.dy as f32);
+        if dx.to_bits() == 0 && dy.to_bits() == 0 {
+            // A constant (+0 steps): every lane is base + 0 + 0, which is
+            // base + 0, bit for bit (the first +0 turns a −0 base into +0,
+            // the second changes nothing).
+            let c = base + 0.0;
+            for g in GroupIter(groups) {
+                *group_mut(out, g) = [c; GROUP];
+            }
+            return;
+        }
         if groups == ALL_GROUPS {
             for ((o, x), y) in out.iter_mut().zip(&PX).zip(&PY) {
                 *o = base + dx * x + dy * y;
@@ -531,6 +541,16 @@ impl BlockOrigin {
     /// quad in a live group costs less than deciding to skip it).
     #[inline(always)]
     fn interpolate_varyings(&self, tri: &SetupTriangle, block: &mut Block, groups: u8) {
+        let iw = &tri.inv_w;
+        if iw.f0 == 1.0 && iw.dx == 0.0 && iw.dy == 0.0 {
+            // 1/w is 1 everywhere (w = 1 at every vertex: an orthographic
+            // or affine draw): w = 1/1 = 1 and v·1 = v exactly, so the
+            // divide and the multiplies are skipped with the same bits.
+            for k in 0..tri.nvary {
+                self.eval(&tri.varyings[k], &mut block.varyings[k], groups);
+            }
+            return;
+        }
         let mut w = [0.0f32; BLOCK_PIXELS];
         self.eval(&tri.inv_w, &mut w, groups);
         let mut v = [0.0f32; BLOCK_PIXELS];

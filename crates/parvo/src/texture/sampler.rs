@@ -550,6 +550,10 @@ impl<'a> ResolvedSampler<'a> {
         picks: Option<&LevelPicks<Q>>,
         first: usize,
     ) -> Option<Rgba16Lanes> {
+        if matches!(self.kind, FilterKind::Quad | FilterKind::SingleLevel) {
+            // The common single-level case, straight to the kernel.
+            return self.mag.lanes.as_ref().map(|l| l.sample_wide(s, t));
+        }
         let (shared, n) = self.shared_choice::<4, Q>(live, picks, first)?;
         let (one, two) = match shared {
             Shared::One(level) => (Some(level.lanes?), None),
