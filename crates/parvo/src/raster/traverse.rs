@@ -421,29 +421,53 @@ fn raster_blocks<S: BlockShader>(
     let sx = edges.map(|e| e.a * one);
     let sy = edges.map(|e| e.b * one);
     let span = (BLOCK - 1) as i64;
+    // The lowest and highest values of each edge over a block, relative to
+    // its first pixel: the same for every block of the triangle.
+    let lo_off: [i64; 3] = std::array::from_fn(|k| (sx[k] * span).min(0) + (sy[k] * span).min(0));
+    let hi_off: [i64; 3] = std::array::from_fn(|k| (sx[k] * span).max(0) + (sy[k] * span).max(0));
+    // Pixels outside the triangle's bounding box fail its edge tests; only
+    // the raster bounds (scissor, framebuffer) and the tile need a mask.
+    let clip_lo = [
+        (bounds[0].max(0) as u32).max(tile.x0),
+        (bounds[1].max(0) as u32).max(tile.y0),
+    ];
+    let clip_hi = [
+        (bounds[2].max(0) as u32).min(tile.x0 + tile.width),
+        (bounds[3].max(0) as u32).min(tile.y0 + tile.height),
+    ];
     let bx0 = lo_x - (lo_x - tile.x0) % BLOCK;
     let by0 = lo_y - (lo_y - tile.y0) % BLOCK;
+    let step = BLOCK as i64;
     for by in (by0..hi_y).step_by(BLOCK as usize) {
+        // Edge values at the row's first block, stepped exactly (integers)
+        // from block to block.
+        let (cx, cy) = (bx0 as i64 * one + half, by as i64 * one + half);
+        let mut e0: [i64; 3] = std::array::from_fn(|k| edges[k].at(cx, cy));
         for bx in (bx0..hi_x).step_by(BLOCK as usize) {
-            let (cx, cy) = (bx as i64 * one + half, by as i64 * one + half);
-            let e0: [i64; 3] = std::array::from_fn(|k| edges[k].at(cx, cy));
+            let e = e0;
+            for k in 0..3 {
+                e0[k] += sx[k] * step;
+            }
             let mut outside = false;
             let mut mask = u64::MAX;
             for k in 0..3 {
-                let lo = e0[k] + (sx[k] * span).min(0) + (sy[k] * span).min(0);
-                let hi = e0[k] + (sx[k] * span).max(0) + (sy[k] * span).max(0);
+                let lo = e[k] + lo_off[k];
+                let hi = e[k] + hi_off[k];
                 outside |= hi < 0;
                 // An edge the block lies wholly inside adds no test.
                 if lo < 0 && hi >= 0 {
-                    mask &= edge_mask(e0[k], sx[k], sy[k]);
+                    mask &= edge_mask(e[k], sx[k], sy[k]);
                 }
             }
             if outside {
                 continue;
             }
-            let in_range = bx >= lo_x && by >= lo_y && bx + BLOCK <= hi_x && by + BLOCK <= hi_y;
+            let in_range = bx >= clip_lo[0]
+                && by >= clip_lo[1]
+                && bx + BLOCK <= clip_hi[0]
+                && by + BLOCK <= clip_hi[1];
             if !in_range {
-                mask &= range_mask(bx, by, [lo_x, lo_y], [hi_x, hi_y]);
+                mask &= range_mask(bx, by, clip_lo, clip_hi);
             }
             if mask == 0 {
                 continue;
