@@ -107,11 +107,7 @@ fn a_repeated_draw_allocates_nothing_for_its_geometry() {
     });
     draw(&mut fb, &state);
     let textured = allocated(|| draw(&mut fb, &state));
-    // The fragment stage resolves its units per draw (one Vec of a few KB
-    // per draw, here two draws); the geometry, megabytes of it, allocates
-    // nothing.
-    assert!(
-        textured <= 2 * 8192,
-        "{textured} bytes allocated by two repeated textured draws"
-    );
+    // The fragment stage resolves its units per draw, inline; the
+    // geometry, megabytes of it, reuses its buffers: nothing is allocated.
+    assert_eq!(textured, 0, "bytes allocated by repeated textured draws");
 }

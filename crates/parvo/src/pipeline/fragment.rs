@@ -35,7 +35,9 @@ struct ActiveUnit<'a> {
 /// The fragment stage of one draw.
 pub struct FragmentStage<'a> {
     state: &'a DrawState,
-    units: Vec<ActiveUnit<'a>>,
+    /// The enabled units, in unit order (held inline: a draw allocates
+    /// nothing here).
+    units: [Option<ActiveUnit<'a>>; MAX_TEXTURE_UNITS],
     /// Depth test run here, after the alpha test, when the rasterizer
     /// cannot run it early.
     late_depth: Option<DepthTest>,
@@ -62,24 +64,19 @@ impl<'a> FragmentStage<'a> {
         } else {
             Isa::Baseline
         };
-        let units = state
-            .units
-            .iter()
-            .enumerate()
-            .filter_map(|(index, u)| {
-                let unit = u.as_ref()?;
-                let tex = &unit.texture;
-                let bias = lod::clamped_unit_bias(unit.env.lod_bias, tex.sampler.lod_bias);
-                let sampler = ResolvedSampler::with_isa(tex, bias, isa)?;
-                Some(ActiveUnit {
-                    index,
-                    unit,
-                    env: env::block_function(unit.env.mode, sampler.format(), isa),
-                    sampler,
-                    projective: projective[index],
-                })
+        let units = std::array::from_fn(|index| {
+            let unit = state.units[index].as_ref()?;
+            let tex = &unit.texture;
+            let bias = lod::clamped_unit_bias(unit.env.lod_bias, tex.sampler.lod_bias);
+            let sampler = ResolvedSampler::with_isa(tex, bias, isa)?;
+            Some(ActiveUnit {
+                index,
+                unit,
+                env: env::block_function(unit.env.mode, sampler.format(), isa),
+                sampler,
+                projective: projective[index],
             })
-            .collect();
+        });
         FragmentStage {
             state,
             units,
@@ -220,7 +217,7 @@ impl FragmentStage<'_> {
         let [s, t] = st else {
             unreachable!("two coordinate lanes")
         };
-        for au in &self.units {
+        for au in self.units.iter().flatten() {
             let base = slot::texcoord(au.index) - 4;
             // The projective divide in lanes (where q varies).
             let (vs, vt, vq) = (&coords[base], &coords[base + 1], &coords[base + 3]);
