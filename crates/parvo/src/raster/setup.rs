@@ -438,13 +438,15 @@ fn setup_parts(
     let [x0, y0] = pos[0];
     let (dx1, dy1) = (pos[1][0] - x0, pos[1][1] - y0);
     let (dx2, dy2) = (pos[2][0] - x0, pos[2][1] - y0);
-    let det = dx1 * dy2 - dx2 * dy1;
+    // One divide per triangle, not two per plane (f64: the planes keep
+    // far more digits than the f32 lanes they are evaluated into).
+    let inv_det = 1.0 / (dx1 * dy2 - dx2 * dy1);
     let plane = |f: [f64; 3]| {
         let (d1, d2) = (f[1] - f[0], f[2] - f[0]);
         Plane {
             f0: f[0],
-            dx: (d1 * dy2 - d2 * dy1) / det,
-            dy: (d2 * dx1 - d1 * dx2) / det,
+            dx: (d1 * dy2 - d2 * dy1) * inv_det,
+            dy: (d2 * dx1 - d1 * dx2) * inv_det,
         }
     };
     let w = if perspective {
