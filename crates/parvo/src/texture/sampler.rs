@@ -555,17 +555,20 @@ impl<'a> ResolvedSampler<'a> {
             return self.mag.lanes.as_ref().map(|l| l.sample_wide(s, t));
         }
         let (shared, n) = self.shared_choice::<4, Q>(live, picks, first)?;
-        let (one, two) = match shared {
-            Shared::One(level) => (Some(level.lanes?), None),
+        enum Kernel<'k> {
+            One(LaneSampler<'k>),
+            Two(LaneSampler<'k>, LaneSampler<'k>, [f32; WIDE]),
+        }
+        let kernel = match shared {
+            Shared::One(level) => Kernel::One(level.lanes?),
             Shared::Two(a, b, w) => {
                 let weight: [f32; WIDE] = std::array::from_fn(|i| w[i / 4]);
-                (None, Some((a.lanes?, b.lanes?, weight)))
+                Kernel::Two(a.lanes?, b.lanes?, weight)
             }
         };
-        let at = |s: &[f32; WIDE], t: &[f32; WIDE]| match (&one, &two) {
-            (Some(l), _) => l.sample_wide(s, t),
-            (None, Some((a, b, w))) => LaneSampler::sample_two_wide(a, b, w, s, t),
-            (None, None) => unreachable!("one of the two is set above"),
+        let at = |s: &[f32; WIDE], t: &[f32; WIDE]| match &kernel {
+            Kernel::One(l) => l.sample_wide(s, t),
+            Kernel::Two(a, b, w) => LaneSampler::sample_two_wide(a, b, w, s, t),
         };
         if n == 1 {
             return Some(at(s, t));
