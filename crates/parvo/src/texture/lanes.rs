@@ -219,14 +219,26 @@ mod avx512 {
         _mm512_min_ps(_mm512_max_ps(x, _mm512_set1_ps(lo)), _mm512_set1_ps(hi))
     }
 
-    /// The GL_NEAREST index of each lane (`wrap::*_nearest`).
+    /// The part of the wrap that does not depend on the level's size:
+    /// frac(s) for GL_REPEAT, s itself for GL_CLAMP_TO_EDGE (so that the
+    /// two levels of a *_MIPMAP_LINEAR lookup share it).
+    #[target_feature(enable = "avx512f")]
+    fn prepare(s: __m512, wrap: EdgeWrap) -> __m512 {
+        match wrap {
+            EdgeWrap::Repeat => frac01(s),
+            EdgeWrap::ClampToEdge => s,
+        }
+    }
+
+    /// The GL_NEAREST index of each lane (`wrap::*_nearest`) from the
+    /// prepared coordinate ([`prepare`]).
     #[target_feature(enable = "avx512f")]
     fn nearest(s: __m512, size: u32, wrap: EdgeWrap) -> __m512i {
         let n = size as f32;
         let ni = _mm512_set1_epi32(size as i32);
         match wrap {
             EdgeWrap::Repeat => {
-                let i = _mm512_cvttps_epi32(_mm512_mul_ps(frac01(s), _mm512_set1_ps(n)));
+                let i = _mm512_cvttps_epi32(_mm512_mul_ps(s, _mm512_set1_ps(n)));
                 // i ≥ size (frac01 rounded up to 1): i − size.
                 let over = _mm512_cmpgt_epi32_mask(i, _mm512_set1_epi32(size as i32 - 1));
                 _mm512_mask_sub_epi32(i, over, i, ni)
@@ -238,14 +250,15 @@ mod avx512 {
         }
     }
 
-    /// The GL_LINEAR taps and weight of each lane (`wrap::*_linear`).
+    /// The GL_LINEAR taps and weight of each lane (`wrap::*_linear`) from
+    /// the prepared coordinate ([`prepare`]).
     #[target_feature(enable = "avx512f")]
     fn linear(s: __m512, size: u32, wrap: EdgeWrap) -> (__m512i, __m512i, __m512) {
         let n = size as f32;
         let ni = _mm512_set1_epi32(size as i32);
         let one = _mm512_set1_epi32(1);
         let u = match wrap {
-            EdgeWrap::Repeat => _mm512_mul_ps(frac01(s), _mm512_set1_ps(n)),
+            EdgeWrap::Repeat => _mm512_mul_ps(s, _mm512_set1_ps(n)),
             EdgeWrap::ClampToEdge => {
                 clamp_nan_low(_mm512_mul_ps(s, _mm512_set1_ps(n)), 0.5, n - 0.5)
             }
@@ -322,8 +335,14 @@ mod avx512 {
     /// The filtered texels at sixteen (s, t), as lanes.
     #[target_feature(enable = "avx512f")]
     pub(super) fn sample(q: &LaneSampler, s: &[f32; WIDE], t: &[f32; WIDE]) -> [__m512; 4] {
+        let (s, t) = (prepare(load(s), q.wrap_s), prepare(load(t), q.wrap_t));
+        sample_prepared(q, s, t)
+    }
+
+    /// [`sample`] from prepared coordinates ([`prepare`]).
+    #[target_feature(enable = "avx512f")]
+    fn sample_prepared(q: &LaneSampler, s: __m512, t: __m512) -> [__m512; 4] {
         let (w, h) = (q.image.width(), q.image.height());
-        let (s, t) = (load(s), load(t));
         let width = _mm512_set1_epi32(w as i32);
         let index = |i: __m512i, j: __m512i| _mm512_add_epi32(_mm512_mullo_epi32(j, width), i);
         if !q.linear {
@@ -370,8 +389,16 @@ mod avx512 {
         s: &[f32; WIDE],
         t: &[f32; WIDE],
     ) -> [__m512; 4] {
-        let a = sample(first, s, t);
-        let b = sample(second, s, t);
+        // Levels of one texture share their wrap modes, so their prepared
+        // coordinates.
+        let (s, t) = (load(s), load(t));
+        let (ps, pt) = (prepare(s, first.wrap_s), prepare(t, first.wrap_t));
+        let a = sample_prepared(first, ps, pt);
+        let b = if (second.wrap_s, second.wrap_t) == (first.wrap_s, first.wrap_t) {
+            sample_prepared(second, ps, pt)
+        } else {
+            sample_prepared(second, prepare(s, second.wrap_s), prepare(t, second.wrap_t))
+        };
         let f = load(weight);
         let one = _mm512_set1_ps(1.0);
         let nf = _mm512_sub_ps(one, f);
