@@ -125,9 +125,9 @@ impl Tile {
     pub fn read_row_bytes(&self, y: u32, out: &mut [u8]) {
         let width = (self.width as usize).min(out.len() / 4);
         if let Some(PendingClear { color: Some(c), .. }) = self.pending {
-            for px in out[..4 * width].chunks_exact_mut(4) {
-                px.copy_from_slice(&c);
-            }
+            let row = [u32::from_le_bytes(c); TILE as usize];
+            let bytes: [[u8; 4]; TILE as usize] = row.map(u32::to_le_bytes);
+            out[..4 * width].copy_from_slice(&bytes.as_flattened()[..4 * width]);
             return;
         }
         let dy = y - self.y0;
