@@ -73,7 +73,7 @@ impl Tile {
     /// it before it draws into the tile; every other access goes through
     /// [`Framebuffer::tiles_mut`] (which flushes) or the readers here
     /// (which see the clear).
-    #[inline]
+    #[inline(always)]
     pub fn flush_clear(&mut self) {
         if let Some(p) = self.pending.take() {
             if let Some(c) = p.color {

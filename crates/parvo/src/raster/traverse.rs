@@ -277,9 +277,6 @@ pub fn rasterize<S: BlockShader>(
             if batches.iter().all(|b| b.bin_of(t).is_empty()) {
                 return;
             }
-            // A deferred glClear is written now, into the tile about to be
-            // drawn (and so in cache).
-            tile.flush_clear();
             let mut block = Block::new(Facing::Ccw, 0);
             raster_tile(isa, tile, t, batches, bounds, depth, shader, &mut block);
         });
@@ -296,6 +293,9 @@ fn tile_triangles<S: BlockShader>(
     shader: &S,
     block: &mut Block,
 ) {
+    // A deferred glClear is written now, into the tile about to be drawn
+    // (and so in cache), with the tile's instruction set.
+    tile.flush_clear();
     for batch in batches {
         for &n in batch.bin_of(t) {
             let tri = batch.triangle(n as usize);
