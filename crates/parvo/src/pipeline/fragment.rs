@@ -408,6 +408,49 @@ mod tests {
         }
     }
 
+    /// Bad coordinates (q reaching 0 and going negative, so s/q is ±∞ and
+    /// NaN; coordinates of 1e30) give the same bytes on every instruction
+    /// set, under every filter kind, and never panic.
+    #[test]
+    fn bad_coordinates_match_across_instruction_sets() {
+        use crate::texture::{MagFilter, MinFilter, Wrap};
+        let mut tex = pyramid(64, |i, j| ((i * 5 + j * 3) % 7) as f32 / 6.0);
+        let huge = [[0.0, 0.0], [1e30, 0.0], [1e30, -1e30], [0.0, 3e38]];
+        for (st, q_top) in [
+            (RECEDING, 0.0),
+            (RECEDING, -0.5),
+            (huge, 1.0),
+            (huge, 1e-30),
+        ] {
+            for wrap in [Wrap::Repeat, Wrap::ClampToEdge, Wrap::ClampToBorder] {
+                for (min, aniso, area) in [
+                    (MinFilter::Linear, 1.0, AreaFilter::None),
+                    (MinFilter::LinearMipmapLinear, 1.0, AreaFilter::None),
+                    (MinFilter::NearestMipmapNearest, 1.0, AreaFilter::None),
+                    (MinFilter::LinearMipmapLinear, 16.0, AreaFilter::None),
+                    (MinFilter::LinearMipmapLinear, 1.0, AreaFilter::Ewa),
+                ] {
+                    tex.sampler.wrap_s = wrap;
+                    tex.sampler.wrap_t = wrap;
+                    tex.sampler.min_filter = min;
+                    tex.sampler.mag_filter = MagFilter::Linear;
+                    tex.sampler.max_anisotropy = aniso;
+                    tex.sampler.area_filter = area;
+                    let base = render_with(&tex, st, q_top, Isa::Baseline);
+                    for isa in [Isa::Avx2, Isa::Avx512] {
+                        if isa.is_supported() {
+                            let got = render_with(&tex, st, q_top, isa);
+                            assert!(
+                                got == base,
+                                "{wrap:?} {min:?} {aniso} {area:?} {isa:?} q {q_top}"
+                            );
+                        }
+                    }
+                }
+            }
+        }
+    }
+
     /// A constant texture renders the same under every area filter (to the
     /// last bit of the 8-bit colour).
     #[test]
