@@ -1,8 +1,9 @@
 //! The pipeline: the vertex stage, primitive assembly, and the fragment stage
 //! that joins the rasterizer to the texture units.
 //!
-//! [`draw`] is the one entry point: it takes object-space vertices and the
-//! resolved [`DrawState`], and writes fragments into a [`Framebuffer`].
+//! [`draw()`] (and [`draw_indexed()`] for indexed vertices) is the entry
+//! point: it takes object-space vertices and the resolved [`DrawState`],
+//! and writes fragments into a [`crate::Framebuffer`].
 
 pub mod blend;
 pub mod draw;
