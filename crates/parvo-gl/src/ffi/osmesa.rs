@@ -1,7 +1,7 @@
 //! The OSMesa entry points (Mesa's `<GL/osmesa.h>`): off-screen contexts
 //! rendering into a buffer the caller owns.
 //!
-//! See [`super::binding`] for how the caller's buffer is kept in step with
+//! See the `ffi::binding` module for how the caller's buffer is kept in step with
 //! parvo's framebuffer. Differences from Mesa, all documented here:
 //! - only GL_UNSIGNED_BYTE buffers, in OSMESA_RGBA, BGRA, ARGB, RGB or BGR
 //!   (OSMESA_COLOR_INDEX and OSMESA_RGB_565 make context creation fail);
