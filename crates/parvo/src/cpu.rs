@@ -40,18 +40,22 @@ impl Isa {
     }
 
     /// The widest instruction set the CPU supports.
+    /// Detected once: the hot paths ask it per block.
     pub fn best_supported() -> Isa {
-        #[cfg(target_arch = "x86_64")]
-        {
-            use std::arch::is_x86_feature_detected as has;
-            if has!("avx512f") && has!("avx512bw") && has!("avx512vl") && has!("avx512dq") {
-                return Isa::Avx512;
+        static BEST: std::sync::OnceLock<Isa> = std::sync::OnceLock::new();
+        *BEST.get_or_init(|| {
+            #[cfg(target_arch = "x86_64")]
+            {
+                use std::arch::is_x86_feature_detected as has;
+                if has!("avx512f") && has!("avx512bw") && has!("avx512vl") && has!("avx512dq") {
+                    return Isa::Avx512;
+                }
+                if has!("avx2") {
+                    return Isa::Avx2;
+                }
             }
-            if has!("avx2") {
-                return Isa::Avx2;
-            }
-        }
-        Isa::Baseline
+            Isa::Baseline
+        })
     }
 
     /// Whether the CPU runs this instruction set.

@@ -3,7 +3,7 @@
 
 use super::state::{TexEnv, TexEnvMode};
 use crate::cpu::Isa;
-use crate::raster::{group, group_mut, GroupIter, ALL_GROUPS, BLOCK_PIXELS};
+use crate::raster::{group, group_mut, Bits, ALL_GROUPS, BLOCK_PIXELS};
 use crate::texture::BaseFormat;
 
 /// One environment function: the result for fragment colour `cf`, texel
@@ -74,7 +74,7 @@ pub fn block_function(mode: TexEnvMode, format: BaseFormat, isa: Isa) -> EnvBloc
                     lanes([c0, c1, c2, c3], [&ct[0], &ct[1], &ct[2], &ct[3]], cc);
                     return;
                 }
-                for g in GroupIter(groups) {
+                for g in Bits(groups as u64) {
                     let [c0, c1, c2, c3] = &mut *cf;
                     lanes(
                         [

@@ -10,8 +10,8 @@ use crate::color::from_unorm8;
 use crate::cpu::Isa;
 use crate::framebuffer::Tile;
 use crate::raster::{
-    group, group_mut, groups_of, Block, BlockShader, DepthTest, GroupIter, QuadIter, ALL_GROUPS,
-    BLOCK_PIXELS, BLOCK_QUADS, GROUP,
+    group, group_mut, groups_of, Bits, Block, BlockShader, DepthTest, ALL_GROUPS, BLOCK_PIXELS,
+    BLOCK_QUADS, GROUP,
 };
 use crate::texture::lanes::{LANES, WIDE};
 use crate::texture::simd::unorm8x4;
@@ -119,9 +119,7 @@ impl ActiveUnit<'_> {
                 4 * group,
             );
             if let Some(texels) = wide {
-                for (o, c) in out.iter_mut().zip(&texels) {
-                    o[r.clone()].copy_from_slice(c);
-                }
+                store_lanes(out, r.start, &texels);
                 continue;
             }
             for half in 0..2 {
@@ -139,12 +137,10 @@ impl ActiveUnit<'_> {
                     2 * pair,
                 );
                 if let Some(texels) = lanes {
-                    for (o, c) in out.iter_mut().zip(&texels) {
-                        o[r.clone()].copy_from_slice(c);
-                    }
+                    store_lanes(out, r.start, &texels);
                     continue;
                 }
-                for q in QuadIter((live as u16) << (2 * pair)) {
+                for q in Bits((live as u64) << (2 * pair)) {
                     let texels = self
                         .sampler
                         .sample_quad(Block::quad_of(s, q), Block::quad_of(t, q));
@@ -162,6 +158,15 @@ impl ActiveUnit<'_> {
 // The colour is combined in place in varyings 0..4 and the coordinates
 // follow them.
 const _: () = assert!(slot::COLOR == 0 && slot::texcoord(0) == 4);
+
+/// Texels of `N` lanes (one array per component) into lanes
+/// `start..start + N` of a block's colours.
+#[inline(always)]
+fn store_lanes<const N: usize>(out: &mut BlockColors, start: usize, texels: &[[f32; N]; 4]) {
+    for (o, c) in out.iter_mut().zip(texels) {
+        o[start..start + N].copy_from_slice(c);
+    }
+}
 
 impl BlockShader for FragmentStage<'_> {
     fn shade(&self, tile: &mut Tile, block: &mut Block) {
@@ -230,7 +235,7 @@ impl FragmentStage<'_> {
                     t[p] = vt[p] / vq[p];
                 }
             } else {
-                for g in GroupIter(groups) {
+                for g in Bits(groups as u64) {
                     let (sg, vsg, vqg) = (group_mut(s, g), group(vs, g), group(vq, g));
                     for l in 0..GROUP {
                         sg[l] = vsg[l] / vqg[l];
@@ -269,10 +274,7 @@ impl FragmentStage<'_> {
             return;
         }
         let cmask = self.state.color_mask;
-        let mut m = mask;
-        while m != 0 {
-            let p = m.trailing_zeros() as usize;
-            m &= m - 1;
+        for p in Bits(mask) {
             let dst = &mut tile.color[base + p];
             let src = match &self.state.blend {
                 Some(b) => super::blend::apply(b, pixel(p), dst.map(from_unorm8)),

@@ -15,8 +15,8 @@ pub use setup::{
     ViewportTransform, WindowVertex,
 };
 pub use traverse::{
-    group, group_mut, groups_of, live_quads, pixel_x, pixel_y, rasterize, Block, BlockShader,
-    GroupIter, QuadIter, ALL_GROUPS, BLOCK, BLOCK_PIXELS, BLOCK_QUADS, GROUP,
+    group, group_mut, groups_of, live_quads, pixel_x, pixel_y, rasterize, Bits, Block, BlockShader,
+    ALL_GROUPS, BLOCK, BLOCK_PIXELS, BLOCK_QUADS, GROUP,
 };
 
 /// The most varyings (interpolated attributes) a vertex can carry.

@@ -84,9 +84,6 @@ pub struct Block {
     pub y: u32,
     /// Bit p set when pixel p is covered (and passed the early depth test).
     pub mask: u64,
-    /// Whether the triangle covers the whole block (before the depth test):
-    /// a trivially accepted block.
-    pub full: bool,
     /// Window depth per pixel.
     pub z: [f32; BLOCK_PIXELS],
     /// Interpolated varyings, `varyings[k][p]` for varying k at pixel p.
@@ -111,19 +108,12 @@ impl Block {
             x: 0,
             y: 0,
             mask: 0,
-            full: false,
             z: [0.0; BLOCK_PIXELS],
             varyings: [[0.0; BLOCK_PIXELS]; MAX_VARYINGS],
             nvary,
             facing,
             scratch: [[0.0; BLOCK_PIXELS]; SCRATCH_LANES],
         }
-    }
-
-    /// The coverage bits of quad `q` (bit i for its pixel i).
-    #[inline]
-    pub fn quad_mask(&self, q: usize) -> u8 {
-        ((self.mask >> (4 * q)) & 0xF) as u8
     }
 
     /// Bit q set when quad q has a covered pixel.
@@ -188,20 +178,21 @@ pub fn group_mut(lanes: &mut [f32; BLOCK_PIXELS], g: usize) -> &mut [f32; GROUP]
         .expect("a group of lanes")
 }
 
-/// The set bits of a group mask, lowest first.
+/// The indices of the set bits of a mask (of pixels, quads or groups),
+/// lowest first.
 #[derive(Debug, Clone, Copy)]
-pub struct GroupIter(pub u8);
+pub struct Bits(pub u64);
 
-impl Iterator for GroupIter {
+impl Iterator for Bits {
     type Item = usize;
     #[inline]
     fn next(&mut self) -> Option<usize> {
         if self.0 == 0 {
             return None;
         }
-        let g = self.0.trailing_zeros() as usize;
+        let i = self.0.trailing_zeros() as usize;
         self.0 &= self.0 - 1;
-        Some(g)
+        Some(i)
     }
 }
 
@@ -212,23 +203,6 @@ pub fn live_quads(mask: u64) -> u64 {
     let m = mask | (mask >> 1);
     let m = (m | (m >> 2)) & 0x1111_1111_1111_1111;
     m * 0xF
-}
-
-/// The set bits of a quad mask, lowest first.
-#[derive(Debug, Clone, Copy)]
-pub struct QuadIter(pub u16);
-
-impl Iterator for QuadIter {
-    type Item = usize;
-    #[inline]
-    fn next(&mut self) -> Option<usize> {
-        if self.0 == 0 {
-            return None;
-        }
-        let q = self.0.trailing_zeros() as usize;
-        self.0 &= self.0 - 1;
-        Some(q)
-    }
 }
 
 /// What runs for each block with covered pixels: the fragment stage.
@@ -474,7 +448,6 @@ fn raster_blocks<S: BlockShader>(
             }
             block.x = bx;
             block.y = by;
-            block.full = mask == u64::MAX;
             let origin = BlockOrigin::new(tri, bx, by);
             origin.interpolate_depth(tri, block, groups_of(mask));
             if let Some(d) = depth {
@@ -523,7 +496,7 @@ impl BlockOrigin {
             // base + 0, bit for bit (the first +0 turns a −0 base into +0,
             // the second changes nothing).
             let c = base + 0.0;
-            for g in GroupIter(groups) {
+            for g in Bits(groups as u64) {
                 *group_mut(out, g) = [c; GROUP];
             }
             return;
@@ -534,7 +507,7 @@ impl BlockOrigin {
             }
             return;
         }
-        for g in GroupIter(groups) {
+        for g in Bits(groups as u64) {
             let (o, x, y) = (group_mut(out, g), group(&PX, g), group(&PY, g));
             for l in 0..GROUP {
                 o[l] = base + dx * x[l] + dy * y[l];
@@ -553,7 +526,7 @@ impl BlockOrigin {
             }
             return;
         }
-        for g in GroupIter(groups) {
+        for g in Bits(groups as u64) {
             for z in group_mut(&mut block.z, g) {
                 *z = z.clamp(0.0, 1.0);
             }
@@ -590,14 +563,14 @@ impl BlockOrigin {
             }
             return;
         }
-        for g in GroupIter(groups) {
+        for g in Bits(groups as u64) {
             for x in group_mut(&mut w, g) {
                 *x = 1.0 / *x;
             }
         }
         for k in 0..tri.nvary {
             self.eval(&tri.varyings[k], &mut v, groups);
-            for g in GroupIter(groups) {
+            for g in Bits(groups as u64) {
                 let (o, a, b) = (
                     group_mut(&mut block.varyings[k], g),
                     group(&v, g),

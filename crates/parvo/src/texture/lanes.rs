@@ -637,21 +637,8 @@ mod avx2 {
 mod tests {
     use super::*;
     use crate::texture::filter::{border_texel, image_filter, lerp};
+    use crate::texture::quad::tests::image;
     use crate::texture::{BaseFormat, Wrap};
-
-    fn image(w: u32, h: u32) -> Image {
-        let texels = (0..w * h)
-            .map(|i| {
-                [
-                    (i * 37) as u8,
-                    (i * 101 + 7) as u8,
-                    (i * 13) as u8,
-                    (i ^ 0xA5) as u8,
-                ]
-            })
-            .collect();
-        Image::from_texels(w, h, texels).unwrap()
-    }
 
     const SPECIALS: [f32; 16] = [
         0.0,

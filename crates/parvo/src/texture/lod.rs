@@ -101,19 +101,24 @@ pub fn lambda(d: &Derivatives, width: f32, height: f32) -> f32 {
 /// (truncation error ≤ |r|⁷/8 ≈ 2⁻³⁸ relative; the f64 roundings where
 /// log2 c and log2(1 + r) nearly cancel, just below x = 2ᵏ, bring the
 /// bound to 2⁻³⁴, which the tests check).
-#[inline]
+///
+/// Written without branches, so that a loop of it over lanes vectorises
+/// (the table lookup becoming a gather): the same operations on every
+/// input, the special inputs replaced by a harmless 1 and their results
+/// selected at the end.
+#[inline(always)]
 pub fn log2(x: f32) -> f32 {
-    if !(x > 0.0 && x < f32::INFINITY) {
-        return if x == 0.0 {
-            f32::NEG_INFINITY
-        } else if x == f32::INFINITY {
-            f32::INFINITY
-        } else {
-            f32::NAN
-        };
-    }
+    let normal = x > 0.0 && x < f32::INFINITY;
+    let special = if x == 0.0 {
+        f32::NEG_INFINITY
+    } else if x == f32::INFINITY {
+        f32::INFINITY
+    } else {
+        f32::NAN
+    };
     // Exact, denormals becoming normal f64 values.
-    let bits = (x as f64).to_bits();
+    let y = if normal { x } else { 1.0 };
+    let bits = (y as f64).to_bits();
     let tmp = bits.wrapping_sub(LOG2_OFF);
     let i = ((tmp >> 47) & 31) as usize;
     let k = (tmp as i64) >> 52;
@@ -123,36 +128,6 @@ pub fn log2(x: f32) -> f32 {
     // and so is the difference from 1 (Sterbenz).
     let r = z * invc - 1.0;
     // log2(1 + r) = (r − r²/2 + r³/3 − … + r⁷/7) / ln 2, by Estrin.
-    let r2 = r * r;
-    let a = C[0] + C[1] * r;
-    let b = C[2] + C[3] * r;
-    let c = C[4] + C[5] * r;
-    let p = r * (a + r2 * (b + r2 * (c + r2 * C[6])));
-    ((logc + k as f64) + p) as f32
-}
-
-/// [`log2`] without branches, so that a loop of it over lanes vectorises
-/// (the table lookup becoming a gather): the same operations on every
-/// input, the special inputs replaced by a harmless 1 and their results
-/// selected at the end. Equal to [`log2`] bit for bit (tested).
-#[inline(always)]
-pub fn log2_lanes(x: f32) -> f32 {
-    let normal = x > 0.0 && x < f32::INFINITY;
-    let special = if x == 0.0 {
-        f32::NEG_INFINITY
-    } else if x == f32::INFINITY {
-        f32::INFINITY
-    } else {
-        f32::NAN
-    };
-    let y = if normal { x } else { 1.0 };
-    let bits = (y as f64).to_bits();
-    let tmp = bits.wrapping_sub(LOG2_OFF);
-    let i = ((tmp >> 47) & 31) as usize;
-    let k = (tmp as i64) >> 52;
-    let z = f64::from_bits(bits.wrapping_sub(tmp & (0xfff << 52)));
-    let (invc, logc) = LOG2_TABLE[i];
-    let r = z * invc - 1.0;
     let r2 = r * r;
     let a = C[0] + C[1] * r;
     let b = C[2] + C[3] * r;
@@ -209,7 +184,7 @@ pub fn lambda_quads<const Q: usize>(
     let _ = isa;
     let mut out = [0.0f32; Q];
     for (o, &r) in out.iter_mut().zip(&rho) {
-        *o = log2_lanes(r);
+        *o = log2(r);
     }
     out
 }
@@ -371,8 +346,9 @@ mod tests {
         assert_eq!(lambda(&Derivatives::default(), 4.0, 4.0), f32::NEG_INFINITY);
     }
 
-    /// The branch-free log2 and the per-quad λ equal their scalar forms
-    /// bit for bit, on random, special and denormal inputs.
+    /// The AVX-512 log2 and the per-quad λ on every instruction set equal
+    /// the scalar forms bit for bit, on random, special and denormal
+    /// inputs.
     #[test]
     fn lane_forms_equal_the_scalar_forms() {
         let mut x = 0x1234_5678_9ABC_DEF0u64;
@@ -396,9 +372,6 @@ mod tests {
             2.0,
             0.5,
         ];
-        for v in specials {
-            assert_eq!(log2_lanes(v).to_bits(), log2(v).to_bits(), "{v}");
-        }
         #[cfg(target_arch = "x86_64")]
         if crate::cpu::Isa::Avx512.is_supported() {
             for _ in 0..20_000 {
@@ -422,14 +395,6 @@ mod tests {
                     );
                 }
             }
-        }
-        for _ in 0..200_000 {
-            let v = f32::from_bits(next() as u32);
-            let (a, b) = (log2_lanes(v), log2(v));
-            assert!(
-                a.to_bits() == b.to_bits() || (a.is_nan() && b.is_nan()),
-                "{v}"
-            );
         }
         for _ in 0..20_000 {
             let mut lane = || {

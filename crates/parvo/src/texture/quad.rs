@@ -218,12 +218,14 @@ mod sse2 {
 }
 
 #[cfg(all(test, target_arch = "x86_64"))]
-mod tests {
+pub(crate) mod tests {
     use super::*;
     use crate::texture::filter::image_filter;
     use crate::texture::BaseFormat;
 
-    fn image(w: u32, h: u32) -> Image {
+    /// A `w` x `h` image of distinct, varied texels (the SIMD samplers'
+    /// tests use it too).
+    pub(crate) fn image(w: u32, h: u32) -> Image {
         let texels = (0..w * h)
             .map(|i| {
                 [
