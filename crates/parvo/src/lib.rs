@@ -29,7 +29,7 @@ pub use error::Error;
 pub use framebuffer::Framebuffer;
 
 /// The number of texture units the engine supports (GL_MAX_TEXTURE_UNITS).
-pub const MAX_TEXTURE_UNITS: usize = 4;
+pub const MAX_TEXTURE_UNITS: usize = 8;
 
 /// The largest texture side and framebuffer side accepted (GL_MAX_TEXTURE_SIZE).
 pub const MAX_TEXTURE_SIZE: u32 = 16384;

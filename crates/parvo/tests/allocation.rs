@@ -47,7 +47,7 @@ fn grid(n: usize) -> (Vec<VertexInput>, Vec<u32>) {
             let (u, v) = (i as f32 / n as f32, j as f32 / n as f32);
             vertices.push(VertexInput {
                 position: [u * 2.6 - 1.3, v * 2.0 - 1.0, -2.0 - v, 1.0],
-                texcoords: [[u, v, 0.0, 1.0]; 4],
+                texcoords: [[u, v, 0.0, 1.0]; parvo::MAX_TEXTURE_UNITS],
                 ..Default::default()
             });
         }

@@ -67,7 +67,7 @@ fn triangles(rng: &mut Rng, n: usize) -> Vec<VertexInput> {
                     rng.range(-1.0, 2.0) as f32,
                     0.0,
                     1.0,
-                ]; 4],
+                ]; parvo::MAX_TEXTURE_UNITS],
                 ..Default::default()
             });
         }

@@ -72,6 +72,7 @@ gl_enum!(TexEnvMode {
     GL_DECAL => TexEnvMode::Decal,
     GL_BLEND => TexEnvMode::Blend,
     GL_ADD => TexEnvMode::Add,
+    GL_COMBINE => TexEnvMode::Combine,
 });
 
 gl_enum!(CompareFunc {

@@ -12,7 +12,7 @@
 use super::fragment::FragmentStage;
 use super::primitive::Primitive;
 use super::state::{CullFace, DrawState, FrontFace, ShadeModel};
-use super::vertex::{slot, transform, VertexInput};
+use super::vertex::{slot, VertexInput, VertexStage};
 use crate::cpu::Isa;
 use crate::framebuffer::Framebuffer;
 use crate::raster::{
@@ -123,11 +123,9 @@ fn draw_impl(
     vertices: &[VertexInput],
     indices: Option<&[u32]>,
 ) {
-    let enabled: [bool; MAX_TEXTURE_UNITS] = std::array::from_fn(|u| state.units[u].is_some());
-    let nvary = match enabled.iter().rposition(|&e| e) {
-        Some(u) => slot::texcoord(u) + 4,
-        None => slot::COLOR + 4,
-    };
+    let vertex_stage = VertexStage::new(state);
+    let layout = *vertex_stage.layout();
+    let nvary = layout.len();
     let vp = &state.viewport;
     let viewport = ViewportTransform {
         x: vp.x as f32,
@@ -161,12 +159,14 @@ fn draw_impl(
     out.resize(vertices.len(), UNTRANSFORMED);
     // Each chunk also says, per unit, whether a vertex has q ≠ 1 (then the
     // fragment stage divides by the interpolated q; else s/q is s, exactly).
-    let vertex_stage = |(out, inp): (&mut [Transformed], &[VertexInput])| {
+    let run_vertices = |(out, inp): (&mut [Transformed], &[VertexInput])| {
         let mut projective = [false; MAX_TEXTURE_UNITS];
         for (o, v) in out.iter_mut().zip(inp) {
-            let clip = transform(v, &state.transforms, &enabled);
+            let clip = vertex_stage.run(v);
             for (u, p) in projective.iter_mut().enumerate() {
-                *p |= enabled[u] && clip.varyings[slot::texcoord(u) + 3] != 1.0;
+                if let Some(k) = layout.texcoord(u) {
+                    *p |= clip.varyings[k + 3] != 1.0;
+                }
             }
             let inside = inside_view_volume(&clip.position);
             o.clip = clip;
@@ -179,11 +179,11 @@ fn draw_impl(
     };
     let vchunk = chunk_len(vertices.len());
     let projective = if vertices.len() <= vchunk {
-        vertex_stage((out, vertices))
+        run_vertices((out, vertices))
     } else {
         out.par_chunks_mut(vchunk)
             .zip(vertices.par_chunks(vchunk))
-            .map(vertex_stage)
+            .map(run_vertices)
             .reduce(
                 || [false; MAX_TEXTURE_UNITS],
                 |a, b| std::array::from_fn(|u| a[u] | b[u]),
@@ -213,7 +213,7 @@ fn draw_impl(
     } else {
         (depth, None)
     };
-    let stage = FragmentStage::new(state, late, projective);
+    let stage = FragmentStage::new(state, &layout, late, projective);
     let isa = if state.isa.is_supported() {
         state.isa
     } else {

@@ -19,6 +19,8 @@ pub fn function(mode: TexEnvMode) -> EnvFn {
         TexEnvMode::Decal => decal,
         TexEnvMode::Blend => blend,
         TexEnvMode::Add => add,
+        // Placeholder until the combine stage lands (pipeline/combine.rs).
+        TexEnvMode::Combine => modulate,
     }
 }
 
@@ -143,6 +145,8 @@ pub fn block_function(mode: TexEnvMode, format: BaseFormat, isa: Isa) -> EnvBloc
         TexEnvMode::Decal => per_format!(decal),
         TexEnvMode::Blend => per_format!(blend),
         TexEnvMode::Add => per_format!(add),
+        // Placeholder until the combine stage lands (pipeline/combine.rs).
+        TexEnvMode::Combine => per_format!(modulate),
     }
 }
 
@@ -281,6 +285,7 @@ mod tests {
             mode,
             color: [0.2, 0.4, 0.6, 0.8],
             lod_bias: 0.0,
+            ..TexEnv::default()
         }
     }
 

@@ -5,7 +5,7 @@
 
 use super::env::{self, BlockColors};
 use super::state::{DrawState, TextureUnit};
-use super::vertex::slot;
+use super::vertex::{slot, VaryingLayout};
 use crate::color::from_unorm8;
 use crate::cpu::Isa;
 use crate::framebuffer::Tile;
@@ -20,7 +20,8 @@ use crate::MAX_TEXTURE_UNITS;
 
 /// An enabled unit, with what the fragment stage needs resolved per draw.
 struct ActiveUnit<'a> {
-    index: usize,
+    /// The first of its coordinates among the block's varyings.
+    slot: usize,
     unit: &'a TextureUnit,
     /// The unit's environment function, for its base format.
     env: env::EnvBlockFn,
@@ -56,6 +57,7 @@ impl<'a> FragmentStage<'a> {
     /// unit u (after the texture matrix): the divide is then skipped.
     pub fn new(
         state: &'a DrawState,
+        layout: &VaryingLayout,
         late_depth: Option<DepthTest>,
         projective: [bool; MAX_TEXTURE_UNITS],
     ) -> Self {
@@ -70,7 +72,7 @@ impl<'a> FragmentStage<'a> {
             let bias = lod::clamped_unit_bias(unit.env.lod_bias, tex.sampler.lod_bias);
             let sampler = ResolvedSampler::with_isa(tex, bias, isa)?;
             Some(ActiveUnit {
-                index,
+                slot: layout.texcoord(index)?,
                 unit,
                 env: env::block_function(unit.env.mode, sampler.format(), isa),
                 sampler,
@@ -157,7 +159,7 @@ impl ActiveUnit<'_> {
 
 // The colour is combined in place in varyings 0..4 and the coordinates
 // follow them.
-const _: () = assert!(slot::COLOR == 0 && slot::texcoord(0) == 4);
+const _: () = assert!(slot::COLOR == 0 && slot::TEXCOORDS == 4);
 
 /// Texels of `N` lanes (one array per component) into lanes
 /// `start..start + N` of a block's colours.
@@ -218,12 +220,12 @@ impl FragmentStage<'_> {
         let (color, coords) = varyings.split_at_mut(4);
         let color: &mut BlockColors = color.try_into().expect("four colour varyings");
         let (st, texels) = scratch.split_at_mut(2);
-        let texels: &mut BlockColors = texels.try_into().expect("four texel lanes");
+        let texels: &mut BlockColors = (&mut texels[..4]).try_into().expect("four texel lanes");
         let [s, t] = st else {
             unreachable!("two coordinate lanes")
         };
         for au in self.units.iter().flatten() {
-            let base = slot::texcoord(au.index) - 4;
+            let base = au.slot - slot::TEXCOORDS;
             // The projective divide in lanes (where q varies).
             let (vs, vt, vq) = (&coords[base], &coords[base + 1], &coords[base + 3]);
             if !au.projective {

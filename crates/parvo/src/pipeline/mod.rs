@@ -6,15 +6,19 @@
 //! and writes fragments into a [`crate::Framebuffer`].
 
 pub mod blend;
+pub mod combine;
 pub mod draw;
 pub mod env;
 pub mod fragment;
 pub mod pack;
 pub mod primitive;
 pub mod state;
+pub mod texgen;
 pub mod vertex;
 
+pub use combine::{AlphaOperand, Combine, CombineAlpha, CombineRgb, CombineSource, RgbOperand};
 pub use draw::{draw, draw_indexed};
 pub use primitive::Primitive;
 pub use state::*;
-pub use vertex::VertexInput;
+pub use texgen::{eye_plane, TexGen, TexGenMode};
+pub use vertex::{VaryingLayout, VertexInput, VertexStage};

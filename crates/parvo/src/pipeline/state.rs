@@ -1,5 +1,7 @@
 //! The state a draw is made with, resolved once when the draw starts.
 
+use super::combine::Combine;
+use super::texgen::TexGen;
 use crate::cpu::Isa;
 use crate::texture::Texture;
 use crate::MAX_TEXTURE_UNITS;
@@ -99,6 +101,8 @@ pub enum TexEnvMode {
     Blend,
     /// GL_ADD.
     Add,
+    /// GL_COMBINE: the functions of [`TexEnv::combine`].
+    Combine,
 }
 
 /// One texture unit's environment (glTexEnv).
@@ -110,6 +114,9 @@ pub struct TexEnv {
     pub color: [f32; 4],
     /// GL_TEXTURE_LOD_BIAS of GL_TEXTURE_FILTER_CONTROL (per unit).
     pub lod_bias: f32,
+    /// The GL_COMBINE functions, sources, operands and scales (used when
+    /// `mode` is [`TexEnvMode::Combine`]).
+    pub combine: Combine,
 }
 
 impl Default for TexEnv {
@@ -118,6 +125,7 @@ impl Default for TexEnv {
             mode: TexEnvMode::Modulate,
             color: [0.0; 4],
             lod_bias: 0.0,
+            combine: Combine::default(),
         }
     }
 }
@@ -129,6 +137,20 @@ pub struct TextureUnit {
     pub texture: Arc<Texture>,
     /// The unit's texture environment.
     pub env: TexEnv,
+}
+
+/// What happens to normals after the modelview transform (GL 1.5 §2.11.3).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Default)]
+pub enum NormalMode {
+    /// Neither GL_NORMALIZE nor GL_RESCALE_NORMAL (the initial state): the
+    /// transformed normal as it comes.
+    #[default]
+    AsGiven,
+    /// GL_RESCALE_NORMAL (without GL_NORMALIZE): scaled by the factor that
+    /// undoes a uniform scale in the modelview.
+    Rescale,
+    /// GL_NORMALIZE: scaled to unit length.
+    Normalize,
 }
 
 /// glViewport and glDepthRange.
@@ -203,6 +225,10 @@ pub struct DrawState {
     /// Texture units with texturing on, in unit order; `None` for a unit
     /// whose texturing is off (disabled, or its texture is incomplete).
     pub units: [Option<TextureUnit>; MAX_TEXTURE_UNITS],
+    /// Each unit's texture-coordinate generation (read for enabled units).
+    pub texgen: [TexGen; MAX_TEXTURE_UNITS],
+    /// GL_NORMALIZE / GL_RESCALE_NORMAL.
+    pub normal_mode: NormalMode,
 }
 
 impl DrawState {
@@ -230,6 +256,8 @@ impl DrawState {
             color_mask: [true; 4],
             scissor: None,
             units: Default::default(),
+            texgen: [TexGen::OFF; MAX_TEXTURE_UNITS],
+            normal_mode: NormalMode::AsGiven,
         }
     }
 }

@@ -1,10 +1,11 @@
-//! The vertex stage: object → eye → clip, and the texture matrices
-//! (GL 1.5 §2.10, §2.10.2).
+//! The vertex stage: object → eye → clip, the eye-space normal, texture
+//! coordinate generation and the texture matrices (GL 1.5 §2.10, §2.11).
 
-use super::state::Transforms;
-use crate::raster::{ClipVertex, Varyings};
+use super::state::{DrawState, NormalMode};
+use super::texgen::TexGen;
+use crate::raster::{ClipVertex, Varyings, MAX_VARYINGS};
 use crate::MAX_TEXTURE_UNITS;
-use glam::Vec4;
+use glam::{Mat3, Mat4, Vec3, Vec4};
 
 /// One vertex as the application specified it (glVertex and the current
 /// colour, normal and texture coordinates).
@@ -14,7 +15,7 @@ pub struct VertexInput {
     pub position: [f32; 4],
     /// Primary colour (r, g, b, a).
     pub color: [f32; 4],
-    /// Normal (nx, ny, nz).
+    /// Normal (nx, ny, nz), in object space.
     pub normal: [f32; 3],
     /// Texture coordinates (s, t, r, q) per unit.
     pub texcoords: [[f32; 4]; MAX_TEXTURE_UNITS],
@@ -35,28 +36,247 @@ impl Default for VertexInput {
 pub mod slot {
     /// First of the four colour varyings (r, g, b, a).
     pub const COLOR: usize = 0;
-    /// First varying of unit `u`'s texture coordinates (s, t, r, q).
-    pub const fn texcoord(unit: usize) -> usize {
-        4 + 4 * unit
+    /// The first varying after the colour: the enabled units' coordinates
+    /// follow, four each, in unit order ([`super::VaryingLayout`]).
+    pub const TEXCOORDS: usize = 4;
+}
+
+// A colour and every unit's (s, t, r, q) fit in a vertex's varyings.
+const _: () = assert!(slot::TEXCOORDS + 4 * MAX_TEXTURE_UNITS <= MAX_VARYINGS);
+
+/// Which varyings a draw's vertices carry: the colour, then (s, t, r, q)
+/// for each enabled unit, packed in unit order, so that a draw with one
+/// unit on interpolates eight varyings whichever unit it is.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub struct VaryingLayout {
+    texcoord: [Option<u8>; MAX_TEXTURE_UNITS],
+    len: usize,
+}
+
+impl VaryingLayout {
+    /// The layout for the units whose `enabled` entry is set.
+    pub fn new(enabled: &[bool; MAX_TEXTURE_UNITS]) -> VaryingLayout {
+        let mut texcoord = [None; MAX_TEXTURE_UNITS];
+        let mut next = slot::TEXCOORDS;
+        for (slot, on) in texcoord.iter_mut().zip(enabled) {
+            if *on {
+                *slot = Some(next as u8);
+                next += 4;
+            }
+        }
+        VaryingLayout {
+            texcoord,
+            len: next,
+        }
+    }
+
+    /// The first of unit `unit`'s four coordinate varyings, if it is
+    /// enabled.
+    #[inline]
+    pub fn texcoord(&self, unit: usize) -> Option<usize> {
+        self.texcoord[unit].map(usize::from)
+    }
+
+    /// How many varyings are live.
+    #[inline]
+    pub fn len(&self) -> usize {
+        self.len
+    }
+
+    /// Whether only the colour is live.
+    pub fn is_empty(&self) -> bool {
+        self.len == slot::TEXCOORDS
     }
 }
 
-/// Runs the vertex stage on one vertex. `units` lists which texture units
-/// are enabled, so that disabled units cost nothing.
-pub fn transform(v: &VertexInput, t: &Transforms, units: &[bool; MAX_TEXTURE_UNITS]) -> ClipVertex {
-    let obj = Vec4::from_array(v.position);
-    let eye = t.modelview * obj;
-    let clip = t.projection * eye;
-    let mut varyings = Varyings::default();
-    varyings[slot::COLOR..slot::COLOR + 4].copy_from_slice(&v.color.map(|c| c.clamp(0.0, 1.0)));
-    for (u, on) in units.iter().enumerate() {
-        if *on {
-            let tc = t.texture[u] * Vec4::from_array(v.texcoords[u]);
-            varyings[slot::texcoord(u)..slot::texcoord(u) + 4].copy_from_slice(&tc.to_array());
+/// One enabled unit's part of the vertex stage.
+#[derive(Debug, Clone, Copy)]
+struct UnitStage {
+    /// Its first varying.
+    slot: usize,
+    texgen: TexGen,
+    /// The top of its TEXTURE stack, or `None` for the identity (the
+    /// coordinates pass unchanged, without rounding).
+    matrix: Option<Mat4>,
+}
+
+/// The vertex stage of one draw, resolved when the draw starts: the
+/// matrices, the normal transform, and per enabled unit its texgen and
+/// texture matrix.
+#[derive(Debug, Clone)]
+pub struct VertexStage {
+    modelview: Mat4,
+    projection: Mat4,
+    /// Object to eye normals: the transpose of the inverse of the
+    /// modelview's upper-left 3x3, times GL_RESCALE_NORMAL's factor.
+    normal_matrix: Mat3,
+    /// GL_NORMALIZE.
+    normalize: bool,
+    /// Whether some unit's texgen reads the eye position or the normal.
+    needs_eye: bool,
+    needs_normal: bool,
+    units: [Option<UnitStage>; MAX_TEXTURE_UNITS],
+    layout: VaryingLayout,
+}
+
+impl VertexStage {
+    /// Resolves the vertex stage of a draw with `state`.
+    pub fn new(state: &DrawState) -> VertexStage {
+        let t = &state.transforms;
+        let enabled: [bool; MAX_TEXTURE_UNITS] = std::array::from_fn(|u| state.units[u].is_some());
+        let layout = VaryingLayout::new(&enabled);
+        let units = std::array::from_fn(|u| {
+            let slot = layout.texcoord(u)?;
+            let m = t.texture[u];
+            Some(UnitStage {
+                slot,
+                texgen: state.texgen[u],
+                matrix: (m != Mat4::IDENTITY).then_some(m),
+            })
+        });
+        let texgen_on = units.iter().flatten().map(|u: &UnitStage| &u.texgen);
+        let needs_eye = texgen_on.clone().any(TexGen::needs_eye);
+        let needs_normal = texgen_on.clone().any(TexGen::needs_normal);
+        VertexStage {
+            modelview: t.modelview,
+            projection: t.projection,
+            normal_matrix: normal_matrix(t.modelview, state.normal_mode),
+            normalize: state.normal_mode == NormalMode::Normalize,
+            needs_eye,
+            needs_normal,
+            units,
+            layout,
         }
     }
-    ClipVertex {
-        position: clip.to_array(),
-        varyings,
+
+    /// The draw's varyings.
+    pub fn layout(&self) -> &VaryingLayout {
+        &self.layout
+    }
+
+    /// The eye-space normal of an object-space normal, as texgen (and
+    /// lighting) see it: transformed, rescaled or normalized as the draw's
+    /// [`NormalMode`] says. A zero normal stays zero when normalized.
+    pub fn eye_normal(&self, n: [f32; 3]) -> [f32; 3] {
+        let e = self.normal_matrix * Vec3::from_array(n);
+        if self.normalize {
+            let len = e.length();
+            if len > 0.0 && len.is_finite() {
+                return (e / len).to_array();
+            }
+        }
+        e.to_array()
+    }
+
+    /// Runs the vertex stage on one vertex.
+    #[inline]
+    pub fn run(&self, v: &VertexInput) -> ClipVertex {
+        let obj = Vec4::from_array(v.position);
+        let eye = self.modelview * obj;
+        let clip = self.projection * eye;
+        let mut varyings: Varyings = [0.0; MAX_VARYINGS];
+        varyings[slot::COLOR..slot::COLOR + 4].copy_from_slice(&v.color.map(|c| c.clamp(0.0, 1.0)));
+        let normal = if self.needs_normal {
+            self.eye_normal(v.normal)
+        } else {
+            [0.0; 3]
+        };
+        let eye = if self.needs_eye {
+            eye.to_array()
+        } else {
+            [0.0; 4]
+        };
+        for (u, unit) in self.units.iter().enumerate() {
+            let Some(unit) = unit else { continue };
+            let mut tc = v.texcoords[u];
+            if unit.texgen.is_on() {
+                tc = unit.texgen.generate(tc, v.position, eye, normal);
+            }
+            if let Some(m) = unit.matrix {
+                tc = (m * Vec4::from_array(tc)).to_array();
+            }
+            varyings[unit.slot..unit.slot + 4].copy_from_slice(&tc);
+        }
+        ClipVertex {
+            position: clip.to_array(),
+            varyings,
+        }
+    }
+}
+
+/// The normal matrix of `modelview` (GL 1.5 §2.11.3): the transpose of the
+/// inverse of its upper-left 3x3, scaled by GL_RESCALE_NORMAL's
+/// f = 1 / √(m₃₁² + m₃₂² + m₃₃²) (the entries of the inverse's third row)
+/// under [`NormalMode::Rescale`]. A singular modelview has no inverse: its
+/// normals are zero.
+fn normal_matrix(modelview: Mat4, mode: NormalMode) -> Mat3 {
+    let m = Mat3::from_mat4(modelview).as_dmat3();
+    let det = m.determinant();
+    if det == 0.0 || !det.is_finite() {
+        return Mat3::ZERO;
+    }
+    let inv = m.inverse();
+    let mut n = inv.transpose();
+    if mode == NormalMode::Rescale {
+        let row3 = glam::DVec3::new(inv.x_axis.z, inv.y_axis.z, inv.z_axis.z);
+        let len = row3.length();
+        if len > 0.0 {
+            n *= 1.0 / len;
+        }
+    }
+    n.as_mat3()
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn stage(modelview: Mat4, mode: NormalMode) -> VertexStage {
+        let mut s = DrawState::new(8, 8);
+        s.transforms.modelview = modelview;
+        s.normal_mode = mode;
+        VertexStage::new(&s)
+    }
+
+    /// GL 1.5 §2.11.3: normals transform by the inverse transpose; a
+    /// uniform scale s shrinks them by 1/s, which GL_RESCALE_NORMAL undoes
+    /// exactly and GL_NORMALIZE undoes for any scale.
+    #[test]
+    fn normal_transform_rescale_and_normalize() {
+        let m = Mat4::from_rotation_z(0.5) * Mat4::from_scale(Vec3::splat(4.0));
+        let n = [0.6, 0.0, 0.8];
+        let given = stage(m, NormalMode::AsGiven).eye_normal(n);
+        let len = Vec3::from_array(given).length();
+        assert!((len - 0.25).abs() < 1e-6, "{len}");
+        let rescaled = stage(m, NormalMode::Rescale).eye_normal(n);
+        assert!((Vec3::from_array(rescaled).length() - 1.0).abs() < 1e-6);
+        let m2 = Mat4::from_scale(Vec3::new(1.0, 3.0, 0.5));
+        let normalized = stage(m2, NormalMode::Normalize).eye_normal([0.0, 1.0, 1.0]);
+        assert!((Vec3::from_array(normalized).length() - 1.0).abs() < 1e-6);
+        // Direction: the inverse transpose of diag(1, 3, 0.5) is
+        // diag(1, 1/3, 2).
+        let want = Vec3::new(0.0, 1.0 / 3.0, 2.0).normalize();
+        assert!((Vec3::from_array(normalized) - want).length() < 1e-6);
+        // Zero normals and singular matrices stay finite.
+        assert_eq!(
+            stage(m, NormalMode::Normalize).eye_normal([0.0; 3]),
+            [0.0; 3]
+        );
+        assert_eq!(
+            stage(Mat4::ZERO, NormalMode::Normalize).eye_normal(n),
+            [0.0; 3]
+        );
+    }
+
+    #[test]
+    fn layout_packs_enabled_units() {
+        let mut on = [false; MAX_TEXTURE_UNITS];
+        on[2] = true;
+        on[MAX_TEXTURE_UNITS - 1] = true;
+        let l = VaryingLayout::new(&on);
+        assert_eq!(l.texcoord(2), Some(4));
+        assert_eq!(l.texcoord(MAX_TEXTURE_UNITS - 1), Some(8));
+        assert_eq!(l.texcoord(0), None);
+        assert_eq!(l.len(), 12);
     }
 }

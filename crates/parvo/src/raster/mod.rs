@@ -16,11 +16,13 @@ pub use setup::{
 };
 pub use traverse::{
     group, group_mut, groups_of, live_quads, pixel_x, pixel_y, rasterize, Bits, Block, BlockShader,
-    ALL_GROUPS, BLOCK, BLOCK_PIXELS, BLOCK_QUADS, GROUP,
+    ALL_GROUPS, BLOCK, BLOCK_PIXELS, BLOCK_QUADS, GROUP, SCRATCH_LANES,
 };
 
-/// The most varyings (interpolated attributes) a vertex can carry.
-pub const MAX_VARYINGS: usize = 20;
+/// The most varyings (interpolated attributes) a vertex can carry: room
+/// for a colour and four coordinates per texture unit (the pipeline checks
+/// its layouts against it at compile time).
+pub const MAX_VARYINGS: usize = 4 + 4 * crate::MAX_TEXTURE_UNITS;
 
 /// A vertex's varyings: colour, texture coordinates, and so on; the
 /// pipeline decides which slot holds what.

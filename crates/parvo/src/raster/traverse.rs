@@ -99,8 +99,10 @@ pub struct Block {
     pub scratch: [[f32; BLOCK_PIXELS]; SCRATCH_LANES],
 }
 
-/// Arrays of lanes in [`Block::scratch`].
-pub const SCRATCH_LANES: usize = 6;
+/// Arrays of lanes in [`Block::scratch`]: two, and one per varying (room
+/// for a shader's coordinates, a texel per texture unit and a copy of the
+/// colour).
+pub const SCRATCH_LANES: usize = 2 + MAX_VARYINGS;
 
 impl Block {
     fn new(facing: Facing, nvary: usize) -> Block {
