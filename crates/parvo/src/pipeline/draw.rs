@@ -34,7 +34,8 @@ const SEGMENT: usize = 1 << 14;
 /// inside the view volume.
 #[derive(Debug, Clone, Copy)]
 struct Transformed {
-    clip: ClipVertex,
+    /// Clip coordinates (its varyings are in [`DrawScratch::varyings`]).
+    clip: [f32; 4],
     /// Window (x, y, z, 1/w); meaningful only when `inside`.
     window: [f32; 4],
     /// Whether the vertex is inside the view volume (see
@@ -44,10 +45,7 @@ struct Transformed {
 }
 
 const UNTRANSFORMED: Transformed = Transformed {
-    clip: ClipVertex {
-        position: [0.0; 4],
-        varyings: [0.0; MAX_VARYINGS],
-    },
+    clip: [0.0; 4],
     window: [0.0; 4],
     inside: false,
 };
@@ -58,6 +56,10 @@ const UNTRANSFORMED: Transformed = Transformed {
 #[derive(Default)]
 pub struct DrawScratch {
     vertices: Vec<Transformed>,
+    /// The transformed vertices' varyings, as many per vertex as the
+    /// draw's layout has (packed: a vertex is read by several triangles,
+    /// and the slots a draw does not use would only take cache).
+    varyings: Vec<f32>,
     chunks: Vec<Chunk>,
     /// The chunks' batches, in order, as the rasterizer takes them.
     batches: Vec<TriangleBatch>,
@@ -157,31 +159,33 @@ fn draw_impl(
     // The vertex stage, in parallel chunks.
     let out = &mut scratch.vertices;
     out.resize(vertices.len(), UNTRANSFORMED);
+    let out_varyings = &mut scratch.varyings;
+    out_varyings.resize(vertices.len() * nvary, 0.0);
     // Each chunk also says, per unit, whether a vertex has q ≠ 1 (then the
     // fragment stage divides by the interpolated q; else s/q is s, exactly).
-    let run_vertices = |(out, inp): (&mut [Transformed], &[VertexInput])| {
+    let run_vertices = |((out, vary), inp): ((&mut [Transformed], &mut [f32]), &[VertexInput])| {
         let mut projective = [false; MAX_TEXTURE_UNITS];
-        for (o, v) in out.iter_mut().zip(inp) {
-            let clip = vertex_stage.run(v);
+        for ((o, vary), v) in out.iter_mut().zip(vary.chunks_exact_mut(nvary)).zip(inp) {
+            vertex_stage.run_into(v, &mut o.clip, vary);
             for (u, p) in projective.iter_mut().enumerate() {
                 if let Some(k) = layout.texcoord(u) {
-                    *p |= clip.varyings[k + 3] != 1.0;
+                    *p |= vary[k + 3] != 1.0;
                 }
             }
-            let inside = inside_view_volume(&clip.position);
-            o.clip = clip;
+            let inside = inside_view_volume(&o.clip);
             o.inside = inside;
             if inside {
-                o.window = viewport.position(&clip.position);
+                o.window = viewport.position(&o.clip);
             }
         }
         projective
     };
     let vchunk = chunk_len(vertices.len());
     let projective = if vertices.len() <= vchunk {
-        run_vertices((out, vertices))
+        run_vertices(((out, out_varyings), vertices))
     } else {
         out.par_chunks_mut(vchunk)
+            .zip(out_varyings.par_chunks_mut(vchunk * nvary))
             .zip(vertices.par_chunks(vchunk))
             .map(run_vertices)
             .reduce(
@@ -195,6 +199,7 @@ fn draw_impl(
         state,
         mode,
         vertices: &scratch.vertices,
+        varyings: &scratch.varyings,
         indices,
         nvary,
         viewport,
@@ -265,6 +270,8 @@ struct Geometry<'a> {
     state: &'a DrawState,
     mode: Primitive,
     vertices: &'a [Transformed],
+    /// `nvary` varyings per vertex.
+    varyings: &'a [f32],
     indices: Option<&'a [u32]>,
     nvary: usize,
     viewport: ViewportTransform,
@@ -333,13 +340,16 @@ impl Geometry<'_> {
         }
     }
 
-    /// The transformed vertex at position `k` of the draw's sequence.
+    /// The transformed vertex at position `k` of the draw's sequence, and
+    /// its varyings.
     #[inline]
-    fn vertex(&self, k: usize) -> Option<&Transformed> {
-        match self.indices {
-            None => self.vertices.get(k),
-            Some(ix) => self.vertices.get(ix[k] as usize),
-        }
+    fn vertex(&self, k: usize) -> Option<(&Transformed, &[f32])> {
+        let i = match self.indices {
+            None => k,
+            Some(ix) => ix[k] as usize,
+        };
+        let v = self.vertices.get(i)?;
+        Some((v, &self.varyings[i * self.nvary..(i + 1) * self.nvary]))
     }
 
     /// Assembles triangle `i` of the draw, clips it, and sets up what is
@@ -347,22 +357,29 @@ impl Geometry<'_> {
     #[inline(always)]
     fn triangle(&self, i: usize, batch: &mut TriangleBatch, chunk: &mut Chunk) {
         let prim = self.mode.triangle(i);
-        let (Some(a), Some(b), Some(c)) = (
+        let (Some((a, va)), Some((b, vb)), Some((c, vc))) = (
             self.vertex(prim.v[0]),
             self.vertex(prim.v[1]),
             self.vertex(prim.v[2]),
         ) else {
             return;
         };
+        let nvary = self.nvary;
+        // Flat shading: the provoking vertex's colour at all three.
         let flat = match self.state.shade_model {
             ShadeModel::Flat => match self.vertex(prim.provoking) {
-                Some(p) => Some(p.clip.varyings),
+                Some((_, p)) => Some([p[0], p[1], p[2], p[3]]),
                 None => return,
             },
             ShadeModel::Smooth => None,
         };
-        let flatten = |v: &mut Varyings, c: &Varyings| {
-            v[slot::COLOR..slot::COLOR + 4].copy_from_slice(&c[slot::COLOR..slot::COLOR + 4]);
+        let copy = |v: &[f32]| {
+            let mut out: Varyings = [0.0; MAX_VARYINGS];
+            out[..nvary].copy_from_slice(v);
+            if let Some(colour) = &flat {
+                out[slot::COLOR..slot::COLOR + 4].copy_from_slice(colour);
+            }
+            out
         };
         let perspective = self.state.perspective_correct;
         if a.inside && b.inside && c.inside {
@@ -372,43 +389,44 @@ impl Geometry<'_> {
             let Some(facing) = self.facing(&window) else {
                 return;
             };
-            match &flat {
-                None => {
-                    batch.push_parts(
-                        window,
-                        [&a.clip.varyings, &b.clip.varyings, &c.clip.varyings],
-                        self.nvary,
-                        perspective,
-                        self.bounds,
-                        Some(facing),
-                    );
-                }
-                Some(colour) => {
-                    let mut vary = [a.clip.varyings, b.clip.varyings, c.clip.varyings];
-                    for v in &mut vary {
-                        flatten(v, colour);
-                    }
-                    let [v0, v1, v2] = &vary;
-                    batch.push_parts(
-                        window,
-                        [v0, v1, v2],
-                        self.nvary,
-                        perspective,
-                        self.bounds,
-                        Some(facing),
-                    );
-                }
+            if flat.is_none() {
+                batch.push_parts(
+                    window,
+                    [va, vb, vc],
+                    nvary,
+                    perspective,
+                    self.bounds,
+                    Some(facing),
+                );
+            } else {
+                let (v0, v1, v2) = (copy(va), copy(vb), copy(vc));
+                batch.push_parts(
+                    window,
+                    [&v0, &v1, &v2],
+                    nvary,
+                    perspective,
+                    self.bounds,
+                    Some(facing),
+                );
             }
             return;
         }
-        let mut tri = [a.clip, b.clip, c.clip];
-        if let Some(colour) = &flat {
-            for v in &mut tri {
-                flatten(&mut v.varyings, colour);
-            }
-        }
+        let tri = [
+            ClipVertex {
+                position: a.clip,
+                varyings: copy(va),
+            },
+            ClipVertex {
+                position: b.clip,
+                varyings: copy(vb),
+            },
+            ClipVertex {
+                position: c.clip,
+                varyings: copy(vc),
+            },
+        ];
         let polygon = &mut chunk.polygon;
-        clip_triangle(&tri, self.nvary, polygon);
+        clip_triangle(&tri, nvary, polygon);
         if polygon.len() < 3 {
             return;
         }
@@ -426,7 +444,7 @@ impl Geometry<'_> {
                     &polygon[k].varyings,
                     &polygon[k + 1].varyings,
                 ],
-                self.nvary,
+                nvary,
                 perspective,
                 self.bounds,
                 Some(facing),

@@ -3,7 +3,7 @@
 
 use super::state::{DrawState, NormalMode};
 use super::texgen::TexGen;
-use crate::raster::{ClipVertex, Varyings, MAX_VARYINGS};
+use crate::raster::{ClipVertex, MAX_VARYINGS};
 use crate::MAX_TEXTURE_UNITS;
 use glam::{Mat3, Mat4, Vec3, Vec4};
 
@@ -171,11 +171,26 @@ impl VertexStage {
     /// Runs the vertex stage on one vertex.
     #[inline]
     pub fn run(&self, v: &VertexInput) -> ClipVertex {
+        let mut out = ClipVertex {
+            position: [0.0; 4],
+            varyings: [0.0; MAX_VARYINGS],
+        };
+        self.run_into(v, &mut out.position, &mut out.varyings[..self.layout.len()]);
+        out
+    }
+
+    /// Runs the vertex stage on one vertex: its clip position into
+    /// `position`, its varyings (as many as [`VaryingLayout::len`]) into
+    /// `varyings`.
+    #[inline]
+    pub fn run_into(&self, v: &VertexInput, position: &mut [f32; 4], varyings: &mut [f32]) {
         let obj = Vec4::from_array(v.position);
         let eye = self.modelview * obj;
-        let clip = self.projection * eye;
-        let mut varyings: Varyings = [0.0; MAX_VARYINGS];
+        *position = (self.projection * eye).to_array();
         varyings[slot::COLOR..slot::COLOR + 4].copy_from_slice(&v.color.map(|c| c.clamp(0.0, 1.0)));
+        if self.layout.is_empty() {
+            return;
+        }
         let normal = if self.needs_normal {
             self.eye_normal(v.normal)
         } else {
@@ -196,10 +211,6 @@ impl VertexStage {
                 tc = (m * Vec4::from_array(tc)).to_array();
             }
             varyings[unit.slot..unit.slot + 4].copy_from_slice(&tc);
-        }
-        ClipVertex {
-            position: clip.to_array(),
-            varyings,
         }
     }
 }

@@ -229,7 +229,7 @@ impl TriangleBatch {
     ) -> bool {
         self.push_parts(
             v.map(|p| [p.x, p.y, p.z, p.inv_w]),
-            v.map(|p| &p.varyings),
+            [&v[0].varyings[..], &v[1].varyings[..], &v[2].varyings[..]],
             nvary,
             perspective,
             bounds,
@@ -238,19 +238,24 @@ impl TriangleBatch {
     }
 
     /// [`TriangleBatch::push`] with the window positions (x, y, z, 1/w) and
-    /// the varyings apart, and the facing given (the whole polygon's)
-    /// rather than taken from the snapped triangle.
+    /// the varyings apart (each slice holding at least `nvary`), and the
+    /// facing given (the whole polygon's) rather than taken from the
+    /// snapped triangle.
     #[inline(always)]
     pub(crate) fn push_parts(
         &mut self,
         pos: [[f32; 4]; 3],
-        varyings: [&Varyings; 3],
+        varyings: [&[f32]; 3],
         nvary: usize,
         perspective: bool,
         bounds: [i32; 4],
         facing: Option<Facing>,
     ) -> bool {
-        let nvary = nvary.min(MAX_VARYINGS);
+        let nvary = nvary
+            .min(MAX_VARYINGS)
+            .min(varyings[0].len())
+            .min(varyings[1].len())
+            .min(varyings[2].len());
         let first = self.planes.len();
         let Some(mut header) =
             setup_parts(pos, varyings, nvary, perspective, bounds, &mut self.planes)
@@ -372,7 +377,7 @@ pub fn setup_triangle(
 #[inline(always)]
 fn setup_parts(
     win: [[f32; 4]; 3],
-    varyings: [&Varyings; 3],
+    varyings: [&[f32]; 3],
     nvary: usize,
     perspective: bool,
     bounds: [i32; 4],
@@ -454,13 +459,19 @@ fn setup_parts(
     } else {
         [1.0; 3]
     };
-    let mut out = [Plane::default(); MAX_VARYINGS + 2];
-    out[0] = plane(map3(&win, |p| p[2] as f64));
-    out[1] = plane(w);
-    for (k, o) in out[2..2 + nvary].iter_mut().enumerate() {
-        *o = plane(map3(&[0, 1, 2], |&i| varyings[i][k] as f64 * w[i]));
+    // Straight into the arena: a scratch array of MAX_VARYINGS planes
+    // would be filled and copied for every triangle however few are live.
+    planes.reserve(2 + nvary);
+    planes.push(plane(map3(&win, |p| p[2] as f64)));
+    planes.push(plane(w));
+    for k in 0..nvary {
+        let f = [
+            varyings[0][k] as f64 * w[0],
+            varyings[1][k] as f64 * w[1],
+            varyings[2][k] as f64 * w[2],
+        ];
+        planes.push(plane(f));
     }
-    planes.extend_from_slice(&out[..2 + nvary]);
     Some(TriangleHeader {
         edges,
         bbox: [min_x as i32, min_y as i32, max_x as i32, max_y as i32],

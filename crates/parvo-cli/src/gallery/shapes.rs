@@ -1,0 +1,145 @@
+//! Meshes the gallery draws in immediate mode, with normals and texture
+//! coordinates, as a GL 1.x program would emit them. Until parvo has GL
+//! lighting, a shape's vertex colours carry a fixed diffuse term computed
+//! here ([`Shade`]).
+
+use parvo::pipeline::Primitive;
+use parvo_gl::{Context, GlResult};
+use std::f32::consts::{PI, TAU};
+
+/// How a shape colours its vertices: `color` times ambient + diffuse for a
+/// light from direction `light` (object space, towards the light), or
+/// plain white when `None`.
+#[derive(Debug, Clone, Copy)]
+pub struct Shade {
+    /// The surface colour (r, g, b).
+    pub color: [f32; 3],
+    /// Unit vector towards the light, in object space.
+    pub light: [f32; 3],
+    /// The ambient fraction in [0, 1].
+    pub ambient: f32,
+}
+
+impl Shade {
+    fn apply(shade: Option<&Shade>, gl: &mut Context, n: [f32; 3]) {
+        match shade {
+            None => gl.color3f(1.0, 1.0, 1.0),
+            Some(s) => {
+                let d = (n[0] * s.light[0] + n[1] * s.light[1] + n[2] * s.light[2]).max(0.0);
+                let k = s.ambient + (1.0 - s.ambient) * d;
+                gl.color3f(s.color[0] * k, s.color[1] * k, s.color[2] * k);
+            }
+        }
+    }
+}
+
+/// One vertex: colour from the normal, the normal, (s, t), the position.
+fn vertex(gl: &mut Context, shade: Option<&Shade>, p: [f32; 3], n: [f32; 3], st: [f32; 2]) {
+    Shade::apply(shade, gl, n);
+    gl.normal3f(n[0], n[1], n[2]);
+    gl.tex_coord2f(st[0], st[1]);
+    gl.vertex3f(p[0], p[1], p[2]);
+}
+
+/// A torus around the z axis: tube centre radius `major`, tube radius
+/// `minor`, `rings` x `sides` quads; s runs around the ring, t around the
+/// tube.
+pub fn torus(
+    gl: &mut Context,
+    major: f32,
+    minor: f32,
+    rings: u32,
+    sides: u32,
+    shade: Option<&Shade>,
+) -> GlResult {
+    let at = |i: u32, j: u32| {
+        let (u, v) = (TAU * i as f32 / rings as f32, TAU * j as f32 / sides as f32);
+        let n = [v.cos() * u.cos(), v.cos() * u.sin(), v.sin()];
+        let c = major + minor * v.cos();
+        let p = [c * u.cos(), c * u.sin(), minor * v.sin()];
+        (p, n, [i as f32 / rings as f32, j as f32 / sides as f32])
+    };
+    gl.begin(Primitive::Quads)?;
+    for i in 0..rings {
+        for j in 0..sides {
+            for (a, b) in [(i, j), (i + 1, j), (i + 1, j + 1), (i, j + 1)] {
+                let (p, n, st) = at(a, b);
+                vertex(gl, shade, p, n, st);
+            }
+        }
+    }
+    gl.end()
+}
+
+/// A sphere of `radius` at the origin, `slices` around z and `stacks`
+/// from pole to pole; s runs around, t from the south pole up.
+pub fn sphere(
+    gl: &mut Context,
+    radius: f32,
+    slices: u32,
+    stacks: u32,
+    shade: Option<&Shade>,
+) -> GlResult {
+    let at = |i: u32, j: u32| {
+        let (u, v) = (
+            TAU * i as f32 / slices as f32,
+            PI * j as f32 / stacks as f32 - PI / 2.0,
+        );
+        let n = [v.cos() * u.cos(), v.cos() * u.sin(), v.sin()];
+        (
+            n.map(|c| c * radius),
+            n,
+            [i as f32 / slices as f32, j as f32 / stacks as f32],
+        )
+    };
+    gl.begin(Primitive::Quads)?;
+    for i in 0..slices {
+        for j in 0..stacks {
+            for (a, b) in [(i, j), (i + 1, j), (i + 1, j + 1), (i, j + 1)] {
+                let (p, n, st) = at(a, b);
+                vertex(gl, shade, p, n, st);
+            }
+        }
+    }
+    gl.end()
+}
+
+/// The cube (−h, −h, −h)–(h, h, h), each face with (s, t) over [0, 1]².
+pub fn cube(gl: &mut Context, h: f32, shade: Option<&Shade>) -> GlResult {
+    // Per face: the normal and two in-face axes (s, t) with s × t = n.
+    let faces: [([f32; 3], [f32; 3], [f32; 3]); 6] = [
+        ([1.0, 0.0, 0.0], [0.0, 0.0, -1.0], [0.0, 1.0, 0.0]),
+        ([-1.0, 0.0, 0.0], [0.0, 0.0, 1.0], [0.0, 1.0, 0.0]),
+        ([0.0, 1.0, 0.0], [1.0, 0.0, 0.0], [0.0, 0.0, -1.0]),
+        ([0.0, -1.0, 0.0], [1.0, 0.0, 0.0], [0.0, 0.0, 1.0]),
+        ([0.0, 0.0, 1.0], [1.0, 0.0, 0.0], [0.0, 1.0, 0.0]),
+        ([0.0, 0.0, -1.0], [-1.0, 0.0, 0.0], [0.0, 1.0, 0.0]),
+    ];
+    gl.begin(Primitive::Quads)?;
+    for (n, s, t) in faces {
+        for (a, b) in [(-1.0, -1.0), (1.0, -1.0), (1.0, 1.0), (-1.0, 1.0)] {
+            let p = [0, 1, 2].map(|k| h * (n[k] + a * s[k] + b * t[k]));
+            vertex(gl, shade, p, n, [(a + 1.0) / 2.0, (b + 1.0) / 2.0]);
+        }
+    }
+    gl.end()
+}
+
+/// The square y = 0, |x|, |z| ≤ `h`, facing +y, in `n` x `n` quads, with
+/// (s, t) = (x, z) / (2h) + ½.
+pub fn floor(gl: &mut Context, h: f32, n: u32, shade: Option<&Shade>) -> GlResult {
+    let at = |i: u32, j: u32| {
+        let (u, v) = (i as f32 / n as f32, j as f32 / n as f32);
+        ([h * (2.0 * u - 1.0), 0.0, h * (1.0 - 2.0 * v)], [u, v])
+    };
+    gl.begin(Primitive::Quads)?;
+    for i in 0..n {
+        for j in 0..n {
+            for (a, b) in [(i, j), (i + 1, j), (i + 1, j + 1), (i, j + 1)] {
+                let (p, st) = at(a, b);
+                vertex(gl, shade, p, [0.0, 1.0, 0.0], st);
+            }
+        }
+    }
+    gl.end()
+}
