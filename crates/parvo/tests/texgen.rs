@@ -129,13 +129,12 @@ fn every_mode_matches_its_formula_at_vertices() {
                         want
                     };
                     let slot = stage.layout().texcoord(u).unwrap();
-                    for k in 0..4 {
+                    for (k, want) in want.iter().enumerate() {
                         let got = out.varyings[slot + k] as f64;
-                        let tol = 2e-5 * want[k].abs().max(1.0);
+                        let tol = 2e-5 * want.abs().max(1.0);
                         assert!(
-                            (got - want[k]).abs() <= tol,
-                            "{mode:?} {normal_mode:?} unit {u} coord {k}: {got} vs {}",
-                            want[k]
+                            (got - want).abs() <= tol,
+                            "{mode:?} {normal_mode:?} unit {u} coord {k}: {got} vs {want}"
                         );
                     }
                 }

@@ -464,13 +464,13 @@ fn setup_parts(
     planes.reserve(2 + nvary);
     planes.push(plane(map3(&win, |p| p[2] as f64)));
     planes.push(plane(w));
-    for k in 0..nvary {
-        let f = [
-            varyings[0][k] as f64 * w[0],
-            varyings[1][k] as f64 * w[1],
-            varyings[2][k] as f64 * w[2],
-        ];
-        planes.push(plane(f));
+    let [v0, v1, v2] = varyings;
+    for ((a, b), c) in v0[..nvary].iter().zip(&v1[..nvary]).zip(&v2[..nvary]) {
+        planes.push(plane([
+            *a as f64 * w[0],
+            *b as f64 * w[1],
+            *c as f64 * w[2],
+        ]));
     }
     Some(TriangleHeader {
         edges,
