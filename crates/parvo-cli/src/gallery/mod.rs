@@ -8,7 +8,11 @@ mod lecture;
 mod lecture_mipmap;
 mod minification;
 mod mipmaps;
+mod multitexture;
 mod perspective;
+mod projector;
+mod shapes;
+mod texgen;
 mod wrap;
 
 use anyhow::{anyhow, Context as _, Result};
@@ -41,6 +45,14 @@ pub fn pictures() -> Vec<Picture> {
     ];
     all.extend(wrap::pictures());
     all.extend(env::pictures());
+    all.extend([
+        projector::SLIDE,
+        projector::SPOTLIGHT,
+        texgen::STRIPES,
+        texgen::SPHERE_MAP,
+        multitexture::LIGHT_MAP,
+        multitexture::DOT3,
+    ]);
     all
 }
 
