@@ -2,8 +2,8 @@
 //!
 //! An OpenGL 1.x-shaped state machine over the parvo engine: [`Context`]
 //! with matrix stacks, glBegin/glEnd, vertex arrays, texture objects and
-//! units, glTexParameter/glTexEnv, and GL's error codes; the GLU helpers in
-//! [`glu`].
+//! eight texture units, glTexParameter, glTexEnv (GL_COMBINE included),
+//! glTexGen, and GL's error codes; the GLU helpers in [`glu`].
 //!
 //! ```
 //! use parvo_gl::{Context, ClearMask};
@@ -28,5 +28,6 @@ pub mod glu;
 
 pub use context::{
     Cap, ClearMask, ClientArray, Context, GlError, GlResult, GlState, HintMode, HintTarget,
-    MatrixMode, PixelStoreParam, TexEnvParam, TexParam, TextureTarget, VertexArrays,
+    MatrixMode, PixelStoreParam, TexEnvParam, TexGenCoord, TexGenFunction, TexGenParam,
+    TexGenState, TexParam, TextureTarget, VertexArrays,
 };

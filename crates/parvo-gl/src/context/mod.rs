@@ -10,6 +10,7 @@ mod error;
 mod immediate;
 pub mod matrix;
 mod state;
+mod texgen;
 mod textures;
 mod transform;
 
@@ -17,11 +18,13 @@ pub use error::{GlError, GlResult};
 pub use immediate::{ClientArray, VertexArrays};
 pub use matrix::{MatrixMode, MatrixStack};
 pub use state::{Cap, GlState, HintMode, HintTarget, UnitState};
+pub use texgen::{TexGenCoord, TexGenFunction, TexGenParam, TexGenState};
 pub use textures::{TexEnvParam, TexParam, TextureTarget};
 
 use parvo::framebuffer::Clear;
 use parvo::pipeline::{
-    BlendFactor, CompareFunc, CullFace, DrawState, FrontFace, Primitive, ShadeModel, VertexInput,
+    BlendFactor, CompareFunc, CullFace, DrawState, FrontFace, NormalMode, Primitive, ShadeModel,
+    VertexInput,
 };
 use parvo::texture::{PixelFormat, PixelType, Texture};
 use parvo::{Framebuffer, MAX_TEXTURE_SIZE, MAX_TEXTURE_UNITS};
@@ -163,6 +166,9 @@ impl Context {
         let s = &mut self.state;
         match cap {
             Cap::Texture2D => s.units[s.active_unit].texture_2d = on,
+            Cap::TextureGen(k) => s.units[s.active_unit].texgen[k.index()].enabled = on,
+            Cap::Normalize => s.normalize = on,
+            Cap::RescaleNormal => s.rescale_normal = on,
             Cap::DepthTest => s.depth_test = on,
             Cap::CullFace => s.cull_enabled = on,
             Cap::Blend => s.blend_enabled = on,
@@ -194,6 +200,9 @@ impl Context {
             let s = &c.state;
             Ok(match cap {
                 Cap::Texture2D => s.units[s.active_unit].texture_2d,
+                Cap::TextureGen(k) => s.units[s.active_unit].texgen[k.index()].enabled,
+                Cap::Normalize => s.normalize,
+                Cap::RescaleNormal => s.rescale_normal,
                 Cap::DepthTest => s.depth_test,
                 Cap::CullFace => s.cull_enabled,
                 Cap::Blend => s.blend_enabled,
@@ -428,7 +437,16 @@ impl Context {
         d.blend = s.blend_enabled.then_some(s.blend);
         d.color_mask = s.color_mask;
         d.scissor = s.scissor_test.then_some(s.scissor);
+        // GL 1.5 §2.11.3: GL_NORMALIZE makes rescaling moot.
+        d.normal_mode = if s.normalize {
+            NormalMode::Normalize
+        } else if s.rescale_normal {
+            NormalMode::Rescale
+        } else {
+            NormalMode::AsGiven
+        };
         for (u, unit) in s.units.iter().enumerate() {
+            d.texgen[u] = texgen::resolve(&unit.texgen);
             if !unit.texture_2d {
                 continue;
             }

@@ -4,6 +4,7 @@
 use super::matrix::{
     MatrixMode, MatrixStack, MAX_MODELVIEW_DEPTH, MAX_PROJECTION_DEPTH, MAX_TEXTURE_DEPTH,
 };
+use super::texgen::{initial_texgen, TexGenCoord, TexGenState};
 use parvo::pipeline::{Blend, CompareFunc, CullFace, FrontFace, ShadeModel, TexEnv};
 use parvo::texture::PixelStore;
 use parvo::MAX_TEXTURE_UNITS;
@@ -13,6 +14,14 @@ use parvo::MAX_TEXTURE_UNITS;
 pub enum Cap {
     /// GL_TEXTURE_2D, of the active texture unit.
     Texture2D,
+    /// GL_TEXTURE_GEN_S, _T, _R, _Q, of the active texture unit.
+    TextureGen(TexGenCoord),
+    /// GL_NORMALIZE: normals are scaled to unit length after the modelview
+    /// transform (wins over GL_RESCALE_NORMAL when both are on).
+    Normalize,
+    /// GL_RESCALE_NORMAL: normals are rescaled by the factor that undoes a
+    /// uniform scale in the modelview.
+    RescaleNormal,
     /// GL_DEPTH_TEST.
     DepthTest,
     /// GL_CULL_FACE.
@@ -64,6 +73,8 @@ pub struct UnitState {
     pub matrix: MatrixStack,
     /// The unit's current texture coordinates (s, t, r, q).
     pub texcoord: [f32; 4],
+    /// The unit's texture-coordinate generation for s, t, r, q (glTexGen).
+    pub texgen: [TexGenState; 4],
 }
 
 impl Default for UnitState {
@@ -74,6 +85,7 @@ impl Default for UnitState {
             env: TexEnv::default(),
             matrix: MatrixStack::new(MAX_TEXTURE_DEPTH),
             texcoord: [0.0, 0.0, 0.0, 1.0],
+            texgen: initial_texgen(),
         }
     }
 }
@@ -135,6 +147,10 @@ pub struct GlState {
     pub scissor_test: bool,
     /// GL_DITHER.
     pub dither: bool,
+    /// GL_NORMALIZE.
+    pub normalize: bool,
+    /// GL_RESCALE_NORMAL.
+    pub rescale_normal: bool,
     /// GL_PERSPECTIVE_CORRECTION_HINT.
     pub perspective_hint: HintMode,
     /// glPixelStore unpack modes.
@@ -174,6 +190,8 @@ impl GlState {
             blend: Blend::default(),
             scissor_test: false,
             dither: true,
+            normalize: false,
+            rescale_normal: false,
             perspective_hint: HintMode::DontCare,
             unpack: PixelStore::default(),
             pack: PixelStore::default(),

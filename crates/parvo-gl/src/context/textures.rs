@@ -1,13 +1,15 @@
 //! Texture objects and their commands: glGenTextures, glBindTexture,
 //! glDeleteTextures, glIsTexture, glTexImage2D, glTexSubImage2D,
-//! glTexParameter, glTexEnv (GL 1.5 §3.8, §3.13).
+//! glTexParameter, glTexEnv with GL_COMBINE (GL 1.5 §3.8, §3.13).
 
 use super::{Context, GlError, GlResult};
-use parvo::pipeline::{TexEnv, TexEnvMode};
+use parvo::pipeline::{
+    AlphaOperand, CombineAlpha, CombineRgb, CombineSource, RgbOperand, TexEnv, TexEnvMode,
+};
 use parvo::texture::{
     pixel, AreaFilter, BaseFormat, MagFilter, MinFilter, PixelFormat, PixelType, Texture, Wrap,
 };
-use parvo::MAX_TEXTURE_SIZE;
+use parvo::{MAX_TEXTURE_SIZE, MAX_TEXTURE_UNITS};
 use std::sync::Arc;
 
 /// A texture target. parvo has 2D textures.
@@ -64,6 +66,25 @@ pub enum TexEnvParam {
     Color([f32; 4]),
     /// GL_TEXTURE_FILTER_CONTROL / GL_TEXTURE_LOD_BIAS.
     LodBias(f32),
+    /// GL_TEXTURE_ENV / GL_COMBINE_RGB (GL 1.5 table 3.24).
+    CombineRgb(CombineRgb),
+    /// GL_TEXTURE_ENV / GL_COMBINE_ALPHA (table 3.24 without the dot
+    /// products, which the type cannot name).
+    CombineAlpha(CombineAlpha),
+    /// GL_TEXTURE_ENV / GL_SOURCEn_RGB for argument `n` in 0 ..= 2
+    /// (GL_INVALID_ENUM past 2, and for a [`CombineSource::TextureUnit`]
+    /// past GL_MAX_TEXTURE_UNITS).
+    RgbSource(usize, CombineSource),
+    /// GL_TEXTURE_ENV / GL_SOURCEn_ALPHA, as [`TexEnvParam::RgbSource`].
+    AlphaSource(usize, CombineSource),
+    /// GL_TEXTURE_ENV / GL_OPERANDn_RGB for argument `n` in 0 ..= 2.
+    RgbOperand(usize, RgbOperand),
+    /// GL_TEXTURE_ENV / GL_OPERANDn_ALPHA for argument `n` in 0 ..= 2.
+    AlphaOperand(usize, AlphaOperand),
+    /// GL_TEXTURE_ENV / GL_RGB_SCALE: 1, 2 or 4 (else GL_INVALID_VALUE).
+    RgbScale(f32),
+    /// GL_TEXTURE_ENV / GL_ALPHA_SCALE: 1, 2 or 4 (else GL_INVALID_VALUE).
+    AlphaScale(f32),
 }
 
 /// The largest mip level index: log2(GL_MAX_TEXTURE_SIZE).
@@ -263,18 +284,57 @@ impl Context {
         })
     }
 
-    /// glTexEnv on the active unit.
+    /// glTexEnv on the active unit. The GL_COMBINE parameters are kept
+    /// whatever the mode (ARB_texture_env_combine, GL 1.5 §3.13.2); errors:
+    /// GL_INVALID_ENUM for an argument index past 2 or a source naming a
+    /// unit past GL_MAX_TEXTURE_UNITS, GL_INVALID_VALUE for a scale other
+    /// than 1, 2 or 4, GL_INVALID_OPERATION between glBegin and glEnd.
     pub fn tex_env(&mut self, param: TexEnvParam) -> GlResult {
         self.command(|c| {
             let unit = c.state.active_unit;
             let env: &mut TexEnv = &mut c.state.units[unit].env;
+            let cb = &mut env.combine;
             match param {
                 TexEnvParam::Mode(m) => env.mode = m,
                 TexEnvParam::Color(col) => env.color = col.map(super::clamp01),
                 TexEnvParam::LodBias(b) => env.lod_bias = b,
+                TexEnvParam::CombineRgb(f) => cb.rgb = f,
+                TexEnvParam::CombineAlpha(f) => cb.alpha = f,
+                TexEnvParam::RgbSource(n, src) => *arg(&mut cb.rgb_source, n)? = source(src)?,
+                TexEnvParam::AlphaSource(n, src) => *arg(&mut cb.alpha_source, n)? = source(src)?,
+                TexEnvParam::RgbOperand(n, op) => *arg(&mut cb.rgb_operand, n)? = op,
+                TexEnvParam::AlphaOperand(n, op) => *arg(&mut cb.alpha_operand, n)? = op,
+                TexEnvParam::RgbScale(v) => cb.rgb_scale = scale(v)?,
+                TexEnvParam::AlphaScale(v) => cb.alpha_scale = scale(v)?,
             }
             Ok(())
         })
+    }
+}
+
+/// Combine argument `n` of `args`: GL_INVALID_ENUM past the third (there
+/// is no GL_SOURCE3_RGB in ARB_texture_env_combine).
+fn arg<T>(args: &mut [T; 3], n: usize) -> GlResult<&mut T> {
+    args.get_mut(n).ok_or(GlError::InvalidEnum)
+}
+
+/// A combine source: GL_TEXTUREn must name one of the units
+/// (ARB_texture_env_crossbar), else GL_INVALID_ENUM.
+fn source(src: CombineSource) -> GlResult<CombineSource> {
+    match src {
+        CombineSource::TextureUnit(u) if u as usize >= MAX_TEXTURE_UNITS => {
+            Err(GlError::InvalidEnum)
+        }
+        _ => Ok(src),
+    }
+}
+
+/// GL_RGB_SCALE / GL_ALPHA_SCALE: exactly 1, 2 or 4, else GL_INVALID_VALUE.
+fn scale(v: f32) -> GlResult<f32> {
+    if [1.0, 2.0, 4.0].contains(&v) {
+        Ok(v)
+    } else {
+        Err(GlError::InvalidValue)
     }
 }
 

@@ -3,8 +3,10 @@
 //! point reports as GL_INVALID_ENUM.
 
 use crate::gl::*;
+use crate::{TexGenCoord, TexGenFunction};
 use parvo::pipeline::{
-    BlendFactor, CompareFunc, CullFace, FrontFace, Primitive, ShadeModel, TexEnvMode,
+    AlphaOperand, BlendFactor, CombineAlpha, CombineRgb, CombineSource, CompareFunc, CullFace,
+    FrontFace, Primitive, RgbOperand, ShadeModel, TexEnvMode,
 };
 use parvo::texture::{BaseFormat, MagFilter, MinFilter, PixelFormat, PixelType, Wrap};
 
@@ -73,6 +75,77 @@ gl_enum!(TexEnvMode {
     GL_BLEND => TexEnvMode::Blend,
     GL_ADD => TexEnvMode::Add,
     GL_COMBINE => TexEnvMode::Combine,
+});
+
+gl_enum!(CombineRgb {
+    GL_REPLACE => CombineRgb::Replace,
+    GL_MODULATE => CombineRgb::Modulate,
+    GL_ADD => CombineRgb::Add,
+    GL_ADD_SIGNED => CombineRgb::AddSigned,
+    GL_INTERPOLATE => CombineRgb::Interpolate,
+    GL_SUBTRACT => CombineRgb::Subtract,
+    GL_DOT3_RGB => CombineRgb::Dot3Rgb,
+    GL_DOT3_RGBA => CombineRgb::Dot3Rgba,
+});
+
+// ARB_texture_env_dot3: the dot products are RGB functions only.
+gl_enum!(CombineAlpha {
+    GL_REPLACE => CombineAlpha::Replace,
+    GL_MODULATE => CombineAlpha::Modulate,
+    GL_ADD => CombineAlpha::Add,
+    GL_ADD_SIGNED => CombineAlpha::AddSigned,
+    GL_INTERPOLATE => CombineAlpha::Interpolate,
+    GL_SUBTRACT => CombineAlpha::Subtract,
+});
+
+gl_enum!(RgbOperand {
+    GL_SRC_COLOR => RgbOperand::SrcColor,
+    GL_ONE_MINUS_SRC_COLOR => RgbOperand::OneMinusSrcColor,
+    GL_SRC_ALPHA => RgbOperand::SrcAlpha,
+    GL_ONE_MINUS_SRC_ALPHA => RgbOperand::OneMinusSrcAlpha,
+});
+
+gl_enum!(AlphaOperand {
+    GL_SRC_ALPHA => AlphaOperand::SrcAlpha,
+    GL_ONE_MINUS_SRC_ALPHA => AlphaOperand::OneMinusSrcAlpha,
+});
+
+/// GL_SOURCEn_RGB / _ALPHA: GL_TEXTURE, GL_TEXTURE0 + i for each unit i
+/// (ARB_texture_env_crossbar), GL_CONSTANT, GL_PRIMARY_COLOR, GL_PREVIOUS.
+impl GlEnum for CombineSource {
+    fn from_gl(v: GLenum) -> Option<Self> {
+        Some(match v {
+            GL_TEXTURE => CombineSource::Texture,
+            GL_CONSTANT => CombineSource::Constant,
+            GL_PRIMARY_COLOR => CombineSource::PrimaryColor,
+            GL_PREVIOUS => CombineSource::Previous,
+            _ => CombineSource::TextureUnit(super::texture_unit(v)? as u8),
+        })
+    }
+    fn to_gl(self) -> GLenum {
+        match self {
+            CombineSource::Texture => GL_TEXTURE,
+            CombineSource::Constant => GL_CONSTANT,
+            CombineSource::PrimaryColor => GL_PRIMARY_COLOR,
+            CombineSource::Previous => GL_PREVIOUS,
+            CombineSource::TextureUnit(u) => GL_TEXTURE0 + u as GLenum,
+        }
+    }
+}
+
+gl_enum!(TexGenCoord {
+    GL_S => TexGenCoord::S,
+    GL_T => TexGenCoord::T,
+    GL_R => TexGenCoord::R,
+    GL_Q => TexGenCoord::Q,
+});
+
+gl_enum!(TexGenFunction {
+    GL_OBJECT_LINEAR => TexGenFunction::ObjectLinear,
+    GL_EYE_LINEAR => TexGenFunction::EyeLinear,
+    GL_SPHERE_MAP => TexGenFunction::SphereMap,
+    GL_REFLECTION_MAP => TexGenFunction::ReflectionMap,
+    GL_NORMAL_MAP => TexGenFunction::NormalMap,
 });
 
 gl_enum!(CompareFunc {
@@ -224,6 +297,29 @@ mod tests {
         assert_eq!(TexEnvMode::from_gl(GL_BLEND), Some(TexEnvMode::Blend));
         assert_eq!(GL_CLAMP_TO_EDGE, 0x812F);
         assert_eq!(GL_MIRRORED_REPEAT, 0x8370);
+    }
+
+    // ARB_texture_env_combine / _crossbar / _dot3 (GL 1.5 tables 3.24–3.26)
+    // and glTexGen's enums (§2.11.4).
+    #[test]
+    fn combine_and_texgen_tables() {
+        round_trips::<CombineRgb>(&[GL_REPLACE, GL_SUBTRACT, GL_DOT3_RGB, GL_DOT3_RGBA]);
+        round_trips::<CombineAlpha>(&[GL_REPLACE, GL_MODULATE, GL_INTERPOLATE]);
+        round_trips::<CombineSource>(&[
+            GL_TEXTURE,
+            GL_TEXTURE0,
+            GL_TEXTURE7,
+            GL_CONSTANT,
+            GL_PRIMARY_COLOR,
+            GL_PREVIOUS,
+        ]);
+        round_trips::<RgbOperand>(&[GL_SRC_COLOR, GL_ONE_MINUS_SRC_ALPHA]);
+        round_trips::<TexGenCoord>(&[GL_S, GL_T, GL_R, GL_Q]);
+        round_trips::<TexGenFunction>(&[GL_OBJECT_LINEAR, GL_NORMAL_MAP, GL_REFLECTION_MAP]);
+        assert_eq!(CombineAlpha::from_gl(GL_DOT3_RGB), None);
+        assert_eq!(AlphaOperand::from_gl(GL_SRC_COLOR), None);
+        assert_eq!(CombineSource::from_gl(GL_TEXTURE0 + 8), None);
+        assert_eq!(TexGenCoord::from_gl(GL_TEXTURE_GEN_S), None);
     }
 
     // GL 1.5 §3.8.1, table 3.16: sized formats map to their base format.

@@ -31,6 +31,7 @@ pub mod pixels;
 mod procs;
 pub mod query;
 pub mod state;
+pub mod texgen;
 pub mod texture;
 pub mod vertex;
 

@@ -109,6 +109,17 @@ proc_table! {
         glFinish,
         glFlush,
     }
+    texgen::{
+        glTexGeni,
+        glTexGenf,
+        glTexGend,
+        glTexGeniv,
+        glTexGenfv,
+        glTexGendv,
+        glGetTexGeniv,
+        glGetTexGenfv,
+        glGetTexGendv,
+    }
     texture::{
         glGenTextures,
         glBindTexture,

@@ -22,15 +22,22 @@ pub extern "C" fn glGetError() -> GLenum {
 const VENDOR: &[u8] = b"parvo\0";
 /// GL_RENDERER.
 const RENDERER: &[u8] = b"parvo software renderer\0";
-/// GL_VERSION: 1.1, the version parvo implements whole (1.2 and 1.3 bring
-/// 3D and cube-map textures and GL_COMBINE, which parvo does not have yet);
-/// the later features it does have are announced as the extensions below.
+/// GL_VERSION: 1.1, the version parvo implements whole. GL 1.2 also needs
+/// 3D textures and the packed pixel types, and GL 1.3 cube maps,
+/// compressed textures and multisampling, which parvo does not have yet;
+/// the later features it does have (multitexture, GL_COMBINE, texture
+/// border clamp, …) are announced as the extensions below.
 const VERSION: &[u8] = concat!("1.1 parvo ", env!("CARGO_PKG_VERSION"), "\0").as_bytes();
 /// GL_EXTENSIONS: the extensions whose entry points and enums parvo honours.
+/// EXT_texture_env_combine has the same enum values as the ARB extension,
+/// whose superset parvo accepts (as Mesa does); EXT_texture_env_dot3 has
+/// other values and is not offered.
 const EXTENSIONS: &[u8] = b"GL_ARB_multitexture GL_ARB_texture_border_clamp \
 GL_ARB_texture_mirrored_repeat GL_EXT_texture_edge_clamp GL_SGIS_texture_edge_clamp \
 GL_SGIS_texture_lod GL_EXT_texture_lod_bias GL_EXT_texture_env_add GL_EXT_bgra \
-GL_EXT_texture_filter_anisotropic GL_SGIS_generate_mipmap\0";
+GL_EXT_texture_filter_anisotropic GL_SGIS_generate_mipmap GL_ARB_texture_env_combine \
+GL_ARB_texture_env_crossbar GL_ARB_texture_env_dot3 GL_EXT_texture_env_combine \
+GL_EXT_rescale_normal GL_NV_texgen_reflection\0";
 
 /// `glGetString`: GL_VENDOR, GL_RENDERER, GL_VERSION or GL_EXTENSIONS, as a
 /// static NUL-terminated string; NULL (with GL_INVALID_ENUM) for others.

@@ -6,7 +6,7 @@
 use super::binding::OsContext;
 use super::{decode, fail, refuse_in_begin, texture_unit, with_gl};
 use crate::gl::*;
-use crate::{Cap, ClearMask, GlError, HintMode, HintTarget};
+use crate::{Cap, ClearMask, GlError, HintMode, HintTarget, TexGenCoord};
 
 /// What a glEnable capability refers to.
 enum Capability {
@@ -28,6 +28,12 @@ fn capability(cap: GLenum) -> Option<Capability> {
         GL_ALPHA_TEST => Capability::Parvo(Cap::AlphaTest),
         GL_SCISSOR_TEST => Capability::Parvo(Cap::ScissorTest),
         GL_DITHER => Capability::Parvo(Cap::Dither),
+        GL_TEXTURE_GEN_S => Capability::Parvo(Cap::TextureGen(TexGenCoord::S)),
+        GL_TEXTURE_GEN_T => Capability::Parvo(Cap::TextureGen(TexGenCoord::T)),
+        GL_TEXTURE_GEN_R => Capability::Parvo(Cap::TextureGen(TexGenCoord::R)),
+        GL_TEXTURE_GEN_Q => Capability::Parvo(Cap::TextureGen(TexGenCoord::Q)),
+        GL_NORMALIZE => Capability::Parvo(Cap::Normalize),
+        GL_RESCALE_NORMAL => Capability::Parvo(Cap::RescaleNormal),
         GL_VERTEX_ARRAY
         | GL_NORMAL_ARRAY
         | GL_COLOR_ARRAY
@@ -44,16 +50,10 @@ fn capability(cap: GLenum) -> Option<Capability> {
         | GL_LIGHT6
         | GL_LIGHT7
         | GL_FOG
-        | GL_NORMALIZE
-        | GL_RESCALE_NORMAL
         | GL_COLOR_MATERIAL
         | GL_TEXTURE_1D
         | GL_TEXTURE_3D
         | GL_TEXTURE_CUBE_MAP
-        | GL_TEXTURE_GEN_S
-        | GL_TEXTURE_GEN_T
-        | GL_TEXTURE_GEN_R
-        | GL_TEXTURE_GEN_Q
         | GL_STENCIL_TEST
         | GL_POLYGON_OFFSET_FILL
         | GL_POINT_SMOOTH

@@ -7,7 +7,6 @@ use super::pixels::client_image_bytes;
 use super::{decode, fail, refuse_in_begin, with_gl, write_out};
 use crate::gl::*;
 use crate::{GlError, TexEnvParam, TexParam, TextureTarget};
-use parvo::pipeline::TexEnvMode;
 use parvo::texture::{
     AreaFilter, BaseFormat, MagFilter, MinFilter, PixelFormat, PixelType, Sampler, Wrap,
 };
@@ -396,24 +395,69 @@ param_fns!(
     "sets a parameter of the texture bound to the active unit"
 );
 
-/// The glTexEnv of `target`/`pname` with `arg`.
+/// The glTexEnv of `target`/`pname` with `arg`. The GL_COMBINE parameters
+/// (ARB_texture_env_combine, _crossbar, _dot3): GL_INVALID_ENUM for a value
+/// the parameter does not take (GL_DOT3_RGB for GL_COMBINE_ALPHA,
+/// GL_SRC_COLOR for GL_OPERANDn_ALPHA, GL_TEXTUREn past the units),
+/// GL_INVALID_VALUE for a scale other than 1, 2 or 4.
 fn tex_env(os: &mut OsContext, target: GLenum, pname: GLenum, arg: Arg) {
     if refuse_in_begin(os) {
         return;
     }
     let p = match (target, pname) {
-        (GL_TEXTURE_ENV, GL_TEXTURE_ENV_MODE) => match value::<TexEnvMode>(os, arg) {
-            Some(m) => TexEnvParam::Mode(m),
-            None => return,
-        },
+        (GL_TEXTURE_ENV, GL_TEXTURE_ENV_MODE) => value(os, arg).map(TexEnvParam::Mode),
         (GL_TEXTURE_ENV, GL_TEXTURE_ENV_COLOR) => match arg.as_color() {
-            Some(c) => TexEnvParam::Color(c),
+            Some(c) => Some(TexEnvParam::Color(c)),
             None => return fail(os, GlError::InvalidEnum),
         },
-        (GL_TEXTURE_FILTER_CONTROL, GL_TEXTURE_LOD_BIAS) => TexEnvParam::LodBias(arg.as_float()),
+        (GL_TEXTURE_FILTER_CONTROL, GL_TEXTURE_LOD_BIAS) => {
+            Some(TexEnvParam::LodBias(arg.as_float()))
+        }
+        (GL_TEXTURE_ENV, GL_COMBINE_RGB) => value(os, arg).map(TexEnvParam::CombineRgb),
+        (GL_TEXTURE_ENV, GL_COMBINE_ALPHA) => value(os, arg).map(TexEnvParam::CombineAlpha),
+        (GL_TEXTURE_ENV, GL_RGB_SCALE) => Some(TexEnvParam::RgbScale(arg.as_float())),
+        (GL_TEXTURE_ENV, GL_ALPHA_SCALE) => Some(TexEnvParam::AlphaScale(arg.as_float())),
+        (GL_TEXTURE_ENV, _) => match CombineArg::from_gl(pname) {
+            Some(CombineArg::RgbSource(n)) => value(os, arg).map(|v| TexEnvParam::RgbSource(n, v)),
+            Some(CombineArg::AlphaSource(n)) => {
+                value(os, arg).map(|v| TexEnvParam::AlphaSource(n, v))
+            }
+            Some(CombineArg::RgbOperand(n)) => {
+                value(os, arg).map(|v| TexEnvParam::RgbOperand(n, v))
+            }
+            Some(CombineArg::AlphaOperand(n)) => {
+                value(os, arg).map(|v| TexEnvParam::AlphaOperand(n, v))
+            }
+            None => return fail(os, GlError::InvalidEnum),
+        },
         _ => return fail(os, GlError::InvalidEnum),
     };
-    let _ = os.gl.tex_env(p);
+    if let Some(p) = p {
+        let _ = os.gl.tex_env(p);
+    }
+}
+
+/// A per-argument GL_COMBINE parameter: GL_SOURCEn_RGB, GL_SOURCEn_ALPHA,
+/// GL_OPERANDn_RGB or GL_OPERANDn_ALPHA, with its argument n.
+#[derive(Clone, Copy)]
+enum CombineArg {
+    RgbSource(usize),
+    AlphaSource(usize),
+    RgbOperand(usize),
+    AlphaOperand(usize),
+}
+
+impl CombineArg {
+    fn from_gl(pname: GLenum) -> Option<CombineArg> {
+        let n = |first: GLenum| (pname - first) as usize;
+        Some(match pname {
+            GL_SOURCE0_RGB..=GL_SOURCE2_RGB => CombineArg::RgbSource(n(GL_SOURCE0_RGB)),
+            GL_SOURCE0_ALPHA..=GL_SOURCE2_ALPHA => CombineArg::AlphaSource(n(GL_SOURCE0_ALPHA)),
+            GL_OPERAND0_RGB..=GL_OPERAND2_RGB => CombineArg::RgbOperand(n(GL_OPERAND0_RGB)),
+            GL_OPERAND0_ALPHA..=GL_OPERAND2_ALPHA => CombineArg::AlphaOperand(n(GL_OPERAND0_ALPHA)),
+            _ => return None,
+        })
+    }
 }
 
 param_fns!(
@@ -536,10 +580,26 @@ fn get_tex_env(os: &mut OsContext, target: GLenum, pname: GLenum) -> Option<Got>
     }
     let s = os.gl.state();
     let env = s.units[s.active_unit].env;
+    let cb = env.combine;
+    let e = |v: GLenum| Got::Int(v as i32);
     Some(match (target, pname) {
-        (GL_TEXTURE_ENV, GL_TEXTURE_ENV_MODE) => Got::Int(env.mode.to_gl() as i32),
+        (GL_TEXTURE_ENV, GL_TEXTURE_ENV_MODE) => e(env.mode.to_gl()),
         (GL_TEXTURE_ENV, GL_TEXTURE_ENV_COLOR) => Got::Color(env.color),
         (GL_TEXTURE_FILTER_CONTROL, GL_TEXTURE_LOD_BIAS) => Got::Float(env.lod_bias),
+        (GL_TEXTURE_ENV, GL_COMBINE_RGB) => e(cb.rgb.to_gl()),
+        (GL_TEXTURE_ENV, GL_COMBINE_ALPHA) => e(cb.alpha.to_gl()),
+        (GL_TEXTURE_ENV, GL_RGB_SCALE) => Got::Float(cb.rgb_scale),
+        (GL_TEXTURE_ENV, GL_ALPHA_SCALE) => Got::Float(cb.alpha_scale),
+        (GL_TEXTURE_ENV, _) => match CombineArg::from_gl(pname) {
+            Some(CombineArg::RgbSource(n)) => e(cb.rgb_source[n].to_gl()),
+            Some(CombineArg::AlphaSource(n)) => e(cb.alpha_source[n].to_gl()),
+            Some(CombineArg::RgbOperand(n)) => e(cb.rgb_operand[n].to_gl()),
+            Some(CombineArg::AlphaOperand(n)) => e(cb.alpha_operand[n].to_gl()),
+            None => {
+                fail(os, GlError::InvalidEnum);
+                return None;
+            }
+        },
         _ => {
             fail(os, GlError::InvalidEnum);
             return None;
