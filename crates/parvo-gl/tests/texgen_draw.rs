@@ -324,7 +324,7 @@ fn tilted(scale: f64) -> [Vertex; 3] {
     let n = |x: f64, y: f64| DVec3::new(x, y, 1.0).normalize().to_array();
     [
         v([-1.4 * scale, -1.2 * scale, 0.0], n(0.3, 0.1)),
-        v([1.5 * scale, -1.0 * scale, 0.0], n(-0.25, 0.3)),
+        v([1.5 * scale, -scale, 0.0], n(-0.25, 0.3)),
         v([0.1 * scale, 1.5 * scale, 0.0], n(0.1, -0.4)),
     ]
 }

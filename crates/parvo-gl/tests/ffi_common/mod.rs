@@ -8,6 +8,7 @@ pub use parvo_gl::ffi::osmesa::*;
 pub use parvo_gl::ffi::pixels::*;
 pub use parvo_gl::ffi::query::*;
 pub use parvo_gl::ffi::state::*;
+pub use parvo_gl::ffi::texgen::*;
 pub use parvo_gl::ffi::texture::*;
 pub use parvo_gl::ffi::vertex::*;
 pub use parvo_gl::ffi::OSMesaContext;
