@@ -590,6 +590,10 @@ mesa_diff_tests! {
     /// constant along the footprints' major axis on a receding floor
     /// (GL 2.1 §3.8.8-3.8.9, EXT_texture_filter_anisotropic).
     aniso_footprints,
+    /// Texture-coordinate generation: object and eye linear, projective q, sphere, reflection
+    /// and normal maps (on unit 1), GL_NORMALIZE under a scaled modelview
+    /// (GL 2.1 §2.11.2-2.11.4, §3.8.8; ARB_multitexture).
+    texgen,
 }
 
 /// The list above names every `tests/c/*.c` file, so no program goes untested.
