@@ -1,5 +1,6 @@
 //! Texture-coordinate generation entry points (GL 1.5 §2.11.4, §6.1.3):
-//! glTexGen{i,f,d}[v] and glGetTexGen{i,f,d}v, on the active texture unit.
+//! glTexGen{i,f,d}, glTexGen{i,f,d}v and glGetTexGen{i,f,d}v, on the
+//! active texture unit.
 //!
 //! Errors, per §2.11.4 and the glTexGen manual page: GL_INVALID_ENUM for an
 //! unknown coordinate, parameter or mode, for GL_SPHERE_MAP on r or q, for
