@@ -1,5 +1,8 @@
 //! The texture environment: how a texture unit combines its texel with the
-//! incoming fragment colour (GL 1.5 §3.13, tables 3.22 and 3.23).
+//! incoming fragment colour (GL 1.5 §3.8.13, tables 3.22 and 3.23).
+//!
+//! These are the fixed functions; GL_COMBINE, whose sources go beyond the
+//! unit's texel and the incoming colour, is [`super::combine`].
 
 use super::state::{TexEnv, TexEnvMode};
 use crate::cpu::Isa;
@@ -11,17 +14,17 @@ use crate::texture::BaseFormat;
 /// `format`, and environment colour `cc`.
 pub type EnvFn = fn(BaseFormat, [f32; 4], [f32; 4], &[f32; 4]) -> [f32; 4];
 
-/// The function of `mode`, resolved once per draw.
-pub fn function(mode: TexEnvMode) -> EnvFn {
-    match mode {
+/// The function of `mode`, resolved once per draw; `None` for
+/// GL_COMBINE, which is a [`super::combine::CombineProgram`].
+pub fn function(mode: TexEnvMode) -> Option<EnvFn> {
+    Some(match mode {
         TexEnvMode::Replace => replace,
         TexEnvMode::Modulate => modulate,
         TexEnvMode::Decal => decal,
         TexEnvMode::Blend => blend,
         TexEnvMode::Add => add,
-        // Placeholder until the combine stage lands (pipeline/combine.rs).
-        TexEnvMode::Combine => modulate,
-    }
+        TexEnvMode::Combine => return None,
+    })
 }
 
 /// Colours of a whole block, structure-of-arrays: `c[component][pixel]`.
@@ -40,8 +43,9 @@ pub type EnvBlockFn = fn(&mut BlockColors, &BlockColors, &[f32; 4], u8);
 /// results are bit for bit the same).
 ///
 /// `isa` selects the instruction set the loop is compiled for; it must be
-/// one the CPU supports (else the baseline serves).
-pub fn block_function(mode: TexEnvMode, format: BaseFormat, isa: Isa) -> EnvBlockFn {
+/// one the CPU supports (else the baseline serves). `None` for GL_COMBINE
+/// (a [`super::combine::CombineProgram`]).
+pub fn block_function(mode: TexEnvMode, format: BaseFormat, isa: Isa) -> Option<EnvBlockFn> {
     let isa = if isa.is_supported() {
         isa
     } else {
@@ -139,22 +143,21 @@ pub fn block_function(mode: TexEnvMode, format: BaseFormat, isa: Isa) -> EnvBloc
             }
         };
     }
-    match mode {
+    Some(match mode {
         TexEnvMode::Replace => per_format!(replace),
         TexEnvMode::Modulate => per_format!(modulate),
         TexEnvMode::Decal => per_format!(decal),
         TexEnvMode::Blend => per_format!(blend),
         TexEnvMode::Add => per_format!(add),
-        // Placeholder until the combine stage lands (pipeline/combine.rs).
-        TexEnvMode::Combine => per_format!(modulate),
-    }
+        TexEnvMode::Combine => return None,
+    })
 }
 
 /// Applies `env` to fragment colour `cf` with texel `ct` of base format
-/// `format` (the per-call form of [`function`]).
+/// `format` (the per-call form of [`function`]); `None` for GL_COMBINE.
 #[inline]
-pub fn apply(env: &TexEnv, format: BaseFormat, cf: [f32; 4], ct: [f32; 4]) -> [f32; 4] {
-    function(env.mode)(format, cf, ct, &env.color)
+pub fn apply(env: &TexEnv, format: BaseFormat, cf: [f32; 4], ct: [f32; 4]) -> Option<[f32; 4]> {
+    function(env.mode).map(|f| f(format, cf, ct, &env.color))
 }
 
 /// The colour components r, g, b of `c` with alpha `a`.
@@ -255,9 +258,9 @@ mod block_tests {
             ] {
                 for isa in [Isa::Baseline, Isa::Avx2, Isa::Avx512] {
                     let mut got = cf;
-                    block_function(mode, format, isa)(&mut got, &ct, &cc, 0xF);
+                    block_function(mode, format, isa).unwrap()(&mut got, &ct, &cc, 0xF);
                     for p in 0..BLOCK_PIXELS {
-                        let want = function(mode)(
+                        let want = function(mode).unwrap()(
                             format,
                             std::array::from_fn(|k| cf[k][p]),
                             std::array::from_fn(|k| ct[k][p]),
@@ -291,7 +294,8 @@ mod tests {
 
     const CF: [f32; 4] = [0.5, 0.25, 1.0, 0.5];
 
-    fn close(a: [f32; 4], b: [f32; 4]) {
+    fn close(a: Option<[f32; 4]>, b: [f32; 4]) {
+        let a = a.expect("a fixed function");
         for k in 0..4 {
             assert!((a[k] - b[k]).abs() < 1e-6, "{a:?} vs {b:?}");
         }

@@ -3,34 +3,60 @@
 //! and environment per 2x2 quad), the alpha test, the late depth test,
 //! blending and the colour write.
 
+use super::combine::{CombineProgram, CombineSource, SourceLanes};
 use super::env::{self, BlockColors};
-use super::state::{DrawState, TextureUnit};
+use super::state::{DrawState, TexEnvMode, TextureUnit};
 use super::vertex::{slot, VaryingLayout};
 use crate::color::from_unorm8;
 use crate::cpu::Isa;
 use crate::framebuffer::Tile;
 use crate::raster::{
     group, group_mut, groups_of, Bits, Block, BlockShader, DepthTest, ALL_GROUPS, BLOCK_PIXELS,
-    BLOCK_QUADS, GROUP,
+    BLOCK_QUADS, GROUP, SCRATCH_LANES,
 };
 use crate::texture::lanes::{LANES, WIDE};
 use crate::texture::simd::unorm8x4;
 use crate::texture::{lod, ResolvedSampler};
 use crate::MAX_TEXTURE_UNITS;
 
+/// The block's lanes after its coordinates (the scratch lanes from index
+/// 2): unit u's texels from `4u` when the draw keeps every unit's texels
+/// (else every unit's from 0), then the primary colour.
+const PRIMARY_LANES: usize = 4 * MAX_TEXTURE_UNITS;
+
+// Coordinates, a texel set per unit and the primary colour fit the
+// scratch.
+const _: () = assert!(2 + PRIMARY_LANES + 4 <= SCRATCH_LANES);
+
+/// How a unit's environment changes the colour, resolved per draw.
+enum UnitEnv {
+    /// A fixed function (GL_REPLACE .. GL_ADD) for the unit's base format.
+    Fixed(env::EnvBlockFn),
+    /// GL_COMBINE.
+    Combine(CombineProgram),
+    /// Texture blending off (a GL_COMBINE that reads a unit which is not
+    /// enabled): the colour passes through.
+    PassThrough,
+}
+
 /// An enabled unit, with what the fragment stage needs resolved per draw.
 struct ActiveUnit<'a> {
     /// The first of its coordinates among the block's varyings.
     slot: usize,
     unit: &'a TextureUnit,
-    /// The unit's environment function, for its base format.
-    env: env::EnvBlockFn,
+    /// The unit's environment, for its base format.
+    env: UnitEnv,
     /// The unit's texture sampling, resolved for the draw.
     sampler: ResolvedSampler<'a>,
     /// Whether q varies over the draw: else every vertex has q = 1
     /// exactly, and s/q, t/q are s, t (the interpolated q would only add
     /// rounding).
     projective: bool,
+    /// Whether an environment reads the unit's texels (else they are not
+    /// looked up).
+    sampled: bool,
+    /// The first of the lanes (after the coordinates) its texels go to.
+    texels: usize,
 }
 
 /// The fragment stage of one draw.
@@ -39,6 +65,14 @@ pub struct FragmentStage<'a> {
     /// The enabled units, in unit order (held inline: a draw allocates
     /// nothing here).
     units: [Option<ActiveUnit<'a>>; MAX_TEXTURE_UNITS],
+    /// Some unit reads another's texels (ARB_texture_env_crossbar): every
+    /// unit samples, into its own lanes, before any environment runs.
+    /// Else each unit samples then applies its environment, all in the
+    /// same lanes.
+    sample_first: bool,
+    /// Some unit reads the primary colour after another unit changed the
+    /// block's colour: it is kept in its own lanes first.
+    keep_primary: bool,
     /// Depth test run here, after the alpha test, when the rasterizer
     /// cannot run it early.
     late_depth: Option<DepthTest>,
@@ -55,6 +89,11 @@ impl<'a> FragmentStage<'a> {
     ///
     /// `projective[u]` is false when every vertex of the draw has q = 1 on
     /// unit u (after the texture matrix): the divide is then skipped.
+    ///
+    /// The environments: a fixed mode is its block function for the
+    /// unit's base format; a GL_COMBINE is a [`CombineProgram`] whose
+    /// sources are placed in the block's lanes, or a pass-through when it
+    /// reads a unit that is not enabled (ARB_texture_env_crossbar).
     pub fn new(
         state: &'a DrawState,
         layout: &VaryingLayout,
@@ -66,7 +105,7 @@ impl<'a> FragmentStage<'a> {
         } else {
             Isa::Baseline
         };
-        let units = std::array::from_fn(|index| {
+        let mut units: [Option<ActiveUnit<'a>>; MAX_TEXTURE_UNITS] = std::array::from_fn(|index| {
             let unit = state.units[index].as_ref()?;
             let tex = &unit.texture;
             let bias = lod::clamped_unit_bias(unit.env.lod_bias, tex.sampler.lod_bias);
@@ -74,14 +113,81 @@ impl<'a> FragmentStage<'a> {
             Some(ActiveUnit {
                 slot: layout.texcoord(index)?,
                 unit,
-                env: env::block_function(unit.env.mode, sampler.format(), isa),
+                env: match env::block_function(unit.env.mode, sampler.format(), isa) {
+                    Some(f) => UnitEnv::Fixed(f),
+                    None => UnitEnv::PassThrough,
+                },
                 sampler,
                 projective: projective[index],
+                sampled: false,
+                texels: 0,
             })
         });
+        let enabled: [bool; MAX_TEXTURE_UNITS] = std::array::from_fn(|u| units[u].is_some());
+        let unit_of = |u: usize, source: CombineSource| match source {
+            CombineSource::Texture => Some(u),
+            CombineSource::TextureUnit(n) => Some(n as usize),
+            _ => None,
+        };
+        // Which combines run (they read only enabled units), whether one
+        // reads another unit's texels, and whose texels are read.
+        let mut blends = [true; MAX_TEXTURE_UNITS];
+        let mut sample_first = false;
+        let mut sampled = [false; MAX_TEXTURE_UNITS];
+        for (u, au) in units.iter().enumerate() {
+            let Some(au) = au else { continue };
+            let env = &au.unit.env;
+            if env.mode != TexEnvMode::Combine {
+                sampled[u] = true;
+                continue;
+            }
+            let reads = || env.combine.sources_read().filter_map(|s| unit_of(u, s));
+            blends[u] = reads().all(|n| enabled.get(n) == Some(&true));
+            if blends[u] {
+                sample_first |= reads().any(|n| n != u);
+                for n in reads() {
+                    sampled[n] = true;
+                }
+            }
+        }
+        // The programs, in unit order: the primary colour is the block's
+        // colour until the first unit that blends.
+        let mut changed = false;
+        let mut keep_primary = false;
+        for (u, au) in units.iter_mut().enumerate() {
+            let Some(au) = au else { continue };
+            au.sampled = sampled[u];
+            au.texels = if sample_first { 4 * u } else { 0 };
+            if !blends[u] {
+                continue;
+            }
+            let env = &au.unit.env;
+            if env.mode == TexEnvMode::Combine {
+                let lanes = SourceLanes {
+                    texels: std::array::from_fn(|n| {
+                        let kept = enabled[n] && (sample_first || n == u);
+                        kept.then_some(if sample_first { 4 * n } else { 0 })
+                    }),
+                    primary: changed.then_some(PRIMARY_LANES),
+                };
+                keep_primary |= changed
+                    && env
+                        .combine
+                        .sources_read()
+                        .any(|s| s == CombineSource::PrimaryColor);
+                // Every unit it reads is enabled: the program resolves.
+                if let Some(program) = CombineProgram::new(&env.combine, env.color, u, &lanes, isa)
+                {
+                    au.env = UnitEnv::Combine(program);
+                }
+            }
+            changed = true;
+        }
         FragmentStage {
             state,
             units,
+            sample_first,
+            keep_primary,
             late_depth,
             replace_all: state.blend.is_none() && state.color_mask == [true; 4],
             isa,
@@ -90,6 +196,57 @@ impl<'a> FragmentStage<'a> {
 }
 
 impl ActiveUnit<'_> {
+    /// The unit's s/q and t/q in lanes into `s`, `t` (the divide skipped
+    /// where q is 1 throughout the draw), from the block's coordinate
+    /// varyings `coords` (those after the colour), in the live `groups`.
+    #[inline(always)]
+    fn coordinates(
+        &self,
+        coords: &[[f32; BLOCK_PIXELS]],
+        s: &mut [f32; BLOCK_PIXELS],
+        t: &mut [f32; BLOCK_PIXELS],
+        groups: u8,
+    ) {
+        let base = self.slot - slot::TEXCOORDS;
+        let (vs, vt, vq) = (&coords[base], &coords[base + 1], &coords[base + 3]);
+        if !self.projective {
+            *s = *vs;
+            *t = *vt;
+        } else if groups == ALL_GROUPS {
+            for p in 0..BLOCK_PIXELS {
+                s[p] = vs[p] / vq[p];
+                t[p] = vt[p] / vq[p];
+            }
+        } else {
+            for g in Bits(groups as u64) {
+                let (sg, vsg, vqg) = (group_mut(s, g), group(vs, g), group(vq, g));
+                for l in 0..GROUP {
+                    sg[l] = vsg[l] / vqg[l];
+                }
+                let (tg, vtg) = (group_mut(t, g), group(vt, g));
+                for l in 0..GROUP {
+                    tg[l] = vtg[l] / vqg[l];
+                }
+            }
+        }
+    }
+
+    /// The unit's environment on the block's colour in the live `groups`,
+    /// with its texels (and a combine's other sources) in `lanes`.
+    #[inline(always)]
+    fn apply_env(&self, color: &mut BlockColors, lanes: &[[f32; BLOCK_PIXELS]], groups: u8) {
+        match &self.env {
+            UnitEnv::Fixed(f) => f(
+                color,
+                texels(lanes, self.texels),
+                &self.unit.env.color,
+                groups,
+            ),
+            UnitEnv::Combine(program) => program.apply(color, lanes, groups),
+            UnitEnv::PassThrough => {}
+        }
+    }
+
     /// The unit's filtered texels at the live quads (bit q of `quads`) of
     /// a block whose coordinates are `s`, `t`, into `out`: pairs of quads
     /// in eight lanes where the sampler can, else quad by quad. Inlined
@@ -161,6 +318,22 @@ impl ActiveUnit<'_> {
 // follow them.
 const _: () = assert!(slot::COLOR == 0 && slot::TEXCOORDS == 4);
 
+/// The four arrays of texels from `first` among a block's lanes.
+#[inline(always)]
+fn texels(lanes: &[[f32; BLOCK_PIXELS]], first: usize) -> &BlockColors {
+    lanes[first..first + 4]
+        .try_into()
+        .expect("four texel lanes")
+}
+
+/// [`texels`], mutable.
+#[inline(always)]
+fn texels_mut(lanes: &mut [[f32; BLOCK_PIXELS]], first: usize) -> &mut BlockColors {
+    (&mut lanes[first..first + 4])
+        .try_into()
+        .expect("four texel lanes")
+}
+
 /// Texels of `N` lanes (one array per component) into lanes
 /// `start..start + N` of a block's colours.
 #[inline(always)]
@@ -205,9 +378,10 @@ impl FragmentStage<'_> {
         // on; the other lanes hold values that mean nothing. The colour is
         // combined in place in the block's colour varyings, the coordinates
         // and texels live in its scratch lanes: nothing is cleared or
-        // copied per block. Plain loops rather than `std::array::from_fn`,
-        // whose closures are not inlined into the per-instruction-set
-        // functions.
+        // copied per block (but the primary colour, when a GL_COMBINE
+        // reads it after another unit). Plain loops rather than
+        // `std::array::from_fn`, whose closures are not inlined into the
+        // per-instruction-set functions.
         let groups = groups_of(block.mask);
         let quads = block.live_quads();
         let Block {
@@ -219,38 +393,35 @@ impl FragmentStage<'_> {
         } = block;
         let (color, coords) = varyings.split_at_mut(4);
         let color: &mut BlockColors = color.try_into().expect("four colour varyings");
-        let (st, texels) = scratch.split_at_mut(2);
-        let texels: &mut BlockColors = (&mut texels[..4]).try_into().expect("four texel lanes");
+        let (st, lanes) = scratch.split_at_mut(2);
         let [s, t] = st else {
             unreachable!("two coordinate lanes")
         };
-        for au in self.units.iter().flatten() {
-            let base = au.slot - slot::TEXCOORDS;
-            // The projective divide in lanes (where q varies).
-            let (vs, vt, vq) = (&coords[base], &coords[base + 1], &coords[base + 3]);
-            if !au.projective {
-                *s = *vs;
-                *t = *vt;
-            } else if groups == ALL_GROUPS {
-                for p in 0..BLOCK_PIXELS {
-                    s[p] = vs[p] / vq[p];
-                    t[p] = vt[p] / vq[p];
-                }
-            } else {
+        if self.keep_primary {
+            let primary = &mut lanes[PRIMARY_LANES..PRIMARY_LANES + 4];
+            for (p, c) in primary.iter_mut().zip(color.iter()) {
                 for g in Bits(groups as u64) {
-                    let (sg, vsg, vqg) = (group_mut(s, g), group(vs, g), group(vq, g));
-                    for l in 0..GROUP {
-                        sg[l] = vsg[l] / vqg[l];
-                    }
-                    let (tg, vtg) = (group_mut(t, g), group(vt, g));
-                    for l in 0..GROUP {
-                        tg[l] = vtg[l] / vqg[l];
-                    }
+                    *group_mut(p, g) = *group(c, g);
                 }
             }
-            au.sample_block(s, t, quads, texels);
-            // The uncovered pixels of live groups are never written.
-            (au.env)(color, texels, &au.unit.env.color, groups);
+        }
+        if self.sample_first {
+            for au in self.units.iter().flatten().filter(|au| au.sampled) {
+                au.coordinates(coords, s, t, groups);
+                au.sample_block(s, t, quads, texels_mut(lanes, au.texels));
+            }
+            for au in self.units.iter().flatten() {
+                au.apply_env(color, lanes, groups);
+            }
+        } else {
+            for au in self.units.iter().flatten() {
+                if au.sampled {
+                    au.coordinates(coords, s, t, groups);
+                    au.sample_block(s, t, quads, texels_mut(lanes, au.texels));
+                }
+                // The uncovered pixels of live groups are never written.
+                au.apply_env(color, lanes, groups);
+            }
         }
         let (color, z, block_mask) = (&*color, &*z, *block_mask);
         let base = tile.index(block.x, block.y);
