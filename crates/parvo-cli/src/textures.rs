@@ -145,6 +145,7 @@ pub fn stripes(size: u32) -> Vec<u8> {
 /// reflects the view direction (0, 0, −1) into r = (2nₓn_z, 2n_yn_z,
 /// 2n_z² − 1); the texel is the environment seen along r: a sky graded to
 /// the zenith with a sun, over a checkered ground plane fading into haze.
+/// Texels outside the disc repeat the rim.
 pub fn sphere_map(size: u32) -> Vec<u8> {
     let sun = {
         let v = [0.45f32, 0.55, 0.7];
@@ -154,8 +155,15 @@ pub fn sphere_map(size: u32) -> Vec<u8> {
     let mut out = Vec::with_capacity((size * size * 4) as usize);
     for j in 0..size {
         for i in 0..size {
-            let x = 2.0 * (i as f32 + 0.5) / size as f32 - 1.0;
-            let y = 2.0 * (j as f32 + 0.5) / size as f32 - 1.0;
+            let mut x = 2.0 * (i as f32 + 0.5) / size as f32 - 1.0;
+            let mut y = 2.0 * (j as f32 + 0.5) / size as f32 - 1.0;
+            // Outside the disc, the rim's colour: a filtered lookup at the
+            // map's singular edge (silhouettes) then finds no black.
+            let d = (x * x + y * y).sqrt();
+            if d > 0.999 {
+                x *= 0.999 / d;
+                y *= 0.999 / d;
+            }
             let d2 = x * x + y * y;
             let n = [x, y, (1.0 - d2).max(0.0).sqrt()];
             let r = [2.0 * n[0] * n[2], 2.0 * n[1] * n[2], 2.0 * n[2] * n[2] - 1.0];
@@ -182,7 +190,7 @@ pub fn sphere_map(size: u32) -> Vec<u8> {
                 let fade = (-r[1]).powf(0.5);
                 std::array::from_fn(|m| haze[m] + (g[m] - haze[m]) * fade)
             };
-            let rgb = if d2 > 1.0 { [0.0; 3] } else { c };
+            let rgb = c;
             out.extend_from_slice(&[
                 (rgb[0] * 255.0) as u8,
                 (rgb[1] * 255.0) as u8,
@@ -264,7 +272,7 @@ pub fn light_map(size: u32) -> Vec<u8> {
 /// wrapping at the edges) stored as 0.5 + 0.5 n in RGB.
 pub fn dimples(size: u32) -> Vec<u8> {
     let n = size as usize;
-    let cells = 8usize;
+    let cells = 12usize;
     let mut height = vec![0.0f32; n * n];
     let mut seed = 0x9E37_79B9u32;
     let mut rand = move || {
@@ -302,7 +310,7 @@ pub fn dimples(size: u32) -> Vec<u8> {
         }
     }
     let mut out = Vec::with_capacity(n * n * 4);
-    let strength = 2.5;
+    let strength = 1.2;
     for j in 0..n {
         for i in 0..n {
             let hx = height[j * n + (i + 1) % n] - height[j * n + (i + n - 1) % n];
@@ -311,6 +319,47 @@ pub fn dimples(size: u32) -> Vec<u8> {
             let l = (v[0] * v[0] + v[1] * v[1] + v[2] * v[2]).sqrt();
             let enc = v.map(|c| ((0.5 + 0.5 * c / l) * 255.0).round() as u8);
             out.extend_from_slice(&[enc[0], enc[1], enc[2], 255]);
+        }
+    }
+    out
+}
+
+/// A slide for the projector: a white frame around a 4x4 grid of
+/// saturated colours, each cell with a white disc, and a red corner mark at
+/// (0, 0) so that the image's orientation shows where it lands.
+pub fn slide(size: u32) -> Vec<u8> {
+    let colors = [
+        [230, 40, 40],
+        [250, 200, 30],
+        [40, 170, 70],
+        [40, 90, 230],
+        [200, 60, 200],
+        [30, 200, 210],
+    ];
+    let mut out = Vec::with_capacity((size * size * 4) as usize);
+    let frame = size / 16;
+    let inner = size - 2 * frame;
+    for j in 0..size {
+        for i in 0..size {
+            let c = if i < frame || j < frame || i >= size - frame || j >= size - frame {
+                [245, 245, 245]
+            } else {
+                let (x, y) = (i - frame, j - frame);
+                let (cx, cy) = (x * 4 / inner, y * 4 / inner);
+                let cell = inner as f32 / 4.0;
+                let (u, v) = (
+                    x as f32 - (cx as f32 + 0.5) * cell,
+                    y as f32 - (cy as f32 + 0.5) * cell,
+                );
+                if cx == 0 && cy == 0 && (u < 0.0 && v < 0.0) {
+                    [255, 0, 0]
+                } else if u * u + v * v < (0.22 * cell) * (0.22 * cell) {
+                    [250, 250, 250]
+                } else {
+                    colors[((cx + 4 * cy) % 6) as usize]
+                }
+            };
+            out.extend_from_slice(&[c[0], c[1], c[2], 255]);
         }
     }
     out

@@ -2,8 +2,9 @@
 //! taking the previous unit's result. A brick wall times a light map on
 //! two units; and DOT3 bump mapping with GL_COMBINE (ARB_texture_env_dot3):
 //! unit 0 computes N·L from a normal map and the light vector carried in
-//! the primary colour, unit 1 multiplies by the surface colour — the
-//! lecture's orange with its dimples from a bump map.
+//! the primary colour, unit 1 adds an ambient term, unit 2 multiplies by
+//! the surface colour — the lecture's orange with its dimples from a bump
+//! map.
 
 use super::common::{cell, texture_rgba8};
 use super::Picture;
@@ -25,7 +26,7 @@ pub const LIGHT_MAP: Picture = Picture {
 /// DOT3 bump mapping.
 pub const DOT3: Picture = Picture {
     name: "combine_dot3",
-    about: "GL_COMBINE DOT3_RGB: N·L from a normal map and the light in the primary colour, times the colour on unit 1; flat, and the lecture's orange",
+    about: "GL_COMBINE on three units: DOT3_RGB of a normal map and the light in the primary colour, INTERPOLATE for ambient + diffuse, MODULATE by the colour; flat, and the lecture's orange",
     size: (960, 480),
     render: render_dot3,
 };
@@ -102,8 +103,9 @@ fn encode(v: Vec3) -> [f32; 3] {
 }
 
 /// Unit 0: N·L (GL_DOT3_RGB of the normal-map texel and the primary
-/// colour); unit 1: times the colour texture (GL_MODULATE with the
-/// previous result).
+/// colour); unit 1: ¼ + ¾ N·L (GL_INTERPOLATE between the previous result
+/// and white by the constant's alpha: ambient plus diffuse); unit 2: times
+/// the colour texture (GL_MODULATE with the previous result).
 fn dot3_units(gl: &mut Context, color: &[u8], color_size: u32) -> GlResult {
     gl.active_texture(0)?;
     let normals = textures::dimples(128);
@@ -123,7 +125,20 @@ fn dot3_units(gl: &mut Context, color: &[u8], color_size: u32) -> GlResult {
     gl.tex_env(TexEnvParam::RgbSource(1, CombineSource::PrimaryColor))?;
     gl.tex_env(TexEnvParam::RgbOperand(1, RgbOperand::SrcColor))?;
     gl.enable(Cap::Texture2D)?;
+
+    // Unit 1 needs a complete texture to be enabled; it does not read it.
     gl.active_texture(1)?;
+    texture_rgba8(gl, 1, &[255; 4], MinFilter::Nearest, MagFilter::Nearest, Wrap::Repeat)?;
+    gl.tex_env(TexEnvParam::Mode(TexEnvMode::Combine))?;
+    gl.tex_env(TexEnvParam::Color([1.0, 1.0, 1.0, 0.75]))?;
+    gl.tex_env(TexEnvParam::CombineRgb(CombineRgb::Interpolate))?;
+    gl.tex_env(TexEnvParam::RgbSource(0, CombineSource::Previous))?;
+    gl.tex_env(TexEnvParam::RgbSource(1, CombineSource::Constant))?;
+    gl.tex_env(TexEnvParam::RgbSource(2, CombineSource::Constant))?;
+    gl.tex_env(TexEnvParam::RgbOperand(2, RgbOperand::SrcAlpha))?;
+    gl.enable(Cap::Texture2D)?;
+
+    gl.active_texture(2)?;
     texture_rgba8(
         gl,
         color_size,
@@ -155,8 +170,8 @@ fn render_dot3(gl: &mut Context) -> GlResult {
     gl.color3f(r, g, b);
     gl.begin(Primitive::Quads)?;
     for (x, y) in [(-0.9f32, -0.9f32), (0.9, -0.9), (0.9, 0.9), (-0.9, 0.9)] {
-        gl.multi_tex_coord4f(0, (x + 0.9) * 1.5, (y + 0.9) * 1.5, 0.0, 1.0)?;
-        gl.multi_tex_coord4f(1, 0.5, 0.5, 0.0, 1.0)?;
+        gl.multi_tex_coord4f(0, (x + 0.9) * 0.8, (y + 0.9) * 0.8, 0.0, 1.0)?;
+        gl.multi_tex_coord4f(2, 0.5, 0.5, 0.0, 1.0)?;
         gl.vertex2f(x, y);
     }
     gl.end()?;
@@ -179,7 +194,7 @@ fn render_dot3(gl: &mut Context) -> GlResult {
 
 /// A sphere about z of `radius` in `slices` x `stacks` quads with the
 /// tangent-space light vector in each vertex's colour; the normal map
-/// repeats 8 times around and 4 times from pole to pole.
+/// repeats 6 times around and 3 times from pole to pole.
 fn orange_sphere(gl: &mut Context, radius: f32, light: Vec3, slices: u32, stacks: u32) -> GlResult {
     let at = |i: u32, j: u32| {
         let u = TAU * i as f32 / slices as f32;
@@ -189,7 +204,7 @@ fn orange_sphere(gl: &mut Context, radius: f32, light: Vec3, slices: u32, stacks
         let tangent = Vec3::new(-u.sin(), u.cos(), 0.0);
         let bitangent = n.cross(tangent);
         let l = Vec3::new(light.dot(tangent), light.dot(bitangent), light.dot(n));
-        (n * radius, l, [8.0 * i as f32 / slices as f32, 4.0 * j as f32 / stacks as f32])
+        (n * radius, l, [6.0 * i as f32 / slices as f32, 3.0 * j as f32 / stacks as f32])
     };
     gl.begin(Primitive::Quads)?;
     for i in 0..slices {
@@ -199,7 +214,7 @@ fn orange_sphere(gl: &mut Context, radius: f32, light: Vec3, slices: u32, stacks
                 let [r, g, bl] = encode(l);
                 gl.color3f(r, g, bl);
                 gl.multi_tex_coord4f(0, st[0], st[1], 0.0, 1.0)?;
-                gl.multi_tex_coord4f(1, 0.5, 0.5, 0.0, 1.0)?;
+                gl.multi_tex_coord4f(2, 0.5, 0.5, 0.0, 1.0)?;
                 gl.vertex3f(p.x, p.y, p.z);
             }
         }

@@ -21,7 +21,7 @@
 //! texture, so the light is multiplied by 0 where q < 0.
 
 use super::common::{cell, texture_rgba8};
-use super::shapes::{cube, floor, sphere, torus, Shade};
+use super::shapes::{cube, floor, sphere, torus, wall, Shade};
 use super::Picture;
 use crate::textures;
 use glam::{DMat4, DVec3};
@@ -48,45 +48,74 @@ pub const SPOTLIGHT: Picture = Picture {
     render: render_spotlight,
 };
 
-const CAMERA: [f64; 3] = [0.5, 4.0, 8.0];
-const LOOK_AT: [f64; 3] = [0.0, 0.6, 0.0];
-const PROJECTOR: [f64; 3] = [-2.0, 3.5, 2.0];
-const AIM: [f64; 3] = [0.4, 0.4, -0.5];
+const CAMERA: [f64; 3] = [0.8, 4.2, 9.5];
+const LOOK_AT: [f64; 3] = [0.0, 0.9, 0.5];
 
-/// The projector's T(½) S(½) P V, as the texture stack builds it.
-fn projector_matrix(fov: f64) -> DMat4 {
-    DMat4::from_translation(DVec3::splat(0.5))
-        * DMat4::from_scale(DVec3::splat(0.5))
-        * DMat4::perspective_rh_gl(fov.to_radians(), 1.0, 1.0, 20.0)
-        * DMat4::look_at_rh(PROJECTOR.into(), AIM.into(), DVec3::Y)
+/// Where a projector stands, where it aims, and its field of view.
+#[derive(Clone, Copy)]
+struct Projector {
+    at: [f64; 3],
+    aim: [f64; 3],
+    fov: f64,
+}
+
+/// The slide projector stands low in the middle of the floor, aiming away
+/// from the camera at the objects: the floor between it and the camera is
+/// behind it, where GL's divide by a negative q throws the image again.
+const SLIDE_PROJECTOR: Projector = Projector {
+    at: [0.2, 0.45, 2.8],
+    aim: [-0.1, 0.9, -1.0],
+    fov: 34.0,
+};
+
+/// The spotlight hangs above and to the left.
+const SPOT_PROJECTOR: Projector = Projector {
+    at: [-2.0, 3.5, 2.0],
+    aim: [0.4, 0.4, -0.5],
+    fov: 50.0,
+};
+
+impl Projector {
+    /// T(½) S(½) P V, as the texture stack builds it.
+    fn matrix(&self) -> DMat4 {
+        DMat4::from_translation(DVec3::splat(0.5))
+            * DMat4::from_scale(DVec3::splat(0.5))
+            * DMat4::perspective_rh_gl(self.fov.to_radians(), 1.0, 1.0, 20.0)
+            * DMat4::look_at_rh(self.at.into(), self.aim.into(), DVec3::Y)
+    }
 }
 
 /// The scene's objects with vertex colours `shade` gives them, where the
-/// light comes from `light` (a point).
-fn objects(gl: &mut Context, ambient: f32, light: [f64; 3]) -> GlResult {
+/// light comes from `light` (a point), times `intensity`.
+fn objects(gl: &mut Context, ambient: f32, light: [f64; 3], intensity: f32) -> GlResult {
     let towards = |at: [f64; 3]| {
         let d = DVec3::from(light) - DVec3::from(at);
         d.normalize().as_vec3().to_array()
     };
     let shade = |color: [f32; 3], at: [f64; 3]| Shade {
-        color,
+        color: color.map(|c| c * intensity),
         light: towards(at),
         ambient,
     };
     floor(gl, 6.0, 24, Some(&shade([0.85, 0.85, 0.8], [0.0; 3])))?;
+    // A screen at the back.
     gl.push_matrix()?;
-    gl.translatef(-0.9, 0.6, 0.2)?;
+    gl.translatef(0.0, 0.0, -3.0)?;
+    wall(gl, 6.0, 5.0, 12, Some(&shade([0.9, 0.9, 0.9], [0.0, 1.5, -3.0])))?;
+    gl.pop_matrix()?;
+    gl.push_matrix()?;
+    gl.translatef(-1.0, 0.6, -0.6)?;
     gl.rotatef(25.0, 0.0, 1.0, 0.0)?;
-    cube(gl, 0.6, Some(&shade([0.9, 0.5, 0.4], [-0.9, 0.6, 0.2])))?;
+    cube(gl, 0.6, Some(&shade([0.9, 0.55, 0.45], [-1.0, 0.6, -0.6])))?;
     gl.pop_matrix()?;
     gl.push_matrix()?;
-    gl.translatef(1.1, 0.7, -0.4)?;
-    sphere(gl, 0.7, 40, 20, Some(&shade([0.5, 0.7, 0.95], [1.1, 0.7, -0.4])))?;
+    gl.translatef(1.0, 0.7, -1.0)?;
+    sphere(gl, 0.7, 40, 20, Some(&shade([0.6, 0.75, 0.95], [1.0, 0.7, -1.0])))?;
     gl.pop_matrix()?;
     gl.push_matrix()?;
-    gl.translatef(0.2, 0.35, 1.5)?;
+    gl.translatef(0.1, 0.18, 0.4)?;
     gl.rotatef(-90.0, 1.0, 0.0, 0.0)?;
-    torus(gl, 0.45, 0.18, 36, 16, Some(&shade([0.6, 0.9, 0.5], [0.2, 0.35, 1.5])))?;
+    torus(gl, 0.45, 0.18, 36, 16, Some(&shade([0.7, 0.9, 0.6], [0.1, 0.18, 0.4])))?;
     gl.pop_matrix()
 }
 
@@ -103,7 +132,7 @@ fn camera(gl: &mut Context, aspect: f64) -> GlResult {
 
 /// The lecture's projector on the active unit: identity eye planes (given
 /// under the camera's view: world coordinates) and its texture matrix.
-fn project_texture(gl: &mut Context, fov: f64) -> GlResult {
+fn project_texture(gl: &mut Context, p: &Projector) -> GlResult {
     let rows = [
         [1.0, 0.0, 0.0, 0.0],
         [0.0, 1.0, 0.0, 0.0],
@@ -119,8 +148,8 @@ fn project_texture(gl: &mut Context, fov: f64) -> GlResult {
     gl.load_identity()?;
     gl.translated(0.5, 0.5, 0.5)?;
     gl.scaled(0.5, 0.5, 0.5)?;
-    glu::perspective(gl, fov, 1.0, 1.0, 20.0)?;
-    let ([px, py, pz], [ax, ay, az]) = (PROJECTOR, AIM);
+    glu::perspective(gl, p.fov, 1.0, 1.0, 20.0)?;
+    let ([px, py, pz], [ax, ay, az]) = (p.at, p.aim);
     glu::look_at(gl, px, py, pz, ax, ay, az, 0.0, 1.0, 0.0)?;
     gl.matrix_mode(MatrixMode::Modelview)
 }
@@ -129,7 +158,7 @@ fn project_texture(gl: &mut Context, fov: f64) -> GlResult {
 /// its matrices, as an eye plane under the camera's view), scaled by the
 /// texture matrix so that the two-texel texture is black for q < 0 and
 /// white for q > 0.
-fn q_test(gl: &mut Context, fov: f64) -> GlResult {
+fn q_test(gl: &mut Context, p: &Projector) -> GlResult {
     let black_white = [[0, 0, 0, 255], [255; 4], [0, 0, 0, 255], [255; 4]].concat();
     texture_rgba8(
         gl,
@@ -139,7 +168,7 @@ fn q_test(gl: &mut Context, fov: f64) -> GlResult {
         MagFilter::Nearest,
         Wrap::ClampToEdge,
     )?;
-    let m = projector_matrix(fov);
+    let m = p.matrix();
     let q_row = m.row(3).as_vec4().to_array();
     gl.tex_gen(TexGenCoord::S, TexGenParam::Mode(TexGenFunction::EyeLinear))?;
     gl.tex_gen(TexGenCoord::S, TexGenParam::EyePlane(q_row))?;
@@ -161,23 +190,23 @@ fn two_passes(
     image: &[u8],
     size: u32,
     wrap: Wrap,
-    fov: f64,
+    projector: &Projector,
     remedy: bool,
 ) -> GlResult {
     camera(gl, aspect)?;
     gl.enable(Cap::DepthTest)?;
     gl.depth_func(CompareFunc::Less)?;
-    objects(gl, 0.22, PROJECTOR)?;
+    objects(gl, 0.5, projector.at, 0.3)?;
 
     // The projector's light, added.
     gl.active_texture(0)?;
     texture_rgba8(gl, size, image, MinFilter::Linear, MagFilter::Linear, wrap)?;
     gl.tex_env(TexEnvParam::Mode(TexEnvMode::Modulate))?;
-    project_texture(gl, fov)?;
+    project_texture(gl, projector)?;
     gl.enable(Cap::Texture2D)?;
     if remedy {
         gl.active_texture(1)?;
-        q_test(gl, fov)?;
+        q_test(gl, projector)?;
         gl.enable(Cap::Texture2D)?;
         gl.active_texture(0)?;
     }
@@ -185,7 +214,7 @@ fn two_passes(
     gl.blend_func(BlendFactor::One, BlendFactor::One)?;
     gl.depth_func(CompareFunc::LessEqual)?;
     // Diffuse light from the projector, without the ambient part.
-    objects(gl, 0.0, PROJECTOR)?;
+    objects(gl, 0.5, projector.at, 0.8)?;
 
     // Back to the initial state for the next cell.
     gl.disable(Cap::Blend)?;
@@ -205,11 +234,19 @@ fn two_passes(
 fn render_slide(gl: &mut Context) -> GlResult {
     gl.clear_color(0.05, 0.05, 0.07, 1.0)?;
     gl.clear(ClearMask::COLOR | ClearMask::DEPTH)?;
-    let slide = textures::test_card(256);
+    let slide = textures::slide(256);
     for (col, remedy) in [(0, false), (1, true)] {
         cell(gl, 2, 1, col, 0, 4)?;
         gl.clear(ClearMask::DEPTH)?;
-        two_passes(gl, 504.0 / 472.0, &slide, 256, Wrap::ClampToBorder, 40.0, remedy)?;
+        two_passes(
+            gl,
+            504.0 / 472.0,
+            &slide,
+            256,
+            Wrap::ClampToBorder,
+            &SLIDE_PROJECTOR,
+            remedy,
+        )?;
     }
     Ok(())
 }
@@ -218,5 +255,13 @@ fn render_spotlight(gl: &mut Context) -> GlResult {
     gl.clear_color(0.05, 0.05, 0.07, 1.0)?;
     gl.clear(ClearMask::COLOR | ClearMask::DEPTH)?;
     let spot = textures::spotlight(128);
-    two_passes(gl, 640.0 / 480.0, &spot, 128, Wrap::ClampToEdge, 50.0, true)
+    two_passes(
+        gl,
+        640.0 / 480.0,
+        &spot,
+        128,
+        Wrap::ClampToEdge,
+        &SPOT_PROJECTOR,
+        true,
+    )
 }

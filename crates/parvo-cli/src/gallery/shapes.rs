@@ -143,3 +143,22 @@ pub fn floor(gl: &mut Context, h: f32, n: u32, shade: Option<&Shade>) -> GlResul
     }
     gl.end()
 }
+
+/// The wall z = 0, |x| ≤ `half_width`, 0 ≤ y ≤ `height`, facing +z, in
+/// `n` x `n` quads, with (s, t) over [0, 1]².
+pub fn wall(gl: &mut Context, half_width: f32, height: f32, n: u32, shade: Option<&Shade>) -> GlResult {
+    let at = |i: u32, j: u32| {
+        let (u, v) = (i as f32 / n as f32, j as f32 / n as f32);
+        ([half_width * (2.0 * u - 1.0), height * v, 0.0], [u, v])
+    };
+    gl.begin(Primitive::Quads)?;
+    for i in 0..n {
+        for j in 0..n {
+            for (a, b) in [(i, j), (i + 1, j), (i + 1, j + 1), (i, j + 1)] {
+                let (p, st) = at(a, b);
+                vertex(gl, shade, p, [0.0, 0.0, 1.0], st);
+            }
+        }
+    }
+    gl.end()
+}
