@@ -108,12 +108,7 @@ pub fn spotlight(size: u32) -> Vec<u8> {
             let falloff = edge * edge * (3.0 - 2.0 * edge);
             let ring = 1.0 - 0.15 * (-((r - 0.3) / 0.02).powi(2)).exp();
             let k = falloff * ring;
-            out.extend_from_slice(&[
-                (255.0 * k) as u8,
-                (240.0 * k) as u8,
-                (200.0 * k) as u8,
-                255,
-            ]);
+            out.extend_from_slice(&[(255.0 * k) as u8, (240.0 * k) as u8, (200.0 * k) as u8, 255]);
         }
     }
     out
@@ -122,7 +117,12 @@ pub fn spotlight(size: u32) -> Vec<u8> {
 /// Contour stripes in s (constant in t): a narrow dark band and a wide
 /// coloured one per period, the colour changing every period of four.
 pub fn stripes(size: u32) -> Vec<u8> {
-    let colors = [[235, 120, 40], [250, 210, 70], [80, 180, 230], [120, 210, 110]];
+    let colors = [
+        [235, 120, 40],
+        [250, 210, 70],
+        [80, 180, 230],
+        [120, 210, 110],
+    ];
     let mut out = Vec::with_capacity((size * size * 4) as usize);
     for _ in 0..size {
         for i in 0..size {
@@ -166,7 +166,11 @@ pub fn sphere_map(size: u32) -> Vec<u8> {
             }
             let d2 = x * x + y * y;
             let n = [x, y, (1.0 - d2).max(0.0).sqrt()];
-            let r = [2.0 * n[0] * n[2], 2.0 * n[1] * n[2], 2.0 * n[2] * n[2] - 1.0];
+            let r = [
+                2.0 * n[0] * n[2],
+                2.0 * n[1] * n[2],
+                2.0 * n[2] * n[2] - 1.0,
+            ];
             let haze = [0.85f32, 0.88, 0.92];
             let c = if r[1] >= 0.0 {
                 let k = r[1].powf(0.6);
@@ -186,7 +190,11 @@ pub fn sphere_map(size: u32) -> Vec<u8> {
                 let t = -1.0 / r[1];
                 let (gx, gz) = (r[0] * t, r[2] * t);
                 let odd = ((gx.floor() + gz.floor()) as i64).rem_euclid(2) == 1;
-                let g = if odd { [0.25, 0.45, 0.2] } else { [0.55, 0.6, 0.35] };
+                let g = if odd {
+                    [0.25, 0.45, 0.2]
+                } else {
+                    [0.55, 0.6, 0.35]
+                };
                 let fade = (-r[1]).powf(0.5);
                 std::array::from_fn(|m| haze[m] + (g[m] - haze[m]) * fade)
             };

@@ -80,7 +80,10 @@ fn render_light_map(gl: &mut Context) -> GlResult {
         Wrap::ClampToEdge,
     )?;
     gl.tex_env(TexEnvParam::Mode(TexEnvMode::Modulate))?;
-    for (col, units) in [[true, false], [false, true], [true, true]].iter().enumerate() {
+    for (col, units) in [[true, false], [false, true], [true, true]]
+        .iter()
+        .enumerate()
+    {
         cell(gl, 3, 1, col as u32, 0, 4)?;
         for (unit, on) in units.iter().enumerate() {
             gl.active_texture(unit)?;
@@ -128,7 +131,14 @@ fn dot3_units(gl: &mut Context, color: &[u8], color_size: u32) -> GlResult {
 
     // Unit 1 needs a complete texture to be enabled; it does not read it.
     gl.active_texture(1)?;
-    texture_rgba8(gl, 1, &[255; 4], MinFilter::Nearest, MagFilter::Nearest, Wrap::Repeat)?;
+    texture_rgba8(
+        gl,
+        1,
+        &[255; 4],
+        MinFilter::Nearest,
+        MagFilter::Nearest,
+        Wrap::Repeat,
+    )?;
     gl.tex_env(TexEnvParam::Mode(TexEnvMode::Combine))?;
     gl.tex_env(TexEnvParam::Color([1.0, 1.0, 1.0, 0.75]))?;
     gl.tex_env(TexEnvParam::CombineRgb(CombineRgb::Interpolate))?;
@@ -204,7 +214,14 @@ fn orange_sphere(gl: &mut Context, radius: f32, light: Vec3, slices: u32, stacks
         let tangent = Vec3::new(-u.sin(), u.cos(), 0.0);
         let bitangent = n.cross(tangent);
         let l = Vec3::new(light.dot(tangent), light.dot(bitangent), light.dot(n));
-        (n * radius, l, [6.0 * i as f32 / slices as f32, 3.0 * j as f32 / stacks as f32])
+        (
+            n * radius,
+            l,
+            [
+                6.0 * i as f32 / slices as f32,
+                3.0 * j as f32 / stacks as f32,
+            ],
+        )
     };
     gl.begin(Primitive::Quads)?;
     for i in 0..slices {

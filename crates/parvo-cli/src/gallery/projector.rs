@@ -101,7 +101,13 @@ fn objects(gl: &mut Context, ambient: f32, light: [f64; 3], intensity: f32) -> G
     // A screen at the back.
     gl.push_matrix()?;
     gl.translatef(0.0, 0.0, -3.0)?;
-    wall(gl, 6.0, 5.0, 12, Some(&shade([0.9, 0.9, 0.9], [0.0, 1.5, -3.0])))?;
+    wall(
+        gl,
+        6.0,
+        5.0,
+        12,
+        Some(&shade([0.9, 0.9, 0.9], [0.0, 1.5, -3.0])),
+    )?;
     gl.pop_matrix()?;
     gl.push_matrix()?;
     gl.translatef(-1.0, 0.6, -0.6)?;
@@ -110,12 +116,25 @@ fn objects(gl: &mut Context, ambient: f32, light: [f64; 3], intensity: f32) -> G
     gl.pop_matrix()?;
     gl.push_matrix()?;
     gl.translatef(1.0, 0.7, -1.0)?;
-    sphere(gl, 0.7, 40, 20, Some(&shade([0.6, 0.75, 0.95], [1.0, 0.7, -1.0])))?;
+    sphere(
+        gl,
+        0.7,
+        40,
+        20,
+        Some(&shade([0.6, 0.75, 0.95], [1.0, 0.7, -1.0])),
+    )?;
     gl.pop_matrix()?;
     gl.push_matrix()?;
     gl.translatef(0.1, 0.18, 0.4)?;
     gl.rotatef(-90.0, 1.0, 0.0, 0.0)?;
-    torus(gl, 0.45, 0.18, 36, 16, Some(&shade([0.7, 0.9, 0.6], [0.1, 0.18, 0.4])))?;
+    torus(
+        gl,
+        0.45,
+        0.18,
+        36,
+        16,
+        Some(&shade([0.7, 0.9, 0.6], [0.1, 0.18, 0.4])),
+    )?;
     gl.pop_matrix()
 }
 

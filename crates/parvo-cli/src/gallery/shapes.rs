@@ -146,7 +146,13 @@ pub fn floor(gl: &mut Context, h: f32, n: u32, shade: Option<&Shade>) -> GlResul
 
 /// The wall z = 0, |x| ≤ `half_width`, 0 ≤ y ≤ `height`, facing +z, in
 /// `n` x `n` quads, with (s, t) over [0, 1]².
-pub fn wall(gl: &mut Context, half_width: f32, height: f32, n: u32, shade: Option<&Shade>) -> GlResult {
+pub fn wall(
+    gl: &mut Context,
+    half_width: f32,
+    height: f32,
+    n: u32,
+    shade: Option<&Shade>,
+) -> GlResult {
     let at = |i: u32, j: u32| {
         let (u, v) = (i as f32 / n as f32, j as f32 / n as f32);
         ([half_width * (2.0 * u - 1.0), height * v, 0.0], [u, v])
