@@ -79,9 +79,9 @@ fn render_stripes(gl: &mut Context) -> GlResult {
         for (col, angle) in TURN.into_iter().enumerate() {
             cell(gl, 3, 2, col as u32, row as u32, 4)?;
             gl.clear(ClearMask::DEPTH)?;
-            perspective_cell(gl, 312.0 / 312.0)?;
-            // The planes are given under the identity modelview: the eye
-            // plane is then the same plane in eye space.
+            perspective_cell(gl, 1.0)?; // square cells
+                                        // The planes are given under the identity modelview: the eye
+                                        // plane is then the same plane in eye space.
             gl.tex_gen(TexGenCoord::S, TexGenParam::Mode(function))?;
             match function {
                 TexGenFunction::ObjectLinear => {
