@@ -27,7 +27,7 @@
 //!   GL_DOT3_RGBA's alpha.** ARB_texture_env_combine: "The RGB and ALPHA
 //!   results of the texture function are then multiplied by the values of
 //!   RGB_SCALE_ARB and ALPHA_SCALE, respectively. The results are clamped
-//!   to [0,1]." ARB_texture_env_dot3 (issue 2) drops the EXT version's
+//!   to \[0,1\]." ARB_texture_env_dot3 (issue 2) drops the EXT version's
 //!   exemption of the dot products from the scales, and says of
 //!   DOT3_RGBA_ARB: "This value is placed into all four r,g,b,a components
 //!   of the output. Note that the result generated from COMBINE_ALPHA_ARB
