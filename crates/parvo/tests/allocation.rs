@@ -5,7 +5,10 @@
 mod common;
 
 use common::*;
-use parvo::pipeline::{self, CompareFunc, DrawState, Primitive, TexEnv, TextureUnit, VertexInput};
+use parvo::pipeline::{
+    self, CombineRgb, CombineSource, CompareFunc, DrawState, Primitive, TexEnv, TexEnvMode,
+    TextureUnit, VertexInput,
+};
 use parvo::texture::{BaseFormat, Image, Texture};
 use parvo::Framebuffer;
 use std::alloc::{GlobalAlloc, Layout, System};
@@ -110,4 +113,25 @@ fn a_repeated_draw_allocates_nothing_for_its_geometry() {
     // The fragment stage resolves its units per draw, inline; the
     // geometry, megabytes of it, reuses its buffers: nothing is allocated.
     assert_eq!(textured, 0, "bytes allocated by repeated textured draws");
+
+    // GL_COMBINE programs are resolved inline too, with the crossbar (unit
+    // 1 reads unit 0's texels) and the primary colour kept per block.
+    let mut combine = TexEnv {
+        mode: TexEnvMode::Combine,
+        ..TexEnv::default()
+    };
+    combine.combine.rgb_source = [
+        CombineSource::TextureUnit(0),
+        CombineSource::Previous,
+        CombineSource::PrimaryColor,
+    ];
+    combine.combine.rgb = CombineRgb::Interpolate;
+    let texture = state.units[0].as_ref().unwrap().texture.clone();
+    state.units[1] = Some(TextureUnit {
+        texture,
+        env: combine,
+    });
+    draw(&mut fb, &state);
+    let combined = allocated(|| draw(&mut fb, &state));
+    assert_eq!(combined, 0, "bytes allocated by repeated combine draws");
 }

@@ -406,9 +406,11 @@ impl FragmentStage<'_> {
             }
         }
         if self.sample_first {
-            for au in self.units.iter().flatten().filter(|au| au.sampled) {
-                au.coordinates(coords, s, t, groups);
-                au.sample_block(s, t, quads, texels_mut(lanes, au.texels));
+            for au in self.units.iter().flatten() {
+                if au.sampled {
+                    au.coordinates(coords, s, t, groups);
+                    au.sample_block(s, t, quads, texels_mut(lanes, au.texels));
+                }
             }
             for au in self.units.iter().flatten() {
                 au.apply_env(color, lanes, groups);
