@@ -86,3 +86,67 @@ pub fn parse_images(bytes: &[u8]) -> Result<Vec<Image>, String> {
     }
     Ok(images)
 }
+
+/// Parses a binary PPM (P6, maxval 255; `#` comments allowed in the header)
+/// into an RGB image, rows bottom first like the harness images (PPM stores
+/// the top row first).
+pub fn parse_ppm(bytes: &[u8]) -> Result<Image, String> {
+    let mut at = 0;
+    // The next whitespace-separated header token, skipping comments.
+    let mut token = || -> Result<String, String> {
+        loop {
+            while at < bytes.len() && bytes[at].is_ascii_whitespace() {
+                at += 1;
+            }
+            if at < bytes.len() && bytes[at] == b'#' {
+                while at < bytes.len() && bytes[at] != b'\n' {
+                    at += 1;
+                }
+                continue;
+            }
+            break;
+        }
+        let start = at;
+        while at < bytes.len() && !bytes[at].is_ascii_whitespace() {
+            at += 1;
+        }
+        if start == at {
+            return Err("truncated PPM header".to_string());
+        }
+        Ok(String::from_utf8_lossy(&bytes[start..at]).into_owned())
+    };
+    if token()? != "P6" {
+        return Err("not a binary PPM (P6)".to_string());
+    }
+    let mut number = || -> Result<usize, String> {
+        let t = token()?;
+        t.parse().map_err(|_| format!("bad PPM header field {t:?}"))
+    };
+    let (width, height, maxval) = (number()?, number()?, number()?);
+    if maxval != 255 || width == 0 || height == 0 {
+        return Err(format!("unsupported PPM {width}x{height}, maxval {maxval}"));
+    }
+    // Exactly one whitespace byte ends the header.
+    let data_start = at + 1;
+    let stride = width * 3;
+    let size = stride * height;
+    if bytes.len() < data_start + size {
+        return Err(format!(
+            "PPM {width}x{height} truncated: {} of {size} bytes",
+            bytes.len().saturating_sub(data_start)
+        ));
+    }
+    let rows = &bytes[data_start..data_start + size];
+    let mut data = Vec::with_capacity(size);
+    for y in (0..height).rev() {
+        data.extend_from_slice(&rows[y * stride..(y + 1) * stride]);
+    }
+    Ok(Image {
+        width,
+        height,
+        channels: 3,
+        stride,
+        compared: true,
+        data,
+    })
+}

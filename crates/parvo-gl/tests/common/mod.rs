@@ -1,6 +1,8 @@
-//! Helpers for the Mesa-diff integration test (`tests/mesa_diff.rs`).
+//! Helpers for the Mesa-diff integration tests (`tests/mesa_diff.rs`,
+//! `tests/examples_diff.rs`).
 
 pub mod compare;
+pub mod diff;
 pub mod image;
 pub mod netpbm;
 pub mod toolchain;

@@ -13,6 +13,11 @@ pub const MESA_LIBS: &[&str] = &["-lOSMesa", "-lGLU", "-lm"];
 /// compiler's new warning cannot fail the test.
 const CFLAGS: &[&str] = &["-std=c99", "-O1", "-Wall", "-Wextra"];
 
+/// The repository's `examples/` directory (the gallery programs).
+pub fn examples_dir() -> PathBuf {
+    Path::new(env!("CARGO_MANIFEST_DIR")).join("../../examples")
+}
+
 /// The directory holding the C programs and `harness.h`.
 pub fn c_source_dir() -> PathBuf {
     Path::new(env!("CARGO_MANIFEST_DIR"))
@@ -56,9 +61,19 @@ pub fn compile(cc: &str, source: &Path, exe: &Path, link_args: &[String]) -> Res
 /// Runs `exe OUTPUT` with extra environment variables and returns the bytes it
 /// wrote to OUTPUT; on failure, the exit status and stderr.
 pub fn run(exe: &Path, output: &Path, env: &[(&str, &str)]) -> Result<Vec<u8>, String> {
+    run_with_args(exe, output, &[], env)
+}
+
+/// [`run`] with more arguments after OUTPUT (`exe OUTPUT ARGS...`).
+pub fn run_with_args(
+    exe: &Path,
+    output: &Path,
+    args: &[String],
+    env: &[(&str, &str)],
+) -> Result<Vec<u8>, String> {
     let _ = std::fs::remove_file(output);
     let mut command = Command::new(exe);
-    command.arg(output);
+    command.arg(output).args(args);
     // cargo test puts target/<profile> on LD_LIBRARY_PATH, which the loader
     // searches before the program's rpath: it could load a stale
     // libparvo_gl.so from an earlier `cargo build` instead of the one the
