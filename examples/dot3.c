@@ -224,7 +224,7 @@ static void draw_orange(const double c[3], double r)
     enum { SLICES = 120, STACKS = 60 };
     int i, j, k;
     for (j = 0; j < STACKS; j++) {
-        glBegin(GL_QUAD_STRIP);
+        glBegin(GL_TRIANGLE_STRIP);
         for (i = 0; i <= SLICES; i++)
             for (k = 1; k >= 0; k--) {
                 double ph = 2.0 * M_PI * i / SLICES;
@@ -256,7 +256,7 @@ static void draw_wall(double z0, double w, double reps)
     enum { STEPS = 48 };
     int i, j, k;
     for (j = 0; j < STEPS; j++) {
-        glBegin(GL_QUAD_STRIP);
+        glBegin(GL_TRIANGLE_STRIP);
         for (i = 0; i <= STEPS; i++)
             for (k = 1; k >= 0; k--) {
                 double u = (double)i / STEPS, v = (double)(j + k) / STEPS;

@@ -198,7 +198,7 @@ static void draw_surface(GLuint base, GLuint light, const double origin[3], cons
     glActiveTexture(GL_TEXTURE1);
     glBindTexture(GL_TEXTURE_2D, light);
     for (j = 0; j < nv; j++) {
-        glBegin(GL_QUAD_STRIP);
+        glBegin(GL_TRIANGLE_STRIP);
         for (i = 0; i <= nu; i++)
             for (k = 1; k >= 0; k--) {
                 double u = (double)i / nu, v = (double)(j + k) / nv;

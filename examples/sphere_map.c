@@ -135,7 +135,7 @@ static void draw_torus(void)
 {
     int i, j, k;
     for (i = 0; i < RING; i++) {
-        glBegin(GL_QUAD_STRIP);
+        glBegin(GL_TRIANGLE_STRIP);
         for (j = 0; j <= TUBE; j++)
             for (k = 1; k >= 0; k--) {
                 double u = 2.0 * M_PI * (i + k) / RING, v = 2.0 * M_PI * j / TUBE;

@@ -133,7 +133,7 @@ static void draw_torus(const Mat4 *mv)
     glMatrixMode(GL_MODELVIEW);
     glLoadMatrixf(mv->m);
     for (i = 0; i < RING; i++) {
-        glBegin(GL_QUAD_STRIP);
+        glBegin(GL_TRIANGLE_STRIP);
         for (j = 0; j <= TUBE; j++)
             for (k = 1; k >= 0; k--) {
                 const float *p = torus_p[(i + k) * (TUBE + 1) + j];

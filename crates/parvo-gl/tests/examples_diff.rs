@@ -35,7 +35,7 @@ struct Case {
 /// Measured (Mesa 22.3.6, 512x512 = 262144 pixels; the default rule
 /// allows 132 over 2 levels), softpipe vs llvmpipe, pixels over 2 levels:
 /// projector 3 (with or without the cutoff), texgen_stripes 4, sphere_map
-/// 6, dot3 22, all single silhouette or polygon-edge pixels; light_map 131,
+/// 6, dot3 13, all single silhouette or polygon-edge pixels; light_map 131,
 /// on its mipmapped floor, where the drivers' level blend differs by 1-3
 /// levels over much of the floor and by more than 2 on those 131 pixels
 /// (parvo there: 4 pixels over 2 levels from llvmpipe, 231 from softpipe).
