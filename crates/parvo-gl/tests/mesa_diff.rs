@@ -236,6 +236,21 @@ mesa_diff_tests! {
     /// and normal maps (on unit 1), GL_NORMALIZE under a scaled modelview
     /// (GL 2.1 §2.11.2-2.11.4, §3.8.8; ARB_multitexture).
     texgen,
+    /// The texgen modes on a tessellated, rotated sphere under GL_LINEAR: object linear, eye
+    /// linear (planes under the identity and under another modelview), sphere, reflection and
+    /// normal maps through a texture matrix (GL 1.5 §2.11.2-2.11.4, eq. 2.17-2.21).
+    texgen_curved,
+    /// Projective texturing as examples/projector.c does it: eye-linear planes under the
+    /// camera, under the identity with V⁻¹ on the TEXTURE stack, object-linear with the model
+    /// matrix; back-projection (q < 0) with CLAMP_TO_BORDER, the unit-1 cutoff, an off-axis
+    /// glFrustum spotlight (GL 1.5 §2.11.2, §2.11.4, §3.8.7-3.8.8).
+    texgen_projector,
+    /// Multitexture: MODULATE/ADD/DECAL/BLEND on unit 1, unit 0 disabled, four units, client
+    /// arrays per unit, per-unit texture matrices (GL 1.5 §2.7, §2.8, §2.11.2, §3.8.15, §3.13).
+    multitexture,
+    /// GL_COMBINE: every RGB and alpha function, operands, sources, scales, two units, the
+    /// crossbar, LUMINANCE_ALPHA / ALPHA / INTENSITY textures (GL 1.5 §3.13.2, tables 3.24-3.26).
+    combine_modes,
 }
 
 /// The list above names every `tests/c/*.c` file, so no program goes untested.
