@@ -380,7 +380,7 @@ static void load_camera(void)
  * Texgen on unit 0: s, t, r, q = the four identity planes, GL_EYE_LINEAR.
  *
  * GL stores an eye plane as p M^-1, M being the MODELVIEW matrix when
- * glTexGen is called (GL 1.5 eq. 2.18), and generates p M^-1 (V M_obj x) at
+ * glTexGen is called (GL 1.5 §2.11.4), and generates p M^-1 (V M_obj x) at
  * draw time. The lecture gives the planes with glTexGen once "where the
  * texture is created" and its projectTexture() puts only the projector's
  * matrices on the TEXTURE stack - no inverse of the viewer's camera. That
@@ -422,7 +422,10 @@ static void project_texture(const Projector *pr)
     glLoadIdentity();
     glTranslated(0.5, 0.5, 0.5); /* scale and bias [-1,1] to [0,1] */
     glScaled(0.5, 0.5, 0.5);
-    gluPerspective(pr->fov, 1.0, 1.0, 30.0); /* the projector's lens */
+    /* The projector's lens. Near and far only scale and shift r, which a
+     * 2D texture does not read (a shadow map would compare it with the
+     * depth map); the lecture's 5 and 7 bracket its scene, 1 and 30 ours. */
+    gluPerspective(pr->fov, 1.0, 1.0, 30.0);
     gluLookAt(pr->position.x, pr->position.y, pr->position.z, pr->target.x, pr->target.y,
               pr->target.z, 0.0, 1.0, 0.0);
     glMatrixMode(GL_MODELVIEW);

@@ -7,7 +7,7 @@
  *   generated per vertex with GL_SPHERE_MAP from the eye-space position and
  *   normal: the eye vector u is reflected about the normal, r = u - 2n(n.u),
  *   and with m = 2 sqrt(rx^2 + ry^2 + (rz + 1)^2),
- *     s = rx / m + 1/2,   t = ry / m + 1/2          (GL 1.5 eq. 2.20-2.21)
+ *     s = rx / m + 1/2,   t = ry / m + 1/2          (GL 1.5 §2.11.4)
  *   - the lecture's formulas. The texture is the environment as a mirror
  *   ball shows it to a viewer looking down -z: a blue sky with a sun, a
  *   red and white checkered ground, green hills and a hazy horizon. It is

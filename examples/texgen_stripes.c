@@ -15,7 +15,7 @@
  *     bottom row:   the same torus turned further (60 degrees about the
  *                   vertical axis and 40 degrees in the picture plane).
  *   The eye plane is given while MODELVIEW holds the top row's matrix M1.
- *   GL stores an eye plane as p M1^-1 (GL 1.5 eq. 2.18), so in the top row
+ *   GL stores an eye plane as p M1^-1 (GL 1.5 §2.11.4), so in the top row
  *   both columns are the same picture. In the bottom row the left stripes
  *   have turned with the torus; the right ones have stayed where they were
  *   in eye space - the torus turns under them. (Had the eye plane been
@@ -29,8 +29,8 @@
  *   eye-space normal) and given as glColor; GL_MODULATE multiplies it in.
  *
  * GL sections used (GL 1.5 numbering)
- *   §2.11.4 texgen: GL_OBJECT_LINEAR (eq. 2.17) and GL_EYE_LINEAR
- *   (eq. 2.18, the plane transformed by the inverse MODELVIEW when given),
+ *   §2.11.4 texgen: GL_OBJECT_LINEAR and GL_EYE_LINEAR (the plane
+ *   transformed by the inverse MODELVIEW when given),
  *   §3.8.7 GL_REPEAT, §3.8.8 GL_LINEAR, §3.13 GL_MODULATE, §4.1.5 depth
  *   test, §4.2.3 the scissored clear; GLU 1.3 gluPerspective.
  *

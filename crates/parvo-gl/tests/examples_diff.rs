@@ -59,14 +59,14 @@ const CASES: &[Case] = &[
         args: &["--no-cutoff"],
         rule: DEFAULT_RULE,
     },
-    // Object-linear vs eye-linear stripes (§2.11.4 eq. 2.17-2.18).
+    // Object-linear vs eye-linear stripes (§2.11.4).
     Case {
         name: "texgen_stripes",
         program: "texgen_stripes",
         args: &[],
         rule: DEFAULT_RULE,
     },
-    // GL_SPHERE_MAP (§2.11.4 eq. 2.20-2.21).
+    // GL_SPHERE_MAP (§2.11.4).
     Case {
         name: "sphere_map",
         program: "sphere_map",

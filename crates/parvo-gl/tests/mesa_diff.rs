@@ -238,7 +238,7 @@ mesa_diff_tests! {
     texgen,
     /// The texgen modes on a tessellated, rotated sphere under GL_LINEAR: object linear, eye
     /// linear (planes under the identity and under another modelview), sphere, reflection and
-    /// normal maps through a texture matrix (GL 1.5 §2.11.2-2.11.4, eq. 2.17-2.21).
+    /// normal maps through a texture matrix (GL 1.5 §2.11.2-2.11.4).
     texgen_curved,
     /// Projective texturing as examples/projector.c does it: eye-linear planes under the
     /// camera, under the identity with V⁻¹ on the TEXTURE stack, object-linear with the model

@@ -14,7 +14,7 @@
  *          matrix that also tilts r into t.
  * The texture is the harness checkerboard (64x64, 4x4 checks), GL_REPEAT,
  * GL_LINEAR, GL_MODULATE over a white primary colour.
- * GL 1.5 section 2.11.4 (equations 2.17-2.21), 2.11.3 (normals), 2.11.2
+ * GL 1.5 section 2.11.4 (every mode), 2.11.3 (normals), 2.11.2
  * (texture matrix), 3.8.8 (GL_LINEAR).
  */
 #include "harness.h"

@@ -24,7 +24,7 @@
  *            projected through an off-axis glFrustum on the TEXTURE stack.
  * The slide is the harness checkerboard (64x64, 4x4 checks), GL_LINEAR,
  * GL_MODULATE over per-vertex colours. Geometry is drawn as triangles.
- * GL 1.5 sections 2.11.4 (eye-linear, object-linear; eq. 2.17-2.18),
+ * GL 1.5 sections 2.11.4 (eye-linear, object-linear),
  * 2.11.2 (TEXTURE matrix), 3.8.8 (s/q, t/q), 3.8.7 (CLAMP_TO_BORDER,
  * CLAMP_TO_EDGE); GLU 1.3 gluPerspective, gluLookAt.
  */
