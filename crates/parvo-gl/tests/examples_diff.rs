@@ -14,9 +14,9 @@
 #[allow(dead_code)] // the diff helpers this test does not use
 mod common;
 
-use common::diff::{self, ImageRule, Output, Program, DEFAULT_RULE};
 #[allow(unused_imports)] // named in the docs
 use common::diff::TOLERANCE;
+use common::diff::{self, ImageRule, Output, Program, DEFAULT_RULE};
 use common::toolchain;
 
 /// One run of an example: the program, its arguments after the output

@@ -163,7 +163,9 @@ fn find_setup() -> Result<Setup, String> {
 
 /// A scratch directory for one program under cargo's test tmp dir.
 pub fn work_dir(group: &str, name: &str) -> PathBuf {
-    let dir = Path::new(env!("CARGO_TARGET_TMPDIR")).join(group).join(name);
+    let dir = Path::new(env!("CARGO_TARGET_TMPDIR"))
+        .join(group)
+        .join(name);
     std::fs::create_dir_all(&dir)
         .unwrap_or_else(|e| panic!("cannot create {}: {e}", dir.display()));
     dir
