@@ -24,7 +24,7 @@ all: mesa parvo
 mesa: $(MESA_BIN)
 parvo: $(PARVO_BIN)
 
-build/mesa/%: %.c
+build/mesa/%: %.c example.h
 	@mkdir -p $(@D)
 	$(CC) $(CFLAGS) $< -o $@ -lOSMesa -lGLU -lm
 

@@ -52,6 +52,8 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "example.h"
+
 #ifndef M_PI
 #define M_PI 3.14159265358979323846
 #endif
@@ -270,52 +272,21 @@ static void draw_wall(double z0, double w, double reps)
     }
 }
 
-static void write_ppm(const char *path, const GLubyte *rgba, int w, int h)
-{
-    FILE *f = fopen(path, "wb");
-    int x, y;
-    if (!f) {
-        fprintf(stderr, "cannot open %s\n", path);
-        exit(2);
-    }
-    fprintf(f, "P6\n%d %d\n255\n", w, h);
-    for (y = h - 1; y >= 0; y--) /* OSMesa's first row is the bottom one */
-        for (x = 0; x < w; x++)
-            fwrite(rgba + 4 * ((size_t)y * w + x), 1, 3, f);
-    if (fclose(f) != 0) {
-        fprintf(stderr, "cannot write %s\n", path);
-        exit(2);
-    }
-}
-
 int main(int argc, char **argv)
 {
     static const double orange_centre[3] = {0.15, -0.1, 0.0};
-    int width = 512, height = 512;
-    OSMesaContext ctx;
-    GLubyte *pixels, rgb[3 * MAP * MAP];
+    Example ex;
+    int width, height;
+    GLubyte rgb[3 * MAP * MAP];
     double *heights;
     GLuint peel_normals, peel_colour, tile_normals, tile_colour;
-    GLenum err;
 
-    if (argc < 2 || argc > 4) {
-        fprintf(stderr, "usage: %s OUTPUT.ppm [WIDTH [HEIGHT]]\n", argv[0]);
-        return 1;
-    }
-    if (argc >= 3)
-        width = height = atoi(argv[2]);
-    if (argc == 4)
-        height = atoi(argv[3]);
-    if (width < 2 || height < 2) {
-        fprintf(stderr, "bad size\n");
-        return 1;
-    }
-    ctx = OSMesaCreateContextExt(OSMESA_RGBA, 24, 0, 0, NULL);
-    pixels = (GLubyte *)calloc((size_t)width * height, 4);
+    example_begin(&ex, argc, argv, NULL, NULL);
+    width = ex.width;
+    height = ex.height;
     heights = (double *)malloc(sizeof(double) * MAP * MAP);
-    if (!ctx || !pixels || !heights ||
-        !OSMesaMakeCurrent(ctx, pixels, GL_UNSIGNED_BYTE, width, height)) {
-        fprintf(stderr, "OSMesa context setup failed\n");
+    if (!heights) {
+        fprintf(stderr, "out of memory\n");
         return 2;
     }
 
@@ -374,14 +345,6 @@ int main(int argc, char **argv)
     glBindTexture(GL_TEXTURE_2D, peel_colour);
     draw_orange(orange_centre, 1.15);
 
-    glFinish();
-    err = glGetError();
-    if (err != GL_NO_ERROR) {
-        fprintf(stderr, "GL error 0x%04x\n", (unsigned)err);
-        return 3;
-    }
-    write_ppm(argv[1], pixels, width, height);
-    OSMesaDestroyContext(ctx);
-    free(pixels);
+    example_end(&ex);
     return 0;
 }

@@ -47,6 +47,8 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "example.h"
+
 /* A small deterministic hash, for per-brick colour variation and grain. */
 static double hash2(int x, int y)
 {
@@ -232,54 +234,20 @@ static void draw_lamp(const Lamp *l)
     glEnd();
 }
 
-static void write_ppm(const char *path, const GLubyte *rgba, int w, int h)
-{
-    FILE *f = fopen(path, "wb");
-    int x, y;
-    if (!f) {
-        fprintf(stderr, "cannot open %s\n", path);
-        exit(2);
-    }
-    fprintf(f, "P6\n%d %d\n255\n", w, h);
-    for (y = h - 1; y >= 0; y--) /* OSMesa's first row is the bottom one */
-        for (x = 0; x < w; x++)
-            fwrite(rgba + 4 * ((size_t)y * w + x), 1, 3, f);
-    if (fclose(f) != 0) {
-        fprintf(stderr, "cannot write %s\n", path);
-        exit(2);
-    }
-}
-
 int main(int argc, char **argv)
 {
     static const double wall_origin[3] = {-4.0, 0.0, 0.0}, wall_a[3] = {8.0, 0.0, 0.0},
                         wall_b[3] = {0.0, 5.0, 0.0}, wall_n[3] = {0.0, 0.0, 1.0};
     static const double floor_origin[3] = {-4.0, 0.0, 6.0}, floor_a[3] = {8.0, 0.0, 0.0},
                         floor_b[3] = {0.0, 0.0, -6.0}, floor_n[3] = {0.0, 1.0, 0.0};
-    int width = 512, height = 512, k;
-    OSMesaContext ctx;
-    GLubyte *pixels, texels[3 * BASE * BASE], wall_light[3 * 64 * 32], floor_light[3 * 64 * 64];
+    Example ex;
+    int width, height, k;
+    GLubyte texels[3 * BASE * BASE], wall_light[3 * 64 * 32], floor_light[3 * 64 * 64];
     GLuint bricks, tiles, wall_map, floor_map;
-    GLenum err;
 
-    if (argc < 2 || argc > 4) {
-        fprintf(stderr, "usage: %s OUTPUT.ppm [WIDTH [HEIGHT]]\n", argv[0]);
-        return 1;
-    }
-    if (argc >= 3)
-        width = height = atoi(argv[2]);
-    if (argc == 4)
-        height = atoi(argv[3]);
-    if (width < 2 || height < 2) {
-        fprintf(stderr, "bad size\n");
-        return 1;
-    }
-    ctx = OSMesaCreateContextExt(OSMESA_RGBA, 24, 0, 0, NULL);
-    pixels = (GLubyte *)calloc((size_t)width * height, 4);
-    if (!ctx || !pixels || !OSMesaMakeCurrent(ctx, pixels, GL_UNSIGNED_BYTE, width, height)) {
-        fprintf(stderr, "OSMesa context setup failed\n");
-        return 2;
-    }
+    example_begin(&ex, argc, argv, NULL, NULL);
+    width = ex.width;
+    height = ex.height;
 
     glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
     make_bricks(texels);
@@ -324,14 +292,6 @@ int main(int argc, char **argv)
     for (k = 0; k < 3; k++)
         draw_lamp(&lamps[k]);
 
-    glFinish();
-    err = glGetError();
-    if (err != GL_NO_ERROR) {
-        fprintf(stderr, "GL error 0x%04x\n", (unsigned)err);
-        return 3;
-    }
-    write_ppm(argv[1], pixels, width, height);
-    OSMesaDestroyContext(ctx);
-    free(pixels);
+    example_end(&ex);
     return 0;
 }

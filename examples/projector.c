@@ -60,6 +60,8 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "example.h"
+
 #ifndef M_PI
 #define M_PI 3.14159265358979323846
 #endif
@@ -498,30 +500,11 @@ static void projector_pass(const Projector *pr, const Light *light, GLuint cutof
 
 /* ------------------------------------------------------------------------ */
 
-static void write_ppm(const char *path, const GLubyte *rgba, int w, int h)
-{
-    FILE *f = fopen(path, "wb");
-    int x, y;
-    if (!f) {
-        fprintf(stderr, "cannot open %s\n", path);
-        exit(2);
-    }
-    fprintf(f, "P6\n%d %d\n255\n", w, h);
-    for (y = h - 1; y >= 0; y--) /* OSMesa's first row is the bottom one */
-        for (x = 0; x < w; x++)
-            fwrite(rgba + 4 * ((size_t)y * w + x), 1, 3, f);
-    if (fclose(f) != 0) {
-        fprintf(stderr, "cannot write %s\n", path);
-        exit(2);
-    }
-}
-
 int main(int argc, char **argv)
 {
-    const char *out = NULL;
-    int width = 512, height = 512, use_cutoff = 1, sizes = 0, i;
-    OSMesaContext ctx;
-    GLubyte *pixels, *slide, spot[SPOT * SPOT];
+    Example ex;
+    int width, height, use_cutoff, no_cutoff, i;
+    GLubyte *slide, spot[SPOT * SPOT];
     static const GLubyte cutoff_texels[2] = {0, 255};
     static const GLfloat black[4] = {0.0f, 0.0f, 0.0f, 0.0f};
     Mesh floor_mesh, back_wall, left_wall, cube_a, cube_b, ball, projector_body;
@@ -529,29 +512,11 @@ int main(int argc, char **argv)
     Projector slide_projector, spotlight;
     Light fill, projector_light, spot_light;
     GLuint cutoff;
-    GLenum err;
 
-    for (i = 1; i < argc; i++) {
-        if (strcmp(argv[i], "--no-cutoff") == 0)
-            use_cutoff = 0;
-        else if (!out)
-            out = argv[i];
-        else if (sizes == 0)
-            width = height = atoi(argv[i]), sizes++;
-        else
-            height = atoi(argv[i]);
-    }
-    if (!out || width <= 0 || height <= 0) {
-        fprintf(stderr, "usage: %s OUTPUT.ppm [WIDTH [HEIGHT]] [--no-cutoff]\n", argv[0]);
-        return 1;
-    }
-
-    ctx = OSMesaCreateContextExt(OSMESA_RGBA, 24, 0, 0, NULL);
-    pixels = (GLubyte *)calloc((size_t)width * height, 4);
-    if (!ctx || !pixels || !OSMesaMakeCurrent(ctx, pixels, GL_UNSIGNED_BYTE, width, height)) {
-        fprintf(stderr, "OSMesa context setup failed\n");
-        return 2;
-    }
+    example_begin(&ex, argc, argv, "--no-cutoff", &no_cutoff);
+    use_cutoff = !no_cutoff;
+    width = ex.width;
+    height = ex.height;
 
     /* The scene, in world units (metres, say); y is up. */
     memset(&floor_mesh, 0, sizeof floor_mesh);
@@ -661,15 +626,7 @@ int main(int argc, char **argv)
     glDisable(GL_BLEND);
     glDepthMask(GL_TRUE);
 
-    glFinish();
-    err = glGetError();
-    if (err != GL_NO_ERROR) {
-        fprintf(stderr, "GL error 0x%04x\n", (unsigned)err);
-        return 3;
-    }
-    write_ppm(out, pixels, width, height);
-    OSMesaDestroyContext(ctx);
-    free(pixels);
+    example_end(&ex);
     for (i = 0; i < 7; i++)
         free(scene[i]->v);
     return 0;

@@ -43,6 +43,8 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "example.h"
+
 #ifndef M_PI
 #define M_PI 3.14159265358979323846
 #endif
@@ -147,49 +149,19 @@ static void draw_torus(void)
     }
 }
 
-static void write_ppm(const char *path, const GLubyte *rgba, int w, int h)
-{
-    FILE *f = fopen(path, "wb");
-    int x, y;
-    if (!f) {
-        fprintf(stderr, "cannot open %s\n", path);
-        exit(2);
-    }
-    fprintf(f, "P6\n%d %d\n255\n", w, h);
-    for (y = h - 1; y >= 0; y--) /* OSMesa's first row is the bottom one */
-        for (x = 0; x < w; x++)
-            fwrite(rgba + 4 * ((size_t)y * w + x), 1, 3, f);
-    if (fclose(f) != 0) {
-        fprintf(stderr, "cannot write %s\n", path);
-        exit(2);
-    }
-}
-
 int main(int argc, char **argv)
 {
-    int width = 512, height = 512, inset;
-    OSMesaContext ctx;
-    GLubyte *pixels, *map;
+    Example ex;
+    int width, height, inset;
+    GLubyte *map;
     GLuint tex;
-    GLenum err;
 
-    if (argc < 2 || argc > 4) {
-        fprintf(stderr, "usage: %s OUTPUT.ppm [WIDTH [HEIGHT]]\n", argv[0]);
-        return 1;
-    }
-    if (argc >= 3)
-        width = height = atoi(argv[2]);
-    if (argc == 4)
-        height = atoi(argv[3]);
-    if (width < 8 || height < 8) {
-        fprintf(stderr, "bad size\n");
-        return 1;
-    }
-    ctx = OSMesaCreateContextExt(OSMESA_RGBA, 24, 0, 0, NULL);
-    pixels = (GLubyte *)calloc((size_t)width * height, 4);
+    example_begin(&ex, argc, argv, NULL, NULL);
+    width = ex.width;
+    height = ex.height;
     map = (GLubyte *)malloc(3 * MAP * MAP);
-    if (!ctx || !pixels || !map || !OSMesaMakeCurrent(ctx, pixels, GL_UNSIGNED_BYTE, width, height)) {
-        fprintf(stderr, "OSMesa context setup failed\n");
+    if (!map) {
+        fprintf(stderr, "out of memory\n");
         return 2;
     }
 
@@ -277,14 +249,6 @@ int main(int argc, char **argv)
     glEnd();
     glDisable(GL_TEXTURE_2D);
 
-    glFinish();
-    err = glGetError();
-    if (err != GL_NO_ERROR) {
-        fprintf(stderr, "GL error 0x%04x\n", (unsigned)err);
-        return 3;
-    }
-    write_ppm(argv[1], pixels, width, height);
-    OSMesaDestroyContext(ctx);
-    free(pixels);
+    example_end(&ex);
     return 0;
 }

@@ -48,6 +48,8 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "example.h"
+
 #ifndef M_PI
 #define M_PI 3.14159265358979323846
 #endif
@@ -164,52 +166,18 @@ static void make_stripes(GLubyte *rgb)
     }
 }
 
-static void write_ppm(const char *path, const GLubyte *rgba, int w, int h)
-{
-    FILE *f = fopen(path, "wb");
-    int x, y;
-    if (!f) {
-        fprintf(stderr, "cannot open %s\n", path);
-        exit(2);
-    }
-    fprintf(f, "P6\n%d %d\n255\n", w, h);
-    for (y = h - 1; y >= 0; y--) /* OSMesa's first row is the bottom one */
-        for (x = 0; x < w; x++)
-            fwrite(rgba + 4 * ((size_t)y * w + x), 1, 3, f);
-    if (fclose(f) != 0) {
-        fprintf(stderr, "cannot write %s\n", path);
-        exit(2);
-    }
-}
-
 int main(int argc, char **argv)
 {
     static const GLfloat plane[4] = {0.0f, 4.0f, 0.0f, 0.0f};
-    int width = 512, height = 512, row, col, cw, ch;
-    OSMesaContext ctx;
-    GLubyte *pixels, stripes[16 * 3];
+    Example ex;
+    int width, height, row, col, cw, ch;
+    GLubyte stripes[16 * 3];
     GLuint tex;
     Mat4 tilt, turned, mv[2];
-    GLenum err;
 
-    if (argc < 2 || argc > 4) {
-        fprintf(stderr, "usage: %s OUTPUT.ppm [WIDTH [HEIGHT]]\n", argv[0]);
-        return 1;
-    }
-    if (argc >= 3)
-        width = height = atoi(argv[2]);
-    if (argc == 4)
-        height = atoi(argv[3]);
-    if (width < 2 || height < 2) {
-        fprintf(stderr, "bad size\n");
-        return 1;
-    }
-    ctx = OSMesaCreateContextExt(OSMESA_RGBA, 24, 0, 0, NULL);
-    pixels = (GLubyte *)calloc((size_t)width * height, 4);
-    if (!ctx || !pixels || !OSMesaMakeCurrent(ctx, pixels, GL_UNSIGNED_BYTE, width, height)) {
-        fprintf(stderr, "OSMesa context setup failed\n");
-        return 2;
-    }
+    example_begin(&ex, argc, argv, NULL, NULL);
+    width = ex.width;
+    height = ex.height;
     make_torus();
     make_stripes(stripes);
 
@@ -263,14 +231,6 @@ int main(int argc, char **argv)
         }
     glDisable(GL_SCISSOR_TEST);
 
-    glFinish();
-    err = glGetError();
-    if (err != GL_NO_ERROR) {
-        fprintf(stderr, "GL error 0x%04x\n", (unsigned)err);
-        return 3;
-    }
-    write_ppm(argv[1], pixels, width, height);
-    OSMesaDestroyContext(ctx);
-    free(pixels);
+    example_end(&ex);
     return 0;
 }
