@@ -28,7 +28,7 @@ build/mesa/%: %.c example.h
 	@mkdir -p $(@D)
 	$(CC) $(CFLAGS) $< -o $@ -lOSMesa -lGLU -lm
 
-build/parvo/%: %.c $(PARVO_LIB)/libparvo_gl.so
+build/parvo/%: %.c example.h $(PARVO_LIB)/libparvo_gl.so
 	@mkdir -p $(@D)
 	$(CC) $(CFLAGS) $< -o $@ -L$(PARVO_LIB) -lparvo_gl -Wl,-rpath,$(PARVO_LIB) -lm
 

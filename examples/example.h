@@ -1,7 +1,8 @@
 /* What every example shares: the command line (OUTPUT.ppm [WIDTH [HEIGHT]]
  * and the example's own flags), an OSMesa context over a buffer of that
  * size, and the end of a run (the GL error check, the PPM, the clean-up).
- * Plain C99 + GL 1.3 + OSMesa; everything static, one program per file. */
+ * Plain C99 + GL 1.3 + OSMesa; everything static inline, one program per
+ * file. */
 #ifndef PARVO_EXAMPLE_H
 #define PARVO_EXAMPLE_H
 
@@ -23,7 +24,7 @@ typedef struct {
  * whether it was given), then makes an RGBA context with a 24-bit depth
  * buffer current on a fresh buffer. Exits with 1 on a bad command line and
  * 2 when the context cannot be made. */
-static void example_begin(Example *ex, int argc, char **argv, const char *flag, int *flag_set)
+static inline void example_begin(Example *ex, int argc, char **argv, const char *flag, int *flag_set)
 {
     int sizes = 0, i;
     ex->out = NULL;
@@ -59,7 +60,7 @@ static void example_begin(Example *ex, int argc, char **argv, const char *flag, 
 /* Finishes the rendering, refuses any pending GL error (exit 3), writes the
  * buffer as a binary PPM, top row first (OSMesa's first row is the bottom
  * one; exit 2 if the file cannot be written), and frees the context. */
-static void example_end(Example *ex)
+static inline void example_end(Example *ex)
 {
     GLenum err;
     FILE *f;
@@ -85,6 +86,43 @@ static void example_end(Example *ex)
     }
     OSMesaDestroyContext(ex->ctx);
     free(ex->pixels);
+}
+
+/* A 4x4 matrix in GL's order (column-major, m[col * 4 + row]), for the
+ * examples that build their own transforms. */
+typedef struct {
+    float m[16];
+} Mat4;
+
+static inline Mat4 mat_identity(void)
+{
+    Mat4 r;
+    memset(&r, 0, sizeof r);
+    r.m[0] = r.m[5] = r.m[10] = r.m[15] = 1.0f;
+    return r;
+}
+
+static inline Mat4 mat_mul(Mat4 a, Mat4 b)
+{
+    Mat4 r;
+    int i, j, k;
+    for (j = 0; j < 4; j++)
+        for (i = 0; i < 4; i++) {
+            float s = 0.0f;
+            for (k = 0; k < 4; k++)
+                s += a.m[k * 4 + i] * b.m[j * 4 + k];
+            r.m[j * 4 + i] = s;
+        }
+    return r;
+}
+
+static inline Mat4 mat_translate(float x, float y, float z)
+{
+    Mat4 r = mat_identity();
+    r.m[12] = x;
+    r.m[13] = y;
+    r.m[14] = z;
+    return r;
 }
 
 #endif

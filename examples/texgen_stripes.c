@@ -55,41 +55,6 @@
 #endif
 
 /* Column-major 4x4 matrices, as OpenGL stores them. */
-typedef struct {
-    float m[16];
-} Mat4;
-
-static Mat4 mat_identity(void)
-{
-    Mat4 r;
-    memset(&r, 0, sizeof r);
-    r.m[0] = r.m[5] = r.m[10] = r.m[15] = 1.0f;
-    return r;
-}
-
-static Mat4 mat_mul(Mat4 a, Mat4 b)
-{
-    Mat4 r;
-    int i, j, k;
-    for (j = 0; j < 4; j++)
-        for (i = 0; i < 4; i++) {
-            float s = 0.0f;
-            for (k = 0; k < 4; k++)
-                s += a.m[k * 4 + i] * b.m[j * 4 + k];
-            r.m[j * 4 + i] = s;
-        }
-    return r;
-}
-
-static Mat4 mat_translate(float x, float y, float z)
-{
-    Mat4 r = mat_identity();
-    r.m[12] = x;
-    r.m[13] = y;
-    r.m[14] = z;
-    return r;
-}
-
 /* Rotation by deg degrees about the x (axis 0), y (1) or z (2) axis. */
 static Mat4 mat_rotate(int axis, float deg)
 {
