@@ -362,6 +362,28 @@ impl Framebuffer {
         out
     }
 
+    /// The depth of the rectangle (x, y, w, h), bottom row first, as
+    /// glReadPixels(GL_DEPTH_COMPONENT) and glCopyTexImage2D read it.
+    /// Pixels outside the framebuffer read as zero, as [`Framebuffer::read_rgba8`]'s
+    /// do (GL leaves them undefined).
+    pub fn read_depth(&self, x: i32, y: i32, w: u32, h: u32) -> Vec<f32> {
+        let mut out = vec![0.0f32; w as usize * h as usize];
+        for row in 0..h {
+            let wy = y as i64 + row as i64;
+            if wy < 0 || wy >= self.height as i64 {
+                continue;
+            }
+            for col in 0..w {
+                let wx = x as i64 + col as i64;
+                if wx < 0 || wx >= self.width as i64 {
+                    continue;
+                }
+                out[(row * w + col) as usize] = self.depth_at(wx as u32, wy as u32);
+            }
+        }
+        out
+    }
+
     /// The whole colour buffer, top row first (as image files store it).
     pub fn to_rgba8_top_down(&self) -> Vec<u8> {
         let mut out = vec![0u8; (self.width * self.height * 4) as usize];

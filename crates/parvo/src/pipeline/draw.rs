@@ -299,6 +299,7 @@ impl Geometry<'_> {
             chunk: &mut Chunk,
         ) {
             batch.clear();
+            batch.polygon_offset = g.state.polygon_offset;
             for i in range {
                 g.triangle(i, batch, chunk);
             }

@@ -140,6 +140,10 @@ pub fn block_function(mode: TexEnvMode, format: BaseFormat, isa: Isa) -> Option<
                 BaseFormat::Intensity => on_block!($f, BaseFormat::Intensity),
                 BaseFormat::Rgb => on_block!($f, BaseFormat::Rgb),
                 BaseFormat::Rgba => on_block!($f, BaseFormat::Rgba),
+                // The fragment stage hands a depth texture's environment
+                // the depth texture mode's format; this arm is its initial
+                // GL_LUMINANCE.
+                BaseFormat::DepthComponent => on_block!($f, BaseFormat::Luminance),
             }
         };
     }
@@ -171,7 +175,7 @@ pub fn replace(format: BaseFormat, cf: [f32; 4], ct: [f32; 4], _cc: &[f32; 4]) -
     use BaseFormat::*;
     match format {
         Alpha => rgb_a(cf, ct[3]),
-        Luminance | Rgb => rgb_a(ct, cf[3]),
+        Luminance | DepthComponent | Rgb => rgb_a(ct, cf[3]),
         LuminanceAlpha | Intensity | Rgba => ct,
     }
 }
@@ -182,7 +186,7 @@ pub fn modulate(format: BaseFormat, cf: [f32; 4], ct: [f32; 4], _cc: &[f32; 4]) 
     let product = [cf[0] * ct[0], cf[1] * ct[1], cf[2] * ct[2], cf[3] * ct[3]];
     match format {
         Alpha => rgb_a(cf, product[3]),
-        Luminance | Rgb => rgb_a(product, cf[3]),
+        Luminance | DepthComponent | Rgb => rgb_a(product, cf[3]),
         LuminanceAlpha | Intensity | Rgba => product,
     }
 }
@@ -210,7 +214,7 @@ pub fn blend(format: BaseFormat, cf: [f32; 4], ct: [f32; 4], cc: &[f32; 4]) -> [
     let mixed = [mix(0), mix(1), mix(2), mix(3)];
     match format {
         Alpha => rgb_a(cf, cf[3] * ct[3]),
-        Luminance | Rgb => rgb_a(mixed, cf[3]),
+        Luminance | DepthComponent | Rgb => rgb_a(mixed, cf[3]),
         LuminanceAlpha | Rgba => rgb_a(mixed, cf[3] * ct[3]),
         Intensity => mixed,
     }
@@ -223,7 +227,7 @@ pub fn add(format: BaseFormat, cf: [f32; 4], ct: [f32; 4], _cc: &[f32; 4]) -> [f
     let sums = [sum(0), sum(1), sum(2), sum(3)];
     match format {
         Alpha => rgb_a(cf, cf[3] * ct[3]),
-        Luminance | Rgb => rgb_a(sums, cf[3]),
+        Luminance | DepthComponent | Rgb => rgb_a(sums, cf[3]),
         LuminanceAlpha | Rgba => rgb_a(sums, cf[3] * ct[3]),
         Intensity => sums,
     }

@@ -16,7 +16,7 @@ use crate::raster::{
 };
 use crate::texture::lanes::{LANES, WIDE};
 use crate::texture::simd::unorm8x4;
-use crate::texture::{lod, ResolvedSampler};
+use crate::texture::{lod, ResolvedSampler, ShadowSampler};
 use crate::MAX_TEXTURE_UNITS;
 
 /// The block's lanes after its coordinates (the scratch lanes from index
@@ -48,6 +48,9 @@ struct ActiveUnit<'a> {
     env: UnitEnv,
     /// The unit's texture sampling, resolved for the draw.
     sampler: ResolvedSampler<'a>,
+    /// For a depth texture, its sampling (with the texture comparison):
+    /// the unit samples through `super::shadow` instead.
+    shadow: Option<ShadowSampler>,
     /// Whether q varies over the draw: else every vertex has q = 1
     /// exactly, and s/q, t/q are s, t (the interpolated q would only add
     /// rounding).
@@ -110,14 +113,20 @@ impl<'a> FragmentStage<'a> {
             let tex = &unit.texture;
             let bias = lod::clamped_unit_bias(unit.env.lod_bias, tex.sampler.lod_bias);
             let sampler = ResolvedSampler::with_isa(tex, bias, isa)?;
+            // A depth texture's texels have its depth texture mode's format.
+            let shadow = ShadowSampler::new(tex);
+            let format = shadow
+                .as_ref()
+                .map_or(sampler.format(), ShadowSampler::format);
             Some(ActiveUnit {
                 slot: layout.texcoord(index)?,
                 unit,
-                env: match env::block_function(unit.env.mode, sampler.format(), isa) {
+                env: match env::block_function(unit.env.mode, format, isa) {
                     Some(f) => UnitEnv::Fixed(f),
                     None => UnitEnv::PassThrough,
                 },
                 sampler,
+                shadow,
                 projective: projective[index],
                 sampled: false,
                 texels: 0,
@@ -254,11 +263,18 @@ impl ActiveUnit<'_> {
     #[inline(always)]
     fn sample_block(
         &self,
+        coords: &[[f32; BLOCK_PIXELS]],
         s: &[f32; BLOCK_PIXELS],
         t: &[f32; BLOCK_PIXELS],
         quads: u16,
         out: &mut BlockColors,
     ) {
+        if let Some(shadow) = &self.shadow {
+            let base = self.slot - slot::TEXCOORDS;
+            let (vr, vq) = (&coords[base + 2], &coords[base + 3]);
+            let p = self.projective;
+            return super::shadow::sample_block(shadow, &self.sampler, s, t, vr, vq, p, quads, out);
+        }
         // The levels of every quad at once, in lanes (for the λ filters).
         let picks = self.sampler.pick_levels::<BLOCK_QUADS>(s, t);
         let picks = picks.as_ref();
@@ -409,7 +425,7 @@ impl FragmentStage<'_> {
             for au in self.units.iter().flatten() {
                 if au.sampled {
                     au.coordinates(coords, s, t, groups);
-                    au.sample_block(s, t, quads, texels_mut(lanes, au.texels));
+                    au.sample_block(coords, s, t, quads, texels_mut(lanes, au.texels));
                 }
             }
             for au in self.units.iter().flatten() {
@@ -419,7 +435,7 @@ impl FragmentStage<'_> {
             for au in self.units.iter().flatten() {
                 if au.sampled {
                     au.coordinates(coords, s, t, groups);
-                    au.sample_block(s, t, quads, texels_mut(lanes, au.texels));
+                    au.sample_block(coords, s, t, quads, texels_mut(lanes, au.texels));
                 }
                 // The uncovered pixels of live groups are never written.
                 au.apply_env(color, lanes, groups);

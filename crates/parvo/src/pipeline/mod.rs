@@ -12,6 +12,7 @@ pub mod env;
 pub mod fragment;
 pub mod pack;
 pub mod primitive;
+mod shadow;
 pub mod state;
 pub mod texgen;
 pub mod vertex;

@@ -229,6 +229,9 @@ pub struct DrawState {
     pub texgen: [TexGen; MAX_TEXTURE_UNITS],
     /// GL_NORMALIZE / GL_RESCALE_NORMAL.
     pub normal_mode: NormalMode,
+    /// glPolygonOffset when GL_POLYGON_OFFSET_FILL is on (GL 1.5 §3.5.5):
+    /// added to each triangle's depth plane at setup.
+    pub polygon_offset: Option<crate::raster::PolygonOffset>,
 }
 
 impl DrawState {
@@ -258,6 +261,7 @@ impl DrawState {
             units: Default::default(),
             texgen: [TexGen::OFF; MAX_TEXTURE_UNITS],
             normal_mode: NormalMode::AsGiven,
+            polygon_offset: None,
         }
     }
 }

@@ -5,11 +5,13 @@
 
 pub mod clip;
 pub mod depth;
+pub mod offset;
 pub mod setup;
 pub mod traverse;
 
 pub use clip::{clip_triangle, inside_view_volume, ClipVertex};
 pub use depth::{CompareFunc, DepthTest};
+pub use offset::{PolygonOffset, MIN_RESOLVABLE_DEPTH};
 pub use setup::{
     setup_triangle, Edge, Facing, Plane, SetupTriangle, TriangleBatch, TriangleHeader,
     ViewportTransform, WindowVertex,

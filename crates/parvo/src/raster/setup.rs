@@ -177,6 +177,9 @@ pub struct TriangleBatch {
     bin_items: Vec<u32>,
     /// (tiles across, tiles up, triangles) the bins were made for.
     binned: Option<(u32, u32, usize)>,
+    /// glPolygonOffset for the triangles pushed, when
+    /// GL_POLYGON_OFFSET_FILL is on: applied to each depth plane.
+    pub polygon_offset: Option<super::PolygonOffset>,
 }
 
 impl TriangleBatch {
@@ -263,6 +266,9 @@ impl TriangleBatch {
             return false;
         };
         header.planes = u32::try_from(first).expect("batch plane arena under 2^32");
+        if let Some(offset) = &self.polygon_offset {
+            offset.apply(&mut self.planes[first]);
+        }
         if let Some(f) = facing {
             header.facing = f;
         }

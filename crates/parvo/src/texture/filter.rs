@@ -226,7 +226,7 @@ mod tests {
                     [0.0, 0.0, 0.0, 1.0],
                     [0.0, 0.0, 0.0, 102.0 * B],
                 ],
-                BaseFormat::Luminance => [
+                BaseFormat::Luminance | BaseFormat::DepthComponent => [
                     [0.0, 0.0, 0.0, 1.0],
                     [51.0 * B, 51.0 * B, 51.0 * B, 1.0],
                     [102.0 * B, 102.0 * B, 102.0 * B, 1.0],

@@ -6,11 +6,21 @@ use crate::Error;
 
 /// A texture image of `width` x `height` texels, row 0 first (the bottom row
 /// in GL terms, t = 0), each texel expanded to RGBA8 by its base format.
+///
+/// An image of a depth texture (GL_DEPTH_COMPONENT, ARB_depth_texture)
+/// also holds a depth plane: one f32 per texel, already quantized to the
+/// precision of its internal format ([`super::depth::DepthPrecision`]),
+/// which depth sampling and comparison read; its RGBA8 texels are then the
+/// depth as 8-bit luminance, for whatever reads texels only.
 #[derive(Debug, Clone, PartialEq)]
 pub struct Image {
     width: u32,
     height: u32,
     texels: Vec<[u8; 4]>,
+    /// The depth plane of a depth texture's image, row-major like `texels`.
+    depth: Option<Box<[f32]>>,
+    /// Bits of the depth plane's precision (0 without one).
+    depth_bits: u8,
 }
 
 impl Image {
@@ -20,6 +30,8 @@ impl Image {
             width,
             height,
             texels: vec![fill; width as usize * height as usize],
+            depth: None,
+            depth_bits: 0,
         }
     }
 
@@ -30,6 +42,8 @@ impl Image {
             width,
             height,
             texels,
+            depth: None,
+            depth_bits: 0,
         })
     }
 
@@ -46,6 +60,8 @@ impl Image {
             width,
             height,
             texels,
+            depth: None,
+            depth_bits: 0,
         })
     }
 
@@ -99,6 +115,50 @@ impl Image {
     #[inline]
     pub fn texel(&self, i: u32, j: u32) -> [u8; 4] {
         self.texels[j as usize * self.width as usize + i as usize]
+    }
+
+    /// The depth plane, row-major, row 0 first: `Some` for an image of a
+    /// depth texture.
+    #[inline]
+    pub fn depth(&self) -> Option<&[f32]> {
+        self.depth.as_deref()
+    }
+
+    /// The bits of precision of the depth plane (16, 24 or 32; 0 for an
+    /// image without one): GL_TEXTURE_DEPTH_SIZE.
+    #[inline]
+    pub fn depth_bits(&self) -> u32 {
+        self.depth_bits as u32
+    }
+
+    /// The depth plane and the RGBA8 texels together, mutable (to change
+    /// a depth texel and its 8-bit copy at once); `None` without a depth
+    /// plane.
+    pub fn depth_and_texels_mut(&mut self) -> Option<(&mut [f32], &mut [[u8; 4]])> {
+        let depth = self.depth.as_deref_mut()?;
+        Some((depth, &mut self.texels))
+    }
+
+    /// Gives the image a depth plane of `bits` precision, the values
+    /// `depth` (one per texel, already quantized), and sets the RGBA8
+    /// texels to the depths as 8-bit luminance. Errors if the count is not
+    /// `width * height`.
+    pub fn set_depth(&mut self, bits: u32, depth: Box<[f32]>) -> Result<(), Error> {
+        if depth.len() != self.texels.len() {
+            return Err(Error::InvalidValue(format!(
+                "{}x{} depth image needs {} values, {} given",
+                self.width,
+                self.height,
+                self.texels.len(),
+                depth.len()
+            )));
+        }
+        for (t, &d) in self.texels.iter_mut().zip(depth.iter()) {
+            *t = store_texel(BaseFormat::DepthComponent, [d, 0.0, 0.0, 0.0]);
+        }
+        self.depth = Some(depth);
+        self.depth_bits = bits.min(255) as u8;
+        Ok(())
     }
 }
 

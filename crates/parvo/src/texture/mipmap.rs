@@ -193,6 +193,40 @@ pub fn downsample(image: &Image, linear_light: bool) -> Image {
     Image::from_texels(cw, ch, texels).expect("child size matches its texel count")
 }
 
+/// The depth plane of a depth image's next level (ARB_depth_texture
+/// mipmaps): the same box filter as [`downsample`] (each parent weighted by
+/// its overlap), in f64, then quantized again to the parent's precision
+/// ([`super::depth::DepthPrecision`]). `None` for an image without a depth
+/// plane.
+pub fn downsample_depth(image: &Image) -> Option<Box<[f32]>> {
+    let depth = image.depth()?;
+    let precision = super::depth::DepthPrecision::from_bits(image.depth_bits()).unwrap_or_default();
+    let (w, h) = (image.width(), image.height());
+    let (cw, ch) = half_size(w, h);
+    if cw == 0 || ch == 0 {
+        return Some(Box::new([]));
+    }
+    let (xt, yt) = (axis_taps(w, cw), axis_taps(h, ch));
+    // The weights sum to the parent's w · h per child.
+    let total = w as f64 * h as f64;
+    let mut out = Vec::with_capacity(cw as usize * ch as usize);
+    for ty in &yt {
+        for tx in &xt {
+            let mut sum = 0.0f64;
+            for b in 0..ty.count {
+                for a in 0..tx.count {
+                    let wgt = ty.weight[b] as f64 * tx.weight[a] as f64;
+                    let d = depth[ty.index[b] as usize * w as usize + tx.index[a] as usize];
+                    sum += wgt * d as f64;
+                }
+            }
+            let mean = sum / total;
+            out.push(precision.quantize(mean as f32));
+        }
+    }
+    Some(out.into_boxed_slice())
+}
+
 /// The storage of a mip pyramid, in texels.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub struct PyramidStorage {
@@ -254,6 +288,9 @@ impl Texture {
                 break;
             };
             let mut child = downsample(parent, linear_light);
+            if let Some(depth) = downsample_depth(parent) {
+                child.set_depth(parent.depth_bits(), depth)?;
+            }
             if linear_light && format == BaseFormat::Intensity {
                 for t in child.texels_mut() {
                     t[3] = t[0];

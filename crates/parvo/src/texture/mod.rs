@@ -6,6 +6,7 @@
 //! [`BaseFormat::expand`]).
 
 pub mod aniso;
+pub mod depth;
 pub mod ewa;
 pub mod filter;
 pub mod format;
@@ -17,9 +18,11 @@ pub mod object;
 pub mod pixel;
 pub mod quad;
 pub mod sampler;
+pub mod shadow;
 pub mod simd;
 pub mod wrap;
 
+pub use depth::{DepthPrecision, DepthTextureMode, TextureCompareMode};
 pub use filter::{sample_linear, sample_nearest, MagFilter, MinFilter};
 pub use format::BaseFormat;
 pub use image::Image;
@@ -31,4 +34,5 @@ pub use object::{
 };
 pub use pixel::{pack, unpack, PixelFormat, PixelLayout, PixelStore, PixelType};
 pub use sampler::{FilterKind, ResolvedSampler};
+pub use shadow::ShadowSampler;
 pub use wrap::{LinearTaps, TexelIndex, Wrap};

@@ -96,6 +96,13 @@ pub struct Sampler {
     pub max_anisotropy: f32,
     /// parvo's GL_TEXTURE_AREA_FILTER_PARVO.
     pub area_filter: AreaFilter,
+    /// GL_TEXTURE_COMPARE_MODE (ARB_shadow; read for depth textures only).
+    pub compare_mode: super::depth::TextureCompareMode,
+    /// GL_TEXTURE_COMPARE_FUNC (ARB_shadow, EXT_shadow_funcs; initially
+    /// GL_LEQUAL).
+    pub compare_func: crate::raster::CompareFunc,
+    /// GL_DEPTH_TEXTURE_MODE (ARB_depth_texture; initially GL_LUMINANCE).
+    pub depth_mode: super::depth::DepthTextureMode,
 }
 
 impl Sampler {
@@ -142,6 +149,9 @@ impl Default for Sampler {
             lod_bias: 0.0,
             max_anisotropy: 1.0,
             area_filter: AreaFilter::None,
+            compare_mode: super::depth::TextureCompareMode::None,
+            compare_func: crate::raster::CompareFunc::LessEqual,
+            depth_mode: super::depth::DepthTextureMode::Luminance,
         }
     }
 }

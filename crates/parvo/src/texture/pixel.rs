@@ -27,6 +27,11 @@ pub enum PixelFormat {
     Luminance,
     /// GL_LUMINANCE_ALPHA.
     LuminanceAlpha,
+    /// GL_DEPTH_COMPONENT (ARB_depth_texture): one depth value per pixel.
+    /// [`unpack`] gives it as R (its conversion to [0, 1] is a colour
+    /// component's, GL 1.5 §3.6.4); only depth textures take it
+    /// ([`super::depth`]).
+    DepthComponent,
 }
 
 impl PixelFormat {
@@ -37,7 +42,8 @@ impl PixelFormat {
             | PixelFormat::Green
             | PixelFormat::Blue
             | PixelFormat::Alpha
-            | PixelFormat::Luminance => 1,
+            | PixelFormat::Luminance
+            | PixelFormat::DepthComponent => 1,
             PixelFormat::LuminanceAlpha => 2,
             PixelFormat::Rgb | PixelFormat::Bgr => 3,
             PixelFormat::Rgba | PixelFormat::Bgra => 4,
@@ -50,6 +56,10 @@ impl PixelFormat {
 pub enum PixelType {
     /// GL_UNSIGNED_BYTE.
     UnsignedByte,
+    /// GL_UNSIGNED_SHORT: c / 65535.
+    UnsignedShort,
+    /// GL_UNSIGNED_INT: c / (2^32 − 1), computed in f64 and rounded once.
+    UnsignedInt,
     /// GL_FLOAT.
     Float,
 }
@@ -59,7 +69,8 @@ impl PixelType {
     pub fn size(self) -> usize {
         match self {
             PixelType::UnsignedByte => 1,
-            PixelType::Float => 4,
+            PixelType::UnsignedShort => 2,
+            PixelType::UnsignedInt | PixelType::Float => 4,
         }
     }
 }
@@ -181,6 +192,7 @@ fn component_slots(format: PixelFormat) -> [Option<usize>; 4] {
         PixelFormat::Bgra => [Some(2), Some(1), Some(0), Some(3)],
         PixelFormat::Luminance => [Some(0), Some(0), Some(0), None],
         PixelFormat::LuminanceAlpha => [Some(0), Some(0), Some(0), Some(1)],
+        PixelFormat::DepthComponent => [Some(0), None, None, None],
     }
 }
 
@@ -232,6 +244,13 @@ pub fn unpack(
                 let bytes = &group[c * size..][..size];
                 match ty {
                     PixelType::UnsignedByte => from_unorm8(bytes[0]),
+                    PixelType::UnsignedShort => {
+                        u16::from_ne_bytes([bytes[0], bytes[1]]) as f32 / 65535.0
+                    }
+                    PixelType::UnsignedInt => {
+                        let c = u32::from_ne_bytes([bytes[0], bytes[1], bytes[2], bytes[3]]);
+                        (c as f64 / u32::MAX as f64) as f32
+                    }
                     PixelType::Float => {
                         clamp01(f32::from_ne_bytes([bytes[0], bytes[1], bytes[2], bytes[3]]))
                     }
@@ -262,6 +281,8 @@ fn pack_components(format: PixelFormat, p: [u8; 4]) -> ([u8; 4], usize) {
         PixelFormat::Bgra => ([b, g, r, a], 4),
         PixelFormat::Luminance => ([l, 0, 0, 0], 1),
         PixelFormat::LuminanceAlpha => ([l, a, 0, 0], 2),
+        // Colour pixels have no depth; `pack` refuses the format first.
+        PixelFormat::DepthComponent => ([r, 0, 0, 0], 1),
     }
 }
 
@@ -282,6 +303,11 @@ pub fn pack(
     store: &PixelStore,
     out: &mut [u8],
 ) -> Result<(), Error> {
+    if format == PixelFormat::DepthComponent {
+        return Err(Error::InvalidOperation(
+            "pack: colour pixels have no GL_DEPTH_COMPONENT".into(),
+        ));
+    }
     let layout = store.layout(width, height, format, ty)?;
     let (w, h) = (width as usize, height as usize);
     let count = w as u128 * h as u128;
@@ -306,6 +332,13 @@ pub fn pack(
                 let dst = &mut group[c * size..][..size];
                 match ty {
                     PixelType::UnsignedByte => dst[0] = v,
+                    // c/255 as 16 and 32 bits: exactly c·257, c·0x01010101.
+                    PixelType::UnsignedShort => {
+                        dst.copy_from_slice(&(v as u16 * 257).to_ne_bytes())
+                    }
+                    PixelType::UnsignedInt => {
+                        dst.copy_from_slice(&(v as u32 * 0x0101_0101).to_ne_bytes())
+                    }
                     PixelType::Float => dst.copy_from_slice(&from_unorm8(v).to_ne_bytes()),
                 }
             }
