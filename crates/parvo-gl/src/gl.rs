@@ -201,6 +201,16 @@ pub const GL_TEXTURE_GEN_Q: GLenum = 0x0C63;
 pub const GL_COLOR_MATERIAL: GLenum = 0x0B57;
 /// `GL_POLYGON_OFFSET_FILL`: one of the capabilities (glEnable, glDisable, glIsEnabled).
 pub const GL_POLYGON_OFFSET_FILL: GLenum = 0x8037;
+/// `GL_POLYGON_OFFSET_LINE`: one of the capabilities (glEnable, glDisable, glIsEnabled).
+pub const GL_POLYGON_OFFSET_LINE: GLenum = 0x2A02;
+/// `GL_POLYGON_OFFSET_POINT`: one of the capabilities (glEnable, glDisable, glIsEnabled).
+pub const GL_POLYGON_OFFSET_POINT: GLenum = 0x2A01;
+/// `GL_POLYGON_OFFSET_FACTOR`: one of the state queries (glGet*, GL 1.5 §6.2).
+pub const GL_POLYGON_OFFSET_FACTOR: GLenum = 0x8038;
+/// `GL_POLYGON_OFFSET_UNITS`: one of the state queries (glGet*, GL 1.5 §6.2).
+pub const GL_POLYGON_OFFSET_UNITS: GLenum = 0x2A00;
+/// `GL_POLYGON_OFFSET_BIAS_EXT`: one of the state queries (EXT_polygon_offset).
+pub const GL_POLYGON_OFFSET_BIAS_EXT: GLenum = 0x8039;
 /// `GL_POINT_SMOOTH`: one of the capabilities (glEnable, glDisable, glIsEnabled).
 pub const GL_POINT_SMOOTH: GLenum = 0x0B10;
 /// `GL_LINE_SMOOTH`: one of the capabilities (glEnable, glDisable, glIsEnabled).
@@ -617,7 +627,7 @@ pub const GL_TEXTURE_ALPHA_SIZE: GLenum = 0x805F;
 pub const GL_TEXTURE_LUMINANCE_SIZE: GLenum = 0x8060;
 /// `GL_TEXTURE_INTENSITY_SIZE`: bits of intensity in a texture level (glGetTexLevelParameter).
 pub const GL_TEXTURE_INTENSITY_SIZE: GLenum = 0x8061;
-/// `GL_TEXTURE_DEPTH_SIZE`: bits of depth in a texture level (ARB_depth_texture; 0 in parvo).
+/// `GL_TEXTURE_DEPTH_SIZE`: bits of depth in a texture level (ARB_depth_texture).
 pub const GL_TEXTURE_DEPTH_SIZE: GLenum = 0x884A;
 /// `GL_TEXTURE_COMPRESSED`: whether a texture level is compressed (never, in parvo).
 pub const GL_TEXTURE_COMPRESSED: GLenum = 0x86A1;

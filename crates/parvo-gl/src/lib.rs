@@ -27,7 +27,7 @@ pub mod gl;
 pub mod glu;
 
 pub use context::{
-    Cap, ClearMask, ClientArray, Context, GlError, GlResult, GlState, HintMode, HintTarget,
-    MatrixMode, PixelStoreParam, TexEnvParam, TexGenCoord, TexGenFunction, TexGenParam,
-    TexGenState, TexParam, TextureTarget, VertexArrays,
+    Cap, ClearMask, ClientArray, Context, CopyFormat, GlError, GlResult, GlState, HintMode,
+    HintTarget, MatrixMode, PixelStoreParam, PolygonOffsetState, TexEnvParam, TexGenCoord,
+    TexGenFunction, TexGenParam, TexGenState, TexParam, TextureTarget, VertexArrays,
 };

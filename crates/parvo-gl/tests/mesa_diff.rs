@@ -133,6 +133,18 @@ const DEFAULT_RULE: ImageRule = ImageRule {
 ///   allowed). With anisotropy off parvo is over 2 levels away on 41% and
 ///   48% of the pixels, by up to 25 and 43.
 ///
+/// Percentage-closer filtering (`shadow_map` 1, GL_LINEAR with
+/// GL_COMPARE_R_TO_TEXTURE; numbers measured against Mesa 22.3.6): GL 1.5
+/// §3.8.14 leaves the combination of several comparisons to the
+/// implementation. Llvmpipe compares each of the 2x2 texels and blends the
+/// results with the bilinear weights, as hardware does and as parvo does;
+/// softpipe filters the depths first and compares the filtered depth once,
+/// so its edges stay hard (0 or 1). Softpipe vs llvmpipe: 1.9% of the
+/// pixels over 2 levels, by up to 237; parvo vs llvmpipe: at most 1 level on
+/// every pixel. The image is held against llvmpipe only, and parvo's PCF is
+/// checked against the closed form (the bilinear weights of the passing
+/// texels) in `crates/parvo/tests/shadow.rs`.
+///
 /// Not compared (flagged IMAGE_NOT_COMPARED in `mipmap_filters.c`, which
 /// gives the numbers): the checkerboard under anisotropy 4 and 16 and under
 /// parvo's EWA, where Mesa's Gaussian differs from any box-like filter on
@@ -183,6 +195,14 @@ const IMAGE_RULES: &[(&str, &[usize], ImageRule)] = &[
         &[0, 1],
         ImageRule {
             reference: Reference::Softpipe,
+            tolerance: TOLERANCE,
+        },
+    ),
+    (
+        "shadow_map",
+        &[1],
+        ImageRule {
+            reference: Reference::Llvmpipe,
             tolerance: TOLERANCE,
         },
     ),
@@ -594,6 +614,12 @@ mesa_diff_tests! {
     /// and normal maps (on unit 1), GL_NORMALIZE under a scaled modelview
     /// (GL 2.1 §2.11.2-2.11.4, §3.8.8; ARB_multitexture).
     texgen,
+    /// The two-pass shadow map: depth from the light with glPolygonOffset, glCopyTexImage2D
+    /// into a GL_DEPTH_COMPONENT texture, eye-linear texgen with T(1/2)S(1/2)P V of the light,
+    /// GL_COMPARE_R_TO_TEXTURE with GL_NEAREST and GL_LINEAR (PCF), and the map itself through
+    /// glCopyTexSubImage2D (GL 1.5 §3.8.14, §3.5.5, §3.8.2, §2.11.4; ARB_depth_texture,
+    /// ARB_shadow).
+    shadow_map,
 }
 
 /// The list above names every `tests/c/*.c` file, so no program goes untested.

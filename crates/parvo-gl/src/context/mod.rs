@@ -9,6 +9,7 @@
 mod error;
 mod immediate;
 pub mod matrix;
+mod shadow;
 mod state;
 mod texgen;
 mod textures;
@@ -17,6 +18,7 @@ mod transform;
 pub use error::{GlError, GlResult};
 pub use immediate::{ClientArray, VertexArrays};
 pub use matrix::{MatrixMode, MatrixStack};
+pub use shadow::{CopyFormat, PolygonOffsetState};
 pub use state::{Cap, GlState, HintMode, HintTarget, UnitState};
 pub use texgen::{TexGenCoord, TexGenFunction, TexGenParam, TexGenState};
 pub use textures::{TexEnvParam, TexParam, TextureTarget};
@@ -175,6 +177,9 @@ impl Context {
             Cap::AlphaTest => s.alpha_test = on,
             Cap::ScissorTest => s.scissor_test = on,
             Cap::Dither => s.dither = on,
+            Cap::PolygonOffsetFill => s.polygon_offset.fill = on,
+            Cap::PolygonOffsetLine => s.polygon_offset.line = on,
+            Cap::PolygonOffsetPoint => s.polygon_offset.point = on,
         }
     }
 
@@ -209,6 +214,9 @@ impl Context {
                 Cap::AlphaTest => s.alpha_test,
                 Cap::ScissorTest => s.scissor_test,
                 Cap::Dither => s.dither,
+                Cap::PolygonOffsetFill => s.polygon_offset.fill,
+                Cap::PolygonOffsetLine => s.polygon_offset.line,
+                Cap::PolygonOffsetPoint => s.polygon_offset.point,
             })
         })
     }
@@ -396,6 +404,9 @@ impl Context {
         ty: PixelType,
         out: &mut [u8],
     ) -> GlResult {
+        if format == PixelFormat::DepthComponent {
+            return self.read_depth_pixels(x, y, width, height, ty, out);
+        }
         self.command(|c| {
             if width < 0 || height < 0 {
                 return Err(GlError::InvalidValue);
@@ -437,6 +448,7 @@ impl Context {
         d.blend = s.blend_enabled.then_some(s.blend);
         d.color_mask = s.color_mask;
         d.scissor = s.scissor_test.then_some(s.scissor);
+        d.polygon_offset = s.polygon_offset.for_fill();
         // GL 1.5 §2.11.3: GL_NORMALIZE makes rescaling moot.
         d.normal_mode = if s.normalize {
             NormalMode::Normalize

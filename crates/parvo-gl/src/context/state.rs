@@ -35,6 +35,12 @@ pub enum Cap {
     /// GL_DITHER (on by default; parvo's colour buffer is RGBA8, so dithering
     /// changes nothing).
     Dither,
+    /// GL_POLYGON_OFFSET_FILL: glPolygonOffset applies to filled polygons.
+    PolygonOffsetFill,
+    /// GL_POLYGON_OFFSET_LINE (recorded; lines are not drawn yet).
+    PolygonOffsetLine,
+    /// GL_POLYGON_OFFSET_POINT (recorded; points are not drawn yet).
+    PolygonOffsetPoint,
 }
 
 /// A hint mode (glHint).
@@ -157,6 +163,8 @@ pub struct GlState {
     pub unpack: PixelStore,
     /// glPixelStore pack modes.
     pub pack: PixelStore,
+    /// glPolygonOffset and its three enables.
+    pub polygon_offset: super::PolygonOffsetState,
 }
 
 impl GlState {
@@ -195,6 +203,7 @@ impl GlState {
             perspective_hint: HintMode::DontCare,
             unpack: PixelStore::default(),
             pack: PixelStore::default(),
+            polygon_offset: super::PolygonOffsetState::default(),
         }
     }
 }

@@ -6,8 +6,10 @@ use super::{Context, GlError, GlResult};
 use parvo::pipeline::{
     AlphaOperand, CombineAlpha, CombineRgb, CombineSource, RgbOperand, TexEnv, TexEnvMode,
 };
+use parvo::raster::CompareFunc;
 use parvo::texture::{
-    pixel, AreaFilter, BaseFormat, MagFilter, MinFilter, PixelFormat, PixelType, Texture, Wrap,
+    pixel, AreaFilter, BaseFormat, DepthPrecision, DepthTextureMode, MagFilter, MinFilter,
+    PixelFormat, PixelType, Texture, TextureCompareMode, Wrap,
 };
 use parvo::{MAX_TEXTURE_SIZE, MAX_TEXTURE_UNITS};
 use std::sync::Arc;
@@ -55,6 +57,13 @@ pub enum TexParam {
     /// mipmap generation, automatic and by glGenerateMipmap, averages colour
     /// in linear light, for sRGB content.
     GenerateMipmapLinearLight(bool),
+    /// GL_TEXTURE_COMPARE_MODE (ARB_shadow).
+    CompareMode(TextureCompareMode),
+    /// GL_TEXTURE_COMPARE_FUNC (ARB_shadow: GL_LEQUAL, GL_GEQUAL;
+    /// EXT_shadow_funcs: the other six).
+    CompareFunc(CompareFunc),
+    /// GL_DEPTH_TEXTURE_MODE (ARB_depth_texture).
+    DepthTextureMode(DepthTextureMode),
 }
 
 /// A texture-environment parameter and its value (glTexEnv).
@@ -92,7 +101,7 @@ pub const MAX_LEVEL: i32 = MAX_TEXTURE_SIZE.trailing_zeros() as i32;
 
 impl Context {
     /// The texture bound to GL_TEXTURE_2D on the active unit, mutable.
-    fn bound_texture_mut(&mut self) -> &mut Texture {
+    pub(super) fn bound_texture_mut(&mut self) -> &mut Texture {
         let name = self.state.units[self.state.active_unit].binding;
         let tex = self
             .textures
@@ -184,6 +193,22 @@ impl Context {
         ty: PixelType,
         data: Option<&[u8]>,
     ) -> GlResult {
+        // ARB_depth_texture: a depth internal format takes depth pixels
+        // and only those.
+        let depth = (
+            internal == BaseFormat::DepthComponent,
+            format == PixelFormat::DepthComponent,
+        );
+        match depth {
+            (true, true) => {
+                let p = DepthPrecision::UNSIZED;
+                return self.tex_image_2d_depth(_target, level, p, width, height, border, ty, data);
+            }
+            (true, false) | (false, true) => {
+                return self.command(|_| Err(GlError::InvalidOperation))
+            }
+            (false, false) => {}
+        }
         self.command(|c| {
             if !(0..=MAX_LEVEL).contains(&level) || !(0..=1).contains(&border) {
                 return Err(GlError::InvalidValue);
@@ -223,6 +248,10 @@ impl Context {
         ty: PixelType,
         data: &[u8],
     ) -> GlResult {
+        if format == PixelFormat::DepthComponent {
+            let (x, y) = (xoffset, yoffset);
+            return self.tex_sub_image_2d_depth(_target, level, x, y, width, height, ty, data);
+        }
         self.command(|c| {
             if !(0..=MAX_LEVEL).contains(&level) || width < 0 || height < 0 {
                 return Err(GlError::InvalidValue);
@@ -232,7 +261,9 @@ impl Context {
             }
             let store = c.state.unpack;
             let tex = c.bound_texture_mut();
-            if tex.level(level as usize).is_none() {
+            // ARB_depth_texture: colour pixels do not go into depth levels.
+            let depth_level = tex.level_format(level as usize) == Some(BaseFormat::DepthComponent);
+            if tex.level(level as usize).is_none() || depth_level {
                 return Err(GlError::InvalidOperation);
             }
             let (w, h) = (width as u32, height as u32);
@@ -265,6 +296,9 @@ impl Context {
                 TexParam::LodBias(v) => sampler.lod_bias = v,
                 TexParam::GenerateMipmap(on) => tex.generation.auto = on,
                 TexParam::GenerateMipmapLinearLight(on) => tex.generation.linear_light = on,
+                TexParam::CompareMode(m) => sampler.compare_mode = m,
+                TexParam::CompareFunc(f) => sampler.compare_func = f,
+                TexParam::DepthTextureMode(m) => sampler.depth_mode = m,
             }
             Ok(())
         })
@@ -340,7 +374,7 @@ fn scale(v: f32) -> GlResult<f32> {
 
 /// GL 1.4 §3.8.8: with GL_GENERATE_MIPMAP on, a change to the base level
 /// regenerates the levels after it.
-fn regenerate_if_auto(tex: &mut Texture, level: i32) -> GlResult {
+pub(super) fn regenerate_if_auto(tex: &mut Texture, level: i32) -> GlResult {
     if tex.generation.auto && level as u32 == tex.sampler.base_level {
         let linear_light = tex.generation.linear_light;
         tex.generate_mipmaps(linear_light)?;

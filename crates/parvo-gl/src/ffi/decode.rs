@@ -200,10 +200,13 @@ gl_enum!(PixelFormat {
     GL_BGRA => PixelFormat::Bgra,
     GL_LUMINANCE => PixelFormat::Luminance,
     GL_LUMINANCE_ALPHA => PixelFormat::LuminanceAlpha,
+    GL_DEPTH_COMPONENT => PixelFormat::DepthComponent,
 });
 
 gl_enum!(PixelType {
     GL_UNSIGNED_BYTE => PixelType::UnsignedByte,
+    GL_UNSIGNED_SHORT => PixelType::UnsignedShort,
+    GL_UNSIGNED_INT => PixelType::UnsignedInt,
     GL_FLOAT => PixelType::Float,
 });
 
@@ -232,6 +235,9 @@ pub(crate) fn base_internal_format(internal: GLint) -> Option<BaseFormat> {
         }
         4 | GL_RGBA | GL_RGBA2 | GL_RGBA4 | GL_RGB5_A1 | GL_RGBA8 | GL_RGB10_A2 | GL_RGBA12
         | GL_RGBA16 => BaseFormat::Rgba,
+        GL_DEPTH_COMPONENT | GL_DEPTH_COMPONENT16 | GL_DEPTH_COMPONENT24 | GL_DEPTH_COMPONENT32 => {
+            BaseFormat::DepthComponent
+        }
         _ => return None,
     })
 }
@@ -245,6 +251,7 @@ pub(crate) fn base_format_to_gl(f: BaseFormat) -> GLenum {
         BaseFormat::Intensity => GL_INTENSITY,
         BaseFormat::Rgb => GL_RGB,
         BaseFormat::Rgba => GL_RGBA,
+        BaseFormat::DepthComponent => GL_DEPTH_COMPONENT,
     }
 }
 

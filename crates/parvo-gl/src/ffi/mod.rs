@@ -30,6 +30,7 @@ pub mod osmesa;
 pub mod pixels;
 mod procs;
 pub mod query;
+pub mod shadow;
 pub mod state;
 pub mod texgen;
 pub mod texture;

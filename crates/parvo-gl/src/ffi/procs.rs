@@ -120,6 +120,12 @@ proc_table! {
         glGetTexGenfv,
         glGetTexGendv,
     }
+    shadow::{
+        glCopyTexImage2D,
+        glCopyTexSubImage2D,
+        glPolygonOffset,
+        glPolygonOffsetEXT,
+    }
     texture::{
         glGenTextures,
         glBindTexture,

@@ -37,7 +37,8 @@ GL_ARB_texture_mirrored_repeat GL_EXT_texture_edge_clamp GL_SGIS_texture_edge_cl
 GL_SGIS_texture_lod GL_EXT_texture_lod_bias GL_EXT_texture_env_add GL_EXT_bgra \
 GL_EXT_texture_filter_anisotropic GL_SGIS_generate_mipmap GL_ARB_texture_env_combine \
 GL_ARB_texture_env_crossbar GL_ARB_texture_env_dot3 GL_EXT_texture_env_combine \
-GL_EXT_rescale_normal GL_NV_texgen_reflection\0";
+GL_EXT_rescale_normal GL_NV_texgen_reflection GL_ARB_depth_texture GL_ARB_shadow \
+GL_EXT_shadow_funcs GL_EXT_polygon_offset\0";
 
 /// `glGetString`: GL_VENDOR, GL_RENDERER, GL_VERSION or GL_EXTENSIONS, as a
 /// static NUL-terminated string; NULL (with GL_INVALID_ENUM) for others.
@@ -185,6 +186,12 @@ pub(crate) fn query(os: &mut OsContext, pname: GLenum) -> Option<Vec<Value>> {
         GL_PACK_SWAP_BYTES | GL_PACK_LSB_FIRST | GL_UNPACK_SWAP_BYTES | GL_UNPACK_LSB_FIRST => {
             vec![Bool(false)]
         }
+        GL_POLYGON_OFFSET_FACTOR => vec![Float(s.polygon_offset.factor as f64)],
+        GL_POLYGON_OFFSET_UNITS => vec![Float(s.polygon_offset.units as f64)],
+        // EXT_polygon_offset's bias: the units times r.
+        GL_POLYGON_OFFSET_BIAS_EXT => vec![Float(
+            s.polygon_offset.units as f64 * parvo::raster::MIN_RESOLVABLE_DEPTH,
+        )],
         GL_VERTEX_ARRAY_SIZE => vec![Int(arrays.vertex.size as i64)],
         GL_VERTEX_ARRAY_TYPE => enum_(arrays.vertex.ty),
         GL_VERTEX_ARRAY_STRIDE => vec![Int(arrays.vertex.stride as i64)],

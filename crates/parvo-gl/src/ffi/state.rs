@@ -34,32 +34,19 @@ fn capability(cap: GLenum) -> Option<Capability> {
         GL_TEXTURE_GEN_Q => Capability::Parvo(Cap::TextureGen(TexGenCoord::Q)),
         GL_NORMALIZE => Capability::Parvo(Cap::Normalize),
         GL_RESCALE_NORMAL => Capability::Parvo(Cap::RescaleNormal),
+        GL_POLYGON_OFFSET_FILL => Capability::Parvo(Cap::PolygonOffsetFill),
+        GL_POLYGON_OFFSET_LINE => Capability::Parvo(Cap::PolygonOffsetLine),
+        GL_POLYGON_OFFSET_POINT => Capability::Parvo(Cap::PolygonOffsetPoint),
         GL_VERTEX_ARRAY
         | GL_NORMAL_ARRAY
         | GL_COLOR_ARRAY
         | GL_TEXTURE_COORD_ARRAY
         | GL_INDEX_ARRAY
         | GL_EDGE_FLAG_ARRAY => Capability::Client(cap),
-        GL_LIGHTING
-        | GL_LIGHT0
-        | GL_LIGHT1
-        | GL_LIGHT2
-        | GL_LIGHT3
-        | GL_LIGHT4
-        | GL_LIGHT5
-        | GL_LIGHT6
-        | GL_LIGHT7
-        | GL_FOG
-        | GL_COLOR_MATERIAL
-        | GL_TEXTURE_1D
-        | GL_TEXTURE_3D
-        | GL_TEXTURE_CUBE_MAP
-        | GL_STENCIL_TEST
-        | GL_POLYGON_OFFSET_FILL
-        | GL_POINT_SMOOTH
-        | GL_LINE_SMOOTH
-        | GL_POLYGON_SMOOTH
-        | GL_COLOR_LOGIC_OP => Capability::Other(cap),
+        GL_LIGHTING | GL_LIGHT0 | GL_LIGHT1 | GL_LIGHT2 | GL_LIGHT3 | GL_LIGHT4 | GL_LIGHT5
+        | GL_LIGHT6 | GL_LIGHT7 | GL_FOG | GL_COLOR_MATERIAL | GL_TEXTURE_1D | GL_TEXTURE_3D
+        | GL_TEXTURE_CUBE_MAP | GL_STENCIL_TEST | GL_POINT_SMOOTH | GL_LINE_SMOOTH
+        | GL_POLYGON_SMOOTH | GL_COLOR_LOGIC_OP => Capability::Other(cap),
         _ => return None,
     })
 }

@@ -141,11 +141,15 @@ pub unsafe extern "C" fn glTexImage2D(
             Some(unsafe { std::slice::from_raw_parts(pixels.cast::<u8>(), len) })
         };
         let name = os.bound_texture_name();
-        if os
-            .gl
-            .tex_image_2d(t, level, internal, width, height, border, f, ty, data)
-            .is_ok()
-        {
+        let done = match super::shadow::depth_precision(internalformat) {
+            Some(p) if f == PixelFormat::DepthComponent => os
+                .gl
+                .tex_image_2d_depth(t, level, p, width, height, border, ty, data),
+            _ => os
+                .gl
+                .tex_image_2d(t, level, internal, width, height, border, f, ty, data),
+        };
+        if done.is_ok() {
             os.internal_formats
                 .record(name, level as usize, internalformat);
             note_generated_levels(os, level);
@@ -156,7 +160,7 @@ pub unsafe extern "C" fn glTexImage2D(
 /// After a change to `level`: if GL_GENERATE_MIPMAP regenerated the levels
 /// above the base (GL 1.4 §3.8.8), they take the base level's internal
 /// format.
-fn note_generated_levels(os: &mut OsContext, level: GLint) {
+pub(crate) fn note_generated_levels(os: &mut OsContext, level: GLint) {
     let Some(tex) = os.gl.bound_texture() else {
         return;
     };
@@ -299,6 +303,10 @@ fn tex_parameter(os: &mut OsContext, target: GLenum, pname: GLenum, arg: Arg) {
             Some(TexParam::GenerateMipmapLinearLight(arg.as_int() != 0))
         }
         GL_TEXTURE_PRIORITY => None,
+        // ARB_shadow, EXT_shadow_funcs (all eight functions), ARB_depth_texture.
+        GL_TEXTURE_COMPARE_MODE => value(os, arg).map(TexParam::CompareMode),
+        GL_TEXTURE_COMPARE_FUNC => value(os, arg).map(TexParam::CompareFunc),
+        GL_DEPTH_TEXTURE_MODE => value(os, arg).map(TexParam::DepthTextureMode),
         _ => return fail(os, GlError::InvalidEnum),
     };
     if let Some(p) = p {
@@ -535,6 +543,9 @@ fn get_tex_parameter(os: &mut OsContext, target: GLenum, pname: GLenum) -> Optio
         GL_GENERATE_MIPMAP_LINEAR_LIGHT_PARVO => {
             Got::Int(tex.is_some_and(|t| t.generation.linear_light) as i32)
         }
+        GL_TEXTURE_COMPARE_MODE => e(s.compare_mode.to_gl()),
+        GL_TEXTURE_COMPARE_FUNC => e(s.compare_func.to_gl()),
+        GL_DEPTH_TEXTURE_MODE => e(s.depth_mode.to_gl()),
         GL_TEXTURE_PRIORITY => Got::Float(1.0),
         GL_TEXTURE_RESIDENT => Got::Int(1),
         _ => {
@@ -680,7 +691,8 @@ fn get_tex_level_parameter(
             bits(|f| matches!(f, BaseFormat::Luminance | BaseFormat::LuminanceAlpha))
         }
         GL_TEXTURE_INTENSITY_SIZE => bits(|f| f == BaseFormat::Intensity),
-        GL_TEXTURE_DEPTH_SIZE | GL_TEXTURE_COMPRESSED => 0,
+        GL_TEXTURE_DEPTH_SIZE => img.map_or(0, |i| i.depth_bits() as GLint),
+        GL_TEXTURE_COMPRESSED => 0,
         _ => {
             fail(os, GlError::InvalidEnum);
             return None;

@@ -143,6 +143,11 @@ pub fn scale_image_with(
                 let v = px[slot];
                 match type_out {
                     PixelType::UnsignedByte => dst[0] = (v >> 8) as u8,
+                    PixelType::UnsignedShort => dst.copy_from_slice(&v.to_ne_bytes()),
+                    // libGLU widens its 16-bit value to 32 bits by v·65537.
+                    PixelType::UnsignedInt => {
+                        dst.copy_from_slice(&(v as u32 * 65537).to_ne_bytes())
+                    }
                     PixelType::Float => {
                         dst.copy_from_slice(&(v as f32 / 65535.0).to_ne_bytes());
                     }
@@ -157,6 +162,8 @@ pub fn scale_image_with(
 fn to_u16(c: f32, ty: PixelType) -> u16 {
     match ty {
         PixelType::UnsignedByte => parvo::color::unorm8(c) as u16 * 257,
+        PixelType::UnsignedShort => (65535.0 * c).round() as u16,
+        PixelType::UnsignedInt => (65535.0 * c as f64) as u16,
         // Truncated, as C converts the float product.
         PixelType::Float => (65535.0 * c) as u16,
     }
@@ -166,7 +173,7 @@ fn to_u16(c: f32, ty: PixelType) -> u16 {
 /// memory order (luminance is taken from R, where unpacking put it).
 fn client_slots(format: PixelFormat) -> &'static [usize] {
     match format {
-        PixelFormat::Red | PixelFormat::Luminance => &[0],
+        PixelFormat::Red | PixelFormat::Luminance | PixelFormat::DepthComponent => &[0],
         PixelFormat::Green => &[1],
         PixelFormat::Blue => &[2],
         PixelFormat::Alpha => &[3],
