@@ -11,6 +11,7 @@ mod mipmaps;
 mod multitexture;
 mod perspective;
 mod projector;
+mod shadow;
 mod shapes;
 mod texgen;
 mod wrap;
@@ -52,6 +53,7 @@ pub fn pictures() -> Vec<Picture> {
         texgen::SPHERE_MAP,
         multitexture::LIGHT_MAP,
         multitexture::DOT3,
+        shadow::PICTURE,
     ]);
     all
 }
