@@ -343,6 +343,24 @@ mod tests {
         assert!(tex.is_complete());
     }
 
+    /// The colour entry points on a depth format keep the depth plane:
+    /// R is the depth.
+    #[test]
+    fn colour_uploads_of_depth_format_fill_the_plane() {
+        let mut tex = Texture::new();
+        let px = [[0.5, 9.0, 9.0, 9.0], [0.25, 0.0, 0.0, 0.0]];
+        tex.upload(0, BaseFormat::DepthComponent, 2, 1, Some(&px))
+            .unwrap();
+        let q = |d: f32| DepthPrecision::UNSIZED.quantize(d);
+        assert_eq!(tex.level(0).unwrap().depth().unwrap(), &[q(0.5), q(0.25)]);
+        tex.sub_image(0, 1, 0, 1, 1, &[[0.75, 0.0, 0.0, 1.0]])
+            .unwrap();
+        assert_eq!(tex.level(0).unwrap().depth().unwrap(), &[q(0.5), q(0.75)]);
+        tex.upload(1, BaseFormat::DepthComponent, 1, 1, None)
+            .unwrap();
+        assert_eq!(tex.level(1).unwrap().depth().unwrap(), &[0.0]);
+    }
+
     /// GL 1.5 §3.8.14: the depth texture modes' texels.
     #[test]
     fn depth_texture_modes_expand() {

@@ -230,7 +230,9 @@ impl Texture {
 
     /// glTexImage2D: specifies level `level` as a `width` x `height` image of
     /// base format `format` from unpacked RGBA pixels (rows, row 0 first), or
-    /// with unspecified (here: zero) contents when `pixels` is `None`.
+    /// with unspecified (here: zero) contents when `pixels` is `None`. For
+    /// [`BaseFormat::DepthComponent`] R is the depth, stored as
+    /// [`Texture::upload_depth`] stores it at the unsized precision.
     /// Sides of 0 give an empty level, which makes the texture incomplete.
     ///
     /// Errors: `level ≥ MAX_LEVELS` or a pixel count other than
@@ -247,6 +249,12 @@ impl Texture {
     ) -> Result<(), Error> {
         check_level(level)?;
         check_size(width, height)?;
+        if format == BaseFormat::DepthComponent {
+            // R is the depth (ARB_depth_texture), at the unsized precision.
+            let depths = pixels.map(|p| p.iter().map(|c| c[0]).collect::<Vec<f32>>());
+            let precision = super::depth::DepthPrecision::UNSIZED;
+            return self.upload_depth(level, precision, width, height, depths.as_deref());
+        }
         let image = match pixels {
             Some(p) => Image::from_rgba(width, height, format, p)?,
             None => Image::try_zeroed(width, height)?,
@@ -277,6 +285,11 @@ impl Texture {
                 "sub-image of undefined mip level {level}"
             )));
         };
+        if format == BaseFormat::DepthComponent {
+            // R is the depth: the depth plane changes with the texels.
+            let depths: Vec<f32> = pixels.iter().map(|c| c[0]).collect();
+            return self.sub_image_depth(level, xoffset, yoffset, width, height, &depths);
+        }
         let Some(image) = self.level_mut(level) else {
             return Err(Error::InvalidOperation(format!(
                 "sub-image of undefined mip level {level}"
