@@ -559,3 +559,64 @@ fn offset_resolves_coplanar_triangles() {
         assert!(inside.iter().all(|&&p| p == want), "{offset:?}");
     }
 }
+
+/// The rules of docs/ARCHITECTURE.md for the depth path: a receding,
+/// mipmapped depth texture under every filter with comparison on and off,
+/// with q reaching 0 and going negative (s/q, t/q, r/q ±∞ and NaN) and
+/// coordinates of 1e30, gives the same bytes on every instruction set and
+/// never panics (GL 1.5 §3.8.8–3.8.9 with §3.8.14).
+#[test]
+fn depth_path_is_the_same_on_every_instruction_set() {
+    let mut tex = Texture::new();
+    let mut side = 16u32;
+    let mut level = 0;
+    while side >= 1 {
+        let d: Vec<f32> = (0..side * side)
+            .map(|k| ((k * 7 + level * 3) % 11) as f32 / 10.0)
+            .collect();
+        tex.upload_depth(level as usize, DepthPrecision::Bits16, side, side, Some(&d))
+            .unwrap();
+        side /= 2;
+        level += 1;
+    }
+    for (min, mag) in [
+        (MinFilter::Nearest, MagFilter::Nearest),
+        (MinFilter::Linear, MagFilter::Linear),
+        (MinFilter::NearestMipmapNearest, MagFilter::Nearest),
+        (MinFilter::LinearMipmapNearest, MagFilter::Linear),
+        (MinFilter::NearestMipmapLinear, MagFilter::Linear),
+        (MinFilter::LinearMipmapLinear, MagFilter::Linear),
+    ] {
+        for (compare, wrap) in [
+            (TextureCompareMode::None, Wrap::Repeat),
+            (TextureCompareMode::CompareRToTexture, Wrap::ClampToBorder),
+            (TextureCompareMode::CompareRToTexture, Wrap::MirroredRepeat),
+        ] {
+            for q_top in [0.05f32, 0.0, -0.5] {
+                let mut t = tex.clone();
+                t.sampler.min_filter = min;
+                t.sampler.mag_filter = mag;
+                t.sampler.wrap_s = wrap;
+                t.sampler.wrap_t = wrap;
+                t.sampler.compare_mode = compare;
+                t.sampler.border_color = [0.5; 4];
+                assert!(t.is_complete());
+                let st = [[0.0, 0.0], [3.0, 0.0], [3.0, 12.0], [1e30, 12.0]];
+                let coord = |k: usize| {
+                    let q = if k >= 2 { q_top } else { 1.0 };
+                    [st[k][0] * q, st[k][1] * q, (0.2 + 0.2 * k as f32) * q, q]
+                };
+                let base = render(&t, TexEnvMode::Modulate, [1.0; 4], coord, Isa::Baseline);
+                for isa in [Isa::Avx2, Isa::Avx512] {
+                    if isa.is_supported() {
+                        let got = render(&t, TexEnvMode::Modulate, [1.0; 4], coord, isa);
+                        assert!(
+                            got == base,
+                            "{min:?} {compare:?} {wrap:?} q {q_top} {isa:?}"
+                        );
+                    }
+                }
+            }
+        }
+    }
+}
