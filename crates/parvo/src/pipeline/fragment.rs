@@ -389,6 +389,8 @@ impl FragmentStage<'_> {
             scratch,
             z,
             mask: block_mask,
+            alpha_scale,
+            coverage,
             ..
         } = block;
         let (color, coords) = varyings.split_at_mut(4);
@@ -423,6 +425,16 @@ impl FragmentStage<'_> {
                 }
                 // The uncovered pixels of live groups are never written.
                 au.apply_env(color, lanes, groups);
+            }
+        }
+        if *alpha_scale {
+            // GL 1.5 §3.12: a smooth point's or line's coverage (and a
+            // point's fade) scales the alpha after texturing.
+            for g in Bits(groups as u64) {
+                let (a, c) = (group_mut(&mut color[3], g), group(coverage, g));
+                for l in 0..GROUP {
+                    a[l] *= c[l];
+                }
             }
         }
         let (color, z, block_mask) = (&*color, &*z, *block_mask);

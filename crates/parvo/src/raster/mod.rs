@@ -5,6 +5,7 @@
 
 pub mod clip;
 pub mod depth;
+pub mod line;
 pub mod setup;
 pub mod traverse;
 

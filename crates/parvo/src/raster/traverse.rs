@@ -97,6 +97,12 @@ pub struct Block {
     /// are neither allocated nor cleared per block. The rasterizer never
     /// reads them.
     pub scratch: [[f32; BLOCK_PIXELS]; SCRATCH_LANES],
+    /// Whether the fragment stage multiplies each pixel's alpha by
+    /// [`Block::coverage`] after texturing (GL 1.5 §3.12: smooth points
+    /// and lines); the rasterizer of triangles leaves it off.
+    pub alpha_scale: bool,
+    /// Per-pixel coverage (and point fade) read when `alpha_scale` is on.
+    pub coverage: [f32; BLOCK_PIXELS],
 }
 
 /// Arrays of lanes in [`Block::scratch`]: two, and one per varying (room
@@ -105,7 +111,7 @@ pub struct Block {
 pub const SCRATCH_LANES: usize = 2 + MAX_VARYINGS;
 
 impl Block {
-    fn new(facing: Facing, nvary: usize) -> Block {
+    pub(crate) fn new(facing: Facing, nvary: usize) -> Block {
         Block {
             x: 0,
             y: 0,
@@ -115,6 +121,8 @@ impl Block {
             nvary,
             facing,
             scratch: [[0.0; BLOCK_PIXELS]; SCRATCH_LANES],
+            alpha_scale: false,
+            coverage: [1.0; BLOCK_PIXELS],
         }
     }
 
@@ -373,7 +381,7 @@ fn raster_tile<S: BlockShader>(
 /// an edge test their pixels. Edge values are exact integers, so the
 /// coverage is the same as testing every pixel centre.
 #[inline(always)]
-fn raster_blocks<S: BlockShader>(
+pub(crate) fn raster_blocks<S: BlockShader>(
     tile: &mut Tile,
     tri: &SetupTriangle,
     bounds: [i32; 4],
@@ -474,14 +482,14 @@ fn raster_blocks<S: BlockShader>(
 /// at the triangle's reference vertex, which can be far larger (near the
 /// horizon, 1/w and the varyings over w shrink towards zero across the
 /// triangle and would otherwise lose their digits to cancellation).
-struct BlockOrigin {
+pub(crate) struct BlockOrigin {
     ox: f64,
     oy: f64,
 }
 
 impl BlockOrigin {
     #[inline(always)]
-    fn new(tri: &SetupTriangle, bx: u32, by: u32) -> BlockOrigin {
+    pub(crate) fn new(tri: &SetupTriangle, bx: u32, by: u32) -> BlockOrigin {
         BlockOrigin {
             ox: bx as f64 + 0.5 - tri.origin[0],
             oy: by as f64 + 0.5 - tri.origin[1],
@@ -520,7 +528,7 @@ impl BlockOrigin {
     /// Window depth, clamped to [0, 1], at every pixel of the groups in
     /// `groups`.
     #[inline(always)]
-    fn interpolate_depth(&self, tri: &SetupTriangle, block: &mut Block, groups: u8) {
+    pub(crate) fn interpolate_depth(&self, tri: &SetupTriangle, block: &mut Block, groups: u8) {
         self.eval(&tri.z, &mut block.z, groups);
         if groups == ALL_GROUPS {
             for z in &mut block.z {
@@ -539,7 +547,7 @@ impl BlockOrigin {
     /// pixel, at every pixel of the groups in `groups` (in lanes: a dead
     /// quad in a live group costs less than deciding to skip it).
     #[inline(always)]
-    fn interpolate_varyings(&self, tri: &SetupTriangle, block: &mut Block, groups: u8) {
+    pub(crate) fn interpolate_varyings(&self, tri: &SetupTriangle, block: &mut Block, groups: u8) {
         let iw = &tri.inv_w;
         if iw.f0 == 1.0 && iw.dx == 0.0 && iw.dy == 0.0 {
             // 1/w is 1 everywhere (w = 1 at every vertex: an orthographic
