@@ -63,6 +63,8 @@ pub struct DrawScratch {
     chunks: Vec<Chunk>,
     /// The chunks' batches, in order, as the rasterizer takes them.
     batches: Vec<TriangleBatch>,
+    /// The buffers of draws with points, lines or polygon modes.
+    pub(super) lines: super::lines::LineScratch,
 }
 
 /// The reusable per-chunk buffers besides the batch.
@@ -125,6 +127,9 @@ fn draw_impl(
     vertices: &[VertexInput],
     indices: Option<&[u32]>,
 ) {
+    if super::lines::takes(state, mode) {
+        return super::lines::draw_prims(fb, state, mode, vertices, indices, None);
+    }
     let vertex_stage = VertexStage::new(state);
     let layout = *vertex_stage.layout();
     let nvary = layout.len();
@@ -465,7 +470,7 @@ impl Geometry<'_> {
 
 /// The winding of a window-space polygon (positions x, y, z, 1/w) from its
 /// signed area (GL 1.5 equation 2.6), or `None` for zero area.
-fn polygon_facing(window: &[[f32; 4]]) -> Option<Facing> {
+pub(super) fn polygon_facing(window: &[[f32; 4]]) -> Option<Facing> {
     let n = window.len();
     let mut area = 0.0f64;
     for i in 0..n {
@@ -482,7 +487,7 @@ fn polygon_facing(window: &[[f32; 4]]) -> Option<Facing> {
 }
 
 /// Whether face culling removes a triangle of this winding.
-fn culled(state: &DrawState, facing: Facing) -> bool {
+pub(super) fn culled(state: &DrawState, facing: Facing) -> bool {
     let Some(cull) = state.cull else {
         return false;
     };

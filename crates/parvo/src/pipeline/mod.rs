@@ -10,6 +10,7 @@ pub mod combine;
 pub mod draw;
 pub mod env;
 pub mod fragment;
+pub mod lines;
 pub mod pack;
 pub mod primitive;
 pub mod state;
@@ -18,6 +19,7 @@ pub mod vertex;
 
 pub use combine::{AlphaOperand, Combine, CombineAlpha, CombineRgb, CombineSource, RgbOperand};
 pub use draw::{draw, draw_indexed};
+pub use lines::{draw_flagged, draw_indexed_flagged, PointParams, PolygonMode, RasterState};
 pub use primitive::Primitive;
 pub use state::*;
 pub use texgen::{eye_plane, TexGen, TexGenMode};

@@ -1,8 +1,9 @@
 //! Primitive assembly: how a glBegin mode turns a vertex sequence into
 //! triangles (GL 1.5 §2.6.1), and which vertex provokes flat shading
-//! (GL 1.5 table 2.9).
+//! (GL 1.5 table 2.9). Points and line segments are assembled in
+//! `pipeline/lines.rs`.
 
-/// A glBegin mode that makes polygons.
+/// A glBegin mode.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
 pub enum Primitive {
     /// GL_TRIANGLES.
@@ -17,6 +18,14 @@ pub enum Primitive {
     QuadStrip,
     /// GL_POLYGON.
     Polygon,
+    /// GL_POINTS (assembled by `pipeline/lines.rs`; no triangles).
+    Points,
+    /// GL_LINES (no triangles).
+    Lines,
+    /// GL_LINE_STRIP (no triangles).
+    LineStrip,
+    /// GL_LINE_LOOP (no triangles).
+    LineLoop,
 }
 
 /// One assembled triangle: three vertex indices in the winding GL gives
@@ -48,6 +57,7 @@ impl Primitive {
             }
             Primitive::Quads => n / 4 * 2,
             Primitive::QuadStrip => n.saturating_sub(2) / 2 * 2,
+            Primitive::Points | Primitive::Lines | Primitive::LineStrip | Primitive::LineLoop => 0,
         }
     }
 
@@ -103,6 +113,13 @@ impl Primitive {
                 v: [0, i + 1, i + 2],
                 provoking: 0,
             },
+            // No triangles (triangle_count is 0).
+            Primitive::Points | Primitive::Lines | Primitive::LineStrip | Primitive::LineLoop => {
+                Assembled {
+                    v: [i; 3],
+                    provoking: i,
+                }
+            }
         }
     }
 }
@@ -154,6 +171,7 @@ mod tests {
                     push([0, i, i + 1], 0);
                 }
             }
+            _ => {}
         }
         out
     }

@@ -229,6 +229,8 @@ pub struct DrawState {
     pub texgen: [TexGen; MAX_TEXTURE_UNITS],
     /// GL_NORMALIZE / GL_RESCALE_NORMAL.
     pub normal_mode: NormalMode,
+    /// Points, lines, polygon modes and stipples (`pipeline/lines.rs`).
+    pub raster: super::lines::RasterState,
 }
 
 impl DrawState {
@@ -258,6 +260,7 @@ impl DrawState {
             units: Default::default(),
             texgen: [TexGen::OFF; MAX_TEXTURE_UNITS],
             normal_mode: NormalMode::AsGiven,
+            raster: super::lines::RasterState::default(),
         }
     }
 }
