@@ -862,3 +862,56 @@ pub const OSMESA_COMPAT_PROFILE: GLenum = 0x35;
 pub const OSMESA_CONTEXT_MAJOR_VERSION: GLenum = 0x36;
 /// `OSMESA_CONTEXT_MINOR_VERSION`: one of the oSMesaCreateContextAttribs attributes.
 pub const OSMESA_CONTEXT_MINOR_VERSION: GLenum = 0x37;
+
+/// `GL_POINT`: one of the polygon modes (glPolygonMode, GL 1.5 §3.5.4).
+pub const GL_POINT: GLenum = 0x1B00;
+/// `GL_LINE`: one of the polygon modes (glPolygonMode, GL 1.5 §3.5.4).
+pub const GL_LINE: GLenum = 0x1B01;
+/// `GL_FILL`: one of the polygon modes (glPolygonMode, GL 1.5 §3.5.4).
+pub const GL_FILL: GLenum = 0x1B02;
+/// `GL_POINT_SIZE`: point state (glPointSize, GL 1.5 §3.3).
+pub const GL_POINT_SIZE: GLenum = 0x0B11;
+/// `GL_POINT_SIZE_RANGE`: point state: the smooth point sizes (GL 1.5 §3.3).
+pub const GL_POINT_SIZE_RANGE: GLenum = 0x0B12;
+/// `GL_SMOOTH_POINT_SIZE_RANGE`: point state: the smooth point sizes (GL 1.5 §3.3).
+pub const GL_SMOOTH_POINT_SIZE_RANGE: GLenum = 0x0B12;
+/// `GL_POINT_SIZE_GRANULARITY`: point state: the smooth point size step (GL 1.5 §3.3).
+pub const GL_POINT_SIZE_GRANULARITY: GLenum = 0x0B13;
+/// `GL_SMOOTH_POINT_SIZE_GRANULARITY`: point state: the smooth point size step (GL 1.5 §3.3).
+pub const GL_SMOOTH_POINT_SIZE_GRANULARITY: GLenum = 0x0B13;
+/// `GL_ALIASED_POINT_SIZE_RANGE`: point state: the aliased point sizes (GL 1.5 §3.3).
+pub const GL_ALIASED_POINT_SIZE_RANGE: GLenum = 0x846D;
+/// `GL_LINE_WIDTH`: line state (glLineWidth, GL 1.5 §3.4).
+pub const GL_LINE_WIDTH: GLenum = 0x0B21;
+/// `GL_LINE_WIDTH_RANGE`: line state: the smooth line widths (GL 1.5 §3.4).
+pub const GL_LINE_WIDTH_RANGE: GLenum = 0x0B22;
+/// `GL_SMOOTH_LINE_WIDTH_RANGE`: line state: the smooth line widths (GL 1.5 §3.4).
+pub const GL_SMOOTH_LINE_WIDTH_RANGE: GLenum = 0x0B22;
+/// `GL_LINE_WIDTH_GRANULARITY`: line state: the smooth line width step (GL 1.5 §3.4).
+pub const GL_LINE_WIDTH_GRANULARITY: GLenum = 0x0B23;
+/// `GL_SMOOTH_LINE_WIDTH_GRANULARITY`: line state: the smooth line width step (GL 1.5 §3.4).
+pub const GL_SMOOTH_LINE_WIDTH_GRANULARITY: GLenum = 0x0B23;
+/// `GL_ALIASED_LINE_WIDTH_RANGE`: line state: the aliased line widths (GL 1.5 §3.4).
+pub const GL_ALIASED_LINE_WIDTH_RANGE: GLenum = 0x846E;
+/// `GL_LINE_STIPPLE`: one of the capabilities (glEnable: line stipple, GL 1.5 §3.4.2).
+pub const GL_LINE_STIPPLE: GLenum = 0x0B24;
+/// `GL_LINE_STIPPLE_PATTERN`: line state (glLineStipple, GL 1.5 §3.4.2).
+pub const GL_LINE_STIPPLE_PATTERN: GLenum = 0x0B25;
+/// `GL_LINE_STIPPLE_REPEAT`: line state (glLineStipple, GL 1.5 §3.4.2).
+pub const GL_LINE_STIPPLE_REPEAT: GLenum = 0x0B26;
+/// `GL_POLYGON_MODE`: polygon state (glPolygonMode, GL 1.5 §3.5.4).
+pub const GL_POLYGON_MODE: GLenum = 0x0B40;
+/// `GL_POLYGON_STIPPLE`: one of the capabilities (glEnable: polygon stipple, GL 1.5 §3.5.5).
+pub const GL_POLYGON_STIPPLE: GLenum = 0x0B42;
+/// `GL_EDGE_FLAG`: the current edge flag (glEdgeFlag, GL 1.5 §2.6.2).
+pub const GL_EDGE_FLAG: GLenum = 0x0B43;
+/// `GL_EDGE_FLAG_ARRAY_STRIDE`: edge flag array state (glEdgeFlagPointer, GL 1.5 §2.8).
+pub const GL_EDGE_FLAG_ARRAY_STRIDE: GLenum = 0x808C;
+/// `GL_POINT_SIZE_MIN`: one of the point parameters (glPointParameter, GL 1.5 §3.3).
+pub const GL_POINT_SIZE_MIN: GLenum = 0x8126;
+/// `GL_POINT_SIZE_MAX`: one of the point parameters (glPointParameter, GL 1.5 §3.3).
+pub const GL_POINT_SIZE_MAX: GLenum = 0x8127;
+/// `GL_POINT_FADE_THRESHOLD_SIZE`: one of the point parameters (glPointParameter, GL 1.5 §3.3).
+pub const GL_POINT_FADE_THRESHOLD_SIZE: GLenum = 0x8128;
+/// `GL_POINT_DISTANCE_ATTENUATION`: one of the point parameters (glPointParameter, GL 1.5 §3.3).
+pub const GL_POINT_DISTANCE_ATTENUATION: GLenum = 0x8129;

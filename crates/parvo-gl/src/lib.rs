@@ -28,6 +28,6 @@ pub mod glu;
 
 pub use context::{
     Cap, ClearMask, ClientArray, Context, GlError, GlResult, GlState, HintMode, HintTarget,
-    MatrixMode, PixelStoreParam, TexEnvParam, TexGenCoord, TexGenFunction, TexGenParam,
-    TexGenState, TexParam, TextureTarget, VertexArrays,
+    MatrixMode, PixelStoreParam, PointParam, RasterCap, RasterGlState, TexEnvParam, TexGenCoord,
+    TexGenFunction, TexGenParam, TexGenState, TexParam, TextureTarget, VertexArrays,
 };

@@ -11,6 +11,7 @@ impl Context {
         self.command(|c| {
             let mut vertices = std::mem::take(&mut c.spare_vertices);
             vertices.clear();
+            c.edge_flags.clear();
             c.begin = Some((mode, vertices));
             Ok(())
         })
@@ -47,6 +48,7 @@ impl Context {
         let v = self.current_vertex([x, y, z, w]);
         if let Some((_, vertices)) = &mut self.begin {
             vertices.push(v);
+            self.edge_flags.push(self.state.raster.edge_flag);
         }
     }
 
@@ -207,6 +209,7 @@ impl Context {
             }
             let mut vertices = std::mem::take(&mut c.spare_vertices);
             let r = c.fetch_vertices(&mut vertices, first..first + count, arrays);
+            c.fetch_edge_flags(first..first + count, arrays);
             if r.is_ok() {
                 c.draw(mode, &vertices);
             }
@@ -238,6 +241,7 @@ impl Context {
             let mut vertices = std::mem::take(&mut c.spare_vertices);
             let mut rebased = std::mem::take(&mut c.spare_indices);
             let r = if hi - lo < 2 * indices.len() + 1024 {
+                c.fetch_edge_flags(lo..hi + 1, arrays);
                 c.fetch_vertices(&mut vertices, lo..hi + 1, arrays)
                     .and_then(|()| {
                         if lo == 0 {
@@ -252,16 +256,18 @@ impl Context {
                     })
                     .map(|indices| {
                         let d = c.draw_state();
-                        parvo::pipeline::draw_indexed(
+                        parvo::pipeline::draw_indexed_flagged(
                             &mut c.framebuffer,
                             &d,
                             mode,
                             &vertices,
                             indices,
+                            &c.edge_flags,
                         );
                     })
             } else {
                 let elements = indices.iter().map(|&i| i as usize);
+                c.fetch_edge_flags(elements.clone(), arrays);
                 c.fetch_vertices(&mut vertices, elements, arrays)
                     .map(|()| c.draw(mode, &vertices))
             };
@@ -269,6 +275,21 @@ impl Context {
             c.spare_indices = rebased;
             r
         })
+    }
+
+    /// The edge flags of array elements `elements` into `self.edge_flags`:
+    /// GL_EDGE_FLAG_ARRAY's where it is on (an element past its end, or
+    /// zero, clears the flag), else the current flag.
+    fn fetch_edge_flags(&mut self, elements: impl Iterator<Item = usize>, arrays: &VertexArrays) {
+        self.edge_flags.clear();
+        let current = self.state.raster.edge_flag;
+        match &arrays.edge_flag {
+            Some(a) => self.edge_flags.extend(elements.map(|i| {
+                a.fetch(i, [1.0, 0.0, 0.0, 1.0])
+                    .is_some_and(|v| v[0] != 0.0)
+            })),
+            None => self.edge_flags.extend(elements.map(|_| current)),
+        }
     }
 
     /// Fills `vertices` with the vertices of array elements `elements`. An
@@ -358,4 +379,7 @@ pub struct VertexArrays<'a> {
     pub normal: Option<ClientArray<'a>>,
     /// GL_TEXTURE_COORD_ARRAY of each unit.
     pub texcoord: [Option<ClientArray<'a>>; MAX_TEXTURE_UNITS],
+    /// GL_EDGE_FLAG_ARRAY: one component per element, non-zero for a
+    /// boundary edge.
+    pub edge_flag: Option<ClientArray<'a>>,
 }

@@ -9,6 +9,7 @@
 mod error;
 mod immediate;
 pub mod matrix;
+mod raster;
 mod state;
 mod texgen;
 mod textures;
@@ -17,6 +18,7 @@ mod transform;
 pub use error::{GlError, GlResult};
 pub use immediate::{ClientArray, VertexArrays};
 pub use matrix::{MatrixMode, MatrixStack};
+pub use raster::{bitmap_layout, limits, PointParam, RasterCap, RasterGlState};
 pub use state::{Cap, GlState, HintMode, HintTarget, UnitState};
 pub use texgen::{TexGenCoord, TexGenFunction, TexGenParam, TexGenState};
 pub use textures::{TexEnvParam, TexParam, TextureTarget};
@@ -80,6 +82,9 @@ pub struct Context {
     begin: Option<(Primitive, Vec<VertexInput>)>,
     /// A vertex buffer kept between draws (glBegin's, the arrays').
     spare_vertices: Vec<VertexInput>,
+    /// The edge flags of the open glBegin's vertices (or of an array
+    /// draw's), one per vertex.
+    edge_flags: Vec<bool>,
     /// An index buffer kept between draws (rebased glDrawElements indices).
     spare_indices: Vec<u32>,
 }
@@ -100,6 +105,7 @@ impl Context {
             reserved_names: HashSet::new(),
             begin: None,
             spare_vertices: Vec::new(),
+            edge_flags: Vec::new(),
             spare_indices: Vec::new(),
         })
     }
@@ -175,6 +181,7 @@ impl Context {
             Cap::AlphaTest => s.alpha_test = on,
             Cap::ScissorTest => s.scissor_test = on,
             Cap::Dither => s.dither = on,
+            Cap::Raster(r) => s.raster.set(r, on),
         }
     }
 
@@ -209,6 +216,7 @@ impl Context {
                 Cap::AlphaTest => s.alpha_test,
                 Cap::ScissorTest => s.scissor_test,
                 Cap::Dither => s.dither,
+                Cap::Raster(r) => s.raster.enabled(r),
             })
         })
     }
@@ -436,6 +444,7 @@ impl Context {
         d.alpha_test = s.alpha_test.then_some(s.alpha_func);
         d.blend = s.blend_enabled.then_some(s.blend);
         d.color_mask = s.color_mask;
+        d.raster = s.raster.resolve();
         d.scissor = s.scissor_test.then_some(s.scissor);
         // GL 1.5 §2.11.3: GL_NORMALIZE makes rescaling moot.
         d.normal_mode = if s.normalize {
@@ -464,10 +473,11 @@ impl Context {
         d
     }
 
-    /// Draws `vertices` as `mode` with the current state.
+    /// Draws `vertices` as `mode` with the current state and the edge
+    /// flags in `self.edge_flags`.
     fn draw(&mut self, mode: Primitive, vertices: &[VertexInput]) {
         let d = self.draw_state();
-        parvo::pipeline::draw(&mut self.framebuffer, &d, mode, vertices);
+        parvo::pipeline::draw_flagged(&mut self.framebuffer, &d, mode, vertices, &self.edge_flags);
     }
 }
 

@@ -35,6 +35,8 @@ pub enum Cap {
     /// GL_DITHER (on by default; parvo's colour buffer is RGBA8, so dithering
     /// changes nothing).
     Dither,
+    /// GL_POINT_SMOOTH, GL_LINE_SMOOTH, GL_LINE_STIPPLE, GL_POLYGON_STIPPLE.
+    Raster(super::raster::RasterCap),
 }
 
 /// A hint mode (glHint).
@@ -157,6 +159,8 @@ pub struct GlState {
     pub unpack: PixelStore,
     /// glPixelStore pack modes.
     pub pack: PixelStore,
+    /// Points, lines, polygon modes, stipples and the edge flag.
+    pub raster: super::raster::RasterGlState,
 }
 
 impl GlState {
@@ -195,6 +199,7 @@ impl GlState {
             perspective_hint: HintMode::DontCare,
             unpack: PixelStore::default(),
             pack: PixelStore::default(),
+            raster: Default::default(),
         }
     }
 }

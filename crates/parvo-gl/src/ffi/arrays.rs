@@ -106,6 +106,8 @@ pub(crate) struct ClientArrays {
     pub color: ArrayPointer,
     /// GL_TEXTURE_COORD_ARRAY, per texture unit.
     pub texcoord: [ArrayPointer; parvo::MAX_TEXTURE_UNITS],
+    /// GL_EDGE_FLAG_ARRAY (glEdgeFlagPointer: one GLboolean per element).
+    pub edge_flag: ArrayPointer,
     /// glClientActiveTexture: the unit glTexCoordPointer and the
     /// GL_TEXTURE_COORD_ARRAY client state refer to.
     pub client_active_unit: usize,
@@ -118,6 +120,10 @@ impl Default for ClientArrays {
             normal: ArrayPointer::initial(3),
             color: ArrayPointer::initial(4),
             texcoord: [ArrayPointer::initial(4); parvo::MAX_TEXTURE_UNITS],
+            edge_flag: ArrayPointer {
+                ty: GL_UNSIGNED_BYTE,
+                ..ArrayPointer::initial(1)
+            },
             client_active_unit: 0,
         }
     }

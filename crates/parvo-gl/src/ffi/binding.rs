@@ -126,9 +126,6 @@ pub(crate) struct OsContext {
     /// GL capabilities parvo accepts but does not implement (GL_LIGHTING,
     /// GL_FOG, ...) that are enabled, so that glIsEnabled reports them.
     pub other_caps: BTreeSet<GLenum>,
-    /// A glBegin of points or lines is open: parvo draws nothing for it, but
-    /// keeps glBegin/glEnd pairing (and its errors) as GL does.
-    pub skipped_begin: bool,
     /// The `internalformat` each texture level was specified with.
     pub internal_formats: super::internal_format::InternalFormats,
     /// The converted arrays and indices of the last vertex-array draw, kept
@@ -151,7 +148,6 @@ impl OsContext {
             destroyed: false,
             arrays: ClientArrays::default(),
             other_caps: BTreeSet::new(),
-            skipped_begin: false,
             internal_formats: Default::default(),
             converted: Default::default(),
         }
@@ -168,9 +164,9 @@ impl OsContext {
         s.units[s.active_unit].binding
     }
 
-    /// Whether a glBegin is open (including one of points or lines).
+    /// Whether a glBegin is open.
     pub(crate) fn in_begin(&self) -> bool {
-        self.skipped_begin || self.gl.in_begin()
+        self.gl.in_begin()
     }
 
     /// Binds the caller's buffer: resizes the framebuffer if the size

@@ -44,6 +44,16 @@ gl_enum!(Primitive {
     GL_QUADS => Primitive::Quads,
     GL_QUAD_STRIP => Primitive::QuadStrip,
     GL_POLYGON => Primitive::Polygon,
+    GL_POINTS => Primitive::Points,
+    GL_LINES => Primitive::Lines,
+    GL_LINE_STRIP => Primitive::LineStrip,
+    GL_LINE_LOOP => Primitive::LineLoop,
+});
+
+gl_enum!(parvo::pipeline::PolygonMode {
+    GL_POINT => parvo::pipeline::PolygonMode::Point,
+    GL_LINE => parvo::pipeline::PolygonMode::Line,
+    GL_FILL => parvo::pipeline::PolygonMode::Fill,
 });
 
 gl_enum!(MinFilter {
@@ -293,7 +303,9 @@ mod tests {
         ]);
         assert_eq!(MagFilter::from_gl(GL_LINEAR_MIPMAP_LINEAR), None);
         assert_eq!(Wrap::from_gl(GL_NEAREST), None);
-        assert_eq!(Primitive::from_gl(GL_POINTS), None);
+        round_trips::<Primitive>(&[GL_POINTS, GL_LINES, GL_LINE_STRIP, GL_LINE_LOOP, GL_POLYGON]);
+        round_trips::<parvo::pipeline::PolygonMode>(&[GL_POINT, GL_LINE, GL_FILL]);
+        assert_eq!(Primitive::from_gl(0x000A), None);
         assert_eq!(TexEnvMode::from_gl(GL_BLEND), Some(TexEnvMode::Blend));
         assert_eq!(GL_CLAMP_TO_EDGE, 0x812F);
         assert_eq!(GL_MIRRORED_REPEAT, 0x8370);

@@ -23,8 +23,9 @@ pub(crate) fn set_client_state(os: &mut OsContext, array: GLenum, on: bool) {
         GL_NORMAL_ARRAY => a.normal.enabled = on,
         GL_COLOR_ARRAY => a.color.enabled = on,
         GL_TEXTURE_COORD_ARRAY => a.texcoord[a.client_active_unit].enabled = on,
-        // Colour-index and edge-flag arrays do not affect RGBA polygons.
-        GL_INDEX_ARRAY | GL_EDGE_FLAG_ARRAY => {}
+        GL_EDGE_FLAG_ARRAY => a.edge_flag.enabled = on,
+        // The colour-index array does not affect RGBA rendering.
+        GL_INDEX_ARRAY => {}
         _ => fail(os, GlError::InvalidEnum),
     }
 }
@@ -37,7 +38,8 @@ pub(crate) fn client_state(os: &mut OsContext, array: GLenum) -> Option<bool> {
         GL_NORMAL_ARRAY => a.normal.enabled,
         GL_COLOR_ARRAY => a.color.enabled,
         GL_TEXTURE_COORD_ARRAY => a.texcoord[a.client_active_unit].enabled,
-        GL_INDEX_ARRAY | GL_EDGE_FLAG_ARRAY => false,
+        GL_EDGE_FLAG_ARRAY => a.edge_flag.enabled,
+        GL_INDEX_ARRAY => false,
         _ => {
             fail(os, GlError::InvalidEnum);
             return None;
@@ -178,8 +180,8 @@ unsafe fn convert(
 /// that the buffers are reused.
 #[derive(Default)]
 pub(crate) struct Converted {
-    size: [Option<usize>; 3 + parvo::MAX_TEXTURE_UNITS],
-    data: [Vec<f32>; 3 + parvo::MAX_TEXTURE_UNITS],
+    size: [Option<usize>; ARRAYS],
+    data: [Vec<f32>; ARRAYS],
     /// The draw's indices, widened to u32 (glDrawElements).
     indices: Vec<u32>,
 }
@@ -220,31 +222,34 @@ impl Converted {
             normal: view(1),
             color: view(2),
             texcoord: std::array::from_fn(|u| view(3 + u)),
+            edge_flag: view(EDGE_FLAGS),
         }
     }
 }
 
+/// How many arrays [`Converted`] holds: vertex, normal, colour, the
+/// units' coordinates, the edge flags.
+const ARRAYS: usize = 4 + parvo::MAX_TEXTURE_UNITS;
+
+/// The edge flags' place among them.
+const EDGE_FLAGS: usize = 3 + parvo::MAX_TEXTURE_UNITS;
+
 /// The client arrays in [`Converted`]'s order, with their conversions.
-fn arrays_in_order(
-    a: &super::arrays::ClientArrays,
-) -> [(&ArrayPointer, Conversion); 3 + parvo::MAX_TEXTURE_UNITS] {
+fn arrays_in_order(a: &super::arrays::ClientArrays) -> [(&ArrayPointer, Conversion); ARRAYS] {
     std::array::from_fn(|k| match k {
         0 => (&a.vertex, Conversion::Direct),
         1 => (&a.normal, Conversion::Normalized),
         2 => (&a.color, Conversion::Normalized),
+        EDGE_FLAGS => (&a.edge_flag, Conversion::Direct),
         _ => (&a.texcoord[k - 3], Conversion::Direct),
     })
 }
 
-/// The primitive of a draw mode: `Ok(None)` for points and lines (valid,
-/// drawn as nothing), `Err` for an unknown mode.
+/// The primitive of a draw mode, `Err` for an unknown mode.
 fn draw_mode(mode: GLenum) -> Result<Option<Primitive>, GlError> {
-    match mode {
-        GL_POINTS | GL_LINES | GL_LINE_LOOP | GL_LINE_STRIP => Ok(None),
-        _ => Primitive::from_gl(mode)
-            .map(Some)
-            .ok_or(GlError::InvalidEnum),
-    }
+    Primitive::from_gl(mode)
+        .map(Some)
+        .ok_or(GlError::InvalidEnum)
 }
 
 /// `glDrawArrays`: elements `first .. first + count` of the enabled
@@ -403,6 +408,10 @@ pub unsafe extern "C" fn glArrayElement(i: GLint) {
                     let t = arr.read(i, Conversion::Direct, fill);
                     let _ = os.gl.multi_tex_coord4f(u, t[0], t[1], t[2], t[3]);
                 }
+            }
+            if a.edge_flag.active() {
+                let f = a.edge_flag.read(i, Conversion::Direct, fill);
+                os.gl.edge_flag(f[0] != 0.0);
             }
             if a.vertex.active() {
                 let v = a.vertex.read(i, Conversion::Direct, fill);

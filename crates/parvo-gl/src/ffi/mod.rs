@@ -12,10 +12,6 @@
 //! - pointers are NULL-checked wherever GL allows NULL (a NULL vector
 //!   argument is ignored), and OSMesa handles are validated against the
 //!   registry of live contexts before use.
-//!
-//! Points and lines are not rasterized by parvo: glBegin / glDrawArrays
-//! with GL_POINTS, GL_LINES, GL_LINE_STRIP or GL_LINE_LOOP are accepted
-//! (no error) and draw nothing.
 
 mod arrays;
 mod binding;
@@ -30,6 +26,7 @@ pub mod osmesa;
 pub mod pixels;
 mod procs;
 pub mod query;
+pub mod raster;
 pub mod state;
 pub mod texgen;
 pub mod texture;

@@ -83,6 +83,25 @@ proc_table! {
         glGetDoublev,
         glGetBooleanv,
     }
+    raster::{
+        glPointSize,
+        glLineWidth,
+        glLineStipple,
+        glPolygonMode,
+        glPolygonStipple,
+        glGetPolygonStipple,
+        glPointParameterf,
+        glPointParameterfv,
+        glPointParameteri,
+        glPointParameteriv,
+        glPointParameterfARB,
+        glPointParameterfvARB,
+        glPointParameterfEXT,
+        glPointParameterfvEXT,
+        glEdgeFlag,
+        glEdgeFlagv,
+        glEdgeFlagPointer,
+    }
     state::{
         glEnable,
         glDisable,

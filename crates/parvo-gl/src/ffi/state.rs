@@ -6,7 +6,7 @@
 use super::binding::OsContext;
 use super::{decode, fail, refuse_in_begin, texture_unit, with_gl};
 use crate::gl::*;
-use crate::{Cap, ClearMask, GlError, HintMode, HintTarget, TexGenCoord};
+use crate::{Cap, ClearMask, GlError, HintMode, HintTarget, RasterCap, TexGenCoord};
 
 /// What a glEnable capability refers to.
 enum Capability {
@@ -33,6 +33,10 @@ fn capability(cap: GLenum) -> Option<Capability> {
         GL_TEXTURE_GEN_R => Capability::Parvo(Cap::TextureGen(TexGenCoord::R)),
         GL_TEXTURE_GEN_Q => Capability::Parvo(Cap::TextureGen(TexGenCoord::Q)),
         GL_NORMALIZE => Capability::Parvo(Cap::Normalize),
+        GL_POINT_SMOOTH => Capability::Parvo(Cap::Raster(RasterCap::PointSmooth)),
+        GL_LINE_SMOOTH => Capability::Parvo(Cap::Raster(RasterCap::LineSmooth)),
+        GL_LINE_STIPPLE => Capability::Parvo(Cap::Raster(RasterCap::LineStipple)),
+        GL_POLYGON_STIPPLE => Capability::Parvo(Cap::Raster(RasterCap::PolygonStipple)),
         GL_RESCALE_NORMAL => Capability::Parvo(Cap::RescaleNormal),
         GL_VERTEX_ARRAY
         | GL_NORMAL_ARRAY
@@ -56,8 +60,6 @@ fn capability(cap: GLenum) -> Option<Capability> {
         | GL_TEXTURE_CUBE_MAP
         | GL_STENCIL_TEST
         | GL_POLYGON_OFFSET_FILL
-        | GL_POINT_SMOOTH
-        | GL_LINE_SMOOTH
         | GL_POLYGON_SMOOTH
         | GL_COLOR_LOGIC_OP => Capability::Other(cap),
         _ => return None,

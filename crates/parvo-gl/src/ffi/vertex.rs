@@ -26,16 +26,12 @@ fn widen<T: Component, const N: usize>(v: [T; N], fill: [f32; 4], norm: bool) ->
 const FILL: [f32; 4] = [0.0, 0.0, 0.0, 1.0];
 
 /// `glBegin`: GL_INVALID_OPERATION inside another glBegin, GL_INVALID_ENUM
-/// for an unknown mode. Points and lines are accepted and draw nothing.
+/// for an unknown mode.
 #[no_mangle]
 pub extern "C" fn glBegin(mode: GLenum) {
     with_gl((), |os| {
         if os.in_begin() {
             return fail(os, GlError::InvalidOperation);
-        }
-        if matches!(mode, GL_POINTS | GL_LINES | GL_LINE_LOOP | GL_LINE_STRIP) {
-            os.skipped_begin = true;
-            return;
         }
         match Primitive::from_gl(mode) {
             Some(p) => {
@@ -50,10 +46,6 @@ pub extern "C" fn glBegin(mode: GLenum) {
 #[no_mangle]
 pub extern "C" fn glEnd() {
     with_gl((), |os| {
-        if os.skipped_begin {
-            os.skipped_begin = false;
-            return;
-        }
         if os.gl.end().is_ok() {
             os.dirty = true;
         }
