@@ -79,6 +79,32 @@ use common::toolchain;
 ///   allowed). With anisotropy off parvo is over 2 levels away on 41% and
 ///   48% of the pixels, by up to 25 and 43.
 ///
+/// Points and lines (`points_lines.c`; Mesa 22.3.6). softpipe walks lines
+/// with Bresenham from rounded endpoints and disagrees with llvmpipe on
+/// 0.1-8% of the pixels of every image; llvmpipe follows the diamond-exit
+/// rule, and parvo is held against it:
+///
+/// - [`DEFAULT_RULE`] for the wire shapes (image 0: 1 pixel differs from
+///   llvmpipe), the aliased points (3: none), the textured and flat-shaded
+///   lines and points (5: 12 pixels, 0.03%), the attenuated points (6: none)
+///   and the polygon stipple with edge flags (7: 1 pixel).
+/// - Llvmpipe with 0.15% for the polygon modes (image 1: 39 pixels,
+///   0.11%): the poles of the tessellated sphere, whose quads collapse to
+///   zero-length edges, and the front-fill/back-line cell, where back-face
+///   lines and front-face fill tie in depth along the silhouette.
+/// - Llvmpipe with 0.5% for the wide and stippled lines (image 2: 170
+///   pixels, 0.46%): Mesa's draw module turns wide lines into quads (their
+///   ends do not follow the diamond rule) and advances the stipple counter
+///   by each segment's fractional major-axis length, where GL 1.5 §3.4.2
+///   counts fragments; `crates/parvo/tests/lines.rs` checks both against
+///   the spec's rules instead.
+///
+/// Not compared: the smooth points and lines (image 4), whose coverage
+/// parvo computes exactly (the area of the disc or of the width-w
+/// rectangle in each pixel, GL 1.5 §3.3, §3.4.4; checked against the
+/// closed form in `crates/parvo/tests/lines.rs`) and Mesa approximates
+/// (about 3% of the pixels differ by up to 128 from either driver).
+///
 /// Not compared (flagged IMAGE_NOT_COMPARED in `mipmap_filters.c`, which
 /// gives the numbers): the checkerboard under anisotropy 4 and 16 and under
 /// parvo's EWA, where Mesa's Gaussian differs from any box-like filter on
@@ -138,6 +164,28 @@ const IMAGE_RULES: &[(&str, &[usize], ImageRule)] = &[
         ImageRule {
             reference: Reference::Llvmpipe,
             tolerance: TOLERANCE,
+        },
+    ),
+    (
+        "points_lines",
+        &[1],
+        ImageRule {
+            reference: Reference::Llvmpipe,
+            tolerance: Tolerance {
+                level: TOLERANCE.level,
+                max_percent: 0.15,
+            },
+        },
+    ),
+    (
+        "points_lines",
+        &[2],
+        ImageRule {
+            reference: Reference::Llvmpipe,
+            tolerance: Tolerance {
+                level: TOLERANCE.level,
+                max_percent: 0.5,
+            },
         },
     ),
 ];
@@ -251,6 +299,10 @@ mesa_diff_tests! {
     /// GL_COMBINE: every RGB and alpha function, operands, sources, scales, two units, the
     /// crossbar, LUMINANCE_ALPHA / ALPHA / INTENSITY textures (GL 1.5 §3.13.2, tables 3.24-3.26).
     combine_modes,
+    /// Points and lines: wire shapes, polygon modes with culling, wide and stippled lines,
+    /// aliased and smooth points, textured and flat-shaded lines, point attenuation, polygon
+    /// stipple and edge flags (GL 1.5 §2.6.2, §2.12, §3.3, §3.4, §3.5.4-3.5.5).
+    points_lines,
 }
 
 /// The list above names every `tests/c/*.c` file, so no program goes untested.
