@@ -154,7 +154,7 @@ impl Context {
     /// glPointSize: GL_INVALID_VALUE for a size ≤ 0 (or NaN).
     pub fn point_size(&mut self, size: f32) -> GlResult {
         self.command(|c| {
-            if !(size > 0.0) {
+            if size.is_nan() || size <= 0.0 {
                 return Err(GlError::InvalidValue);
             }
             c.state.raster.point_size = size;
@@ -165,7 +165,7 @@ impl Context {
     /// glLineWidth: GL_INVALID_VALUE for a width ≤ 0 (or NaN).
     pub fn line_width(&mut self, width: f32) -> GlResult {
         self.command(|c| {
-            if !(width > 0.0) {
+            if width.is_nan() || width <= 0.0 {
                 return Err(GlError::InvalidValue);
             }
             c.state.raster.line_width = width;
@@ -262,7 +262,7 @@ impl Context {
                 return Ok(());
             }
             let v = *values.first().ok_or(GlError::InvalidValue)?;
-            if !(v >= 0.0) {
+            if v.is_nan() || v < 0.0 {
                 return Err(GlError::InvalidValue);
             }
             match pname {

@@ -410,7 +410,7 @@ impl Prims<'_> {
                 fade = f * f;
             }
         }
-        if !(size > 0.0) {
+        if size.is_nan() || size <= 0.0 {
             return;
         }
         let w = self.viewport.position(&v.position);
@@ -830,7 +830,6 @@ pub(super) fn draw_prims(
             // Polygons: each triangle of a strip or fan (all edges boundary
             // edges, GL 1.5 §2.6.2), each quad (a quad strip's in winding
             // order), or the whole GL_POLYGON, with its flags.
-            let all: Vec<usize>;
             let count = match mode {
                 Primitive::Triangles => n / 3,
                 Primitive::TriangleStrip | Primitive::TriangleFan => n.saturating_sub(2),
@@ -838,7 +837,7 @@ pub(super) fn draw_prims(
                 Primitive::QuadStrip => n.saturating_sub(2) / 2,
                 _ => (n >= 3) as usize,
             };
-            all = if mode == Primitive::Polygon && count == 1 {
+            let all: Vec<usize> = if mode == Primitive::Polygon && count == 1 {
                 (0..n).collect()
             } else {
                 Vec::new()

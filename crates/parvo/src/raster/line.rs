@@ -990,13 +990,7 @@ fn raster_record<S: BlockShader>(
                         for x in 0..8 {
                             let (px, py) = (bx + x, by + y);
                             let c = match &rec.shape {
-                                Shape::Smooth(l) => {
-                                    if l.stippled_in(px, py) {
-                                        l.coverage(px, py)
-                                    } else {
-                                        0.0
-                                    }
-                                }
+                                Shape::Smooth(l) if l.stippled_in(px, py) => l.coverage(px, py),
                                 Shape::Disc(d) => d.coverage(px, py),
                                 _ => 0.0,
                             };
