@@ -10,6 +10,7 @@ mod minification;
 mod mipmaps;
 mod multitexture;
 mod perspective;
+mod points_lines;
 mod projector;
 mod shapes;
 mod texgen;
@@ -52,6 +53,7 @@ pub fn pictures() -> Vec<Picture> {
         texgen::SPHERE_MAP,
         multitexture::LIGHT_MAP,
         multitexture::DOT3,
+        points_lines::PICTURE,
     ]);
     all
 }
