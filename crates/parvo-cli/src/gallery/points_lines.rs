@@ -76,7 +76,10 @@ fn render(gl: &mut Context) -> GlResult {
     for k in 0..12 {
         let a = PI * (k as f32 + 0.5) / 12.0;
         gl.line_width(1.0 + (k % 6) as f32)?;
-        gl.line_stipple(1 + (k % 3), [0x00FF, 0x0F0F, 0x3F5A, 0xFFF0][k as usize % 4])?;
+        gl.line_stipple(
+            1 + (k % 3),
+            [0x00FF, 0x0F0F, 0x3F5A, 0xFFF0][k as usize % 4],
+        )?;
         gl.begin(Primitive::Lines)?;
         gl.color3f(1.0, 0.85, 0.3);
         gl.vertex2f(156.0 + 30.0 * a.cos(), 40.0 + 30.0 * a.sin());

@@ -7,6 +7,7 @@ pub use parvo_gl::ffi::matrix::*;
 pub use parvo_gl::ffi::osmesa::*;
 pub use parvo_gl::ffi::pixels::*;
 pub use parvo_gl::ffi::query::*;
+pub use parvo_gl::ffi::raster::*;
 pub use parvo_gl::ffi::state::*;
 pub use parvo_gl::ffi::texgen::*;
 pub use parvo_gl::ffi::texture::*;
