@@ -197,6 +197,7 @@ pub struct LineScratch {
     lines: LineBatch,
     polygon: Vec<PolyVertex>,
     next: Vec<PolyVertex>,
+    window: Vec<[f32; 4]>,
 }
 
 /// A polygon vertex while it is clipped: the vertex, the flag of the edge
@@ -483,13 +484,18 @@ impl Prims<'_> {
     }
 
     fn clipped_polygon(&self, sc: &mut LineScratch, poly: &[PolyVertex]) {
-        let window: Vec<[f32; 4]> = poly
-            .iter()
-            .map(|p| self.viewport.position(&p.v.position))
-            .collect();
+        let mut window = std::mem::take(&mut sc.window);
+        window.clear();
+        window.extend(poly.iter().map(|p| self.viewport.position(&p.v.position)));
+        self.outlined_polygon(sc, poly, &window);
+        sc.window = window;
+    }
+
+    /// [`Prims::clipped_polygon`] with the window positions `window`.
+    fn outlined_polygon(&self, sc: &mut LineScratch, poly: &[PolyVertex], window: &[[f32; 4]]) {
         // Facing from the whole polygon (GL 1.5 §2.14.1); a polygon of zero
         // area faces the front.
-        let facing = polygon_facing(&window).unwrap_or(match self.state.front_face {
+        let facing = polygon_facing(window).unwrap_or(match self.state.front_face {
             super::state::FrontFace::Ccw => Facing::Ccw,
             super::state::FrontFace::Cw => Facing::Cw,
         });
