@@ -28,6 +28,7 @@ pub mod glu;
 
 pub use context::{
     Cap, ClearMask, ClientArray, Context, CopyFormat, GlError, GlResult, GlState, HintMode,
-    HintTarget, MatrixMode, PixelStoreParam, PolygonOffsetState, TexEnvParam, TexGenCoord,
-    TexGenFunction, TexGenParam, TexGenState, TexParam, TextureTarget, VertexArrays,
+    HintTarget, MatrixMode, PixelStoreParam, PointParam, PolygonOffsetState, RasterCap,
+    RasterGlState, TexEnvParam, TexGenCoord, TexGenFunction, TexGenParam, TexGenState, TexParam,
+    TextureTarget, VertexArrays,
 };

@@ -10,6 +10,7 @@ mod minification;
 mod mipmaps;
 mod multitexture;
 mod perspective;
+mod points_lines;
 mod projector;
 mod shadow;
 mod shapes;
@@ -54,6 +55,7 @@ pub fn pictures() -> Vec<Picture> {
         multitexture::LIGHT_MAP,
         multitexture::DOT3,
         shadow::PICTURE,
+        points_lines::PICTURE,
     ]);
     all
 }

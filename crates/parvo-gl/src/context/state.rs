@@ -41,6 +41,8 @@ pub enum Cap {
     PolygonOffsetLine,
     /// GL_POLYGON_OFFSET_POINT (recorded; points are not drawn yet).
     PolygonOffsetPoint,
+    /// GL_POINT_SMOOTH, GL_LINE_SMOOTH, GL_LINE_STIPPLE, GL_POLYGON_STIPPLE.
+    Raster(super::raster::RasterCap),
 }
 
 /// A hint mode (glHint).
@@ -165,6 +167,8 @@ pub struct GlState {
     pub pack: PixelStore,
     /// glPolygonOffset and its three enables.
     pub polygon_offset: super::PolygonOffsetState,
+    /// Points, lines, polygon modes, stipples and the edge flag.
+    pub raster: super::raster::RasterGlState,
 }
 
 impl GlState {
@@ -204,6 +208,7 @@ impl GlState {
             unpack: PixelStore::default(),
             pack: PixelStore::default(),
             polygon_offset: super::PolygonOffsetState::default(),
+            raster: Default::default(),
         }
     }
 }

@@ -232,6 +232,8 @@ pub struct DrawState {
     /// glPolygonOffset when GL_POLYGON_OFFSET_FILL is on (GL 1.5 §3.5.5):
     /// added to each triangle's depth plane at setup.
     pub polygon_offset: Option<crate::raster::PolygonOffset>,
+    /// Points, lines, polygon modes and stipples (`pipeline/lines.rs`).
+    pub raster: super::lines::RasterState,
 }
 
 impl DrawState {
@@ -262,6 +264,7 @@ impl DrawState {
             texgen: [TexGen::OFF; MAX_TEXTURE_UNITS],
             normal_mode: NormalMode::AsGiven,
             polygon_offset: None,
+            raster: super::lines::RasterState::default(),
         }
     }
 }
