@@ -10,9 +10,10 @@
 //! in steady state allocates nothing.
 
 use super::fragment::FragmentStage;
+use super::lighting::{is_front, ColorSlots};
 use super::primitive::Primitive;
-use super::state::{CullFace, DrawState, FrontFace, ShadeModel};
-use super::vertex::{slot, VertexInput, VertexStage};
+use super::state::{CullFace, DrawState, ShadeModel};
+use super::vertex::{VertexInput, VertexStage};
 use crate::cpu::Isa;
 use crate::framebuffer::Framebuffer;
 use crate::raster::{
@@ -43,6 +44,13 @@ struct Transformed {
     /// clipping and can use the window positions as they are.
     inside: bool,
 }
+
+/// The `c`th chunk of the vertex stage: (c, ((its transformed vertices,
+/// their varyings), its input vertices)).
+type VertexChunk<'a> = (
+    usize,
+    ((&'a mut [Transformed], &'a mut [f32]), &'a [VertexInput]),
+);
 
 const UNTRANSFORMED: Transformed = Transformed {
     clip: [0.0; 4],
@@ -128,6 +136,9 @@ fn draw_impl(
     let vertex_stage = VertexStage::new(state);
     let layout = *vertex_stage.layout();
     let nvary = layout.len();
+    // The varyings each vertex keeps: those interpolated, then the back
+    // colours of two-sided lighting.
+    let stride = layout.stored_len();
     let vp = &state.viewport;
     let viewport = ViewportTransform {
         x: vp.x as f32,
@@ -160,13 +171,15 @@ fn draw_impl(
     let out = &mut scratch.vertices;
     out.resize(vertices.len(), UNTRANSFORMED);
     let out_varyings = &mut scratch.varyings;
-    out_varyings.resize(vertices.len() * nvary, 0.0);
+    out_varyings.resize(vertices.len() * stride, 0.0);
+    let vchunk = chunk_len(vertices.len());
     // Each chunk also says, per unit, whether a vertex has q ≠ 1 (then the
     // fragment stage divides by the interpolated q; else s/q is s, exactly).
-    let run_vertices = |((out, vary), inp): ((&mut [Transformed], &mut [f32]), &[VertexInput])| {
+    let run_vertices = |(c, ((out, vary), inp)): VertexChunk| {
         let mut projective = [false; MAX_TEXTURE_UNITS];
-        for ((o, vary), v) in out.iter_mut().zip(vary.chunks_exact_mut(nvary)).zip(inp) {
-            vertex_stage.run_into(v, &mut o.clip, vary);
+        let vertices = out.iter_mut().zip(vary.chunks_exact_mut(stride)).zip(inp);
+        for (i, ((o, vary), v)) in vertices.enumerate() {
+            vertex_stage.run_into(c * vchunk + i, v, &mut o.clip, vary);
             for (u, p) in projective.iter_mut().enumerate() {
                 if let Some(k) = layout.texcoord(u) {
                     *p |= vary[k + 3] != 1.0;
@@ -180,13 +193,13 @@ fn draw_impl(
         }
         projective
     };
-    let vchunk = chunk_len(vertices.len());
     let projective = if vertices.len() <= vchunk {
-        run_vertices(((out, out_varyings), vertices))
+        run_vertices((0, ((out, out_varyings), vertices)))
     } else {
         out.par_chunks_mut(vchunk)
-            .zip(out_varyings.par_chunks_mut(vchunk * nvary))
+            .zip(out_varyings.par_chunks_mut(vchunk * stride))
             .zip(vertices.par_chunks(vchunk))
+            .enumerate()
             .map(run_vertices)
             .reduce(
                 || [false; MAX_TEXTURE_UNITS],
@@ -202,6 +215,8 @@ fn draw_impl(
         varyings: &scratch.varyings,
         indices,
         nvary,
+        stride,
+        colors: ColorSlots::new(&layout),
         viewport,
         bounds,
         tiles_x,
@@ -270,10 +285,16 @@ struct Geometry<'a> {
     state: &'a DrawState,
     mode: Primitive,
     vertices: &'a [Transformed],
-    /// `nvary` varyings per vertex.
+    /// `stride` varyings per vertex.
     varyings: &'a [f32],
     indices: Option<&'a [u32]>,
+    /// The varyings interpolated.
     nvary: usize,
+    /// The varyings stored per vertex (the interpolated ones, then the
+    /// back colours of two-sided lighting).
+    stride: usize,
+    /// Where the colours are, for flat shading and two-sided lighting.
+    colors: ColorSlots,
     viewport: ViewportTransform,
     bounds: [i32; 4],
     /// The framebuffer's tile grid.
@@ -349,7 +370,7 @@ impl Geometry<'_> {
             Some(ix) => ix[k] as usize,
         };
         let v = self.vertices.get(i)?;
-        Some((v, &self.varyings[i * self.nvary..(i + 1) * self.nvary]))
+        Some((v, &self.varyings[i * self.stride..(i + 1) * self.stride]))
     }
 
     /// Assembles triangle `i` of the draw, clips it, and sets up what is
@@ -364,20 +385,20 @@ impl Geometry<'_> {
         ) else {
             return;
         };
-        let nvary = self.nvary;
-        // Flat shading: the provoking vertex's colour at all three.
+        let (nvary, stride) = (self.nvary, self.stride);
+        // Flat shading: the provoking vertex's colours at all three.
         let flat = match self.state.shade_model {
             ShadeModel::Flat => match self.vertex(prim.provoking) {
-                Some((_, p)) => Some([p[0], p[1], p[2], p[3]]),
+                Some((_, p)) => Some(p),
                 None => return,
             },
             ShadeModel::Smooth => None,
         };
         let copy = |v: &[f32]| {
             let mut out: Varyings = [0.0; MAX_VARYINGS];
-            out[..nvary].copy_from_slice(v);
-            if let Some(colour) = &flat {
-                out[slot::COLOR..slot::COLOR + 4].copy_from_slice(colour);
+            out[..stride].copy_from_slice(v);
+            if let Some(p) = flat {
+                self.colors.flat(&mut out, p);
             }
             out
         };
@@ -389,7 +410,10 @@ impl Geometry<'_> {
             let Some(facing) = self.facing(&window) else {
                 return;
             };
-            if flat.is_none() {
+            // Two-sided lighting: a back-facing triangle takes its back
+            // colours.
+            let back = self.colors.takes_back(facing, self.state.front_face);
+            if flat.is_none() && !back {
                 batch.push_parts(
                     window,
                     [va, vb, vc],
@@ -399,7 +423,12 @@ impl Geometry<'_> {
                     Some(facing),
                 );
             } else {
-                let (v0, v1, v2) = (copy(va), copy(vb), copy(vc));
+                let (mut v0, mut v1, mut v2) = (copy(va), copy(vb), copy(vc));
+                if back {
+                    for v in [&mut v0, &mut v1, &mut v2] {
+                        self.colors.use_back(v);
+                    }
+                }
                 batch.push_parts(
                     window,
                     [&v0, &v1, &v2],
@@ -426,7 +455,7 @@ impl Geometry<'_> {
             },
         ];
         let polygon = &mut chunk.polygon;
-        clip_triangle(&tri, nvary, polygon);
+        clip_triangle(&tri, stride, polygon);
         if polygon.len() < 3 {
             return;
         }
@@ -436,6 +465,11 @@ impl Geometry<'_> {
         let Some(facing) = self.facing(window) else {
             return;
         };
+        if self.colors.takes_back(facing, self.state.front_face) {
+            for v in polygon.iter_mut() {
+                self.colors.use_back(&mut v.varyings);
+            }
+        }
         for k in 1..window.len() - 1 {
             batch.push_parts(
                 [window[0], window[k], window[k + 1]],
@@ -486,10 +520,7 @@ fn culled(state: &DrawState, facing: Facing) -> bool {
     let Some(cull) = state.cull else {
         return false;
     };
-    let front = matches!(
-        (facing, state.front_face),
-        (Facing::Ccw, FrontFace::Ccw) | (Facing::Cw, FrontFace::Cw)
-    );
+    let front = is_front(facing, state.front_face);
     match cull {
         CullFace::Front => front,
         CullFace::Back => !front,

@@ -5,6 +5,7 @@
 
 use super::combine::{CombineProgram, CombineSource, SourceLanes};
 use super::env::{self, BlockColors};
+use super::lighting::{self, PixelLighting};
 use super::state::{DrawState, TexEnvMode, TextureUnit};
 use super::vertex::{slot, VaryingLayout};
 use crate::color::from_unorm8;
@@ -81,6 +82,12 @@ pub struct FragmentStage<'a> {
     replace_all: bool,
     /// The instruction set the block loops run in (one the CPU supports).
     isa: Isa,
+    /// GL_PER_PIXEL_LIGHTING_PARVO: the lighting equation at every pixel,
+    /// before the texture units.
+    lighting: Option<PixelLighting>,
+    /// The secondary colour's first varying after the colour, when the
+    /// colour sum adds one after the texture units (GL 1.5 §3.9).
+    color_sum: Option<usize>,
 }
 
 impl<'a> FragmentStage<'a> {
@@ -183,6 +190,7 @@ impl<'a> FragmentStage<'a> {
             }
             changed = true;
         }
+        let lighting = PixelLighting::new(state, layout);
         FragmentStage {
             state,
             units,
@@ -191,6 +199,8 @@ impl<'a> FragmentStage<'a> {
             late_depth,
             replace_all: state.blend.is_none() && state.color_mask == [true; 4],
             isa,
+            color_sum: lighting::color_sum_slot(layout, lighting.as_ref()),
+            lighting,
         }
     }
 }
@@ -389,6 +399,7 @@ impl FragmentStage<'_> {
             scratch,
             z,
             mask: block_mask,
+            facing,
             ..
         } = block;
         let (color, coords) = varyings.split_at_mut(4);
@@ -397,6 +408,9 @@ impl FragmentStage<'_> {
         let [s, t] = st else {
             unreachable!("two coordinate lanes")
         };
+        if let Some(l) = &self.lighting {
+            l.shade(color, coords, *facing, groups);
+        }
         if self.keep_primary {
             let primary = &mut lanes[PRIMARY_LANES..PRIMARY_LANES + 4];
             for (p, c) in primary.iter_mut().zip(color.iter()) {
@@ -424,6 +438,9 @@ impl FragmentStage<'_> {
                 // The uncovered pixels of live groups are never written.
                 au.apply_env(color, lanes, groups);
             }
+        }
+        if let Some(k) = self.color_sum {
+            lighting::color_sum(color, &coords[k..k + 3], groups);
         }
         let (color, z, block_mask) = (&*color, &*z, *block_mask);
         let base = tile.index(block.x, block.y);

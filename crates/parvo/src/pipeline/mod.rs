@@ -10,6 +10,7 @@ pub mod combine;
 pub mod draw;
 pub mod env;
 pub mod fragment;
+pub mod lighting;
 pub mod pack;
 pub mod primitive;
 pub mod state;
@@ -18,6 +19,10 @@ pub mod vertex;
 
 pub use combine::{AlphaOperand, Combine, CombineAlpha, CombineRgb, CombineSource, RgbOperand};
 pub use draw::{draw, draw_indexed};
+pub use lighting::{
+    ColorControl, ColorMaterial, ColorMaterialMode, Face, Light, LightModel, Lighting, Material,
+    MaterialChange, MAX_LIGHTS,
+};
 pub use primitive::Primitive;
 pub use state::*;
 pub use texgen::{eye_plane, TexGen, TexGenMode};

@@ -1,6 +1,7 @@
 //! The state a draw is made with, resolved once when the draw starts.
 
 use super::combine::Combine;
+use super::lighting::Lighting;
 use super::texgen::TexGen;
 use crate::cpu::Isa;
 use crate::texture::Texture;
@@ -229,6 +230,9 @@ pub struct DrawState {
     pub texgen: [TexGen; MAX_TEXTURE_UNITS],
     /// GL_NORMALIZE / GL_RESCALE_NORMAL.
     pub normal_mode: NormalMode,
+    /// The lights, materials and light model when GL_LIGHTING is on, else
+    /// `None` (the vertex colour is used as it is).
+    pub lighting: Option<Lighting>,
 }
 
 impl DrawState {
@@ -258,6 +262,7 @@ impl DrawState {
             units: Default::default(),
             texgen: [TexGen::OFF; MAX_TEXTURE_UNITS],
             normal_mode: NormalMode::AsGiven,
+            lighting: None,
         }
     }
 }

@@ -1,6 +1,7 @@
 //! The vertex stage: object → eye → clip, the eye-space normal, texture
 //! coordinate generation and the texture matrices (GL 1.5 §2.10, §2.11).
 
+use super::lighting::{LitVaryings, ResolvedLighting};
 use super::state::{DrawState, NormalMode};
 use super::texgen::TexGen;
 use crate::raster::{ClipVertex, MAX_VARYINGS};
@@ -46,16 +47,32 @@ const _: () = assert!(slot::TEXCOORDS + 4 * MAX_TEXTURE_UNITS <= MAX_VARYINGS);
 
 /// Which varyings a draw's vertices carry: the colour, then (s, t, r, q)
 /// for each enabled unit, packed in unit order, so that a draw with one
-/// unit on interpolates eight varyings whichever unit it is.
+/// unit on interpolates eight varyings whichever unit it is; then what
+/// lighting adds ([`LitVaryings`]): a secondary colour, or per pixel the
+/// eye-space normal and position (and the normal's length); and last,
+/// stored with each vertex but not interpolated, the back face's colours
+/// of two-sided lighting, which primitive assembly puts in the front
+/// colours' place for a back-facing primitive.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub struct VaryingLayout {
     texcoord: [Option<u8>; MAX_TEXTURE_UNITS],
     len: usize,
+    secondary: Option<u8>,
+    normal: Option<u8>,
+    normal_length: Option<u8>,
+    back: Option<u8>,
+    stored: usize,
 }
 
 impl VaryingLayout {
     /// The layout for the units whose `enabled` entry is set.
     pub fn new(enabled: &[bool; MAX_TEXTURE_UNITS]) -> VaryingLayout {
+        VaryingLayout::with_lighting(enabled, LitVaryings::default())
+    }
+
+    /// The layout for the units whose `enabled` entry is set and the
+    /// varyings `lit` of a draw's lighting.
+    pub fn with_lighting(enabled: &[bool; MAX_TEXTURE_UNITS], lit: LitVaryings) -> VaryingLayout {
         let mut texcoord = [None; MAX_TEXTURE_UNITS];
         let mut next = slot::TEXCOORDS;
         for (slot, on) in texcoord.iter_mut().zip(enabled) {
@@ -64,10 +81,61 @@ impl VaryingLayout {
                 next += 4;
             }
         }
+        // `n` varyings from `next` if `on`.
+        fn take(next: &mut usize, on: bool, n: usize) -> Option<u8> {
+            let at = on.then_some(*next as u8);
+            *next += if on { n } else { 0 };
+            at
+        }
+        let secondary = take(&mut next, lit.secondary, 3);
+        let normal = take(&mut next, lit.per_pixel, 6);
+        let normal_length = take(&mut next, lit.per_pixel && lit.normal_length, 1);
+        let len = next;
+        let back = take(&mut next, lit.back, if lit.secondary { 7 } else { 4 });
         VaryingLayout {
             texcoord,
-            len: next,
+            len,
+            secondary,
+            normal,
+            normal_length,
+            back,
+            stored: next,
         }
+    }
+
+    /// The first of the secondary colour's three varyings (r, g, b), if
+    /// the vertices carry one.
+    #[inline]
+    pub fn secondary(&self) -> Option<usize> {
+        self.secondary.map(usize::from)
+    }
+
+    /// Per-pixel lighting: the first of the eye-space normal's three
+    /// varyings; the eye position's three follow.
+    #[inline]
+    pub fn normal(&self) -> Option<usize> {
+        self.normal.map(usize::from)
+    }
+
+    /// Per-pixel lighting without GL_NORMALIZE: the normal's length.
+    #[inline]
+    pub fn normal_length(&self) -> Option<usize> {
+        self.normal_length.map(usize::from)
+    }
+
+    /// Two-sided lighting: the first of the back colours' varyings (the
+    /// primary's four, then the secondary's three if there is one),
+    /// stored after the interpolated ones.
+    #[inline]
+    pub fn back_colors(&self) -> Option<usize> {
+        self.back.map(usize::from)
+    }
+
+    /// How many varyings each vertex stores: [`VaryingLayout::len`] and
+    /// the back colours.
+    #[inline]
+    pub fn stored_len(&self) -> usize {
+        self.stored
     }
 
     /// The first of unit `unit`'s four coordinate varyings, if it is
@@ -77,7 +145,7 @@ impl VaryingLayout {
         self.texcoord[unit].map(usize::from)
     }
 
-    /// How many varyings are live.
+    /// How many varyings are live (interpolated).
     #[inline]
     pub fn len(&self) -> usize {
         self.len
@@ -115,8 +183,12 @@ pub struct VertexStage {
     /// Whether some unit's texgen reads the eye position or the normal.
     needs_eye: bool,
     needs_normal: bool,
+    /// Whether some unit is enabled.
+    any_unit: bool,
     units: [Option<UnitStage>; MAX_TEXTURE_UNITS],
     layout: VaryingLayout,
+    /// GL_LIGHTING: the lighting, resolved, and whether it is per pixel.
+    lighting: Option<(ResolvedLighting, bool)>,
 }
 
 impl VertexStage {
@@ -124,7 +196,7 @@ impl VertexStage {
     pub fn new(state: &DrawState) -> VertexStage {
         let t = &state.transforms;
         let enabled: [bool; MAX_TEXTURE_UNITS] = std::array::from_fn(|u| state.units[u].is_some());
-        let layout = VaryingLayout::new(&enabled);
+        let layout = VaryingLayout::with_lighting(&enabled, LitVaryings::of(state));
         let units = std::array::from_fn(|u| {
             let slot = layout.texcoord(u)?;
             let m = t.texture[u];
@@ -144,8 +216,13 @@ impl VertexStage {
             normalize: state.normal_mode == NormalMode::Normalize,
             needs_eye,
             needs_normal,
+            any_unit: enabled.contains(&true),
             units,
             layout,
+            lighting: state
+                .lighting
+                .as_ref()
+                .map(|l| (ResolvedLighting::new(l, true), l.per_pixel_in(state))),
         }
     }
 
@@ -168,33 +245,56 @@ impl VertexStage {
         e.to_array()
     }
 
-    /// Runs the vertex stage on one vertex.
+    /// Runs the vertex stage on one vertex (as the draw's first vertex).
     #[inline]
     pub fn run(&self, v: &VertexInput) -> ClipVertex {
+        self.run_at(0, v)
+    }
+
+    /// Runs the vertex stage on vertex `index` of the draw (the index
+    /// picks its material when the material changes between vertices).
+    #[inline]
+    pub fn run_at(&self, index: usize, v: &VertexInput) -> ClipVertex {
         let mut out = ClipVertex {
             position: [0.0; 4],
             varyings: [0.0; MAX_VARYINGS],
         };
-        self.run_into(v, &mut out.position, &mut out.varyings[..self.layout.len()]);
+        let n = self.layout.stored_len();
+        self.run_into(index, v, &mut out.position, &mut out.varyings[..n]);
         out
     }
 
-    /// Runs the vertex stage on one vertex: its clip position into
-    /// `position`, its varyings (as many as [`VaryingLayout::len`]) into
-    /// `varyings`.
+    /// Runs the vertex stage on vertex `index` of the draw: its clip
+    /// position into `position`, its varyings (as many as
+    /// [`VaryingLayout::stored_len`]) into `varyings`.
     #[inline]
-    pub fn run_into(&self, v: &VertexInput, position: &mut [f32; 4], varyings: &mut [f32]) {
+    pub fn run_into(
+        &self,
+        index: usize,
+        v: &VertexInput,
+        position: &mut [f32; 4],
+        varyings: &mut [f32],
+    ) {
         let obj = Vec4::from_array(v.position);
         let eye = self.modelview * obj;
         *position = (self.projection * eye).to_array();
-        varyings[slot::COLOR..slot::COLOR + 4].copy_from_slice(&v.color.map(|c| c.clamp(0.0, 1.0)));
-        if self.layout.is_empty() {
+        let mut normal = None;
+        match &self.lighting {
+            None => varyings[slot::COLOR..slot::COLOR + 4]
+                .copy_from_slice(&v.color.map(|c| c.clamp(0.0, 1.0))),
+            Some((lit, per_pixel)) => {
+                let n = self.eye_normal(v.normal);
+                normal = Some(n);
+                self.light(lit, *per_pixel, index, v, eye, n, varyings);
+            }
+        }
+        if !self.any_unit {
             return;
         }
-        let normal = if self.needs_normal {
-            self.eye_normal(v.normal)
-        } else {
-            [0.0; 3]
+        let normal = match normal {
+            Some(n) => n,
+            None if self.needs_normal => self.eye_normal(v.normal),
+            None => [0.0; 3],
         };
         let eye = if self.needs_eye {
             eye.to_array()
@@ -211,6 +311,57 @@ impl VertexStage {
                 tc = (m * Vec4::from_array(tc)).to_array();
             }
             varyings[unit.slot..unit.slot + 4].copy_from_slice(&tc);
+        }
+    }
+}
+
+impl VertexStage {
+    /// GL_LIGHTING at one vertex: per vertex, its lit colours into the
+    /// colour, secondary and back colour varyings; per pixel, its colour
+    /// as given (for colour material), eye-space normal `n`, position and
+    /// the normal's length for the fragment stage to light.
+    #[allow(clippy::too_many_arguments)]
+    #[inline]
+    fn light(
+        &self,
+        lit: &ResolvedLighting,
+        per_pixel: bool,
+        index: usize,
+        v: &VertexInput,
+        eye: Vec4,
+        n: [f32; 3],
+        varyings: &mut [f32],
+    ) {
+        // GL 1.5 §2.14.1: V after the divide by its w (a vertex at
+        // infinity, w = 0, is taken as it is).
+        let w = eye.w;
+        let pos = if w != 0.0 {
+            [eye.x / w, eye.y / w, eye.z / w]
+        } else {
+            [eye.x, eye.y, eye.z]
+        };
+        let l = &self.layout;
+        if per_pixel {
+            varyings[slot::COLOR..slot::COLOR + 4].copy_from_slice(&v.color);
+            if let Some(k) = l.normal() {
+                varyings[k..k + 3].copy_from_slice(&n);
+                varyings[k + 3..k + 6].copy_from_slice(&pos);
+            }
+            if let Some(k) = l.normal_length() {
+                varyings[k] = Vec3::from_array(n).length();
+            }
+            return;
+        }
+        let c = lit.light_vertex(index, n, pos, v.color);
+        varyings[slot::COLOR..slot::COLOR + 4].copy_from_slice(&c.front);
+        if let Some(k) = l.secondary() {
+            varyings[k..k + 3].copy_from_slice(&c.front_secondary);
+        }
+        if let Some(k) = l.back_colors() {
+            varyings[k..k + 4].copy_from_slice(&c.back);
+            if l.secondary().is_some() {
+                varyings[k + 4..k + 7].copy_from_slice(&c.back_secondary);
+            }
         }
     }
 }

@@ -20,9 +20,17 @@ pub use traverse::{
 };
 
 /// The most varyings (interpolated attributes) a vertex can carry: room
-/// for a colour and four coordinates per texture unit (the pipeline checks
-/// its layouts against it at compile time).
-pub const MAX_VARYINGS: usize = 4 + 4 * crate::MAX_TEXTURE_UNITS;
+/// for a colour, four coordinates per texture unit and
+/// [`LIGHTING_VARYINGS`] more (the pipeline checks its layouts against it
+/// at compile time).
+pub const MAX_VARYINGS: usize = 4 + 4 * crate::MAX_TEXTURE_UNITS + LIGHTING_VARYINGS;
+
+/// The varyings the pipeline's lighting may add after the texture
+/// coordinates: its widest layout (a secondary colour and the back face's
+/// two colours, for per-vertex two-sided lighting with a separate
+/// specular colour; `pipeline::lighting` checks it at compile time). A
+/// draw without lighting does not use them.
+pub const LIGHTING_VARYINGS: usize = 10;
 
 /// A vertex's varyings: colour, texture coordinates, and so on; the
 /// pipeline decides which slot holds what.
