@@ -226,6 +226,64 @@ pub const GL_LIGHT6: GLenum = 0x4006;
 /// `GL_LIGHT7`: one of the capabilities (glEnable, glDisable, glIsEnabled).
 pub const GL_LIGHT7: GLenum = 0x4007;
 
+// Lighting (glLight, glMaterial, glLightModel, glColorMaterial, GL 1.5 §2.14).
+/// `GL_AMBIENT`: a light's or material's ambient colour (glLight, glMaterial, glColorMaterial).
+pub const GL_AMBIENT: GLenum = 0x1200;
+/// `GL_DIFFUSE`: a light's or material's diffuse colour (glLight, glMaterial, glColorMaterial).
+pub const GL_DIFFUSE: GLenum = 0x1201;
+/// `GL_SPECULAR`: a light's or material's specular colour (glLight, glMaterial, glColorMaterial).
+pub const GL_SPECULAR: GLenum = 0x1202;
+/// `GL_POSITION`: a light's position (glLight; stored in eye space).
+pub const GL_POSITION: GLenum = 0x1203;
+/// `GL_SPOT_DIRECTION`: a light's spot direction (glLight; stored in eye space).
+pub const GL_SPOT_DIRECTION: GLenum = 0x1204;
+/// `GL_SPOT_EXPONENT`: a light's spot exponent, [0, 128] (glLight).
+pub const GL_SPOT_EXPONENT: GLenum = 0x1205;
+/// `GL_SPOT_CUTOFF`: a light's spot cutoff angle, [0, 90] or 180 (glLight).
+pub const GL_SPOT_CUTOFF: GLenum = 0x1206;
+/// `GL_CONSTANT_ATTENUATION`: a light's k0 (glLight).
+pub const GL_CONSTANT_ATTENUATION: GLenum = 0x1207;
+/// `GL_LINEAR_ATTENUATION`: a light's k1 (glLight).
+pub const GL_LINEAR_ATTENUATION: GLenum = 0x1208;
+/// `GL_QUADRATIC_ATTENUATION`: a light's k2 (glLight).
+pub const GL_QUADRATIC_ATTENUATION: GLenum = 0x1209;
+/// `GL_EMISSION`: a material's emission (glMaterial, glColorMaterial).
+pub const GL_EMISSION: GLenum = 0x1600;
+/// `GL_SHININESS`: a material's specular exponent, [0, 128] (glMaterial).
+pub const GL_SHININESS: GLenum = 0x1601;
+/// `GL_AMBIENT_AND_DIFFUSE`: a material's ambient and diffuse colours at once (glMaterial, glColorMaterial).
+pub const GL_AMBIENT_AND_DIFFUSE: GLenum = 0x1602;
+/// `GL_COLOR_INDEXES`: colour-index lighting's material indexes (glMaterial; accepted, unused in RGBA).
+pub const GL_COLOR_INDEXES: GLenum = 0x1603;
+/// `GL_LIGHT_MODEL_LOCAL_VIEWER`: the local viewer (glLightModel, glGet).
+pub const GL_LIGHT_MODEL_LOCAL_VIEWER: GLenum = 0x0B51;
+/// `GL_LIGHT_MODEL_TWO_SIDE`: two-sided lighting (glLightModel, glGet).
+pub const GL_LIGHT_MODEL_TWO_SIDE: GLenum = 0x0B52;
+/// `GL_LIGHT_MODEL_AMBIENT`: the scene's ambient colour (glLightModel, glGet).
+pub const GL_LIGHT_MODEL_AMBIENT: GLenum = 0x0B53;
+/// `GL_LIGHT_MODEL_COLOR_CONTROL`: single or separate specular colour (glLightModel, glGet).
+pub const GL_LIGHT_MODEL_COLOR_CONTROL: GLenum = 0x81F8;
+/// `GL_SINGLE_COLOR`: a value of GL_LIGHT_MODEL_COLOR_CONTROL (the initial one).
+pub const GL_SINGLE_COLOR: GLenum = 0x81F9;
+/// `GL_SEPARATE_SPECULAR_COLOR`: a value of GL_LIGHT_MODEL_COLOR_CONTROL.
+pub const GL_SEPARATE_SPECULAR_COLOR: GLenum = 0x81FA;
+/// `GL_COLOR_MATERIAL_FACE`: glColorMaterial's face (glGet).
+pub const GL_COLOR_MATERIAL_FACE: GLenum = 0x0B55;
+/// `GL_COLOR_MATERIAL_PARAMETER`: glColorMaterial's mode (glGet).
+pub const GL_COLOR_MATERIAL_PARAMETER: GLenum = 0x0B56;
+/// `GL_MAX_LIGHTS`: the number of lights, 8 (glGet).
+pub const GL_MAX_LIGHTS: GLenum = 0x0D31;
+/// `GL_PER_PIXEL_LIGHTING_PARVO` (parvo extension): a capability
+/// (glEnable, glDisable, glIsEnabled, initially off). With GL_LIGHTING on
+/// and smooth shading, the lighting equation of GL 1.5 §2.14.1 is
+/// evaluated at every fragment from the interpolated eye-space normal
+/// (renormalized, at the interpolated length) and eye position, with the
+/// same lights, materials and light model, before texturing; at the
+/// vertices it gives the per-vertex colours. Flat-shaded primitives, and
+/// primitives whose material changes between their vertices (glMaterial
+/// between glBegin and glEnd), are lit per vertex.
+pub const GL_PER_PIXEL_LIGHTING_PARVO: GLenum = 0x6A03;
+
 // Comparison functions (glDepthFunc, glAlphaFunc, GL_TEXTURE_COMPARE_FUNC).
 /// `GL_NEVER`: one of the comparison functions (glDepthFunc, glAlphaFunc, GL_TEXTURE_COMPARE_FUNC).
 pub const GL_NEVER: GLenum = 0x0200;

@@ -28,6 +28,7 @@ pub mod glu;
 
 pub use context::{
     Cap, ClearMask, ClientArray, Context, GlError, GlResult, GlState, HintMode, HintTarget,
-    MatrixMode, PixelStoreParam, TexEnvParam, TexGenCoord, TexGenFunction, TexGenParam,
-    TexGenState, TexParam, TextureTarget, VertexArrays,
+    LightModelParam, LightParam, LightingState, MaterialParam, MatrixMode, PixelStoreParam,
+    TexEnvParam, TexGenCoord, TexGenFunction, TexGenParam, TexGenState, TexParam, TextureTarget,
+    VertexArrays,
 };

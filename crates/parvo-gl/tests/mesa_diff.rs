@@ -137,6 +137,15 @@ const DEFAULT_RULE: ImageRule = ImageRule {
 /// gives the numbers): the checkerboard under anisotropy 4 and 16 and under
 /// parvo's EWA, where Mesa's Gaussian differs from any box-like filter on
 /// about a quarter of the pixels, magnified ones included.
+///
+/// Not compared either (`lighting.c` image 4): colour material tracking
+/// the back faces alone (glColorMaterial(GL_BACK, GL_DIFFUSE)) with a
+/// colour per vertex on a two-sided bowl, which Mesa 22.3.6 gets wrong:
+/// softpipe and llvmpipe differ from each other on 8% of the pixels, by up
+/// to 224 levels, and from the lighting equation (GL_FRONT_AND_BACK and
+/// GL_FRONT tracking, and GL_BACK with one colour, agree within 1 level,
+/// images 2 and 0-1). parvo's image of that case is held against the
+/// equation instead, in `tests/lighting.rs`.
 const IMAGE_RULES: &[(&str, &[usize], ImageRule)] = &[
     (
         "mipmap_levels",
@@ -594,6 +603,11 @@ mesa_diff_tests! {
     /// and normal maps (on unit 1), GL_NORMALIZE under a scaled modelview
     /// (GL 2.1 §2.11.2-2.11.4, §3.8.8; ARB_multitexture).
     texgen,
+    /// Lighting on hand-tessellated spheres: directional, positional (attenuated, local
+    /// viewer) and spot lights, two-sided bowls, separate specular with a texture, colour
+    /// material modes, eight lights, GL_RESCALE_NORMAL / GL_NORMALIZE, glMaterial inside
+    /// glBegin/glEnd, flat shading (GL 2.1 §2.14.1-2.14.3, §2.14.6-2.14.7, §2.11.3, §3.9).
+    lighting,
 }
 
 /// The list above names every `tests/c/*.c` file, so no program goes untested.

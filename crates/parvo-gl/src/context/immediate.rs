@@ -12,6 +12,7 @@ impl Context {
             let mut vertices = std::mem::take(&mut c.spare_vertices);
             vertices.clear();
             c.begin = Some((mode, vertices));
+            c.state.lighting.begin();
             Ok(())
         })
     }
@@ -23,6 +24,7 @@ impl Context {
             None => Err(GlError::InvalidOperation),
             Some((mode, vertices)) => {
                 self.draw(mode, &vertices);
+                self.state.lighting.end();
                 self.spare_vertices = vertices;
                 Ok(())
             }
@@ -118,9 +120,11 @@ impl Context {
     }
 
     /// glColor4f. GL 1.5 §2.14 clamps colours to [0, 1] when they are used;
-    /// the current colour keeps the value given.
+    /// the current colour keeps the value given. With GL_COLOR_MATERIAL
+    /// enabled it also goes into the tracked material components.
     pub fn color4f(&mut self, r: f32, g: f32, b: f32, a: f32) {
         self.state.color = [r, g, b, a];
+        self.state.lighting.track_color(self.state.color);
     }
 
     /// glColor3f.

@@ -8,6 +8,7 @@
 
 mod error;
 mod immediate;
+mod lighting;
 pub mod matrix;
 mod state;
 mod texgen;
@@ -16,6 +17,7 @@ mod transform;
 
 pub use error::{GlError, GlResult};
 pub use immediate::{ClientArray, VertexArrays};
+pub use lighting::{LightModelParam, LightParam, LightingState, MaterialParam};
 pub use matrix::{MatrixMode, MatrixStack};
 pub use state::{Cap, GlState, HintMode, HintTarget, UnitState};
 pub use texgen::{TexGenCoord, TexGenFunction, TexGenParam, TexGenState};
@@ -175,13 +177,16 @@ impl Context {
             Cap::AlphaTest => s.alpha_test = on,
             Cap::ScissorTest => s.scissor_test = on,
             Cap::Dither => s.dither = on,
+            Cap::Lighting | Cap::Light(_) | Cap::ColorMaterial | Cap::PerPixelLighting => {
+                s.lighting.set_cap(cap, on, s.color)
+            }
         }
     }
 
     /// glEnable.
     pub fn enable(&mut self, cap: Cap) -> GlResult {
         self.command(|c| {
-            c.set_cap(cap, true);
+            c.set_cap(cap.check()?, true);
             Ok(())
         })
     }
@@ -189,7 +194,7 @@ impl Context {
     /// glDisable.
     pub fn disable(&mut self, cap: Cap) -> GlResult {
         self.command(|c| {
-            c.set_cap(cap, false);
+            c.set_cap(cap.check()?, false);
             Ok(())
         })
     }
@@ -198,7 +203,7 @@ impl Context {
     pub fn is_enabled(&mut self, cap: Cap) -> GlResult<bool> {
         self.command(|c| {
             let s = &c.state;
-            Ok(match cap {
+            Ok(match cap.check()? {
                 Cap::Texture2D => s.units[s.active_unit].texture_2d,
                 Cap::TextureGen(k) => s.units[s.active_unit].texgen[k.index()].enabled,
                 Cap::Normalize => s.normalize,
@@ -209,6 +214,9 @@ impl Context {
                 Cap::AlphaTest => s.alpha_test,
                 Cap::ScissorTest => s.scissor_test,
                 Cap::Dither => s.dither,
+                Cap::Lighting | Cap::Light(_) | Cap::ColorMaterial | Cap::PerPixelLighting => {
+                    s.lighting.is_enabled(cap)
+                }
             })
         })
     }
@@ -438,6 +446,7 @@ impl Context {
         d.color_mask = s.color_mask;
         d.scissor = s.scissor_test.then_some(s.scissor);
         // GL 1.5 §2.11.3: GL_NORMALIZE makes rescaling moot.
+        d.lighting = s.lighting.resolve();
         d.normal_mode = if s.normalize {
             NormalMode::Normalize
         } else if s.rescale_normal {

@@ -1,6 +1,7 @@
 //! The GL state a [`Context`](super::Context) keeps, readable through
 //! [`Context::state`](super::Context::state) (what glGet* reports).
 
+use super::lighting::LightingState;
 use super::matrix::{
     MatrixMode, MatrixStack, MAX_MODELVIEW_DEPTH, MAX_PROJECTION_DEPTH, MAX_TEXTURE_DEPTH,
 };
@@ -35,6 +36,25 @@ pub enum Cap {
     /// GL_DITHER (on by default; parvo's colour buffer is RGBA8, so dithering
     /// changes nothing).
     Dither,
+    /// GL_LIGHTING.
+    Lighting,
+    /// GL_LIGHT0 + i (GL_INVALID_ENUM for i ≥ GL_MAX_LIGHTS).
+    Light(usize),
+    /// GL_COLOR_MATERIAL.
+    ColorMaterial,
+    /// GL_PER_PIXEL_LIGHTING_PARVO (parvo extension): light every pixel.
+    PerPixelLighting,
+}
+
+impl Cap {
+    /// GL_INVALID_ENUM for a capability that does not exist (a light past
+    /// GL_LIGHT7).
+    pub fn check(self) -> Result<Cap, super::GlError> {
+        match self {
+            Cap::Light(i) if i >= parvo::pipeline::MAX_LIGHTS => Err(super::GlError::InvalidEnum),
+            _ => Ok(self),
+        }
+    }
 }
 
 /// A hint mode (glHint).
@@ -157,6 +177,8 @@ pub struct GlState {
     pub unpack: PixelStore,
     /// glPixelStore pack modes.
     pub pack: PixelStore,
+    /// Lights, materials, the light model and colour material.
+    pub lighting: LightingState,
 }
 
 impl GlState {
@@ -195,6 +217,7 @@ impl GlState {
             perspective_hint: HintMode::DontCare,
             unpack: PixelStore::default(),
             pack: PixelStore::default(),
+            lighting: LightingState::default(),
         }
     }
 }

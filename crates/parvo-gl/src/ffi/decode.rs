@@ -5,8 +5,9 @@
 use crate::gl::*;
 use crate::{TexGenCoord, TexGenFunction};
 use parvo::pipeline::{
-    AlphaOperand, BlendFactor, CombineAlpha, CombineRgb, CombineSource, CompareFunc, CullFace,
-    FrontFace, Primitive, RgbOperand, ShadeModel, TexEnvMode,
+    AlphaOperand, BlendFactor, ColorControl, ColorMaterialMode, CombineAlpha, CombineRgb,
+    CombineSource, CompareFunc, CullFace, Face, FrontFace, Primitive, RgbOperand, ShadeModel,
+    TexEnvMode,
 };
 use parvo::texture::{BaseFormat, MagFilter, MinFilter, PixelFormat, PixelType, Wrap};
 
@@ -182,6 +183,25 @@ gl_enum!(CullFace {
 gl_enum!(FrontFace {
     GL_CCW => FrontFace::Ccw,
     GL_CW => FrontFace::Cw,
+});
+
+gl_enum!(Face {
+    GL_FRONT => Face::Front,
+    GL_BACK => Face::Back,
+    GL_FRONT_AND_BACK => Face::FrontAndBack,
+});
+
+gl_enum!(ColorMaterialMode {
+    GL_EMISSION => ColorMaterialMode::Emission,
+    GL_AMBIENT => ColorMaterialMode::Ambient,
+    GL_DIFFUSE => ColorMaterialMode::Diffuse,
+    GL_SPECULAR => ColorMaterialMode::Specular,
+    GL_AMBIENT_AND_DIFFUSE => ColorMaterialMode::AmbientAndDiffuse,
+});
+
+gl_enum!(ColorControl {
+    GL_SINGLE_COLOR => ColorControl::SingleColor,
+    GL_SEPARATE_SPECULAR_COLOR => ColorControl::SeparateSpecularColor,
 });
 
 gl_enum!(ShadeModel {

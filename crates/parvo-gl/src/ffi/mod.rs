@@ -25,6 +25,7 @@ pub mod draw;
 pub mod glu;
 mod guard;
 mod internal_format;
+pub mod lighting;
 pub mod matrix;
 pub mod osmesa;
 pub mod pixels;

@@ -37,6 +37,25 @@ proc_table! {
         gluBuild2DMipmaps,
         gluErrorString,
     }
+    lighting::{
+        glLightf,
+        glLighti,
+        glLightfv,
+        glLightiv,
+        glGetLightfv,
+        glGetLightiv,
+        glMaterialf,
+        glMateriali,
+        glMaterialfv,
+        glMaterialiv,
+        glGetMaterialfv,
+        glGetMaterialiv,
+        glLightModelf,
+        glLightModeli,
+        glLightModelfv,
+        glLightModeliv,
+        glColorMaterial,
+    }
     matrix::{
         glMatrixMode,
         glLoadIdentity,

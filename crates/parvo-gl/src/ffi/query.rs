@@ -110,6 +110,9 @@ pub(crate) fn query(os: &mut OsContext, pname: GLenum) -> Option<Vec<Value>> {
         return Some(vec![Bool(on)]);
     }
     let s = os.gl.state();
+    if let Some(v) = super::lighting::query(s, pname) {
+        return Some(v);
+    }
     let unit = &s.units[s.active_unit];
     let arrays = &os.arrays;
     let tex_array = &arrays.texcoord[arrays.client_active_unit];

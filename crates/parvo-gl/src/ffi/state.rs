@@ -40,17 +40,11 @@ fn capability(cap: GLenum) -> Option<Capability> {
         | GL_TEXTURE_COORD_ARRAY
         | GL_INDEX_ARRAY
         | GL_EDGE_FLAG_ARRAY => Capability::Client(cap),
-        GL_LIGHTING
-        | GL_LIGHT0
-        | GL_LIGHT1
-        | GL_LIGHT2
-        | GL_LIGHT3
-        | GL_LIGHT4
-        | GL_LIGHT5
-        | GL_LIGHT6
-        | GL_LIGHT7
-        | GL_FOG
-        | GL_COLOR_MATERIAL
+        GL_LIGHTING => Capability::Parvo(Cap::Lighting),
+        GL_LIGHT0..=GL_LIGHT7 => Capability::Parvo(Cap::Light((cap - GL_LIGHT0) as usize)),
+        GL_COLOR_MATERIAL => Capability::Parvo(Cap::ColorMaterial),
+        GL_PER_PIXEL_LIGHTING_PARVO => Capability::Parvo(Cap::PerPixelLighting),
+        GL_FOG
         | GL_TEXTURE_1D
         | GL_TEXTURE_3D
         | GL_TEXTURE_CUBE_MAP
@@ -106,8 +100,8 @@ pub(crate) fn capability_enabled(os: &mut OsContext, cap: GLenum) -> Option<bool
 }
 
 /// `glEnable`: GL_INVALID_ENUM for an unknown capability. Capabilities
-/// parvo does not implement (GL_LIGHTING, GL_FOG, ...) are remembered and
-/// have no effect.
+/// parvo does not implement (GL_FOG, GL_STENCIL_TEST, ...) are remembered
+/// and have no effect.
 #[no_mangle]
 pub extern "C" fn glEnable(cap: GLenum) {
     with_gl((), |os| set_capability(os, cap, true))

@@ -220,16 +220,16 @@ pub struct ColorMaterial {
 }
 
 impl ColorMaterial {
+    /// Which components of the front (`front`) or back material track the
+    /// colour: emission, ambient, diffuse, specular.
+    pub fn tracks(&self, front: bool) -> [bool; 4] {
+        let t = Tracks::of(Some(*self), front);
+        [t.emission, t.ambient, t.diffuse, t.specular]
+    }
+
     /// `material` with the tracked components of face `front` (or the
     /// back) replaced by `color`.
     pub fn apply(&self, front: bool, material: &mut Material, color: [f32; 4]) {
-        if !(if front {
-            self.face.front()
-        } else {
-            self.face.back()
-        }) {
-            return;
-        }
         let t = Tracks::of(Some(*self), front);
         if t.emission {
             material.emission = color;
