@@ -3,6 +3,7 @@
 
 pub use parvo_gl::ffi::draw::*;
 pub use parvo_gl::ffi::glu::*;
+pub use parvo_gl::ffi::lighting::*;
 pub use parvo_gl::ffi::matrix::*;
 pub use parvo_gl::ffi::osmesa::*;
 pub use parvo_gl::ffi::pixels::*;
