@@ -235,6 +235,13 @@ fn capabilities() {
     assert_eq!(glIsEnabled(GL_LIGHT0 + 8), GL_FALSE);
     expect_error(GL_INVALID_ENUM);
     assert_eq!(GL_PER_PIXEL_LIGHTING_PARVO, 0x6A03);
+    // GL_LIGHT_MODEL_COLOR_CONTROL is EXT_separate_specular_color's.
+    // SAFETY: glGetString returns a static NUL-terminated string.
+    let ext = unsafe { std::ffi::CStr::from_ptr(glGetString(GL_EXTENSIONS).cast()) };
+    let ext = ext.to_str().unwrap();
+    assert!(ext
+        .split(' ')
+        .any(|e| e == "GL_EXT_separate_specular_color"));
 }
 
 /// GL 1.5 §2.14.2 and §2.5 as GL codes, with the state left unchanged.

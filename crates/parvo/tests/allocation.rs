@@ -134,4 +134,19 @@ fn a_repeated_draw_allocates_nothing_for_its_geometry() {
     draw(&mut fb, &state);
     let combined = allocated(|| draw(&mut fb, &state));
     assert_eq!(combined, 0, "bytes allocated by repeated combine draws");
+
+    // Lighting is resolved inline as well, per vertex (two-sided, with a
+    // secondary colour) and per pixel.
+    let mut lighting = pipeline::Lighting::default();
+    lighting.lights[0] = Some(pipeline::Light::initial(0));
+    lighting.model.two_side = true;
+    lighting.model.color_control = pipeline::ColorControl::SeparateSpecularColor;
+    state.lighting = Some(lighting);
+    draw(&mut fb, &state);
+    let lit = allocated(|| draw(&mut fb, &state));
+    assert_eq!(lit, 0, "bytes allocated by repeated lit draws");
+    state.lighting.as_mut().unwrap().per_pixel = true;
+    draw(&mut fb, &state);
+    let per_pixel = allocated(|| draw(&mut fb, &state));
+    assert_eq!(per_pixel, 0, "bytes allocated by repeated per-pixel draws");
 }

@@ -882,7 +882,7 @@ fn per_pixel_matches_the_equation_at_every_pixel() {
 }
 
 /// A grid of (n x n) quads over the window whose vertices are pixel
-/// centres, with normals and depths varying over it.
+/// centres (n ≤ 56), with normals and depths varying over it.
 fn grid(n: usize) -> (Vec<VertexInput>, Vec<(u32, u32)>) {
     let step = (SIZE as usize - 8) / n;
     let mut verts = Vec::new();
@@ -1023,4 +1023,45 @@ fn per_pixel_same_on_every_instruction_set_and_per_vertex_when_flat() {
     let changes_pp = render(&s, Primitive::Quads, &verts).read_rgba8(0, 0, SIZE, SIZE);
     assert!(changes_pp == smooth_pv);
     let _ = rgba([0.0; 4]);
+}
+
+/// One image for every thread count (ARCHITECTURE's rule) with lighting
+/// per vertex (the material changing between vertices, which the vertex
+/// chunks find by index) and per pixel.
+#[test]
+fn thread_count_does_not_change_lit_images() {
+    let mut rng = Rng(61);
+    let mut l = spot_lighting(&mut rng);
+    l.model.two_side = true;
+    l.model.color_control = ColorControl::SeparateSpecularColor;
+    // Enough vertices for several parallel chunks.
+    let (verts, _) = grid(28);
+    assert!(verts.len() > 3000);
+    l.material_changes = (0..8)
+        .map(|k| MaterialChange {
+            first_vertex: k * 400 + 7,
+            front: random_material(&mut rng),
+            back: random_material(&mut rng),
+        })
+        .collect();
+    let mut s = lit_state(l, Mat4::IDENTITY, NormalMode::Normalize);
+    let render_with = |s: &DrawState, threads: usize| {
+        rayon::ThreadPoolBuilder::new()
+            .num_threads(threads)
+            .build()
+            .unwrap()
+            .install(|| render(s, Primitive::Quads, &verts).read_rgba8(0, 0, SIZE, SIZE))
+    };
+    for per_pixel in [false, true] {
+        s.lighting.as_mut().unwrap().per_pixel = per_pixel;
+        let one = render_with(&s, 1);
+        let lit = one.iter().filter(|p| p[0] > 30 || p[1] > 30).count();
+        assert!(lit > 2000, "{lit}");
+        for threads in [2, 3, 8] {
+            assert!(
+                render_with(&s, threads) == one,
+                "{threads} threads, per pixel {per_pixel}"
+            );
+        }
+    }
 }

@@ -37,7 +37,7 @@ GL_ARB_texture_mirrored_repeat GL_EXT_texture_edge_clamp GL_SGIS_texture_edge_cl
 GL_SGIS_texture_lod GL_EXT_texture_lod_bias GL_EXT_texture_env_add GL_EXT_bgra \
 GL_EXT_texture_filter_anisotropic GL_SGIS_generate_mipmap GL_ARB_texture_env_combine \
 GL_ARB_texture_env_crossbar GL_ARB_texture_env_dot3 GL_EXT_texture_env_combine \
-GL_EXT_rescale_normal GL_NV_texgen_reflection\0";
+GL_EXT_rescale_normal GL_NV_texgen_reflection GL_EXT_separate_specular_color\0";
 
 /// `glGetString`: GL_VENDOR, GL_RENDERER, GL_VERSION or GL_EXTENSIONS, as a
 /// static NUL-terminated string; NULL (with GL_INVALID_ENUM) for others.
