@@ -409,7 +409,7 @@ impl FragmentStage<'_> {
             unreachable!("two coordinate lanes")
         };
         if let Some(l) = &self.lighting {
-            l.shade(color, coords, *facing, groups);
+            l.shade_isa(self.isa, color, coords, *facing, groups);
         }
         if self.keep_primary {
             let primary = &mut lanes[PRIMARY_LANES..PRIMARY_LANES + 4];

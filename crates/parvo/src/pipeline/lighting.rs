@@ -43,6 +43,7 @@
 
 use super::state::{DrawState, FrontFace, NormalMode, ShadeModel};
 use super::vertex::{slot, VaryingLayout};
+use crate::cpu::Isa;
 use crate::raster::{group, group_mut, Bits, Facing, BLOCK_PIXELS, GROUP, LIGHTING_VARYINGS};
 
 /// The number of lights (GL_MAX_LIGHTS).
@@ -969,6 +970,57 @@ impl PixelLighting {
     /// separates it.
     pub(crate) fn secondary(&self) -> Option<usize> {
         self.lit.separate.then_some(self.normal)
+    }
+
+    /// [`PixelLighting::shade`] compiled for the draw's instruction set
+    /// `isa` (one the CPU supports), out of line: the fragment stage of a
+    /// draw without per-pixel lighting keeps its size, and so the same
+    /// inlining of its other block loops.
+    #[inline(never)]
+    pub(crate) fn shade_isa(
+        &self,
+        isa: Isa,
+        color: &mut Lanes4,
+        coords: &mut [[f32; BLOCK_PIXELS]],
+        facing: Facing,
+        groups: u8,
+    ) {
+        #[cfg(target_arch = "x86_64")]
+        {
+            #[target_feature(enable = "avx2")]
+            fn avx2(
+                l: &PixelLighting,
+                color: &mut Lanes4,
+                coords: &mut [[f32; BLOCK_PIXELS]],
+                facing: Facing,
+                groups: u8,
+            ) {
+                l.shade(color, coords, facing, groups)
+            }
+            #[target_feature(enable = "avx512f,avx512bw,avx512vl,avx512dq,avx2")]
+            fn avx512(
+                l: &PixelLighting,
+                color: &mut Lanes4,
+                coords: &mut [[f32; BLOCK_PIXELS]],
+                facing: Facing,
+                groups: u8,
+            ) {
+                l.shade(color, coords, facing, groups)
+            }
+            match isa {
+                // SAFETY: the fragment stage passes an Isa the CPU
+                // supports, so the enabled target features are present.
+                Isa::Avx512 => unsafe { avx512(self, color, coords, facing, groups) },
+                // SAFETY: as above.
+                Isa::Avx2 => unsafe { avx2(self, color, coords, facing, groups) },
+                Isa::Baseline => self.shade(color, coords, facing, groups),
+            }
+        }
+        #[cfg(not(target_arch = "x86_64"))]
+        {
+            let _ = isa;
+            self.shade(color, coords, facing, groups)
+        }
     }
 
     /// Lights the live `groups` of a block of winding `facing`: reads the

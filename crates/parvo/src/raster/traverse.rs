@@ -246,16 +246,20 @@ pub fn rasterize<S: BlockShader>(
         batches.par_iter_mut().for_each(|b| b.bin(tiles_x, tiles_y));
     }
     let batches = &*batches;
+    // A block is made (and zeroed) once per run of tiles a thread takes,
+    // not once per tile: its lanes are written before they are read.
     fb.tiles_mut_deferred()
         .par_iter_mut()
         .enumerate()
-        .for_each(|(t, tile)| {
-            if batches.iter().all(|b| b.bin_of(t).is_empty()) {
-                return;
-            }
-            let mut block = Block::new(Facing::Ccw, 0);
-            raster_tile(isa, tile, t, batches, bounds, depth, shader, &mut block);
-        });
+        .for_each_init(
+            || Block::new(Facing::Ccw, 0),
+            |block, (t, tile)| {
+                if batches.iter().all(|b| b.bin_of(t).is_empty()) {
+                    return;
+                }
+                raster_tile(isa, tile, t, batches, bounds, depth, shader, block);
+            },
+        );
 }
 
 /// Every triangle binned into tile `t`, in order.
