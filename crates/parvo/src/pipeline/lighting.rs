@@ -972,6 +972,28 @@ impl PixelLighting {
         self.lit.separate.then_some(self.normal)
     }
 
+    /// The equation for sixteen pixels of one group with the draw's
+    /// lights and the front or `back` material: eye-space normals `n` (the
+    /// back's already negated), eye positions `v`, vertex colours `color`
+    /// (for colour material); the primary colour into `primary`, the
+    /// secondary into `secondary` when the draw separates it. The hook for
+    /// a per-pixel normal from elsewhere than interpolation (a normal
+    /// map): [`PixelLighting::shade`] takes its normals from the
+    /// varyings, another stage may give any.
+    #[inline(always)]
+    pub(crate) fn light_group(
+        &self,
+        back: bool,
+        n: &[[f32; GROUP]; 3],
+        v: &[[f32; GROUP]; 3],
+        color: &[[f32; GROUP]; 4],
+        primary: &mut [[f32; GROUP]; 4],
+        secondary: &mut [[f32; GROUP]; 3],
+    ) {
+        let face = &self.lit.faces[back as usize];
+        light_normal::<GROUP>(&self.lit, face, n, v, color, primary, secondary);
+    }
+
     /// [`PixelLighting::shade`] compiled for the draw's instruction set
     /// `isa` (one the CPU supports), out of line: the fragment stage of a
     /// draw without per-pixel lighting keeps its size, and so the same
@@ -1038,7 +1060,6 @@ impl PixelLighting {
         groups: u8,
     ) {
         let back = self.lit.two_side && !is_front(facing, self.front_face);
-        let face = &self.lit.faces[back as usize];
         let sign = if back { -1.0f32 } else { 1.0 };
         for g in Bits(groups as u64) {
             let mut n = [[0.0f32; GROUP]; 3];
@@ -1064,7 +1085,7 @@ impl PixelLighting {
             }
             let mut p = [[0.0f32; GROUP]; 4];
             let mut s = [[0.0f32; GROUP]; 3];
-            light_normal::<GROUP>(&self.lit, face, &n, &v, &col, &mut p, &mut s);
+            self.light_group(back, &n, &v, &col, &mut p, &mut s);
             for (dst, src) in color.iter_mut().zip(&p) {
                 *group_mut(dst, g) = *src;
             }
