@@ -445,8 +445,8 @@ impl Context {
         d.blend = s.blend_enabled.then_some(s.blend);
         d.color_mask = s.color_mask;
         d.scissor = s.scissor_test.then_some(s.scissor);
-        // GL 1.5 §2.11.3: GL_NORMALIZE makes rescaling moot.
         d.lighting = s.lighting.resolve();
+        // GL 1.5 §2.11.3: GL_NORMALIZE makes rescaling moot.
         d.normal_mode = if s.normalize {
             NormalMode::Normalize
         } else if s.rescale_normal {
