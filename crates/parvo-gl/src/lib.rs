@@ -28,7 +28,7 @@ pub mod glu;
 
 pub use context::{
     Cap, ClearMask, ClientArray, Context, CopyFormat, GlError, GlResult, GlState, HintMode,
-    HintTarget, MatrixMode, PixelStoreParam, PointParam, PolygonOffsetState, RasterCap,
-    RasterGlState, TexEnvParam, TexGenCoord, TexGenFunction, TexGenParam, TexGenState, TexParam,
-    TextureTarget, VertexArrays,
+    HintTarget, LightModelParam, LightParam, LightingState, MaterialParam, MatrixMode,
+    PixelStoreParam, PointParam, PolygonOffsetState, RasterCap, RasterGlState, TexEnvParam,
+    TexGenCoord, TexGenFunction, TexGenParam, TexGenState, TexParam, TextureTarget, VertexArrays,
 };

@@ -8,6 +8,7 @@
 
 mod error;
 mod immediate;
+mod lighting;
 pub mod matrix;
 mod raster;
 mod shadow;
@@ -18,6 +19,7 @@ mod transform;
 
 pub use error::{GlError, GlResult};
 pub use immediate::{ClientArray, VertexArrays};
+pub use lighting::{LightModelParam, LightParam, LightingState, MaterialParam};
 pub use matrix::{MatrixMode, MatrixStack};
 pub use raster::{bitmap_layout, limits, PointParam, RasterCap, RasterGlState};
 pub use shadow::{CopyFormat, PolygonOffsetState};
@@ -187,13 +189,16 @@ impl Context {
             Cap::PolygonOffsetLine => s.polygon_offset.line = on,
             Cap::PolygonOffsetPoint => s.polygon_offset.point = on,
             Cap::Raster(r) => s.raster.set(r, on),
+            Cap::Lighting | Cap::Light(_) | Cap::ColorMaterial | Cap::PerPixelLighting => {
+                s.lighting.set_cap(cap, on, s.color)
+            }
         }
     }
 
     /// glEnable.
     pub fn enable(&mut self, cap: Cap) -> GlResult {
         self.command(|c| {
-            c.set_cap(cap, true);
+            c.set_cap(cap.check()?, true);
             Ok(())
         })
     }
@@ -201,7 +206,7 @@ impl Context {
     /// glDisable.
     pub fn disable(&mut self, cap: Cap) -> GlResult {
         self.command(|c| {
-            c.set_cap(cap, false);
+            c.set_cap(cap.check()?, false);
             Ok(())
         })
     }
@@ -210,7 +215,7 @@ impl Context {
     pub fn is_enabled(&mut self, cap: Cap) -> GlResult<bool> {
         self.command(|c| {
             let s = &c.state;
-            Ok(match cap {
+            Ok(match cap.check()? {
                 Cap::Texture2D => s.units[s.active_unit].texture_2d,
                 Cap::TextureGen(k) => s.units[s.active_unit].texgen[k.index()].enabled,
                 Cap::Normalize => s.normalize,
@@ -225,6 +230,9 @@ impl Context {
                 Cap::PolygonOffsetLine => s.polygon_offset.line,
                 Cap::PolygonOffsetPoint => s.polygon_offset.point,
                 Cap::Raster(r) => s.raster.enabled(r),
+                Cap::Lighting | Cap::Light(_) | Cap::ColorMaterial | Cap::PerPixelLighting => {
+                    s.lighting.is_enabled(cap)
+                }
             })
         })
     }
@@ -458,6 +466,7 @@ impl Context {
         d.raster = s.raster.resolve();
         d.scissor = s.scissor_test.then_some(s.scissor);
         d.polygon_offset = s.polygon_offset.for_fill();
+        d.lighting = s.lighting.resolve();
         // GL 1.5 §2.11.3: GL_NORMALIZE makes rescaling moot.
         d.normal_mode = if s.normalize {
             NormalMode::Normalize

@@ -1,6 +1,7 @@
 //! The GL state a [`Context`](super::Context) keeps, readable through
 //! [`Context::state`](super::Context::state) (what glGet* reports).
 
+use super::lighting::LightingState;
 use super::matrix::{
     MatrixMode, MatrixStack, MAX_MODELVIEW_DEPTH, MAX_PROJECTION_DEPTH, MAX_TEXTURE_DEPTH,
 };
@@ -43,6 +44,25 @@ pub enum Cap {
     PolygonOffsetPoint,
     /// GL_POINT_SMOOTH, GL_LINE_SMOOTH, GL_LINE_STIPPLE, GL_POLYGON_STIPPLE.
     Raster(super::raster::RasterCap),
+    /// GL_LIGHTING.
+    Lighting,
+    /// GL_LIGHT0 + i (GL_INVALID_ENUM for i ≥ GL_MAX_LIGHTS).
+    Light(usize),
+    /// GL_COLOR_MATERIAL.
+    ColorMaterial,
+    /// GL_PER_PIXEL_LIGHTING_PARVO (parvo extension): light every pixel.
+    PerPixelLighting,
+}
+
+impl Cap {
+    /// GL_INVALID_ENUM for a capability that does not exist (a light past
+    /// GL_LIGHT7).
+    pub fn check(self) -> Result<Cap, super::GlError> {
+        match self {
+            Cap::Light(i) if i >= parvo::pipeline::MAX_LIGHTS => Err(super::GlError::InvalidEnum),
+            _ => Ok(self),
+        }
+    }
 }
 
 /// A hint mode (glHint).
@@ -169,6 +189,8 @@ pub struct GlState {
     pub polygon_offset: super::PolygonOffsetState,
     /// Points, lines, polygon modes, stipples and the edge flag.
     pub raster: super::raster::RasterGlState,
+    /// Lights, materials, the light model and colour material.
+    pub lighting: LightingState,
 }
 
 impl GlState {
@@ -209,6 +231,7 @@ impl GlState {
             pack: PixelStore::default(),
             polygon_offset: super::PolygonOffsetState::default(),
             raster: Default::default(),
+            lighting: LightingState::default(),
         }
     }
 }

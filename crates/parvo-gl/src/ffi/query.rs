@@ -38,7 +38,8 @@ GL_SGIS_texture_lod GL_EXT_texture_lod_bias GL_EXT_texture_env_add GL_EXT_bgra \
 GL_EXT_texture_filter_anisotropic GL_SGIS_generate_mipmap GL_ARB_texture_env_combine \
 GL_ARB_texture_env_crossbar GL_ARB_texture_env_dot3 GL_EXT_texture_env_combine \
 GL_EXT_rescale_normal GL_NV_texgen_reflection GL_ARB_depth_texture GL_ARB_shadow \
-GL_EXT_shadow_funcs GL_EXT_polygon_offset GL_ARB_point_parameters GL_EXT_point_parameters\0";
+GL_EXT_shadow_funcs GL_EXT_polygon_offset GL_ARB_point_parameters GL_EXT_point_parameters \
+GL_EXT_separate_specular_color\0";
 
 /// `glGetString`: GL_VENDOR, GL_RENDERER, GL_VERSION or GL_EXTENSIONS, as a
 /// static NUL-terminated string; NULL (with GL_INVALID_ENUM) for others.
@@ -114,6 +115,9 @@ pub(crate) fn query(os: &mut OsContext, pname: GLenum) -> Option<Vec<Value>> {
         return Some(values);
     }
     let s = os.gl.state();
+    if let Some(v) = super::lighting::query(s, pname) {
+        return Some(v);
+    }
     let unit = &s.units[s.active_unit];
     let arrays = &os.arrays;
     let tex_array = &arrays.texcoord[arrays.client_active_unit];

@@ -21,9 +21,10 @@
 
 use super::draw::{culled, polygon_facing};
 use super::fragment::FragmentStage;
+use super::lighting::ColorSlots;
 use super::primitive::Primitive;
 use super::state::{DrawState, ShadeModel};
-use super::vertex::{slot, VertexInput, VertexStage};
+use super::vertex::{VertexInput, VertexStage};
 use crate::cpu::Isa;
 use crate::framebuffer::{Framebuffer, Tile};
 use crate::raster::line::{
@@ -219,7 +220,13 @@ struct Prims<'a> {
     vertices: &'a [VertexInput],
     indices: Option<&'a [u32]>,
     edge_flags: Option<&'a [bool]>,
+    /// The interpolated varyings.
     nvary: usize,
+    /// The varyings stored per vertex: the interpolated ones, then those
+    /// two-sided lighting chooses from (the back colours).
+    stride: usize,
+    /// Where the lit colours are, for flat shading and two-sided lighting.
+    colors: ColorSlots,
     viewport: ViewportTransform,
     bounds: [i32; 4],
     perspective: bool,
@@ -245,12 +252,12 @@ impl Prims<'_> {
     /// Vertex `i` after the vertex stage, with the colour of `colour_of`
     /// (flat shading) when given.
     fn clip_vertex(&self, sc: &LineScratch, i: usize, colour_of: Option<usize>) -> ClipVertex {
-        let n = self.nvary;
+        let n = self.stride;
         let mut varyings: Varyings = [0.0; MAX_VARYINGS];
         varyings[..n].copy_from_slice(&sc.varyings[i * n..(i + 1) * n]);
         if let Some(p) = colour_of {
-            varyings[slot::COLOR..slot::COLOR + 4]
-                .copy_from_slice(&sc.varyings[p * n + slot::COLOR..p * n + slot::COLOR + 4]);
+            self.colors
+                .flat(&mut varyings, &sc.varyings[p * n..(p + 1) * n]);
         }
         ClipVertex {
             position: sc.clip[i],
@@ -474,19 +481,28 @@ impl Prims<'_> {
         }
         if !inside {
             let mut next = std::mem::take(&mut sc.next);
-            clip_polygon(&mut poly, &mut next, self.nvary);
+            clip_polygon(&mut poly, &mut next, self.stride);
             sc.next = next;
         }
         if poly.len() >= 3 {
-            self.clipped_polygon(sc, &poly);
+            self.clipped_polygon(sc, &mut poly);
         }
         sc.polygon = poly;
     }
 
-    fn clipped_polygon(&self, sc: &mut LineScratch, poly: &[PolyVertex]) {
+    fn clipped_polygon(&self, sc: &mut LineScratch, poly: &mut [PolyVertex]) {
         let mut window = std::mem::take(&mut sc.window);
         window.clear();
         window.extend(poly.iter().map(|p| self.viewport.position(&p.v.position)));
+        // Two-sided lighting: a back-facing polygon takes its back colours,
+        // in every polygon mode (GL 1.5 §2.14.1).
+        if let Some(facing) = polygon_facing(&window) {
+            if self.colors.takes_back(facing, self.state.front_face) {
+                for p in poly.iter_mut() {
+                    self.colors.use_back(&mut p.v.varyings);
+                }
+            }
+        }
         self.outlined_polygon(sc, poly, &window);
         sc.window = window;
     }
@@ -707,26 +723,28 @@ pub(super) fn draw_prims(
     let sc = &mut scratch.lines;
     sc.clip.clear();
     sc.clip.resize(vertices.len(), [0.0; 4]);
+    let stride = layout.stored_len();
     sc.varyings.clear();
-    sc.varyings.resize(vertices.len() * nvary, 0.0);
+    sc.varyings.resize(vertices.len() * stride, 0.0);
     let mut projective = [false; MAX_TEXTURE_UNITS];
-    for ((clip, vary), v) in sc
+    for (i, ((clip, vary), v)) in sc
         .clip
         .iter_mut()
-        .zip(sc.varyings.chunks_exact_mut(nvary.max(1)))
+        .zip(sc.varyings.chunks_exact_mut(stride.max(1)))
         .zip(vertices)
+        .enumerate()
     {
-        vertex_stage.run_into(v, clip, &mut vary[..nvary]);
+        vertex_stage.run_into(i, v, clip, &mut vary[..stride]);
         for (u, p) in projective.iter_mut().enumerate() {
             if let Some(k) = layout.texcoord(u) {
                 *p |= vary[k + 3] != 1.0;
             }
         }
     }
-    if nvary == 0 {
+    if stride == 0 {
         // chunks_exact_mut(1) over an empty buffer ran nothing.
-        for (clip, v) in sc.clip.iter_mut().zip(vertices) {
-            vertex_stage.run_into(v, clip, &mut []);
+        for (i, (clip, v)) in sc.clip.iter_mut().zip(vertices).enumerate() {
+            vertex_stage.run_into(i, v, clip, &mut []);
         }
     }
     let depth = state.depth_test.map(|func| DepthTest {
@@ -753,6 +771,8 @@ pub(super) fn draw_prims(
         indices,
         edge_flags,
         nvary,
+        stride,
+        colors: ColorSlots::new(&layout),
         viewport,
         bounds,
         perspective: state.perspective_correct,

@@ -10,6 +10,7 @@ pub mod combine;
 pub mod draw;
 pub mod env;
 pub mod fragment;
+pub mod lighting;
 pub mod lines;
 pub mod pack;
 pub mod primitive;
@@ -20,6 +21,10 @@ pub mod vertex;
 
 pub use combine::{AlphaOperand, Combine, CombineAlpha, CombineRgb, CombineSource, RgbOperand};
 pub use draw::{draw, draw_indexed};
+pub use lighting::{
+    ColorControl, ColorMaterial, ColorMaterialMode, Face, Light, LightModel, Lighting, Material,
+    MaterialChange, MAX_LIGHTS,
+};
 pub use lines::{draw_flagged, draw_indexed_flagged, PointParams, PolygonMode, RasterState};
 pub use primitive::Primitive;
 pub use state::*;

@@ -1,6 +1,7 @@
 //! The state a draw is made with, resolved once when the draw starts.
 
 use super::combine::Combine;
+use super::lighting::Lighting;
 use super::texgen::TexGen;
 use crate::cpu::Isa;
 use crate::texture::Texture;
@@ -234,6 +235,9 @@ pub struct DrawState {
     pub polygon_offset: Option<crate::raster::PolygonOffset>,
     /// Points, lines, polygon modes and stipples (`pipeline/lines.rs`).
     pub raster: super::lines::RasterState,
+    /// The lights, materials and light model when GL_LIGHTING is on, else
+    /// `None` (the vertex colour is used as it is).
+    pub lighting: Option<Lighting>,
 }
 
 impl DrawState {
@@ -265,6 +269,7 @@ impl DrawState {
             normal_mode: NormalMode::AsGiven,
             polygon_offset: None,
             raster: super::lines::RasterState::default(),
+            lighting: None,
         }
     }
 }
