@@ -294,6 +294,49 @@ pub const GL_MAX_LIGHTS: GLenum = 0x0D31;
 /// between glBegin and glEnd), are lit per vertex.
 pub const GL_PER_PIXEL_LIGHTING_PARVO: GLenum = 0x6A03;
 
+// Bump mapping (parvo extension; `parvo::pipeline::bump` describes it).
+/// `GL_BUMP_PARVO` (parvo extension): a value of GL_TEXTURE_ENV_MODE. The
+/// unit's texture perturbs the per-pixel normal (a height map by Blinn's
+/// method, or a tangent-space normal map, as GL_BUMP_MAP_PARVO says) and
+/// the unit adds no colour; it implies per-pixel lighting
+/// (GL_PER_PIXEL_LIGHTING_PARVO) for the draws it is enabled in. The
+/// first enabled unit in this mode bumps; later ones pass the colour on.
+pub const GL_BUMP_PARVO: GLenum = 0x6A04;
+/// `GL_BUMP_MAP_PARVO` (parvo extension): glTexEnv pname (target
+/// GL_TEXTURE_ENV): what a GL_BUMP_PARVO unit's texture holds,
+/// GL_HEIGHT_MAP_PARVO (initially) or GL_TANGENT_NORMAL_MAP_PARVO.
+pub const GL_BUMP_MAP_PARVO: GLenum = 0x6A05;
+/// `GL_HEIGHT_MAP_PARVO` (parvo extension): a value of GL_BUMP_MAP_PARVO:
+/// heights in [0, 1] (L, I or R; A for GL_ALPHA textures), their
+/// derivatives the central differences of the filtered texture at ±½
+/// texel of the base level.
+pub const GL_HEIGHT_MAP_PARVO: GLenum = 0x6A06;
+/// `GL_TANGENT_NORMAL_MAP_PARVO` (parvo extension): a value of
+/// GL_BUMP_MAP_PARVO: a tangent-space normal map, RGB = ½ + ½ n in the
+/// frame (tangent, bitangent, normal).
+pub const GL_TANGENT_NORMAL_MAP_PARVO: GLenum = 0x6A07;
+/// `GL_BUMP_SCALE_PARVO` (parvo extension): glTexEnv pname (target
+/// GL_TEXTURE_ENV), a float, initially 1: the height a height map's range
+/// [0, 1] stands for (in object units for a tangent of length |∂P/∂s|, in
+/// units of s for a unit tangent), or the factor on a normal map's x and
+/// y. GL_INVALID_VALUE if not finite.
+pub const GL_BUMP_SCALE_PARVO: GLenum = 0x6A08;
+/// `GL_TANGENT_ARRAY_PARVO` (parvo extension): the tangent client array
+/// (glEnableClientState, glTangentPointerPARVO, glIsEnabled).
+pub const GL_TANGENT_ARRAY_PARVO: GLenum = 0x6A09;
+/// `GL_CURRENT_TANGENT_PARVO` (parvo extension): glGet of the current
+/// tangent (x, y, z, w), initially (1, 0, 0, 1).
+pub const GL_CURRENT_TANGENT_PARVO: GLenum = 0x6A0A;
+/// `GL_TANGENT_ARRAY_SIZE_PARVO` (parvo extension): glGet, the tangent
+/// array's size (3 or 4), initially 3.
+pub const GL_TANGENT_ARRAY_SIZE_PARVO: GLenum = 0x6A0B;
+/// `GL_TANGENT_ARRAY_TYPE_PARVO` (parvo extension): glGet, the tangent
+/// array's type, initially GL_FLOAT.
+pub const GL_TANGENT_ARRAY_TYPE_PARVO: GLenum = 0x6A0C;
+/// `GL_TANGENT_ARRAY_STRIDE_PARVO` (parvo extension): glGet, the tangent
+/// array's stride, initially 0.
+pub const GL_TANGENT_ARRAY_STRIDE_PARVO: GLenum = 0x6A0D;
+
 // Comparison functions (glDepthFunc, glAlphaFunc, GL_TEXTURE_COMPARE_FUNC).
 /// `GL_NEVER`: one of the comparison functions (glDepthFunc, glAlphaFunc, GL_TEXTURE_COMPARE_FUNC).
 pub const GL_NEVER: GLenum = 0x0200;

@@ -16,11 +16,13 @@
 //! - [`framebuffer`]: colour and depth targets, stored in tiles of blocks.
 //! - [`cpu`]: the SIMD instruction set the block loops run in, chosen at
 //!   run time.
+//! - [`mesh`]: mesh utilities (per-vertex tangents for bump mapping).
 
 pub mod color;
 pub mod cpu;
 pub mod error;
 pub mod framebuffer;
+pub mod mesh;
 pub mod pipeline;
 pub mod raster;
 pub mod texture;

@@ -41,6 +41,7 @@ impl Context {
             color: s.color,
             normal: s.normal,
             texcoords: std::array::from_fn(|u| s.units[u].texcoord),
+            tangent: s.tangent,
         }
     }
 
@@ -328,6 +329,11 @@ impl Context {
                 let n = a.fetch(i, [0.0; 4]).ok_or(GlError::InvalidOperation)?;
                 v.normal = [n[0], n[1], n[2]];
             }
+            if let Some(a) = &arrays.tangent {
+                v.tangent = a
+                    .fetch(i, [0.0, 0.0, 0.0, 1.0])
+                    .ok_or(GlError::InvalidOperation)?;
+            }
             for (u, tc) in arrays.texcoord.iter().enumerate() {
                 if let Some(a) = tc {
                     v.texcoords[u] = a
@@ -386,4 +392,7 @@ pub struct VertexArrays<'a> {
     /// GL_EDGE_FLAG_ARRAY: one component per element, non-zero for a
     /// boundary edge.
     pub edge_flag: Option<ClientArray<'a>>,
+    /// GL_TANGENT_ARRAY_PARVO (parvo extension): 3 or 4 components per
+    /// element (w = 1 when 3).
+    pub tangent: Option<ClientArray<'a>>,
 }

@@ -6,6 +6,7 @@
 //! also recorded, and [`Context::get_error`] returns the first one recorded
 //! since it was last called, as glGetError does.
 
+mod bump;
 mod error;
 mod immediate;
 mod lighting;

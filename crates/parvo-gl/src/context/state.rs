@@ -137,6 +137,8 @@ pub struct GlState {
     pub color: [f32; 4],
     /// The current normal (glNormal).
     pub normal: [f32; 3],
+    /// The current tangent (x, y, z, w) (glTangent*PARVO, parvo extension).
+    pub tangent: [f32; 4],
     /// glViewport (x, y, width, height).
     pub viewport: [i32; 4],
     /// glDepthRange (near, far).
@@ -205,6 +207,7 @@ impl GlState {
             client_active_unit: 0,
             color: [1.0; 4],
             normal: [0.0, 0.0, 1.0],
+            tangent: [1.0, 0.0, 0.0, 1.0],
             viewport: [0, 0, width, height],
             depth_range: [0.0, 1.0],
             scissor: [0, 0, width, height],

@@ -4,7 +4,7 @@
 
 use super::{Context, GlError, GlResult};
 use parvo::pipeline::{
-    AlphaOperand, CombineAlpha, CombineRgb, CombineSource, RgbOperand, TexEnv, TexEnvMode,
+    AlphaOperand, BumpMap, CombineAlpha, CombineRgb, CombineSource, RgbOperand, TexEnv, TexEnvMode,
 };
 use parvo::raster::CompareFunc;
 use parvo::texture::{
@@ -94,6 +94,12 @@ pub enum TexEnvParam {
     RgbScale(f32),
     /// GL_TEXTURE_ENV / GL_ALPHA_SCALE: 1, 2 or 4 (else GL_INVALID_VALUE).
     AlphaScale(f32),
+    /// GL_TEXTURE_ENV / GL_BUMP_MAP_PARVO (parvo extension): what the
+    /// texture of a unit in [`TexEnvMode::Bump`] holds.
+    BumpMap(BumpMap),
+    /// GL_TEXTURE_ENV / GL_BUMP_SCALE_PARVO (parvo extension): the bump
+    /// scale (GL_INVALID_VALUE if not finite).
+    BumpScale(f32),
 }
 
 /// The largest mip level index: log2(GL_MAX_TEXTURE_SIZE).
@@ -340,6 +346,9 @@ impl Context {
                 TexEnvParam::AlphaOperand(n, op) => *arg(&mut cb.alpha_operand, n)? = op,
                 TexEnvParam::RgbScale(v) => cb.rgb_scale = scale(v)?,
                 TexEnvParam::AlphaScale(v) => cb.alpha_scale = scale(v)?,
+                TexEnvParam::BumpMap(m) => env.bump.map = m,
+                TexEnvParam::BumpScale(v) if !v.is_finite() => return Err(GlError::InvalidValue),
+                TexEnvParam::BumpScale(v) => env.bump.scale = v,
             }
             Ok(())
         })

@@ -108,6 +108,8 @@ pub(crate) struct ClientArrays {
     pub texcoord: [ArrayPointer; parvo::MAX_TEXTURE_UNITS],
     /// GL_EDGE_FLAG_ARRAY (glEdgeFlagPointer: one GLboolean per element).
     pub edge_flag: ArrayPointer,
+    /// GL_TANGENT_ARRAY_PARVO (glTangentPointerPARVO, parvo extension).
+    pub tangent: ArrayPointer,
     /// glClientActiveTexture: the unit glTexCoordPointer and the
     /// GL_TEXTURE_COORD_ARRAY client state refer to.
     pub client_active_unit: usize,
@@ -124,6 +126,7 @@ impl Default for ClientArrays {
                 ty: GL_UNSIGNED_BYTE,
                 ..ArrayPointer::initial(1)
             },
+            tangent: ArrayPointer::initial(3),
             client_active_unit: 0,
         }
     }

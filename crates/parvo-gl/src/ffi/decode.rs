@@ -5,7 +5,7 @@
 use crate::gl::*;
 use crate::{TexGenCoord, TexGenFunction};
 use parvo::pipeline::{
-    AlphaOperand, BlendFactor, ColorControl, ColorMaterialMode, CombineAlpha, CombineRgb,
+    AlphaOperand, BlendFactor, BumpMap, ColorControl, ColorMaterialMode, CombineAlpha, CombineRgb,
     CombineSource, CompareFunc, CullFace, Face, FrontFace, Primitive, RgbOperand, ShadeModel,
     TexEnvMode,
 };
@@ -86,6 +86,12 @@ gl_enum!(TexEnvMode {
     GL_BLEND => TexEnvMode::Blend,
     GL_ADD => TexEnvMode::Add,
     GL_COMBINE => TexEnvMode::Combine,
+    GL_BUMP_PARVO => TexEnvMode::Bump,
+});
+
+gl_enum!(BumpMap {
+    GL_HEIGHT_MAP_PARVO => BumpMap::Height,
+    GL_TANGENT_NORMAL_MAP_PARVO => BumpMap::TangentNormal,
 });
 
 gl_enum!(CombineRgb {

@@ -24,6 +24,7 @@ pub(crate) fn set_client_state(os: &mut OsContext, array: GLenum, on: bool) {
         GL_COLOR_ARRAY => a.color.enabled = on,
         GL_TEXTURE_COORD_ARRAY => a.texcoord[a.client_active_unit].enabled = on,
         GL_EDGE_FLAG_ARRAY => a.edge_flag.enabled = on,
+        GL_TANGENT_ARRAY_PARVO => a.tangent.enabled = on,
         // The colour-index array does not affect RGBA rendering.
         GL_INDEX_ARRAY => {}
         _ => fail(os, GlError::InvalidEnum),
@@ -39,6 +40,7 @@ pub(crate) fn client_state(os: &mut OsContext, array: GLenum) -> Option<bool> {
         GL_COLOR_ARRAY => a.color.enabled,
         GL_TEXTURE_COORD_ARRAY => a.texcoord[a.client_active_unit].enabled,
         GL_EDGE_FLAG_ARRAY => a.edge_flag.enabled,
+        GL_TANGENT_ARRAY_PARVO => a.tangent.enabled,
         GL_INDEX_ARRAY => false,
         _ => {
             fail(os, GlError::InvalidEnum);
@@ -66,6 +68,8 @@ enum Which {
     Normal,
     Color,
     TexCoord,
+    /// GL_TANGENT_ARRAY_PARVO.
+    Tangent,
 }
 
 /// Validates and stores a pointer command's arguments.
@@ -81,6 +85,7 @@ fn set_pointer(
         Which::Vertex => (&[2, 3, 4], &[GL_SHORT, GL_INT, GL_FLOAT, GL_DOUBLE]),
         Which::TexCoord => (&[1, 2, 3, 4], &[GL_SHORT, GL_INT, GL_FLOAT, GL_DOUBLE]),
         Which::Normal => (&[3], &[GL_BYTE, GL_SHORT, GL_INT, GL_FLOAT, GL_DOUBLE]),
+        Which::Tangent => (&[3, 4], &[GL_BYTE, GL_SHORT, GL_INT, GL_FLOAT, GL_DOUBLE]),
         Which::Color => (
             &[3, 4],
             &[
@@ -107,6 +112,7 @@ fn set_pointer(
         Which::Normal => &mut a.normal,
         Which::Color => &mut a.color,
         Which::TexCoord => &mut a.texcoord[a.client_active_unit],
+        Which::Tangent => &mut a.tangent,
     };
     slot.size = size;
     slot.ty = ty;
@@ -143,6 +149,21 @@ pub extern "C" fn glColorPointer(size: GLint, ty: GLenum, stride: GLsizei, ptr: 
 #[no_mangle]
 pub extern "C" fn glNormalPointer(ty: GLenum, stride: GLsizei, ptr: *const c_void) {
     with_gl((), |os| set_pointer(os, Which::Normal, 3, ty, stride, ptr))
+}
+
+/// `glTangentPointerPARVO` (parvo extension): the tangent array, size 3
+/// (w = 1) or 4; GL_BYTE, GL_SHORT, GL_INT (normalized, as normals are),
+/// GL_FLOAT or GL_DOUBLE. GL_TANGENT_ARRAY_PARVO turns it on.
+#[no_mangle]
+pub extern "C" fn glTangentPointerPARVO(
+    size: GLint,
+    ty: GLenum,
+    stride: GLsizei,
+    ptr: *const c_void,
+) {
+    with_gl((), |os| {
+        set_pointer(os, Which::Tangent, size, ty, stride, ptr)
+    })
 }
 
 /// Converts elements `first .. first + count` of an active array to
@@ -223,16 +244,20 @@ impl Converted {
             color: view(2),
             texcoord: std::array::from_fn(|u| view(3 + u)),
             edge_flag: view(EDGE_FLAGS),
+            tangent: view(TANGENTS),
         }
     }
 }
 
 /// How many arrays [`Converted`] holds: vertex, normal, colour, the
-/// units' coordinates, the edge flags.
-const ARRAYS: usize = 4 + parvo::MAX_TEXTURE_UNITS;
+/// units' coordinates, the edge flags, the tangents.
+const ARRAYS: usize = 5 + parvo::MAX_TEXTURE_UNITS;
 
 /// The edge flags' place among them.
 const EDGE_FLAGS: usize = 3 + parvo::MAX_TEXTURE_UNITS;
+
+/// The tangents' place among them.
+const TANGENTS: usize = 4 + parvo::MAX_TEXTURE_UNITS;
 
 /// The client arrays in [`Converted`]'s order, with their conversions.
 fn arrays_in_order(a: &super::arrays::ClientArrays) -> [(&ArrayPointer, Conversion); ARRAYS] {
@@ -241,6 +266,7 @@ fn arrays_in_order(a: &super::arrays::ClientArrays) -> [(&ArrayPointer, Conversi
         1 => (&a.normal, Conversion::Normalized),
         2 => (&a.color, Conversion::Normalized),
         EDGE_FLAGS => (&a.edge_flag, Conversion::Direct),
+        TANGENTS => (&a.tangent, Conversion::Normalized),
         _ => (&a.texcoord[k - 3], Conversion::Direct),
     })
 }
@@ -408,6 +434,10 @@ pub unsafe extern "C" fn glArrayElement(i: GLint) {
                     let t = arr.read(i, Conversion::Direct, fill);
                     let _ = os.gl.multi_tex_coord4f(u, t[0], t[1], t[2], t[3]);
                 }
+            }
+            if a.tangent.active() {
+                let t = a.tangent.read(i, Conversion::Normalized, fill);
+                os.gl.tangent4f(t[0], t[1], t[2], t[3]);
             }
             if a.edge_flag.active() {
                 let f = a.edge_flag.read(i, Conversion::Direct, fill);

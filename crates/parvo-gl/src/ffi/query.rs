@@ -169,6 +169,7 @@ pub(crate) fn query(os: &mut OsContext, pname: GLenum) -> Option<Vec<Value>> {
         GL_TEXTURE_BINDING_2D => vec![Int(unit.binding as i64)],
         GL_CURRENT_COLOR => norms(&s.color),
         GL_CURRENT_NORMAL => norms(&s.normal),
+        GL_CURRENT_TANGENT_PARVO => norms(&s.tangent),
         GL_CURRENT_TEXTURE_COORDS => unit.texcoord.iter().map(|&x| Float(x as f64)).collect(),
         GL_RED_BITS | GL_GREEN_BITS | GL_BLUE_BITS => vec![Int(8)],
         GL_ALPHA_BITS => vec![Int(alpha_bits)],
@@ -210,6 +211,9 @@ pub(crate) fn query(os: &mut OsContext, pname: GLenum) -> Option<Vec<Value>> {
         GL_TEXTURE_COORD_ARRAY_SIZE => vec![Int(tex_array.size as i64)],
         GL_TEXTURE_COORD_ARRAY_TYPE => enum_(tex_array.ty),
         GL_TEXTURE_COORD_ARRAY_STRIDE => vec![Int(tex_array.stride as i64)],
+        GL_TANGENT_ARRAY_SIZE_PARVO => vec![Int(arrays.tangent.size as i64)],
+        GL_TANGENT_ARRAY_TYPE_PARVO => enum_(arrays.tangent.ty),
+        GL_TANGENT_ARRAY_STRIDE_PARVO => vec![Int(arrays.tangent.stride as i64)],
         _ => {
             fail(os, GlError::InvalidEnum);
             return None;

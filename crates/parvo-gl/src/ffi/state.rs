@@ -46,7 +46,8 @@ fn capability(cap: GLenum) -> Option<Capability> {
         | GL_COLOR_ARRAY
         | GL_TEXTURE_COORD_ARRAY
         | GL_INDEX_ARRAY
-        | GL_EDGE_FLAG_ARRAY => Capability::Client(cap),
+        | GL_EDGE_FLAG_ARRAY
+        | GL_TANGENT_ARRAY_PARVO => Capability::Client(cap),
         GL_LIGHTING => Capability::Parvo(Cap::Lighting),
         GL_LIGHT0..=GL_LIGHT7 => Capability::Parvo(Cap::Light((cap - GL_LIGHT0) as usize)),
         GL_COLOR_MATERIAL => Capability::Parvo(Cap::ColorMaterial),

@@ -425,6 +425,8 @@ fn tex_env(os: &mut OsContext, target: GLenum, pname: GLenum, arg: Arg) {
         (GL_TEXTURE_ENV, GL_COMBINE_ALPHA) => value(os, arg).map(TexEnvParam::CombineAlpha),
         (GL_TEXTURE_ENV, GL_RGB_SCALE) => Some(TexEnvParam::RgbScale(arg.as_float())),
         (GL_TEXTURE_ENV, GL_ALPHA_SCALE) => Some(TexEnvParam::AlphaScale(arg.as_float())),
+        (GL_TEXTURE_ENV, GL_BUMP_MAP_PARVO) => value(os, arg).map(TexEnvParam::BumpMap),
+        (GL_TEXTURE_ENV, GL_BUMP_SCALE_PARVO) => Some(TexEnvParam::BumpScale(arg.as_float())),
         (GL_TEXTURE_ENV, _) => match CombineArg::from_gl(pname) {
             Some(CombineArg::RgbSource(n)) => value(os, arg).map(|v| TexEnvParam::RgbSource(n, v)),
             Some(CombineArg::AlphaSource(n)) => {
@@ -601,6 +603,8 @@ fn get_tex_env(os: &mut OsContext, target: GLenum, pname: GLenum) -> Option<Got>
         (GL_TEXTURE_ENV, GL_COMBINE_ALPHA) => e(cb.alpha.to_gl()),
         (GL_TEXTURE_ENV, GL_RGB_SCALE) => Got::Float(cb.rgb_scale),
         (GL_TEXTURE_ENV, GL_ALPHA_SCALE) => Got::Float(cb.alpha_scale),
+        (GL_TEXTURE_ENV, GL_BUMP_MAP_PARVO) => e(env.bump.map.to_gl()),
+        (GL_TEXTURE_ENV, GL_BUMP_SCALE_PARVO) => Got::Float(env.bump.scale),
         (GL_TEXTURE_ENV, _) => match CombineArg::from_gl(pname) {
             Some(CombineArg::RgbSource(n)) => e(cb.rgb_source[n].to_gl()),
             Some(CombineArg::AlphaSource(n)) => e(cb.alpha_source[n].to_gl()),

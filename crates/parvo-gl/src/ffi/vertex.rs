@@ -1,6 +1,7 @@
 //! Immediate mode (GL 1.5 §2.6–2.7): glBegin/glEnd and the current
 //! attributes: glVertex, glColor, glNormal, glTexCoord, glMultiTexCoord in
-//! every component count and type, scalar and vector (`v`) forms.
+//! every component count and type, scalar and vector (`v`) forms; and the
+//! parvo extension's glTangent{3,4}{f,d}[v]PARVO.
 //!
 //! Integer colours and normals are normalized per GL 1.5 table 2.6
 //! (unsigned c / (2^b − 1), signed (2c + 1) / (2^b − 1)); integer vertices
@@ -335,6 +336,48 @@ attrib!(glNormal3s, glNormal3sv, GLshort, [nx, ny, nz], |os, v| {
     let n = widen(v, FILL, true);
     os.gl.normal3f(n[0], n[1], n[2])
 });
+// The current tangent (parvo extension, for bump units): x, y, z along
+// increasing s, w the handedness (1 for the three-component forms).
+attrib!(
+    glTangent3dPARVO,
+    glTangent3dvPARVO,
+    GLdouble,
+    [tx, ty, tz],
+    |os, v| {
+        let t = widen(v, FILL, true);
+        os.gl.tangent4f(t[0], t[1], t[2], t[3])
+    }
+);
+attrib!(
+    glTangent3fPARVO,
+    glTangent3fvPARVO,
+    GLfloat,
+    [tx, ty, tz],
+    |os, v| {
+        let t = widen(v, FILL, true);
+        os.gl.tangent4f(t[0], t[1], t[2], t[3])
+    }
+);
+attrib!(
+    glTangent4dPARVO,
+    glTangent4dvPARVO,
+    GLdouble,
+    [tx, ty, tz, tw],
+    |os, v| {
+        let t = widen(v, FILL, true);
+        os.gl.tangent4f(t[0], t[1], t[2], t[3])
+    }
+);
+attrib!(
+    glTangent4fPARVO,
+    glTangent4fvPARVO,
+    GLfloat,
+    [tx, ty, tz, tw],
+    |os, v| {
+        let t = widen(v, FILL, true);
+        os.gl.tangent4f(t[0], t[1], t[2], t[3])
+    }
+);
 attrib!(glTexCoord1d, glTexCoord1dv, GLdouble, [s], |os, v| {
     let c = widen(v, FILL, false);
     os.gl.tex_coord4f(c[0], c[1], c[2], c[3])

@@ -15,7 +15,8 @@ use crate::texture::BaseFormat;
 pub type EnvFn = fn(BaseFormat, [f32; 4], [f32; 4], &[f32; 4]) -> [f32; 4];
 
 /// The function of `mode`, resolved once per draw; `None` for
-/// GL_COMBINE, which is a [`super::combine::CombineProgram`].
+/// GL_COMBINE, which is a [`super::combine::CombineProgram`], and for
+/// GL_BUMP_PARVO, whose unit changes the normal, not the colour.
 pub fn function(mode: TexEnvMode) -> Option<EnvFn> {
     Some(match mode {
         TexEnvMode::Replace => replace,
@@ -23,7 +24,7 @@ pub fn function(mode: TexEnvMode) -> Option<EnvFn> {
         TexEnvMode::Decal => decal,
         TexEnvMode::Blend => blend,
         TexEnvMode::Add => add,
-        TexEnvMode::Combine => return None,
+        TexEnvMode::Combine | TexEnvMode::Bump => return None,
     })
 }
 
@@ -153,12 +154,13 @@ pub fn block_function(mode: TexEnvMode, format: BaseFormat, isa: Isa) -> Option<
         TexEnvMode::Decal => per_format!(decal),
         TexEnvMode::Blend => per_format!(blend),
         TexEnvMode::Add => per_format!(add),
-        TexEnvMode::Combine => return None,
+        TexEnvMode::Combine | TexEnvMode::Bump => return None,
     })
 }
 
 /// Applies `env` to fragment colour `cf` with texel `ct` of base format
-/// `format` (the per-call form of [`function`]); `None` for GL_COMBINE.
+/// `format` (the per-call form of [`function`]); `None` for GL_COMBINE
+/// and GL_BUMP_PARVO.
 #[inline]
 pub fn apply(env: &TexEnv, format: BaseFormat, cf: [f32; 4], ct: [f32; 4]) -> Option<[f32; 4]> {
     function(env.mode).map(|f| f(format, cf, ct, &env.color))

@@ -3,6 +3,7 @@
 //! and environment per 2x2 quad), the alpha test, the late depth test,
 //! blending and the colour write.
 
+use super::bump::BumpStage;
 use super::combine::{CombineProgram, CombineSource, SourceLanes};
 use super::env::{self, BlockColors};
 use super::lighting::{self, PixelLighting};
@@ -41,17 +42,17 @@ enum UnitEnv {
 }
 
 /// An enabled unit, with what the fragment stage needs resolved per draw.
-struct ActiveUnit<'a> {
+pub(crate) struct ActiveUnit<'a> {
     /// The first of its coordinates among the block's varyings.
     slot: usize,
-    unit: &'a TextureUnit,
+    pub(crate) unit: &'a TextureUnit,
     /// The unit's environment, for its base format.
     env: UnitEnv,
     /// The unit's texture sampling, resolved for the draw.
-    sampler: ResolvedSampler<'a>,
+    pub(crate) sampler: ResolvedSampler<'a>,
     /// For a depth texture, its sampling (with the texture comparison):
     /// the unit samples through `super::shadow` instead.
-    shadow: Option<ShadowSampler>,
+    pub(crate) shadow: Option<ShadowSampler>,
     /// Whether q varies over the draw: else every vertex has q = 1
     /// exactly, and s/q, t/q are s, t (the interpolated q would only add
     /// rounding).
@@ -91,6 +92,9 @@ pub struct FragmentStage<'a> {
     /// The secondary colour's first varying after the colour, when the
     /// colour sum adds one after the texture units (GL 1.5 §3.9).
     color_sum: Option<usize>,
+    /// GL_BUMP_PARVO: the unit whose texture perturbs the per-pixel normal
+    /// (with `lighting`).
+    bump: Option<BumpStage>,
 }
 
 impl<'a> FragmentStage<'a> {
@@ -154,7 +158,9 @@ impl<'a> FragmentStage<'a> {
             let Some(au) = au else { continue };
             let env = &au.unit.env;
             if env.mode != TexEnvMode::Combine {
-                sampled[u] = true;
+                // A bump unit's texels are sampled by the bump stage (and
+                // here only if a combine reads them).
+                sampled[u] |= env.mode != TexEnvMode::Bump;
                 continue;
             }
             let reads = || env.combine.sources_read().filter_map(|s| unit_of(u, s));
@@ -174,7 +180,7 @@ impl<'a> FragmentStage<'a> {
             let Some(au) = au else { continue };
             au.sampled = sampled[u];
             au.texels = if sample_first { 4 * u } else { 0 };
-            if !blends[u] {
+            if !blends[u] || au.unit.env.mode == TexEnvMode::Bump {
                 continue;
             }
             let env = &au.unit.env;
@@ -200,6 +206,9 @@ impl<'a> FragmentStage<'a> {
             changed = true;
         }
         let lighting = PixelLighting::new(state, layout);
+        let bump = lighting
+            .as_ref()
+            .and_then(|_| BumpStage::new(state, layout, &units));
         FragmentStage {
             state,
             units,
@@ -210,6 +219,7 @@ impl<'a> FragmentStage<'a> {
             isa,
             color_sum: lighting::color_sum_slot(layout, lighting.as_ref()),
             lighting,
+            bump,
         }
     }
 }
@@ -219,7 +229,7 @@ impl ActiveUnit<'_> {
     /// where q is 1 throughout the draw), from the block's coordinate
     /// varyings `coords` (those after the colour), in the live `groups`.
     #[inline(always)]
-    fn coordinates(
+    pub(crate) fn coordinates(
         &self,
         coords: &[[f32; BLOCK_PIXELS]],
         s: &mut [f32; BLOCK_PIXELS],
@@ -271,7 +281,7 @@ impl ActiveUnit<'_> {
     /// in eight lanes where the sampler can, else quad by quad. Inlined
     /// into the fragment stage's per-instruction-set functions.
     #[inline(always)]
-    fn sample_block(
+    pub(crate) fn sample_block(
         &self,
         coords: &[[f32; BLOCK_PIXELS]],
         s: &[f32; BLOCK_PIXELS],
@@ -396,6 +406,13 @@ impl BlockShader for FragmentStage<'_> {
 }
 
 impl FragmentStage<'_> {
+    /// The bump stage and its unit, if the draw has one.
+    #[inline(always)]
+    fn bump_unit(&self) -> Option<(&BumpStage, &ActiveUnit<'_>)> {
+        let b = self.bump.as_ref()?;
+        Some((b, self.units[b.unit].as_ref()?))
+    }
+
     /// The fragment stage on one block, inlined into one function per
     /// instruction set.
     #[inline(always)]
@@ -422,13 +439,18 @@ impl FragmentStage<'_> {
         } = block;
         let (color, coords) = varyings.split_at_mut(4);
         let color: &mut BlockColors = color.try_into().expect("four colour varyings");
+        if let Some(l) = &self.lighting {
+            match self.bump_unit() {
+                Some((b, au)) => b.shade_isa(
+                    self.isa, au, l, color, coords, scratch, *facing, groups, quads,
+                ),
+                None => l.shade_isa(self.isa, color, coords, *facing, groups),
+            }
+        }
         let (st, lanes) = scratch.split_at_mut(2);
         let [s, t] = st else {
             unreachable!("two coordinate lanes")
         };
-        if let Some(l) = &self.lighting {
-            l.shade_isa(self.isa, color, coords, *facing, groups);
-        }
         if self.keep_primary {
             let primary = &mut lanes[PRIMARY_LANES..PRIMARY_LANES + 4];
             for (p, c) in primary.iter_mut().zip(color.iter()) {

@@ -301,12 +301,13 @@ impl Default for Lighting {
 
 impl Lighting {
     /// Whether a draw with `state` lights per pixel: GL_PER_PIXEL_LIGHTING_PARVO
-    /// is on, shading is smooth (flat shading takes the provoking vertex's
-    /// colour, which is lit per vertex) and the material does not change
-    /// between the draw's vertices (the fragment stage lights every pixel
-    /// with one material). Otherwise the draw lights per vertex.
+    /// is on or a bump unit is enabled (GL_BUMP_PARVO implies it), shading
+    /// is smooth (flat shading takes the provoking vertex's colour, which
+    /// is lit per vertex) and the material does not change between the
+    /// draw's vertices (the fragment stage lights every pixel with one
+    /// material). Otherwise the draw lights per vertex.
     pub fn per_pixel_in(&self, state: &DrawState) -> bool {
-        self.per_pixel
+        (self.per_pixel || super::bump::bump_unit(state).is_some())
             && state.shade_model == ShadeModel::Smooth
             && self.material_changes.is_empty()
     }
@@ -332,6 +333,9 @@ pub struct LitVaryings {
     /// With `per_pixel`: the normal's length too (1), when the draw does
     /// not normalize normals.
     pub normal_length: bool,
+    /// With `per_pixel`: the eye-space tangent and its handedness (4),
+    /// for a bump unit.
+    pub tangent: bool,
 }
 
 impl LitVaryings {
@@ -344,6 +348,7 @@ impl LitVaryings {
             LitVaryings {
                 per_pixel: true,
                 normal_length: state.normal_mode != NormalMode::Normalize,
+                tangent: super::bump::bump_unit(state).is_some(),
                 ..LitVaryings::default()
             }
         } else {
@@ -360,7 +365,7 @@ impl LitVaryings {
         let secondary = if self.secondary { 3 } else { 0 };
         let back = if self.back { 4 + secondary } else { 0 };
         let pixel = if self.per_pixel {
-            6 + self.normal_length as usize
+            6 + self.normal_length as usize + 4 * self.tangent as usize
         } else {
             0
         };
@@ -370,13 +375,15 @@ impl LitVaryings {
 
 // The widest layouts fit the varyings the rasterizer keeps for lighting:
 // per vertex, a secondary colour and the back face's primary and secondary
-// colours; per pixel, the normal, the position and the normal's length.
+// colours; per pixel, the normal, the position, the normal's length and a
+// bump unit's tangent.
 const _: () = assert!(
     LitVaryings {
         secondary: true,
         back: true,
         per_pixel: false,
-        normal_length: false
+        normal_length: false,
+        tangent: false,
     }
     .count()
         <= LIGHTING_VARYINGS
@@ -386,7 +393,8 @@ const _: () = assert!(
         secondary: false,
         back: false,
         per_pixel: true,
-        normal_length: true
+        normal_length: true,
+        tangent: true,
     }
     .count()
         <= LIGHTING_VARYINGS
@@ -965,6 +973,20 @@ impl PixelLighting {
         })
     }
 
+    /// The first of the normal's three varyings among the block's
+    /// varyings after the colour (the eye position's follow), and the
+    /// normal's length's when the draw does not normalize.
+    pub(crate) fn normal_slots(&self) -> (usize, Option<usize>) {
+        (self.normal, self.length)
+    }
+
+    /// Whether a block of winding `facing` is lit with the back material
+    /// and the negated normal (two-sided lighting, a back face).
+    #[inline(always)]
+    pub(crate) fn lights_back(&self, facing: Facing) -> bool {
+        self.lit.two_side && !is_front(facing, self.front_face)
+    }
+
     /// Where the secondary colour is left among the varyings after the
     /// colour (over the normal, which lighting has consumed), if the draw
     /// separates it.
@@ -1059,7 +1081,7 @@ impl PixelLighting {
         facing: Facing,
         groups: u8,
     ) {
-        let back = self.lit.two_side && !is_front(facing, self.front_face);
+        let back = self.lights_back(facing);
         let sign = if back { -1.0f32 } else { 1.0 };
         for g in Bits(groups as u64) {
             let mut n = [[0.0f32; GROUP]; 3];

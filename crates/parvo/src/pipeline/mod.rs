@@ -6,6 +6,7 @@
 //! and writes fragments into a [`crate::Framebuffer`].
 
 pub mod blend;
+pub mod bump;
 pub mod combine;
 pub mod draw;
 pub mod env;
@@ -19,6 +20,7 @@ pub mod state;
 pub mod texgen;
 pub mod vertex;
 
+pub use bump::{Bump, BumpMap};
 pub use combine::{AlphaOperand, Combine, CombineAlpha, CombineRgb, CombineSource, RgbOperand};
 pub use draw::{draw, draw_indexed};
 pub use lighting::{

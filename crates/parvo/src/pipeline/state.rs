@@ -1,5 +1,6 @@
 //! The state a draw is made with, resolved once when the draw starts.
 
+use super::bump::Bump;
 use super::combine::Combine;
 use super::lighting::Lighting;
 use super::texgen::TexGen;
@@ -104,6 +105,10 @@ pub enum TexEnvMode {
     Add,
     /// GL_COMBINE: the functions of [`TexEnv::combine`].
     Combine,
+    /// GL_BUMP_PARVO (parvo extension): the unit's texture perturbs the
+    /// per-pixel normal as [`TexEnv::bump`] says, and adds no colour
+    /// (see [`super::bump`]).
+    Bump,
 }
 
 /// One texture unit's environment (glTexEnv).
@@ -118,6 +123,9 @@ pub struct TexEnv {
     /// The GL_COMBINE functions, sources, operands and scales (used when
     /// `mode` is [`TexEnvMode::Combine`]).
     pub combine: Combine,
+    /// What the texture of a [`TexEnvMode::Bump`] unit holds, and the bump
+    /// scale (parvo extension).
+    pub bump: Bump,
 }
 
 impl Default for TexEnv {
@@ -127,6 +135,7 @@ impl Default for TexEnv {
             color: [0.0; 4],
             lod_bias: 0.0,
             combine: Combine::default(),
+            bump: Bump::default(),
         }
     }
 }

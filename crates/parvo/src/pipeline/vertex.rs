@@ -20,6 +20,11 @@ pub struct VertexInput {
     pub normal: [f32; 3],
     /// Texture coordinates (s, t, r, q) per unit.
     pub texcoords: [[f32; 4]; MAX_TEXTURE_UNITS],
+    /// Tangent (tx, ty, tz, w), in object space (parvo extension, for
+    /// bump units): (tx, ty, tz) points along increasing s on the surface
+    /// and its length counts (see [`super::bump`]); w's sign is the
+    /// handedness, the bitangent being sign(w)·(n × t).
+    pub tangent: [f32; 4],
 }
 
 impl Default for VertexInput {
@@ -29,6 +34,7 @@ impl Default for VertexInput {
             color: [1.0; 4],
             normal: [0.0, 0.0, 1.0],
             texcoords: [[0.0, 0.0, 0.0, 1.0]; MAX_TEXTURE_UNITS],
+            tangent: [1.0, 0.0, 0.0, 1.0],
         }
     }
 }
@@ -49,10 +55,11 @@ const _: () = assert!(slot::TEXCOORDS + 4 * MAX_TEXTURE_UNITS <= MAX_VARYINGS);
 /// for each enabled unit, packed in unit order, so that a draw with one
 /// unit on interpolates eight varyings whichever unit it is; then what
 /// lighting adds ([`LitVaryings`]): a secondary colour, or per pixel the
-/// eye-space normal and position (and the normal's length); and last,
-/// stored with each vertex but not interpolated, the back face's colours
-/// of two-sided lighting, which primitive assembly puts in the front
-/// colours' place for a back-facing primitive.
+/// eye-space normal and position (and the normal's length; with a bump
+/// unit, the eye-space tangent and its handedness); and last, stored with
+/// each vertex but not interpolated, the back face's colours of two-sided
+/// lighting, which primitive assembly puts in the front colours' place for
+/// a back-facing primitive.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub struct VaryingLayout {
     texcoord: [Option<u8>; MAX_TEXTURE_UNITS],
@@ -60,6 +67,7 @@ pub struct VaryingLayout {
     secondary: Option<u8>,
     normal: Option<u8>,
     normal_length: Option<u8>,
+    tangent: Option<u8>,
     back: Option<u8>,
     stored: usize,
 }
@@ -90,6 +98,7 @@ impl VaryingLayout {
         let secondary = take(&mut next, lit.secondary, 3);
         let normal = take(&mut next, lit.per_pixel, 6);
         let normal_length = take(&mut next, lit.per_pixel && lit.normal_length, 1);
+        let tangent = take(&mut next, lit.per_pixel && lit.tangent, 4);
         let len = next;
         let back = take(&mut next, lit.back, if lit.secondary { 7 } else { 4 });
         VaryingLayout {
@@ -98,6 +107,7 @@ impl VaryingLayout {
             secondary,
             normal,
             normal_length,
+            tangent,
             back,
             stored: next,
         }
@@ -121,6 +131,14 @@ impl VaryingLayout {
     #[inline]
     pub fn normal_length(&self) -> Option<usize> {
         self.normal_length.map(usize::from)
+    }
+
+    /// Bump mapping (per pixel): the first of the eye-space tangent's
+    /// three varyings; the fourth is the handedness times the tangent's
+    /// texture-to-object ratio ([`super::bump::eye_tangent`]).
+    #[inline]
+    pub fn tangent(&self) -> Option<usize> {
+        self.tangent.map(usize::from)
     }
 
     /// Two-sided lighting: the first of the back colours' varyings (the
@@ -178,6 +196,9 @@ pub struct VertexStage {
     /// Object to eye normals: the transpose of the inverse of the
     /// modelview's upper-left 3x3, times GL_RESCALE_NORMAL's factor.
     normal_matrix: Mat3,
+    /// The modelview's upper-left 3x3, which takes tangents (vectors in
+    /// the surface) to eye space.
+    tangent_matrix: Mat3,
     /// GL_NORMALIZE.
     normalize: bool,
     /// Whether some unit's texgen reads the eye position or the normal.
@@ -213,6 +234,7 @@ impl VertexStage {
             modelview: t.modelview,
             projection: t.projection,
             normal_matrix: normal_matrix(t.modelview, state.normal_mode),
+            tangent_matrix: Mat3::from_mat4(t.modelview),
             normalize: state.normal_mode == NormalMode::Normalize,
             needs_eye,
             needs_normal,
@@ -349,6 +371,10 @@ impl VertexStage {
             }
             if let Some(k) = l.normal_length() {
                 varyings[k] = Vec3::from_array(n).length();
+            }
+            if let Some(k) = l.tangent() {
+                let t = super::bump::eye_tangent(&self.tangent_matrix, v.tangent);
+                varyings[k..k + 4].copy_from_slice(&t);
             }
             return;
         }

@@ -29,11 +29,12 @@ pub use traverse::{
 pub const MAX_VARYINGS: usize = 4 + 4 * crate::MAX_TEXTURE_UNITS + LIGHTING_VARYINGS;
 
 /// The varyings the pipeline's lighting may add after the texture
-/// coordinates: its widest layout (a secondary colour and the back face's
-/// two colours, for per-vertex two-sided lighting with a separate
-/// specular colour; `pipeline::lighting` checks it at compile time). A
-/// draw without lighting does not use them.
-pub const LIGHTING_VARYINGS: usize = 10;
+/// coordinates: its widest layout (per pixel with a bump unit: the normal,
+/// the eye position, the normal's length, the tangent and its handedness;
+/// per vertex, a secondary colour and the back face's two colours take
+/// 10; `pipeline::lighting` checks both at compile time). A draw without
+/// lighting does not use them.
+pub const LIGHTING_VARYINGS: usize = 11;
 
 /// A vertex's varyings: colour, texture coordinates, and so on; the
 /// pipeline decides which slot holds what.
