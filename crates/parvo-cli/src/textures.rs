@@ -276,9 +276,18 @@ pub fn light_map(size: u32) -> Vec<u8> {
 }
 
 /// A tileable normal map of an orange's dimples: a jittered grid of small
-/// round pits in a height field, its normals (from central differences,
-/// wrapping at the edges) stored as 0.5 + 0.5 n in RGB.
+/// round pits in a height field ([`dimple_field`]), its normals (from
+/// central differences, wrapping at the edges) stored as 0.5 + 0.5 n in
+/// RGB ([`normal_map`] with strength 1.2).
 pub fn dimples(size: u32) -> Vec<u8> {
+    normal_map(&dimple_field(size, 1.0), size, 1.2)
+}
+
+/// The height field of [`dimples`] with the pits' radii times `radius`,
+/// `size`² values row by row (row 0 at t = 0): 0 on the peel, down to
+/// about −1 at a pit's centre (a little lower where pits overlap);
+/// tileable.
+pub fn dimple_field(size: u32, radius: f32) -> Vec<f32> {
     let n = size as usize;
     let cells = 12usize;
     let mut height = vec![0.0f32; n * n];
@@ -295,7 +304,7 @@ pub fn dimples(size: u32) -> Vec<u8> {
         for cx in 0..cells {
             let x = (cx as f32 + 0.25 + 0.5 * rand()) * cell;
             let y = (cy as f32 + 0.25 + 0.5 * rand()) * cell;
-            let r = cell * (0.3 + 0.15 * rand());
+            let r = cell * (0.3 + 0.15 * rand()) * radius;
             pits.push((x, y, r));
         }
     }
@@ -317,8 +326,17 @@ pub fn dimples(size: u32) -> Vec<u8> {
             height[j * n + i] = h;
         }
     }
+    height
+}
+
+/// A tangent-space normal map (RGBA8, RGB = 0.5 + 0.5 n) of a tileable
+/// `size`² height field: n ∝ (−k·hx, −k·hy, 1) with hx, hy the
+/// differences of the heights one texel either side (wrapping) and k the
+/// `strength`. A height map with GL_BUMP_SCALE_PARVO = 2k·(its range of
+/// heights)/size and unit tangents perturbs the normal the same way.
+pub fn normal_map(height: &[f32], size: u32, strength: f32) -> Vec<u8> {
+    let n = size as usize;
     let mut out = Vec::with_capacity(n * n * 4);
-    let strength = 1.2;
     for j in 0..n {
         for i in 0..n {
             let hx = height[j * n + (i + 1) % n] - height[j * n + (i + n - 1) % n];

@@ -1,6 +1,8 @@
 //! The gallery: one picture per technique, each drawn through the
 //! GL-shaped Rust API exactly as a GL 1.x program would draw it.
 
+mod bump_textures;
+mod bump_wall;
 pub(crate) mod common;
 mod env;
 mod filters;
@@ -9,6 +11,8 @@ mod lecture_mipmap;
 mod minification;
 mod mipmaps;
 mod multitexture;
+mod orange;
+mod per_pixel;
 mod perspective;
 mod points_lines;
 mod projector;
@@ -54,6 +58,9 @@ pub fn pictures() -> Vec<Picture> {
         texgen::SPHERE_MAP,
         multitexture::LIGHT_MAP,
         multitexture::DOT3,
+        orange::LECTURE_ORANGE,
+        bump_wall::BUMP_VS_PLAIN,
+        per_pixel::PER_VERTEX_VS_PER_PIXEL,
         shadow::PICTURE,
         points_lines::PICTURE,
     ]);

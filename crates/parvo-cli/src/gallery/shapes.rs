@@ -1,7 +1,9 @@
-//! Meshes the gallery draws in immediate mode, with normals and texture
-//! coordinates, as a GL 1.x program would emit them. Until parvo has GL
-//! lighting, a shape's vertex colours carry a fixed diffuse term computed
-//! here ([`Shade`]).
+//! Meshes the gallery draws in immediate mode, with normals, texture
+//! coordinates and analytic tangents (glTangent4fPARVO: ∂P/∂s normalized,
+//! w = +1 since n × t is ∂P/∂t's direction on every shape here), as a GL
+//! 1.x program would emit them. The pictures made before parvo had GL
+//! lighting colour their vertices with a fixed diffuse term computed here
+//! ([`Shade`]); with GL lighting on, pass `None`.
 
 use parvo::pipeline::Primitive;
 use parvo_gl::{Context, GlResult};
@@ -33,11 +35,37 @@ impl Shade {
     }
 }
 
-/// One vertex: colour from the normal, the normal, (s, t), the position.
-fn vertex(gl: &mut Context, shade: Option<&Shade>, p: [f32; 3], n: [f32; 3], st: [f32; 2]) {
+/// One vertex: colour from the normal, the normal, the unit tangent along
+/// s, (s, t), the position.
+fn vertex(
+    gl: &mut Context,
+    shade: Option<&Shade>,
+    p: [f32; 3],
+    n: [f32; 3],
+    tangent: [f32; 3],
+    st: [f32; 2],
+) {
+    vertex_on(gl, shade, 1, p, n, tangent, st)
+}
+
+/// [`vertex`] with (s, t) on texture units 0 .. `units`.
+fn vertex_on(
+    gl: &mut Context,
+    shade: Option<&Shade>,
+    units: usize,
+    p: [f32; 3],
+    n: [f32; 3],
+    tangent: [f32; 3],
+    st: [f32; 2],
+) {
     Shade::apply(shade, gl, n);
     gl.normal3f(n[0], n[1], n[2]);
+    gl.tangent3f(tangent[0], tangent[1], tangent[2]);
     gl.tex_coord2f(st[0], st[1]);
+    for u in 1..units {
+        // Units past the eight are refused (and recorded) by GL.
+        let _ = gl.multi_tex_coord4f(u, st[0], st[1], 0.0, 1.0);
+    }
     gl.vertex3f(p[0], p[1], p[2]);
 }
 
@@ -57,14 +85,16 @@ pub fn torus(
         let n = [v.cos() * u.cos(), v.cos() * u.sin(), v.sin()];
         let c = major + minor * v.cos();
         let p = [c * u.cos(), c * u.sin(), minor * v.sin()];
-        (p, n, [i as f32 / rings as f32, j as f32 / sides as f32])
+        // ∂P/∂u ∝ (−sin u, cos u, 0); n × it is ∂P/∂v's direction.
+        let t = [-u.sin(), u.cos(), 0.0];
+        (p, n, t, [i as f32 / rings as f32, j as f32 / sides as f32])
     };
     gl.begin(Primitive::Quads)?;
     for i in 0..rings {
         for j in 0..sides {
             for (a, b) in [(i, j), (i + 1, j), (i + 1, j + 1), (i, j + 1)] {
-                let (p, n, st) = at(a, b);
-                vertex(gl, shade, p, n, st);
+                let (p, n, t, st) = at(a, b);
+                vertex(gl, shade, p, n, t, st);
             }
         }
     }
@@ -80,15 +110,31 @@ pub fn sphere(
     stacks: u32,
     shade: Option<&Shade>,
 ) -> GlResult {
+    sphere_on(gl, radius, slices, stacks, shade, 1)
+}
+
+/// [`sphere`] with its (s, t) on texture units 0 .. `units`.
+pub fn sphere_on(
+    gl: &mut Context,
+    radius: f32,
+    slices: u32,
+    stacks: u32,
+    shade: Option<&Shade>,
+    units: usize,
+) -> GlResult {
     let at = |i: u32, j: u32| {
         let (u, v) = (
             TAU * i as f32 / slices as f32,
             PI * j as f32 / stacks as f32 - PI / 2.0,
         );
         let n = [v.cos() * u.cos(), v.cos() * u.sin(), v.sin()];
+        // ∂P/∂u ∝ (−sin u, cos u, 0), defined at the poles too (each pole
+        // vertex has its slice's u); n × it is ∂P/∂v's direction.
+        let t = [-u.sin(), u.cos(), 0.0];
         (
             n.map(|c| c * radius),
             n,
+            t,
             [i as f32 / slices as f32, j as f32 / stacks as f32],
         )
     };
@@ -96,8 +142,8 @@ pub fn sphere(
     for i in 0..slices {
         for j in 0..stacks {
             for (a, b) in [(i, j), (i + 1, j), (i + 1, j + 1), (i, j + 1)] {
-                let (p, n, st) = at(a, b);
-                vertex(gl, shade, p, n, st);
+                let (p, n, t, st) = at(a, b);
+                vertex_on(gl, shade, units, p, n, t, st);
             }
         }
     }
@@ -119,7 +165,7 @@ pub fn cube(gl: &mut Context, h: f32, shade: Option<&Shade>) -> GlResult {
     for (n, s, t) in faces {
         for (a, b) in [(-1.0, -1.0), (1.0, -1.0), (1.0, 1.0), (-1.0, 1.0)] {
             let p = [0, 1, 2].map(|k| h * (n[k] + a * s[k] + b * t[k]));
-            vertex(gl, shade, p, n, [(a + 1.0) / 2.0, (b + 1.0) / 2.0]);
+            vertex(gl, shade, p, n, s, [(a + 1.0) / 2.0, (b + 1.0) / 2.0]);
         }
     }
     gl.end()
@@ -137,7 +183,8 @@ pub fn floor(gl: &mut Context, h: f32, n: u32, shade: Option<&Shade>) -> GlResul
         for j in 0..n {
             for (a, b) in [(i, j), (i + 1, j), (i + 1, j + 1), (i, j + 1)] {
                 let (p, st) = at(a, b);
-                vertex(gl, shade, p, [0.0, 1.0, 0.0], st);
+                // s along +x, t along −z: n × x̂ = −ẑ.
+                vertex(gl, shade, p, [0.0, 1.0, 0.0], [1.0, 0.0, 0.0], st);
             }
         }
     }
@@ -162,7 +209,7 @@ pub fn wall(
         for j in 0..n {
             for (a, b) in [(i, j), (i + 1, j), (i + 1, j + 1), (i, j + 1)] {
                 let (p, st) = at(a, b);
-                vertex(gl, shade, p, [0.0, 0.0, 1.0], st);
+                vertex(gl, shade, p, [0.0, 0.0, 1.0], [1.0, 0.0, 0.0], st);
             }
         }
     }
