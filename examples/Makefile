@@ -10,7 +10,8 @@
 # overrides the directory); Mesa's from libosmesa6-dev and libglu1-mesa-dev.
 # GALLIUM_DRIVER=softpipe or llvmpipe picks Mesa's driver for `make render`.
 
-EXAMPLES  := projector texgen_stripes sphere_map light_map dot3
+EXAMPLES  := projector texgen_stripes sphere_map light_map dot3 \
+             lecture_orange bump_vs_plain per_pixel_lighting
 CC        ?= cc
 CFLAGS    ?= -std=c99 -O2 -Wall -Wextra
 PARVO_LIB ?= $(abspath ../target/release)
@@ -24,11 +25,11 @@ all: mesa parvo
 mesa: $(MESA_BIN)
 parvo: $(PARVO_BIN)
 
-build/mesa/%: %.c example.h
+build/mesa/%: %.c example.h parvo_ext.h
 	@mkdir -p $(@D)
 	$(CC) $(CFLAGS) $< -o $@ -lOSMesa -lGLU -lm
 
-build/parvo/%: %.c example.h $(PARVO_LIB)/libparvo_gl.so
+build/parvo/%: %.c example.h parvo_ext.h $(PARVO_LIB)/libparvo_gl.so
 	@mkdir -p $(@D)
 	$(CC) $(CFLAGS) $< -o $@ -L$(PARVO_LIB) -lparvo_gl -Wl,-rpath,$(PARVO_LIB) -lm
 
@@ -39,11 +40,16 @@ render: render-mesa render-parvo
 render-mesa: $(EXAMPLES:%=build/%.mesa.ppm)
 render-parvo: $(EXAMPLES:%=build/%.parvo.ppm)
 
+# The programs with parvo extensions keep their own aspect (SIZE is not
+# passed); under Mesa they draw their GL-only fallback.
+EXT_EXAMPLES := lecture_orange bump_vs_plain per_pixel_lighting
+size_of = $(if $(filter $(1),$(EXT_EXAMPLES)),,$(SIZE))
+
 build/%.mesa.ppm: build/mesa/%
-	$< $@ $(SIZE)
+	$< $@ $(call size_of,$*)
 
 build/%.parvo.ppm: build/parvo/%
-	$< $@ $(SIZE)
+	$< $@ $(call size_of,$*)
 
 png:
 	python3 -c 'import sys; from PIL import Image; [Image.open(f).save(f[:-4] + ".png") for f in sys.argv[1:]]' build/*.ppm

@@ -19,16 +19,18 @@ typedef struct {
     GLubyte *pixels;
 } Example;
 
-/* Parses OUTPUT.ppm [WIDTH [HEIGHT]] (512x512 by default; one size makes a
- * square) with an optional `flag` anywhere (NULL for none; *flag_set tells
- * whether it was given), then makes an RGBA context with a 24-bit depth
- * buffer current on a fresh buffer. Exits with 1 on a bad command line and
- * 2 when the context cannot be made. */
-static inline void example_begin(Example *ex, int argc, char **argv, const char *flag, int *flag_set)
+/* Parses OUTPUT.ppm [WIDTH [HEIGHT]] (`width` x `height` by default; one
+ * size makes a square) with an optional `flag` anywhere (NULL for none;
+ * *flag_set tells whether it was given), then makes an RGBA context with a
+ * 24-bit depth buffer current on a fresh buffer. Exits with 1 on a bad
+ * command line and 2 when the context cannot be made. */
+static inline void example_begin_sized(Example *ex, int argc, char **argv, const char *flag,
+                                       int *flag_set, int width, int height)
 {
     int sizes = 0, i;
     ex->out = NULL;
-    ex->width = ex->height = 512;
+    ex->width = width;
+    ex->height = height;
     if (flag_set)
         *flag_set = 0;
     for (i = 1; i < argc; i++) {
@@ -55,6 +57,12 @@ static inline void example_begin(Example *ex, int argc, char **argv, const char 
         fprintf(stderr, "OSMesa context setup failed\n");
         exit(2);
     }
+}
+
+/* example_begin_sized with 512x512 by default. */
+static inline void example_begin(Example *ex, int argc, char **argv, const char *flag, int *flag_set)
+{
+    example_begin_sized(ex, argc, argv, flag, flag_set, 512, 512);
 }
 
 /* Finishes the rendering, refuses any pending GL error (exit 3), writes the

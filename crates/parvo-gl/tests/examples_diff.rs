@@ -8,6 +8,17 @@
 //! parvo's picture must meet [`TOLERANCE`] against either driver, or the
 //! rule written beside it in [`CASES`].
 //!
+//! Programs that use parvo's extensions (GL_PER_PIXEL_LIGHTING_PARVO,
+//! GL_BUMP_PARVO: `examples/parvo_ext.h`) cannot run them on Mesa. They
+//! look the extensions up at run time and, where they are missing (Mesa)
+//! or when given `--gl-only`, draw a GL-only fallback instead. Each is
+//! tested twice: its `--gl-only` run is a [`Case`] compared with Mesa like
+//! any other program, and its full run is a [`ParvoOnly`]: built against
+//! parvo alone, it must run without a GL error (the programs exit with 3
+//! on one), and cell by cell it must differ from its own `--gl-only`
+//! picture where it uses an extension and equal it, byte for byte, where
+//! it draws with GL alone ([`Cell`]).
+//!
 //! Without a C compiler or Mesa's OSMesa the tests print `SKIPPED: ...` and
 //! pass.
 
@@ -17,6 +28,7 @@ mod common;
 #[allow(unused_imports)] // named in the docs
 use common::diff::TOLERANCE;
 use common::diff::{self, ImageRule, Output, Program, DEFAULT_RULE};
+use common::image::Image;
 use common::toolchain;
 
 /// One run of an example: the program, its arguments after the output
@@ -39,7 +51,10 @@ struct Case {
 /// on its mipmapped floor, where the drivers' level blend differs by 1-3
 /// levels over much of the floor and by more than 2 on those 131 pixels
 /// (parvo there: 4 pixels over 2 levels from llvmpipe, 231 from softpipe).
-/// So every picture is held to the default rule against either driver.
+/// The GL-only fallbacks (768x256, 768x512, 768x384): lecture_orange 6,
+/// bump_vs_plain 43, per_pixel_lighting 2 (parvo: 0 from llvmpipe, 0 from
+/// softpipe, 0 from llvmpipe). So every picture is held to the default
+/// rule against either driver.
 const CASES: &[Case] = &[
     // The slide projector and the spotlight, with the back-projection
     // cutoff (GL 1.5 §2.11.4 eye-linear texgen, the TEXTURE matrix,
@@ -86,6 +101,84 @@ const CASES: &[Case] = &[
         program: "dot3",
         args: &[],
         rule: DEFAULT_RULE,
+    },
+    // The GL-only fallbacks of the programs with parvo extensions
+    // ([`PARVO_ONLY`]): the lecture's orange lit per vertex (§2.14) with
+    // the peel on one unit (§3.13), the brick wall lit per vertex beside
+    // DOT3 (§3.13.2), the coarse sphere lit per vertex twice.
+    Case {
+        name: "lecture_orange_gl_only",
+        program: "lecture_orange",
+        args: &["--gl-only"],
+        rule: DEFAULT_RULE,
+    },
+    Case {
+        name: "bump_vs_plain_gl_only",
+        program: "bump_vs_plain",
+        args: &["--gl-only"],
+        rule: DEFAULT_RULE,
+    },
+    Case {
+        name: "per_pixel_lighting_gl_only",
+        program: "per_pixel_lighting",
+        args: &["--gl-only"],
+        rule: DEFAULT_RULE,
+    },
+];
+
+/// What a cell of a parvo-only program's picture must be against the
+/// same program's `--gl-only` picture.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+enum Cell {
+    /// Drawn with GL alone: the same bytes.
+    Same,
+    /// Drawn with an extension: at least 2 % of its pixels more than 2
+    /// levels apart.
+    Differs,
+    /// Lit per pixel rather than per vertex, nothing else: not checked
+    /// (the images differ a little, where Gouraud shading does).
+    Any,
+}
+
+/// A program run with parvo's extensions, checked against its own
+/// GL-only picture (see the module's doc). Its picture is a grid of
+/// `cells` (columns, rows, row 0 on top), square cells of the largest side
+/// that fits, centred, as the programs lay them out.
+struct ParvoOnly {
+    program: &'static str,
+    /// The columns, the rows, and what each cell (row by row) must be.
+    cells: (usize, usize, &'static [Cell]),
+}
+
+/// The programs with parvo extensions.
+const PARVO_ONLY: &[ParvoOnly] = &[
+    // The orange: the bump map's dimples in the third cell; the first two
+    // lit per pixel (GL_PER_PIXEL_LIGHTING_PARVO).
+    ParvoOnly {
+        program: "lecture_orange",
+        cells: (3, 1, &[Cell::Any, Cell::Any, Cell::Differs]),
+    },
+    // The wall: the plain column lit per pixel, the bump column bumped,
+    // DOT3 GL's own.
+    ParvoOnly {
+        program: "bump_vs_plain",
+        cells: (
+            3,
+            2,
+            &[
+                Cell::Any,
+                Cell::Differs,
+                Cell::Same,
+                Cell::Any,
+                Cell::Differs,
+                Cell::Same,
+            ],
+        ),
+    },
+    // The coarse sphere: per vertex, then per pixel.
+    ParvoOnly {
+        program: "per_pixel_lighting",
+        cells: (2, 1, &[Cell::Same, Cell::Differs]),
     },
 ];
 
@@ -141,6 +234,122 @@ fn dot3() {
     check("dot3");
 }
 
+#[test]
+fn lecture_orange_gl_only() {
+    check("lecture_orange_gl_only");
+}
+
+#[test]
+fn bump_vs_plain_gl_only() {
+    check("bump_vs_plain_gl_only");
+}
+
+#[test]
+fn per_pixel_lighting_gl_only() {
+    check("per_pixel_lighting_gl_only");
+}
+
+/// Compiles `program` against parvo alone and runs it with `args`: its
+/// picture, or a panic with the compiler's or the program's complaint (a
+/// GL error exits with 3).
+fn run_parvo(setup: &diff::Setup, program: &str, name: &str, args: &[&str]) -> Image {
+    let lib = diff::parvo_library_dir();
+    let dir = diff::work_dir("examples_diff", name);
+    let exe = dir.join(format!("{name}_parvo"));
+    let source = toolchain::examples_dir().join(format!("{program}.c"));
+    let link = vec![
+        format!("-L{}", lib.display()),
+        "-lparvo_gl".to_string(),
+        format!("-Wl,-rpath,{}", lib.display()),
+        "-lm".to_string(),
+    ];
+    toolchain::compile(&setup.cc, &source, &exe, &link)
+        .unwrap_or_else(|e| panic!("{program} does not build against parvo:\n{e}"));
+    let out = dir.join(format!("{name}.ppm"));
+    let args: Vec<String> = args.iter().map(|a| a.to_string()).collect();
+    let bytes = toolchain::run_with_args(&exe, &out, &args, &[])
+        .unwrap_or_else(|e| panic!("{name} under parvo: {e}"));
+    common::image::parse_ppm(&bytes).unwrap_or_else(|e| panic!("{name}: {e}"))
+}
+
+/// A parvo-only program: runs with its extensions without a GL error, is
+/// not blank, and each cell is what [`Cell`] says against the `--gl-only`
+/// picture.
+fn check_parvo_only(program: &str) {
+    let Some(setup) = diff::setup() else { return };
+    let p = PARVO_ONLY
+        .iter()
+        .find(|p| p.program == program)
+        .unwrap_or_else(|| panic!("no parvo-only program {program}"));
+    let full = run_parvo(setup, program, &format!("{program}_parvo_only"), &[]);
+    let gl_only = run_parvo(
+        setup,
+        program,
+        &format!("{program}_parvo_gl_only"),
+        &["--gl-only"],
+    );
+    assert_eq!((full.width, full.height), (gl_only.width, gl_only.height));
+    let background = full.pixel(0, 0).to_vec();
+    let lit = (0..full.height)
+        .flat_map(|y| (0..full.width).map(move |x| (x, y)))
+        .filter(|&(x, y)| full.pixel(x, y) != background.as_slice())
+        .count();
+    assert!(
+        lit * 4 > full.pixel_count(),
+        "{program}: only {lit} pixels drawn"
+    );
+    let (cols, rows, cells) = p.cells;
+    assert_eq!(cells.len(), cols * rows);
+    let side = (full.width / cols).min(full.height / rows);
+    let (x0, y0) = (
+        (full.width - cols * side) / 2,
+        (full.height - rows * side) / 2,
+    );
+    for (k, want) in cells.iter().enumerate() {
+        let (col, row) = (k % cols, k / cols);
+        // Rows counted from the top; the image's y from the bottom.
+        let ys = y0 + (rows - 1 - row) * side..y0 + (rows - row) * side;
+        let xs = x0 + col * side..x0 + (col + 1) * side;
+        let mut differ = 0;
+        let mut unequal = 0;
+        for y in ys.clone() {
+            for x in xs.clone() {
+                let (a, b) = (full.pixel(x, y), gl_only.pixel(x, y));
+                unequal += (a != b) as usize;
+                differ += a.iter().zip(b).any(|(p, q)| p.abs_diff(*q) > 2) as usize;
+            }
+        }
+        println!(
+            "{program} cell ({col}, {row}): {unequal} pixels not equal to --gl-only's, \
+             {differ} more than 2 levels apart, of {}",
+            side * side
+        );
+        match want {
+            Cell::Same => assert_eq!(unequal, 0, "{program} cell ({col}, {row})"),
+            Cell::Differs => assert!(
+                differ * 50 > side * side,
+                "{program} cell ({col}, {row}): only {differ} pixels differ"
+            ),
+            Cell::Any => {}
+        }
+    }
+}
+
+#[test]
+fn lecture_orange_parvo_only() {
+    check_parvo_only("lecture_orange");
+}
+
+#[test]
+fn bump_vs_plain_parvo_only() {
+    check_parvo_only("bump_vs_plain");
+}
+
+#[test]
+fn per_pixel_lighting_parvo_only() {
+    check_parvo_only("per_pixel_lighting");
+}
+
 /// Every `examples/*.c` is run by some case, and every case has a test.
 #[test]
 fn every_example_has_a_case() {
@@ -162,12 +371,25 @@ fn every_example_has_a_case() {
         "sphere_map",
         "light_map",
         "dot3",
+        "lecture_orange_gl_only",
+        "bump_vs_plain_gl_only",
+        "per_pixel_lighting_gl_only",
     ];
     let mut names: Vec<&str> = CASES.iter().map(|c| c.name).collect();
     names.sort();
     let mut tested = tested.to_vec();
     tested.sort();
     assert_eq!(names, tested);
+    // Every program with an extension has its GL-only case.
+    for p in PARVO_ONLY {
+        assert!(
+            CASES
+                .iter()
+                .any(|c| c.program == p.program && c.args.contains(&"--gl-only")),
+            "{}",
+            p.program
+        );
+    }
 }
 
 /// The PPM reader the comparisons rely on.
