@@ -219,7 +219,7 @@ fn height_slope_tilts_the_normal_by_the_closed_form_angle() {
             }
         }
     }
-    assert!(checked > 50_000);
+    assert_eq!(checked, 54 * 56 * 56);
 }
 
 /// Blinn's tilt is not a constant: the slope's sign and size show. A

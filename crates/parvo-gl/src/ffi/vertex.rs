@@ -1,7 +1,7 @@
 //! Immediate mode (GL 1.5 §2.6–2.7): glBegin/glEnd and the current
 //! attributes: glVertex, glColor, glNormal, glTexCoord, glMultiTexCoord in
 //! every component count and type, scalar and vector (`v`) forms; and the
-//! parvo extension's glTangent{3,4}{f,d}[v]PARVO.
+//! parvo extension's glTangent{3,4}{f,d}\[v\]PARVO.
 //!
 //! Integer colours and normals are normalized per GL 1.5 table 2.6
 //! (unsigned c / (2^b − 1), signed (2c + 1) / (2^b − 1)); integer vertices

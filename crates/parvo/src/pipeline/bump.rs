@@ -41,7 +41,7 @@
 //! normal is normalized and, without GL_NORMALIZE, given the interpolated
 //! normal's length, as the unbumped per-pixel normal is; a back face of a
 //! two-sided draw takes its negation. It goes to
-//! [`PixelLighting::light_group`], then the units texture the lit colour
+//! `PixelLighting::light_group`, then the units texture the lit colour
 //! as they texture any colour (the bump unit itself passes it through), so
 //! a colour texture on a later unit under GL_MODULATE gives the textured,
 //! bumpy surface.

@@ -7,7 +7,7 @@
 //! A point or a segment becomes a [`Record`] of a [`LineBatch`]: its shape,
 //! its pixel bounding box and its planes (depth, 1/w, the varyings), laid
 //! out as a triangle's so that a block of a line is interpolated by the
-//! same code as a block of a triangle ([`BlockOrigin`]). Each record
+//! same code as a block of a triangle (`BlockOrigin`). Each record
 //! remembers how many triangles of its paired [`TriangleBatch`] came
 //! before it, and a tile walks both in that merged order
 //! ([`rasterize_mixed`]): the triangles, lines and points of a draw reach
