@@ -10,22 +10,37 @@
 
 #include <GL/osmesa.h>
 
+/* Each guarded on its own: parvo's own headers may define some of them. */
 #ifndef GL_PER_PIXEL_LIGHTING_PARVO
 /* glEnable: the lighting equation at every pixel (parvo extension). */
 #define GL_PER_PIXEL_LIGHTING_PARVO 0x6A03
+#endif
+#ifndef GL_BUMP_PARVO
 /* GL_TEXTURE_ENV_MODE: the unit's texture perturbs the per-pixel normal
  * and adds no colour; implies per-pixel lighting. */
 #define GL_BUMP_PARVO 0x6A04
+#endif
+#ifndef GL_BUMP_MAP_PARVO
 /* glTexEnv pname: what a GL_BUMP_PARVO unit's texture holds. */
 #define GL_BUMP_MAP_PARVO 0x6A05
+#endif
+#ifndef GL_HEIGHT_MAP_PARVO
 /* ... a height map (Blinn's method; the initial value) */
 #define GL_HEIGHT_MAP_PARVO 0x6A06
+#endif
+#ifndef GL_TANGENT_NORMAL_MAP_PARVO
 /* ... or a tangent-space normal map, RGB = 1/2 + 1/2 n. */
 #define GL_TANGENT_NORMAL_MAP_PARVO 0x6A07
+#endif
+#ifndef GL_BUMP_SCALE_PARVO
 /* glTexEnvf pname: the bump scale (a height map's height for [0, 1]). */
 #define GL_BUMP_SCALE_PARVO 0x6A08
+#endif
+#ifndef GL_TANGENT_ARRAY_PARVO
 /* glEnableClientState: the tangent array. */
 #define GL_TANGENT_ARRAY_PARVO 0x6A09
+#endif
+#ifndef GL_CURRENT_TANGENT_PARVO
 /* glGet: the current tangent. */
 #define GL_CURRENT_TANGENT_PARVO 0x6A0A
 #endif
