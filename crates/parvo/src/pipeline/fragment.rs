@@ -16,7 +16,7 @@ use crate::raster::{
 };
 use crate::texture::lanes::{LANES, WIDE};
 use crate::texture::simd::unorm8x4;
-use crate::texture::{lod, ResolvedSampler};
+use crate::texture::{lod, CubeSampler, ResolvedSampler};
 use crate::MAX_TEXTURE_UNITS;
 
 /// The block's lanes after its coordinates (the scratch lanes from index
@@ -46,8 +46,12 @@ struct ActiveUnit<'a> {
     unit: &'a TextureUnit,
     /// The unit's environment, for its base format.
     env: UnitEnv,
-    /// The unit's texture sampling, resolved for the draw.
+    /// The unit's texture sampling, resolved for the draw (a cube map's +X
+    /// face, for its format).
     sampler: ResolvedSampler<'a>,
+    /// A cube map's sampling, when the unit's texture is one: it then
+    /// samples in direction (s, t, r)/q ([`super::cube`]).
+    cube: Option<CubeSampler<'a>>,
     /// Whether q varies over the draw: else every vertex has q = 1
     /// exactly, and s/q, t/q are s, t (the interpolated q would only add
     /// rounding).
@@ -109,7 +113,14 @@ impl<'a> FragmentStage<'a> {
             let unit = state.units[index].as_ref()?;
             let tex = &unit.texture;
             let bias = lod::clamped_unit_bias(unit.env.lod_bias, tex.sampler.lod_bias);
-            let sampler = ResolvedSampler::with_isa(tex, bias, isa)?;
+            let cube = match tex.is_cube() {
+                true => Some(CubeSampler::new(tex, bias, isa, state.seamless_cube_map)?),
+                false => None,
+            };
+            let sampler = match &cube {
+                Some(c) => c.face(0).clone(),
+                None => ResolvedSampler::with_isa(tex, bias, isa)?,
+            };
             Some(ActiveUnit {
                 slot: layout.texcoord(index)?,
                 unit,
@@ -118,6 +129,7 @@ impl<'a> FragmentStage<'a> {
                     None => UnitEnv::PassThrough,
                 },
                 sampler,
+                cube,
                 projective: projective[index],
                 sampled: false,
                 texels: 0,
@@ -196,6 +208,31 @@ impl<'a> FragmentStage<'a> {
 }
 
 impl ActiveUnit<'_> {
+    /// The unit's filtered texels at the live quads (bit q of `quads`) in
+    /// the live `groups` of a block whose coordinate varyings (those after
+    /// the colour) are `coords`, into `out`, with `s`, `t` as scratch:
+    /// through [`super::cube`] for a cube map, else the divide and the 2D
+    /// sampling below.
+    #[inline(always)]
+    fn sample_into(
+        &self,
+        coords: &[[f32; BLOCK_PIXELS]],
+        s: &mut [f32; BLOCK_PIXELS],
+        t: &mut [f32; BLOCK_PIXELS],
+        groups: u8,
+        quads: u16,
+        out: &mut BlockColors,
+    ) {
+        if let Some(cube) = &self.cube {
+            let base = self.slot - slot::TEXCOORDS;
+            let v = std::array::from_fn(|k| &coords[base + k]);
+            super::cube::sample_block(cube, v, self.projective, s, t, groups, quads, out);
+            return;
+        }
+        self.coordinates(coords, s, t, groups);
+        self.sample_block(s, t, quads, out);
+    }
+
     /// The unit's s/q and t/q in lanes into `s`, `t` (the divide skipped
     /// where q is 1 throughout the draw), from the block's coordinate
     /// varyings `coords` (those after the colour), in the live `groups`.
@@ -408,8 +445,7 @@ impl FragmentStage<'_> {
         if self.sample_first {
             for au in self.units.iter().flatten() {
                 if au.sampled {
-                    au.coordinates(coords, s, t, groups);
-                    au.sample_block(s, t, quads, texels_mut(lanes, au.texels));
+                    au.sample_into(coords, s, t, groups, quads, texels_mut(lanes, au.texels));
                 }
             }
             for au in self.units.iter().flatten() {
@@ -418,8 +454,7 @@ impl FragmentStage<'_> {
         } else {
             for au in self.units.iter().flatten() {
                 if au.sampled {
-                    au.coordinates(coords, s, t, groups);
-                    au.sample_block(s, t, quads, texels_mut(lanes, au.texels));
+                    au.sample_into(coords, s, t, groups, quads, texels_mut(lanes, au.texels));
                 }
                 // The uncovered pixels of live groups are never written.
                 au.apply_env(color, lanes, groups);

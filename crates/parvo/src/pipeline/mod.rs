@@ -7,6 +7,7 @@
 
 pub mod blend;
 pub mod combine;
+mod cube;
 pub mod draw;
 pub mod env;
 pub mod fragment;

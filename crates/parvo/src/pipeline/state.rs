@@ -133,7 +133,8 @@ impl Default for TexEnv {
 /// An enabled texture unit: the bound texture and its environment.
 #[derive(Debug, Clone)]
 pub struct TextureUnit {
-    /// The texture bound to GL_TEXTURE_2D on this unit.
+    /// The texture of the unit's enabled target: bound to GL_TEXTURE_2D, or
+    /// a cube map ([`Texture::is_cube`]) bound to GL_TEXTURE_CUBE_MAP.
     pub texture: Arc<Texture>,
     /// The unit's texture environment.
     pub env: TexEnv,
@@ -229,6 +230,9 @@ pub struct DrawState {
     pub texgen: [TexGen; MAX_TEXTURE_UNITS],
     /// GL_NORMALIZE / GL_RESCALE_NORMAL.
     pub normal_mode: NormalMode,
+    /// GL_TEXTURE_CUBE_MAP_SEAMLESS (ARB_seamless_cube_map): cube maps are
+    /// filtered across their faces' edges ([`crate::texture::cube`]).
+    pub seamless_cube_map: bool,
 }
 
 impl DrawState {
@@ -258,6 +262,7 @@ impl DrawState {
             units: Default::default(),
             texgen: [TexGen::OFF; MAX_TEXTURE_UNITS],
             normal_mode: NormalMode::AsGiven,
+            seamless_cube_map: false,
         }
     }
 }

@@ -6,6 +6,7 @@
 //! [`BaseFormat::expand`]).
 
 pub mod aniso;
+pub mod cube;
 pub mod ewa;
 pub mod filter;
 pub mod format;
@@ -20,6 +21,7 @@ pub mod sampler;
 pub mod simd;
 pub mod wrap;
 
+pub use cube::{CubeFace, CubeSampler};
 pub use filter::{sample_linear, sample_nearest, MagFilter, MinFilter};
 pub use format::BaseFormat;
 pub use image::Image;

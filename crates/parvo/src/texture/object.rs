@@ -159,6 +159,9 @@ pub struct Texture {
     pub sampler: Sampler,
     /// Mipmap generation (GL_GENERATE_MIPMAP and parvo's linear-light mode).
     pub generation: super::mipmap::MipmapGeneration,
+    /// The six faces when this is a cube map ([`Texture::new_cube`]); its
+    /// own levels are then unused.
+    pub(super) cube: Option<Box<super::cube::CubeFaces>>,
 }
 
 /// `floor(log2(n))` for `n ≥ 1`; 0 for `n = 0`.
@@ -315,21 +318,30 @@ impl Texture {
         self.formats.get(level).copied().flatten()
     }
 
-    /// The base format of the base level, which the texture environment uses.
+    /// The base format of the base level, which the texture environment uses
+    /// (of the +X face's base level for a cube map).
     pub fn base_format(&self) -> Option<BaseFormat> {
-        self.level_format(self.sampler.base_level as usize)
+        let images = self.cube.as_ref().map_or(self, |c| c.first());
+        images.level_format(self.sampler.base_level as usize)
     }
 
     /// q of GL 1.5 §3.8.9: the last mip level sampling may use,
     /// `min(p, max_level)` with `p = floor(log2(max(w, h))) + base` for a
     /// base level of `w` x `h`; never below the base level.
     pub fn max_mip_level(&self) -> usize {
-        let base = self.sampler.base_level as usize;
+        let images = self.cube.as_ref().map_or(self, |c| c.first());
+        images.max_mip_level_with(&self.sampler)
+    }
+
+    /// [`Texture::max_mip_level`] of this texture's levels with the base and
+    /// max level of `sp` (for a cube map's face, the cube's sampler).
+    pub(crate) fn max_mip_level_with(&self, sp: &Sampler) -> usize {
+        let base = sp.base_level as usize;
         let Some(img) = self.level(base) else {
             return base;
         };
         let p = base + floor_log2(img.width().max(img.height())) as usize;
-        p.min(self.sampler.max_level as usize).max(base)
+        p.min(sp.max_level as usize).max(base)
     }
 
     /// Whether sampling with the current parameters is defined; if not, GL
@@ -338,8 +350,13 @@ impl Texture {
     /// The base level must exist with both sides nonzero. When the min filter
     /// uses mipmaps the texture must also be mipmap complete: base level ≤
     /// max level, and every level from the base to q exists with the base
-    /// size halved per level (floor, at least 1) and the base format.
+    /// size halved per level (floor, at least 1) and the base format. A cube
+    /// map must be cube complete instead (GL 1.5 §3.8.10, see
+    /// [`super::cube`]).
     pub fn is_complete(&self) -> bool {
+        if let Some(cube) = &self.cube {
+            return cube.is_complete(&self.sampler);
+        }
         let sp = &self.sampler;
         let base = sp.base_level as usize;
         let (Some(img), Some(format)) = (self.level(base), self.level_format(base)) else {

@@ -213,10 +213,32 @@ impl<'a> ResolvedSampler<'a> {
     /// on eight lanes at a time where the wrap modes allow. The results are
     /// the same bits for every `isa`.
     pub fn with_isa(tex: &'a Texture, unit_bias: f32, isa: Isa) -> Option<ResolvedSampler<'a>> {
+        ResolvedSampler::resolve(tex, tex, unit_bias, isa)
+    }
+
+    /// [`ResolvedSampler::with_isa`] for one face of a cube map: the
+    /// sampling parameters of `cube`, the levels of `face` (see
+    /// [`super::cube`]).
+    pub(crate) fn for_face(
+        cube: &'a Texture,
+        face: &'a Texture,
+        unit_bias: f32,
+        isa: Isa,
+    ) -> Option<ResolvedSampler<'a>> {
+        ResolvedSampler::resolve(cube, face, unit_bias, isa)
+    }
+
+    /// The sampling of `tex`'s parameters over the levels of `images`.
+    fn resolve(
+        tex: &'a Texture,
+        images: &'a Texture,
+        unit_bias: f32,
+        isa: Isa,
+    ) -> Option<ResolvedSampler<'a>> {
         let sp = &tex.sampler;
         let base_level = sp.base_level as usize;
-        let base = tex.level(base_level)?;
-        let format = tex.level_format(base_level)?;
+        let base = images.level(base_level)?;
+        let format = images.level_format(base_level)?;
         let filters = [image_filter(false, sp), image_filter(true, sp)];
         let mag = Level::new(base, sp.mag_filter.is_linear(), tex, filters, isa);
         let min_linear = matches!(
@@ -234,10 +256,10 @@ impl<'a> ResolvedSampler<'a> {
         let last = if min == MinLevels::Base {
             0
         } else {
-            (tex.max_mip_level() - base_level).min(MAX_LEVELS - 1)
+            (images.max_mip_level_with(sp) - base_level).min(MAX_LEVELS - 1)
         };
         for (k, level) in levels.iter_mut().enumerate().take(last + 1).skip(1) {
-            let image = tex.level(base_level + k).unwrap_or(base);
+            let image = images.level(base_level + k).unwrap_or(base);
             *level = Level::new(image, min_linear, tex, filters, isa);
         }
         let c = match (sp.mag_filter, sp.min_filter) {
@@ -741,6 +763,27 @@ impl<'a> ResolvedSampler<'a> {
                         weight,
                     }
                 }
+            }
+        }
+    }
+
+    /// [`ResolvedSampler::choose_levels`] as level numbers, for a filter
+    /// that reads the same level of several images (the seamless cube map
+    /// of [`super::cube`]): the first level (`None` for the base level with
+    /// the mag filter, `Some(k)` for level base + k with the min filter),
+    /// the second and the weight of the second (0: the first alone).
+    #[inline]
+    pub(crate) fn choose_level_numbers(&self, lambda: f32) -> (Option<usize>, usize, f32) {
+        let lambda = self.biased_lambda(lambda);
+        if self.magnifies(lambda) {
+            return (None, 0, 0.0);
+        }
+        match self.min {
+            MinLevels::Base => (Some(0), 0, 0.0),
+            MinLevels::Nearest => (Some(self.nearest_mip(lambda)), 0, 0.0),
+            MinLevels::Linear => {
+                let (k1, k2, weight) = self.linear_mips(lambda);
+                (Some(k1), k2, weight)
             }
         }
     }
