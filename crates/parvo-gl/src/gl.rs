@@ -862,3 +862,27 @@ pub const OSMESA_COMPAT_PROFILE: GLenum = 0x35;
 pub const OSMESA_CONTEXT_MAJOR_VERSION: GLenum = 0x36;
 /// `OSMESA_CONTEXT_MINOR_VERSION`: one of the oSMesaCreateContextAttribs attributes.
 pub const OSMESA_CONTEXT_MINOR_VERSION: GLenum = 0x37;
+
+// ARB_texture_cube_map (GL 1.3 core; EXT_texture_cube_map has the same
+// values) and ARB_seamless_cube_map (GL 3.2 core).
+
+/// `GL_TEXTURE_BINDING_CUBE_MAP`: the cube map bound to the active unit (glGet*).
+pub const GL_TEXTURE_BINDING_CUBE_MAP: GLenum = 0x8514;
+/// `GL_TEXTURE_CUBE_MAP_POSITIVE_X`: an image target (glTexImage2D, glTexSubImage2D, glGetTexLevelParameter).
+pub const GL_TEXTURE_CUBE_MAP_POSITIVE_X: GLenum = 0x8515;
+/// `GL_TEXTURE_CUBE_MAP_NEGATIVE_X`: an image target.
+pub const GL_TEXTURE_CUBE_MAP_NEGATIVE_X: GLenum = 0x8516;
+/// `GL_TEXTURE_CUBE_MAP_POSITIVE_Y`: an image target.
+pub const GL_TEXTURE_CUBE_MAP_POSITIVE_Y: GLenum = 0x8517;
+/// `GL_TEXTURE_CUBE_MAP_NEGATIVE_Y`: an image target.
+pub const GL_TEXTURE_CUBE_MAP_NEGATIVE_Y: GLenum = 0x8518;
+/// `GL_TEXTURE_CUBE_MAP_POSITIVE_Z`: an image target.
+pub const GL_TEXTURE_CUBE_MAP_POSITIVE_Z: GLenum = 0x8519;
+/// `GL_TEXTURE_CUBE_MAP_NEGATIVE_Z`: an image target.
+pub const GL_TEXTURE_CUBE_MAP_NEGATIVE_Z: GLenum = 0x851A;
+/// `GL_PROXY_TEXTURE_CUBE_MAP`: the proxy target (not supported: GL_INVALID_ENUM, as GL_PROXY_TEXTURE_2D).
+pub const GL_PROXY_TEXTURE_CUBE_MAP: GLenum = 0x851B;
+/// `GL_MAX_CUBE_MAP_TEXTURE_SIZE`: the largest face side (glGet*).
+pub const GL_MAX_CUBE_MAP_TEXTURE_SIZE: GLenum = 0x851C;
+/// `GL_TEXTURE_CUBE_MAP_SEAMLESS`: a capability (glEnable, glDisable, glIsEnabled; ARB_seamless_cube_map).
+pub const GL_TEXTURE_CUBE_MAP_SEAMLESS: GLenum = 0x884F;

@@ -31,3 +31,4 @@ pub use context::{
     MatrixMode, PixelStoreParam, TexEnvParam, TexGenCoord, TexGenFunction, TexGenParam,
     TexGenState, TexParam, TextureTarget, VertexArrays,
 };
+pub use parvo::texture::CubeFace;

@@ -535,13 +535,9 @@ fn identity_strings() {
     ] {
         assert!(ext.contains(&name), "{name} missing from {ext:?}");
     }
-    // Not offered: cube maps, 3D textures, EXT_texture_env_dot3 (whose
-    // enums differ from the ARB extension's).
-    for name in [
-        "GL_ARB_texture_cube_map",
-        "GL_EXT_texture3D",
-        "GL_EXT_texture_env_dot3",
-    ] {
+    // Not offered: 3D textures, EXT_texture_env_dot3 (whose enums differ
+    // from the ARB extension's).
+    for name in ["GL_EXT_texture3D", "GL_EXT_texture_env_dot3"] {
         assert!(!ext.contains(&name), "{name}");
     }
     let mut seen = std::collections::HashSet::new();

@@ -6,6 +6,7 @@
 //! also recorded, and [`Context::get_error`] returns the first one recorded
 //! since it was last called, as glGetError does.
 
+mod cube;
 mod error;
 mod immediate;
 pub mod matrix;
@@ -73,6 +74,10 @@ pub struct Context {
     framebuffer: Framebuffer,
     error: Option<GlError>,
     textures: HashMap<u32, Arc<Texture>>,
+    /// The cube maps, by name (0: the default cube map). A name other than
+    /// 0 names a 2D texture in `textures` or a cube map here, never both:
+    /// a texture's target is fixed by its first bind.
+    cube_textures: HashMap<u32, Arc<Texture>>,
     next_texture_name: u32,
     /// Names returned by glGenTextures and not yet bound.
     reserved_names: HashSet<u32>,
@@ -96,6 +101,7 @@ impl Context {
             framebuffer,
             error: None,
             textures,
+            cube_textures: HashMap::from([(0, Arc::new(Texture::new_cube()))]),
             next_texture_name: 1,
             reserved_names: HashSet::new(),
             begin: None,
@@ -166,6 +172,8 @@ impl Context {
         let s = &mut self.state;
         match cap {
             Cap::Texture2D => s.units[s.active_unit].texture_2d = on,
+            Cap::TextureCubeMap => s.units[s.active_unit].texture_cube_map = on,
+            Cap::TextureCubeMapSeamless => s.seamless_cube_map = on,
             Cap::TextureGen(k) => s.units[s.active_unit].texgen[k.index()].enabled = on,
             Cap::Normalize => s.normalize = on,
             Cap::RescaleNormal => s.rescale_normal = on,
@@ -200,6 +208,8 @@ impl Context {
             let s = &c.state;
             Ok(match cap {
                 Cap::Texture2D => s.units[s.active_unit].texture_2d,
+                Cap::TextureCubeMap => s.units[s.active_unit].texture_cube_map,
+                Cap::TextureCubeMapSeamless => s.seamless_cube_map,
                 Cap::TextureGen(k) => s.units[s.active_unit].texgen[k.index()].enabled,
                 Cap::Normalize => s.normalize,
                 Cap::RescaleNormal => s.rescale_normal,
@@ -445,12 +455,18 @@ impl Context {
         } else {
             NormalMode::AsGiven
         };
+        d.seamless_cube_map = s.seamless_cube_map;
         for (u, unit) in s.units.iter().enumerate() {
             d.texgen[u] = texgen::resolve(&unit.texgen);
-            if !unit.texture_2d {
-                continue;
-            }
-            let Some(tex) = self.textures.get(&unit.binding) else {
+            // GL 1.5 §3.8.15: the cube map target wins over the 2D one.
+            let tex = if unit.texture_cube_map {
+                self.cube_textures.get(&unit.cube_binding)
+            } else if unit.texture_2d {
+                self.textures.get(&unit.binding)
+            } else {
+                None
+            };
+            let Some(tex) = tex else {
                 continue;
             };
             // GL 1.5 §3.8.10: an incomplete texture disables its unit.

@@ -14,6 +14,12 @@ use parvo::MAX_TEXTURE_UNITS;
 pub enum Cap {
     /// GL_TEXTURE_2D, of the active texture unit.
     Texture2D,
+    /// GL_TEXTURE_CUBE_MAP, of the active texture unit (wins over
+    /// GL_TEXTURE_2D on the same unit, GL 1.5 §3.8.15).
+    TextureCubeMap,
+    /// GL_TEXTURE_CUBE_MAP_SEAMLESS (ARB_seamless_cube_map, global): cube
+    /// maps filter across their faces' edges.
+    TextureCubeMapSeamless,
     /// GL_TEXTURE_GEN_S, _T, _R, _Q, of the active texture unit.
     TextureGen(TexGenCoord),
     /// GL_NORMALIZE: normals are scaled to unit length after the modelview
@@ -67,6 +73,11 @@ pub struct UnitState {
     pub texture_2d: bool,
     /// The texture object bound to GL_TEXTURE_2D (0 = the default texture).
     pub binding: u32,
+    /// Whether GL_TEXTURE_CUBE_MAP is enabled on this unit.
+    pub texture_cube_map: bool,
+    /// The texture object bound to GL_TEXTURE_CUBE_MAP (0 = the default
+    /// cube map, another object than the default 2D texture).
+    pub cube_binding: u32,
     /// The unit's texture environment.
     pub env: TexEnv,
     /// The unit's TEXTURE matrix stack.
@@ -82,6 +93,8 @@ impl Default for UnitState {
         UnitState {
             texture_2d: false,
             binding: 0,
+            texture_cube_map: false,
+            cube_binding: 0,
             env: TexEnv::default(),
             matrix: MatrixStack::new(MAX_TEXTURE_DEPTH),
             texcoord: [0.0, 0.0, 0.0, 1.0],
@@ -151,6 +164,8 @@ pub struct GlState {
     pub normalize: bool,
     /// GL_RESCALE_NORMAL.
     pub rescale_normal: bool,
+    /// GL_TEXTURE_CUBE_MAP_SEAMLESS.
+    pub seamless_cube_map: bool,
     /// GL_PERSPECTIVE_CORRECTION_HINT.
     pub perspective_hint: HintMode,
     /// glPixelStore unpack modes.
@@ -192,6 +207,7 @@ impl GlState {
             dither: true,
             normalize: false,
             rescale_normal: false,
+            seamless_cube_map: false,
             perspective_hint: HintMode::DontCare,
             unpack: PixelStore::default(),
             pack: PixelStore::default(),

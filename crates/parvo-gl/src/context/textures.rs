@@ -7,16 +7,28 @@ use parvo::pipeline::{
     AlphaOperand, CombineAlpha, CombineRgb, CombineSource, RgbOperand, TexEnv, TexEnvMode,
 };
 use parvo::texture::{
-    pixel, AreaFilter, BaseFormat, MagFilter, MinFilter, PixelFormat, PixelType, Texture, Wrap,
+    pixel, AreaFilter, BaseFormat, CubeFace, MagFilter, MinFilter, PixelFormat, PixelType, Texture,
+    Wrap,
 };
 use parvo::{MAX_TEXTURE_SIZE, MAX_TEXTURE_UNITS};
 use std::sync::Arc;
 
-/// A texture target. parvo has 2D textures.
+/// A texture target: 2D textures and cube maps (ARB_texture_cube_map).
+///
+/// The object targets ([`TextureTarget::Texture2D`], [`TextureTarget::CubeMap`])
+/// name what glBindTexture, glTexParameter and glGenerateMipmap act on;
+/// the image targets ([`TextureTarget::Texture2D`] and the six
+/// [`TextureTarget::CubeMapFace`]s) what glTexImage2D, glTexSubImage2D and
+/// glGetTexLevelParameter act on. Any other use is GL_INVALID_ENUM.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
 pub enum TextureTarget {
     /// GL_TEXTURE_2D.
     Texture2D,
+    /// GL_TEXTURE_CUBE_MAP: the cube map bound to the active unit.
+    CubeMap,
+    /// GL_TEXTURE_CUBE_MAP_POSITIVE_X … _NEGATIVE_Z: one face of the bound
+    /// cube map.
+    CubeMapFace(CubeFace),
 }
 
 /// A texture-object parameter and its value (glTexParameter).
@@ -92,7 +104,7 @@ pub const MAX_LEVEL: i32 = MAX_TEXTURE_SIZE.trailing_zeros() as i32;
 
 impl Context {
     /// The texture bound to GL_TEXTURE_2D on the active unit, mutable.
-    fn bound_texture_mut(&mut self) -> &mut Texture {
+    pub(super) fn bound_texture_mut(&mut self) -> &mut Texture {
         let name = self.state.units[self.state.active_unit].binding;
         let tex = self
             .textures
@@ -122,7 +134,7 @@ impl Context {
                     .ok_or(GlError::OutOfMemory)?;
                 // A generated name is in use, but names no object until it
                 // is first bound (so glIsTexture is false until then).
-                if !c.textures.contains_key(&name) && c.reserved_names.insert(name) {
+                if !c.names_a_texture(name) && c.reserved_names.insert(name) {
                     names.push(name);
                 }
             }
@@ -130,10 +142,20 @@ impl Context {
         })
     }
 
-    /// glBindTexture: binds `name` to the active unit, creating the object
-    /// on first bind (GL 1.5 §3.8.12).
-    pub fn bind_texture(&mut self, _target: TextureTarget, name: u32) -> GlResult {
+    /// glBindTexture: binds `name` to the active unit's `target`, creating
+    /// the object on first bind (GL 1.5 §3.8.12). Errors: a face target
+    /// (GL_INVALID_ENUM); a name whose object was created for the other
+    /// target (GL_INVALID_OPERATION).
+    pub fn bind_texture(&mut self, target: TextureTarget, name: u32) -> GlResult {
         self.command(|c| {
+            match target {
+                TextureTarget::Texture2D => {}
+                TextureTarget::CubeMap => return c.bind_cube_map(name),
+                TextureTarget::CubeMapFace(_) => return Err(GlError::InvalidEnum),
+            }
+            if name != 0 && c.cube_textures.contains_key(&name) {
+                return Err(GlError::InvalidOperation);
+            }
             c.textures
                 .entry(name)
                 .or_insert_with(|| Arc::new(Texture::new()));
@@ -149,7 +171,11 @@ impl Context {
         self.command(|c| {
             for &name in names {
                 c.reserved_names.remove(&name);
-                if name == 0 || c.textures.remove(&name).is_none() {
+                if name == 0 {
+                    continue;
+                }
+                c.delete_cube_map(name);
+                if c.textures.remove(&name).is_none() {
                     continue;
                 }
                 for unit in &mut c.state.units {
@@ -164,7 +190,7 @@ impl Context {
 
     /// glIsTexture: whether `name` names a texture object.
     pub fn is_texture(&mut self, name: u32) -> GlResult<bool> {
-        self.command(|c| Ok(name != 0 && c.textures.contains_key(&name)))
+        self.command(|c| Ok(name != 0 && c.names_a_texture(name)))
     }
 
     /// glTexImage2D: specifies `level` of the bound texture from client
@@ -174,7 +200,7 @@ impl Context {
     #[allow(clippy::too_many_arguments)]
     pub fn tex_image_2d(
         &mut self,
-        _target: TextureTarget,
+        target: TextureTarget,
         level: i32,
         internal: BaseFormat,
         width: i32,
@@ -185,7 +211,12 @@ impl Context {
         data: Option<&[u8]>,
     ) -> GlResult {
         self.command(|c| {
+            let face = image_target(target)?;
             if !(0..=MAX_LEVEL).contains(&level) || !(0..=1).contains(&border) {
+                return Err(GlError::InvalidValue);
+            }
+            // ARB_texture_cube_map: face images are square.
+            if face.is_some() && width != height {
                 return Err(GlError::InvalidValue);
             }
             let max = (MAX_TEXTURE_SIZE >> level) as i32 + 2 * border;
@@ -201,6 +232,11 @@ impl Context {
                     Some(strip_border(rgba, w, h, border as u32))
                 }
             };
+            if let Some(face) = face {
+                let tex = c.bound_cube_map_mut();
+                tex.upload_face(face, level as usize, internal, iw, ih, pixels.as_deref())?;
+                return super::cube::regenerate_face_if_auto(tex, face, level);
+            }
             let tex = c.bound_texture_mut();
             tex.upload(level as usize, internal, iw, ih, pixels.as_deref())?;
             regenerate_if_auto(tex, level)
@@ -213,7 +249,7 @@ impl Context {
     #[allow(clippy::too_many_arguments)]
     pub fn tex_sub_image_2d(
         &mut self,
-        _target: TextureTarget,
+        target: TextureTarget,
         level: i32,
         xoffset: i32,
         yoffset: i32,
@@ -224,11 +260,22 @@ impl Context {
         data: &[u8],
     ) -> GlResult {
         self.command(|c| {
+            let face = image_target(target)?;
             if !(0..=MAX_LEVEL).contains(&level) || width < 0 || height < 0 {
                 return Err(GlError::InvalidValue);
             }
             if xoffset < 0 || yoffset < 0 {
                 return Err(GlError::InvalidValue);
+            }
+            if let Some(face) = face {
+                return c.cube_sub_image(
+                    face,
+                    level,
+                    [xoffset, yoffset, width, height],
+                    format,
+                    ty,
+                    data,
+                );
             }
             let store = c.state.unpack;
             let tex = c.bound_texture_mut();
@@ -242,10 +289,11 @@ impl Context {
         })
     }
 
-    /// glTexParameter on the texture bound to the active unit.
-    pub fn tex_parameter(&mut self, _target: TextureTarget, param: TexParam) -> GlResult {
+    /// glTexParameter on the texture bound to the active unit's `target`
+    /// (GL_INVALID_ENUM for a face target).
+    pub fn tex_parameter(&mut self, target: TextureTarget, param: TexParam) -> GlResult {
         self.command(|c| {
-            let tex = c.bound_texture_mut();
+            let tex = c.object_texture_mut(target)?;
             let sampler = &mut tex.sampler;
             match param {
                 TexParam::MinFilter(f) => sampler.min_filter = f,
@@ -274,10 +322,11 @@ impl Context {
     /// the bound texture with repeated box-filter reductions of the base
     /// level, for any size (each side halves with floor; odd sides weigh
     /// every parent by its overlap). GL_INVALID_OPERATION if the base level
-    /// was never specified.
-    pub fn generate_mipmap(&mut self, _target: TextureTarget) -> GlResult {
+    /// was never specified. For GL_TEXTURE_CUBE_MAP, every face, and
+    /// GL_INVALID_OPERATION unless the base levels are cube complete.
+    pub fn generate_mipmap(&mut self, target: TextureTarget) -> GlResult {
         self.command(|c| {
-            let tex = c.bound_texture_mut();
+            let tex = c.object_texture_mut(target)?;
             let linear_light = tex.generation.linear_light;
             tex.generate_mipmaps(linear_light)?;
             Ok(())
@@ -338,9 +387,19 @@ fn scale(v: f32) -> GlResult<f32> {
     }
 }
 
+/// The face of an image target (`None` for GL_TEXTURE_2D);
+/// GL_INVALID_ENUM for GL_TEXTURE_CUBE_MAP, which names no image.
+fn image_target(target: TextureTarget) -> GlResult<Option<CubeFace>> {
+    match target {
+        TextureTarget::Texture2D => Ok(None),
+        TextureTarget::CubeMapFace(face) => Ok(Some(face)),
+        TextureTarget::CubeMap => Err(GlError::InvalidEnum),
+    }
+}
+
 /// GL 1.4 §3.8.8: with GL_GENERATE_MIPMAP on, a change to the base level
 /// regenerates the levels after it.
-fn regenerate_if_auto(tex: &mut Texture, level: i32) -> GlResult {
+pub(super) fn regenerate_if_auto(tex: &mut Texture, level: i32) -> GlResult {
     if tex.generation.auto && level as u32 == tex.sampler.base_level {
         let linear_light = tex.generation.linear_light;
         tex.generate_mipmaps(linear_light)?;

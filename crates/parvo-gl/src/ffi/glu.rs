@@ -141,8 +141,9 @@ pub unsafe extern "C" fn gluScaleImage(
 
 /// `gluBuild2DMipmaps` (GLU 1.3 §3.2): level 0 from the image at `data`
 /// (scaled to powers of two first if needed) and every 2x2 box-filtered
-/// level down to 1x1, on the texture bound to GL_TEXTURE_2D (see
-/// [`crate::glu::build_2d_mipmaps`]). Returns 0, or GLU_INVALID_ENUM
+/// level down to 1x1, on the texture bound to GL_TEXTURE_2D or a face of
+/// the bound cube map (`target` GL_TEXTURE_CUBE_MAP_POSITIVE_X …, see
+/// [`crate::glu::build_2d_mipmaps_for`]). Returns 0, or GLU_INVALID_ENUM
 /// (target, format, type), GLU_INVALID_VALUE (a side below 1, NULL
 /// `data`), GLU_INVALID_OPERATION (no current context). An
 /// `internal_format` glTexImage2D refuses records GL_INVALID_VALUE and
@@ -164,9 +165,13 @@ pub unsafe extern "C" fn gluBuild2DMipmaps(
     with_gl(no_context, |os| {
         glu_code((|| {
             let (f, t) = glu_format_and_type(format, ty)?;
-            if target != GL_TEXTURE_2D {
-                return Err(GluError::InvalidEnum);
-            }
+            let image = match target {
+                GL_TEXTURE_2D => crate::TextureTarget::Texture2D,
+                _ => match super::cube::face_of(target) {
+                    Some(face) => crate::TextureTarget::CubeMapFace(face),
+                    None => return Err(GluError::InvalidEnum),
+                },
+            };
             if width < 1 || height < 1 || data.is_null() {
                 return Err(GluError::InvalidValue);
             }
@@ -181,9 +186,11 @@ pub unsafe extern "C" fn gluBuild2DMipmaps(
             // SAFETY: non-NULL, and the caller's image spans `len` bytes
             // under the unpack modes, per the contract.
             let bytes = unsafe { std::slice::from_raw_parts(data.cast::<u8>(), len) };
-            let r = crate::glu::build_2d_mipmaps(&mut os.gl, internal, width, height, f, t, bytes);
+            let r = crate::glu::build_2d_mipmaps_for(
+                &mut os.gl, image, internal, width, height, f, t, bytes,
+            );
             if r.is_ok() {
-                record_pyramid_formats(os, internal_format);
+                record_pyramid_formats(os, image, internal_format);
             }
             r
         })())
@@ -192,14 +199,17 @@ pub unsafe extern "C" fn gluBuild2DMipmaps(
 
 /// Records `internal_format` for every level gluBuild2DMipmaps specified:
 /// 0 up to log2 of level 0's larger side.
-fn record_pyramid_formats(os: &mut OsContext, internal_format: GLint) {
-    let name = os.bound_texture_name();
-    let Some(base) = os.gl.bound_texture().and_then(|t| t.level(0)) else {
+fn record_pyramid_formats(
+    os: &mut OsContext,
+    target: crate::TextureTarget,
+    internal_format: GLint,
+) {
+    let Some(base) = os.gl.bound_image_levels(target).and_then(|t| t.level(0)) else {
         return;
     };
     let top = base.width().max(base.height()).max(1).ilog2() as usize;
     for level in 0..=top {
-        os.internal_formats.record(name, level, internal_format);
+        os.note_image(target, level, internal_format);
     }
 }
 

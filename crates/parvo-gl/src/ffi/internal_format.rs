@@ -13,17 +13,19 @@
 use super::decode::{base_format_to_gl, base_internal_format};
 use crate::gl::*;
 use parvo::texture::object::MAX_LEVELS;
-use parvo::texture::Texture;
+use parvo::texture::{CubeFace, Texture};
 use std::collections::HashMap;
 
 /// GL 1.5 table 6.16: the internal format reported for a level never
 /// specified (GL 3.0 changed this to GL_RGBA, which current Mesa reports).
 pub(crate) const UNSPECIFIED_INTERNAL_FORMAT: GLint = 1;
 
-/// The `internalformat` arguments, per texture name and level.
+/// The `internalformat` arguments, per texture name and level (and per
+/// face for a cube map).
 #[derive(Debug, Default)]
 pub(crate) struct InternalFormats {
     by_texture: HashMap<GLuint, [Option<GLint>; MAX_LEVELS]>,
+    by_face: HashMap<(GLuint, CubeFace), [Option<GLint>; MAX_LEVELS]>,
 }
 
 impl InternalFormats {
@@ -38,17 +40,48 @@ impl InternalFormats {
     /// (after mipmap generation replaced them).
     pub(crate) fn record_generated(&mut self, name: GLuint, base: usize) {
         if let Some(levels) = self.by_texture.get_mut(&name) {
-            if let Some(format) = levels.get(base).copied().flatten() {
-                for slot in levels.iter_mut().skip(base + 1) {
-                    *slot = Some(format);
-                }
-            }
+            fill_after(levels, base);
         }
     }
 
     /// Forgets a deleted texture.
     pub(crate) fn forget(&mut self, name: GLuint) {
         self.by_texture.remove(&name);
+        for face in CubeFace::ALL {
+            self.by_face.remove(&(name, face));
+        }
+    }
+
+    /// [`InternalFormats::record`] for face `face` of cube map `name`.
+    pub(crate) fn record_face(
+        &mut self,
+        name: GLuint,
+        face: CubeFace,
+        level: usize,
+        format: GLint,
+    ) {
+        if level < MAX_LEVELS {
+            self.by_face.entry((name, face)).or_default()[level] = Some(format);
+        }
+    }
+
+    /// [`InternalFormats::record_generated`] for face `face` of cube map `name`.
+    pub(crate) fn record_face_generated(&mut self, name: GLuint, face: CubeFace, base: usize) {
+        if let Some(levels) = self.by_face.get_mut(&(name, face)) {
+            fill_after(levels, base);
+        }
+    }
+
+    /// [`InternalFormats::reported`] for face `face` of cube map `name`,
+    /// whose levels are `levels`.
+    pub(crate) fn reported_face(
+        &self,
+        name: GLuint,
+        face: CubeFace,
+        levels: Option<&Texture>,
+        level: usize,
+    ) -> GLint {
+        report(self.by_face.get(&(name, face)), levels, level)
     }
 
     /// GL_TEXTURE_INTERNAL_FORMAT of `level` of `tex` (named `name`): the
@@ -56,15 +89,33 @@ impl InternalFormats {
     /// the base format's GL name; [`UNSPECIFIED_INTERNAL_FORMAT`] for a
     /// level not specified.
     pub(crate) fn reported(&self, name: GLuint, tex: Option<&Texture>, level: usize) -> GLint {
-        let Some(base) = tex.and_then(|t| t.level_format(level)) else {
-            return UNSPECIFIED_INTERNAL_FORMAT;
-        };
-        self.by_texture
-            .get(&name)
-            .and_then(|levels| levels.get(level).copied().flatten())
-            .filter(|&f| base_internal_format(f) == Some(base))
-            .unwrap_or(base_format_to_gl(base) as GLint)
+        report(self.by_texture.get(&name), tex, level)
     }
+}
+
+/// Gives every level after `base` the base level's remembered value.
+fn fill_after(levels: &mut [Option<GLint>; MAX_LEVELS], base: usize) {
+    if let Some(format) = levels.get(base).copied().flatten() {
+        for slot in levels.iter_mut().skip(base + 1) {
+            *slot = Some(format);
+        }
+    }
+}
+
+/// GL_TEXTURE_INTERNAL_FORMAT of `level` of `tex` from its remembered
+/// arguments `record` (see [`InternalFormats::reported`]).
+fn report(
+    record: Option<&[Option<GLint>; MAX_LEVELS]>,
+    tex: Option<&Texture>,
+    level: usize,
+) -> GLint {
+    let Some(base) = tex.and_then(|t| t.level_format(level)) else {
+        return UNSPECIFIED_INTERNAL_FORMAT;
+    };
+    record
+        .and_then(|levels| levels.get(level).copied().flatten())
+        .filter(|&f| base_internal_format(f) == Some(base))
+        .unwrap_or(base_format_to_gl(base) as GLint)
 }
 
 #[cfg(test)]

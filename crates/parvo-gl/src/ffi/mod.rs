@@ -19,6 +19,7 @@
 
 mod arrays;
 mod binding;
+mod cube;
 mod current;
 mod decode;
 pub mod draw;

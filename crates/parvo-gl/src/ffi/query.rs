@@ -23,21 +23,23 @@ const VENDOR: &[u8] = b"parvo\0";
 /// GL_RENDERER.
 const RENDERER: &[u8] = b"parvo software renderer\0";
 /// GL_VERSION: 1.1, the version parvo implements whole. GL 1.2 also needs
-/// 3D textures and the packed pixel types, and GL 1.3 cube maps,
-/// compressed textures and multisampling, which parvo does not have yet;
+/// 3D textures and the packed pixel types, and GL 1.3 compressed textures
+/// and multisampling, which parvo does not have yet;
 /// the later features it does have (multitexture, GL_COMBINE, texture
 /// border clamp, …) are announced as the extensions below.
 const VERSION: &[u8] = concat!("1.1 parvo ", env!("CARGO_PKG_VERSION"), "\0").as_bytes();
 /// GL_EXTENSIONS: the extensions whose entry points and enums parvo honours.
 /// EXT_texture_env_combine has the same enum values as the ARB extension,
 /// whose superset parvo accepts (as Mesa does); EXT_texture_env_dot3 has
-/// other values and is not offered.
+/// other values and is not offered. EXT_texture_cube_map has the values of
+/// ARB_texture_cube_map.
 const EXTENSIONS: &[u8] = b"GL_ARB_multitexture GL_ARB_texture_border_clamp \
 GL_ARB_texture_mirrored_repeat GL_EXT_texture_edge_clamp GL_SGIS_texture_edge_clamp \
 GL_SGIS_texture_lod GL_EXT_texture_lod_bias GL_EXT_texture_env_add GL_EXT_bgra \
 GL_EXT_texture_filter_anisotropic GL_SGIS_generate_mipmap GL_ARB_texture_env_combine \
 GL_ARB_texture_env_crossbar GL_ARB_texture_env_dot3 GL_EXT_texture_env_combine \
-GL_EXT_rescale_normal GL_NV_texgen_reflection\0";
+GL_EXT_rescale_normal GL_NV_texgen_reflection GL_ARB_texture_cube_map GL_EXT_texture_cube_map \
+GL_ARB_seamless_cube_map\0";
 
 /// `glGetString`: GL_VENDOR, GL_RENDERER, GL_VERSION or GL_EXTENSIONS, as a
 /// static NUL-terminated string; NULL (with GL_INVALID_ENUM) for others.
@@ -159,6 +161,10 @@ pub(crate) fn query(os: &mut OsContext, pname: GLenum) -> Option<Vec<Value>> {
         GL_ACTIVE_TEXTURE => enum_(GL_TEXTURE0 + s.active_unit as GLenum),
         GL_CLIENT_ACTIVE_TEXTURE => enum_(GL_TEXTURE0 + arrays.client_active_unit as GLenum),
         GL_TEXTURE_BINDING_2D => vec![Int(unit.binding as i64)],
+        GL_TEXTURE_BINDING_CUBE_MAP => vec![Int(unit.cube_binding as i64)],
+        GL_MAX_CUBE_MAP_TEXTURE_SIZE => {
+            vec![Int(parvo::texture::cube::MAX_CUBE_MAP_TEXTURE_SIZE as i64)]
+        }
         GL_CURRENT_COLOR => norms(&s.color),
         GL_CURRENT_NORMAL => norms(&s.normal),
         GL_CURRENT_TEXTURE_COORDS => unit.texcoord.iter().map(|&x| Float(x as f64)).collect(),

@@ -22,6 +22,8 @@ enum Capability {
 fn capability(cap: GLenum) -> Option<Capability> {
     Some(match cap {
         GL_TEXTURE_2D => Capability::Parvo(Cap::Texture2D),
+        GL_TEXTURE_CUBE_MAP => Capability::Parvo(Cap::TextureCubeMap),
+        GL_TEXTURE_CUBE_MAP_SEAMLESS => Capability::Parvo(Cap::TextureCubeMapSeamless),
         GL_DEPTH_TEST => Capability::Parvo(Cap::DepthTest),
         GL_CULL_FACE => Capability::Parvo(Cap::CullFace),
         GL_BLEND => Capability::Parvo(Cap::Blend),
@@ -53,7 +55,6 @@ fn capability(cap: GLenum) -> Option<Capability> {
         | GL_COLOR_MATERIAL
         | GL_TEXTURE_1D
         | GL_TEXTURE_3D
-        | GL_TEXTURE_CUBE_MAP
         | GL_STENCIL_TEST
         | GL_POLYGON_OFFSET_FILL
         | GL_POINT_SMOOTH

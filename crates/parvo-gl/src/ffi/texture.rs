@@ -12,18 +12,7 @@ use parvo::texture::{
 };
 use std::ffi::c_void;
 
-/// The texture target: only GL_TEXTURE_2D (else GL_INVALID_ENUM).
-fn target_2d(os: &mut OsContext, target: GLenum) -> Option<TextureTarget> {
-    if refuse_in_begin(os) {
-        return None;
-    }
-    if target == GL_TEXTURE_2D {
-        Some(TextureTarget::Texture2D)
-    } else {
-        fail(os, GlError::InvalidEnum);
-        None
-    }
-}
+use super::cube::{image_target, object_target};
 
 /// `glGenTextures`: `n` unused names into `textures`. GL_INVALID_VALUE for
 /// a negative `n`; NULL `textures` is ignored.
@@ -43,11 +32,13 @@ pub unsafe extern "C" fn glGenTextures(n: GLsizei, textures: *mut GLuint) {
     })
 }
 
-/// `glBindTexture`: GL_INVALID_ENUM for a target other than GL_TEXTURE_2D.
+/// `glBindTexture`: GL_INVALID_ENUM for a target other than GL_TEXTURE_2D
+/// and GL_TEXTURE_CUBE_MAP, GL_INVALID_OPERATION for a name created for the
+/// other target.
 #[no_mangle]
 pub extern "C" fn glBindTexture(target: GLenum, texture: GLuint) {
     with_gl((), |os| {
-        if let Some(t) = target_2d(os, target) {
+        if let Some(t) = object_target(os, target) {
             let _ = os.gl.bind_texture(t, texture);
         }
     })
@@ -100,10 +91,11 @@ pub(crate) fn format_and_type(
     Some((f, t))
 }
 
-/// `glTexImage2D`: `pixels` NULL specifies storage without data. Errors:
-/// GL_INVALID_ENUM (target, format, type), GL_INVALID_VALUE (internal
-/// format, negative or oversized size, level, border), GL_INVALID_OPERATION
-/// inside glBegin.
+/// `glTexImage2D`: `pixels` NULL specifies storage without data. The
+/// target is GL_TEXTURE_2D or a cube map face. Errors: GL_INVALID_ENUM
+/// (target, format, type), GL_INVALID_VALUE (internal format, negative or
+/// oversized size, a face image that is not square, level, border),
+/// GL_INVALID_OPERATION inside glBegin.
 ///
 /// # Safety
 /// `pixels` must be NULL or hold the image as the unpack modes lay it out.
@@ -120,7 +112,7 @@ pub unsafe extern "C" fn glTexImage2D(
     pixels: *const c_void,
 ) {
     with_gl((), |os| {
-        let Some(t) = target_2d(os, target) else {
+        let Some(t) = image_target(os, target) else {
             return;
         };
         let Some((f, ty)) = format_and_type(os, format, ty) else {
@@ -140,15 +132,15 @@ pub unsafe extern "C" fn glTexImage2D(
             // unpack modes (GL 1.5 §3.6.4), per the contract.
             Some(unsafe { std::slice::from_raw_parts(pixels.cast::<u8>(), len) })
         };
-        let name = os.bound_texture_name();
         if os
             .gl
             .tex_image_2d(t, level, internal, width, height, border, f, ty, data)
             .is_ok()
         {
-            os.internal_formats
-                .record(name, level as usize, internalformat);
-            note_generated_levels(os, level);
+            os.note_image(t, level as usize, internalformat);
+            if t == TextureTarget::Texture2D {
+                note_generated_levels(os, level);
+            }
         }
     })
 }
@@ -172,8 +164,8 @@ fn generate_mipmap_on(tex: &parvo::texture::Texture) -> bool {
     tex.generation.auto
 }
 
-/// `glTexSubImage2D`: replaces a rectangle of an existing level; NULL
-/// `pixels` does nothing.
+/// `glTexSubImage2D`: replaces a rectangle of an existing level of
+/// GL_TEXTURE_2D or a cube map face; NULL `pixels` does nothing.
 ///
 /// # Safety
 /// `pixels` must be NULL or hold the rectangle as the unpack modes lay it
@@ -191,7 +183,7 @@ pub unsafe extern "C" fn glTexSubImage2D(
     pixels: *const c_void,
 ) {
     with_gl((), |os| {
-        let Some(t) = target_2d(os, target) else {
+        let Some(t) = image_target(os, target) else {
             return;
         };
         let Some((f, ty)) = format_and_type(os, format, ty) else {
@@ -212,7 +204,12 @@ pub unsafe extern "C" fn glTexSubImage2D(
             .tex_sub_image_2d(t, level, xoffset, yoffset, width, height, f, ty, data)
             .is_ok()
         {
-            note_generated_levels(os, level);
+            match t {
+                TextureTarget::CubeMapFace(face) => {
+                    os.note_generated_face_levels(face, level as usize)
+                }
+                _ => note_generated_levels(os, level),
+            }
         }
     })
 }
@@ -266,9 +263,10 @@ fn value<T: GlEnum>(os: &mut OsContext, arg: Arg) -> Option<T> {
     super::decode_any(&mut os.gl, arg.as_enum())
 }
 
-/// The glTexParameter of `pname` with `arg`.
+/// The glTexParameter of `pname` with `arg` (target GL_TEXTURE_2D or
+/// GL_TEXTURE_CUBE_MAP).
 fn tex_parameter(os: &mut OsContext, target: GLenum, pname: GLenum, arg: Arg) {
-    let Some(t) = target_2d(os, target) else {
+    let Some(t) = object_target(os, target) else {
         return;
     };
     let p = match pname {
@@ -308,15 +306,23 @@ fn tex_parameter(os: &mut OsContext, target: GLenum, pname: GLenum, arg: Arg) {
 
 /// `glGenerateMipmap` (ARB_framebuffer_object, GL 3.0 §3.8.8): replaces
 /// levels base + 1 ..= q of the texture bound to `target` by box-filter
-/// reductions of the base level, for any size. Errors: GL_INVALID_ENUM for a
-/// target other than GL_TEXTURE_2D, GL_INVALID_OPERATION if the base level
-/// is not specified or inside glBegin/glEnd.
+/// reductions of the base level, for any size; for GL_TEXTURE_CUBE_MAP,
+/// every face's. Errors: GL_INVALID_ENUM for a target other than
+/// GL_TEXTURE_2D and GL_TEXTURE_CUBE_MAP, GL_INVALID_OPERATION if the base
+/// level is not specified (for a cube map: if the six base levels are not
+/// cube complete) or inside glBegin/glEnd.
 #[no_mangle]
 pub extern "C" fn glGenerateMipmap(target: GLenum) {
     with_gl((), |os| {
-        let Some(t) = target_2d(os, target) else {
+        let Some(t) = object_target(os, target) else {
             return;
         };
+        if t == TextureTarget::CubeMap {
+            if os.gl.generate_mipmap(t).is_ok() {
+                os.note_generated_cube();
+            }
+            return;
+        }
         if os.gl.generate_mipmap(t).is_ok() {
             let name = os.bound_texture_name();
             let base = os.gl.bound_texture().map_or(0, |t| t.sampler.base_level);
@@ -511,10 +517,11 @@ unsafe fn put_float(params: *mut GLfloat, got: Got) {
     }
 }
 
-/// The value of texture parameter `pname` of the bound texture.
+/// The value of texture parameter `pname` of the texture bound to `target`
+/// (GL_TEXTURE_2D or GL_TEXTURE_CUBE_MAP).
 fn get_tex_parameter(os: &mut OsContext, target: GLenum, pname: GLenum) -> Option<Got> {
-    target_2d(os, target)?;
-    let tex = os.gl.bound_texture();
+    let t = object_target(os, target)?;
+    let tex = os.gl.bound_object(t);
     let s: Sampler = tex.map(|t| t.sampler).unwrap_or_default();
     let e = |v: GLenum| Got::Int(v as i32);
     Some(match pname {
@@ -635,8 +642,9 @@ pub unsafe extern "C" fn glGetTexEnvfv(target: GLenum, pname: GLenum, params: *m
     })
 }
 
-/// The value of level parameter `pname` of `level` of the bound texture
-/// (GL 1.5 §6.1.3, table 6.16). Errors: GL_INVALID_ENUM (target, pname),
+/// The value of level parameter `pname` of `level` of the bound texture's
+/// image target `target` (GL_TEXTURE_2D or a cube map face; GL 1.5 §6.1.3,
+/// table 6.16). Errors: GL_INVALID_ENUM (target, pname),
 /// GL_INVALID_VALUE for a level outside 0 ..= log2(GL_MAX_TEXTURE_SIZE).
 /// A level not specified has width, height, border and sizes 0 and internal
 /// format 1.
@@ -646,23 +654,29 @@ fn get_tex_level_parameter(
     level: GLint,
     pname: GLenum,
 ) -> Option<GLint> {
-    target_2d(os, target)?;
+    let t = image_target(os, target)?;
     if !(0..parvo::texture::object::MAX_LEVELS as GLint).contains(&level) {
         fail(os, GlError::InvalidValue);
         return None;
     }
     let level = level as usize;
-    let tex = os.gl.bound_texture();
+    let tex = os.gl.bound_image_levels(t);
     let img = tex.and_then(|t| t.level(level));
     let format = tex.and_then(|t| t.level_format(level));
     let bits = |has: fn(BaseFormat) -> bool| format.map_or(0, |f| if has(f) { 8 } else { 0 });
     Some(match pname {
         GL_TEXTURE_WIDTH => img.map_or(0, |i| i.width() as GLint),
         GL_TEXTURE_HEIGHT => img.map_or(0, |i| i.height() as GLint),
-        GL_TEXTURE_INTERNAL_FORMAT => {
-            let name = os.bound_texture_name();
-            os.internal_formats.reported(name, tex, level)
-        }
+        GL_TEXTURE_INTERNAL_FORMAT => match t {
+            TextureTarget::CubeMapFace(face) => {
+                let name = os.bound_cube_name();
+                os.internal_formats.reported_face(name, face, tex, level)
+            }
+            _ => {
+                let name = os.bound_texture_name();
+                os.internal_formats.reported(name, tex, level)
+            }
+        },
         // A border given to glTexImage2D is stripped (see Context::tex_image_2d).
         GL_TEXTURE_BORDER => 0,
         // Every component is stored in 8 bits (or more, as f32), and the

@@ -230,6 +230,29 @@ pub fn build_2d_mipmaps(
     ty: PixelType,
     data: &[u8],
 ) -> Result<(), GluError> {
+    let target = TextureTarget::Texture2D;
+    build_2d_mipmaps_for(ctx, target, internal, width, height, format, ty, data)
+}
+
+/// [`build_2d_mipmaps`] into image target `target`: GL_TEXTURE_2D or a
+/// face of the bound cube map (GLU 1.3 accepts the cube map faces
+/// wherever it takes GL_TEXTURE_2D; a face's levels must be square, else
+/// the first glTexImage2D refuses them with GL_INVALID_VALUE).
+/// GL_TEXTURE_CUBE_MAP, which names no image, is [`GluError::InvalidEnum`].
+#[allow(clippy::too_many_arguments)]
+pub fn build_2d_mipmaps_for(
+    ctx: &mut Context,
+    target: TextureTarget,
+    internal: BaseFormat,
+    width: i32,
+    height: i32,
+    format: PixelFormat,
+    ty: PixelType,
+    data: &[u8],
+) -> Result<(), GluError> {
+    if target == TextureTarget::CubeMap {
+        return Err(GluError::InvalidEnum);
+    }
     if width < 1 || height < 1 {
         return Err(GluError::InvalidValue);
     }
@@ -272,7 +295,7 @@ pub fn build_2d_mipmaps(
         let (lw, lh) = level.size();
         let (lty, bytes) = level.client_data();
         let r = ctx.tex_image_2d(
-            TextureTarget::Texture2D,
+            target,
             n,
             internal,
             lw as i32,

@@ -5,7 +5,7 @@
 mod mipmap;
 mod scale;
 
-pub use mipmap::{build_2d_mipmaps, closest_fit, nearest_power};
+pub use mipmap::{build_2d_mipmaps, build_2d_mipmaps_for, closest_fit, nearest_power};
 pub use scale::{scale_image, scale_image_with, GluError};
 
 use crate::context::{Context, GlResult};

@@ -82,7 +82,11 @@ use super::sampler::ResolvedSampler;
 use super::simd::texel_to_f32;
 use super::{aniso, BaseFormat, FilterKind, Image, MinFilter, Sampler, Texture, MAX_LEVELS};
 use crate::cpu::Isa;
-use crate::Error;
+use crate::{Error, MAX_TEXTURE_SIZE};
+
+/// GL_MAX_CUBE_MAP_TEXTURE_SIZE: the largest side of a face image, that of
+/// a 2D texture.
+pub const MAX_CUBE_MAP_TEXTURE_SIZE: u32 = MAX_TEXTURE_SIZE;
 
 /// A face of a cube map, in the order of the GL targets
 /// GL_TEXTURE_CUBE_MAP_POSITIVE_X (0x8515) … NEGATIVE_Z (0x851A).

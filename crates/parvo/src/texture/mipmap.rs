@@ -237,8 +237,12 @@ impl Texture {
     /// intensity, so that I stays one value.
     ///
     /// Errors: an undefined base level ([`Error::InvalidOperation`]). An
-    /// empty base level (a side of 0) generates nothing.
+    /// empty base level (a side of 0) generates nothing. A cube map
+    /// generates every face ([`Texture::generate_cube_mipmaps`]).
     pub fn generate_mipmaps(&mut self, linear_light: bool) -> Result<(), Error> {
+        if self.is_cube() {
+            return self.generate_cube_mipmaps(linear_light);
+        }
         let base = self.sampler.base_level as usize;
         let (Some(image), Some(format)) = (self.level(base), self.level_format(base)) else {
             return Err(Error::InvalidOperation(format!(
