@@ -133,6 +133,30 @@ const DEFAULT_RULE: ImageRule = ImageRule {
 ///   allowed). With anisotropy off parvo is over 2 levels away on 41% and
 ///   48% of the pixels, by up to 25 and 43.
 ///
+/// Cube maps (`cube_map.c`, Mesa 22.3.6): GL_NEAREST and GL_LINEAR on the
+/// reflective sphere and the normal-mapped torus (images 0-3), the 8x8
+/// cube map magnified (7) and the same with GL_TEXTURE_CUBE_MAP_SEAMLESS
+/// (8) are held to [`DEFAULT_RULE`]: parvo vs llvmpipe at most 2 levels
+/// (image 8, seamless: 0 — llvmpipe averages the corner tap from the other
+/// three as parvo does, softpipe clamps it and is 0.15% off). With mipmaps
+/// the drivers part (softpipe vs llvmpipe 6.7% of pixels over 2 levels):
+/// softpipe's cube λ is max(|∂r|) · size / 2 over the unprojected
+/// direction (exact only for |ma| = 1), llvmpipe's comes from the face
+/// coordinates as the spec's does, with its blend weight approximated.
+///
+/// - Llvmpipe with 12 levels for the sphere and the torus under
+///   GL_LINEAR_MIPMAP_LINEAR (`cube_map` 4-5): parvo vs llvmpipe over 12
+///   levels on 4 and 3 pixels (on the sphere's rim, where the footprints
+///   are largest and a quad's pixels reflect onto different faces, whose
+///   footprint parvo measures in each pixel's own face), over 2 levels on
+///   1.9% and 1.1% (the blend weight, as above); vs
+///   softpipe 7.3% and 7.0% over 2 levels. parvo's λ on a face is checked
+///   against its closed form in `tests/cube_map.rs`
+///   (`lambda_on_a_face_matches_its_closed_form`, |Δλ| ≤ 0.03).
+/// - Llvmpipe for the explicit (s, t, r) quad under
+///   GL_NEAREST_MIPMAP_NEAREST (`cube_map` 6): 4 pixels over 2 levels;
+///   softpipe's λ moves the level boundaries over 36% of it.
+///
 /// Not compared (flagged IMAGE_NOT_COMPARED in `mipmap_filters.c`, which
 /// gives the numbers): the checkerboard under anisotropy 4 and 16 and under
 /// parvo's EWA, where Mesa's Gaussian differs from any box-like filter on
@@ -189,6 +213,22 @@ const IMAGE_RULES: &[(&str, &[usize], ImageRule)] = &[
     (
         "aniso_footprints",
         &[2],
+        ImageRule {
+            reference: Reference::Llvmpipe,
+            tolerance: TOLERANCE,
+        },
+    ),
+    (
+        "cube_map",
+        &[4, 5],
+        ImageRule {
+            reference: Reference::Llvmpipe,
+            tolerance: LLVMPIPE_BLEND_WEIGHT,
+        },
+    ),
+    (
+        "cube_map",
+        &[6],
         ImageRule {
             reference: Reference::Llvmpipe,
             tolerance: TOLERANCE,
@@ -594,6 +634,11 @@ mesa_diff_tests! {
     /// and normal maps (on unit 1), GL_NORMALIZE under a scaled modelview
     /// (GL 2.1 §2.11.2-2.11.4, §3.8.8; ARB_multitexture).
     texgen,
+    /// Cube maps: a reflective sphere (GL_REFLECTION_MAP) and a normal-mapped torus
+    /// (GL_NORMAL_MAP) under GL_NEAREST, GL_LINEAR and GL_LINEAR_MIPMAP_LINEAR, a quad of
+    /// explicit (s, t, r), an 8x8 cube map magnified with and without GL_TEXTURE_CUBE_MAP_SEAMLESS
+    /// (GL 2.1 §2.11.4, §3.8.6, §3.8.8-3.8.10, §3.8.15; ARB_seamless_cube_map).
+    cube_map,
 }
 
 /// The list above names every `tests/c/*.c` file, so no program goes untested.
@@ -729,6 +774,13 @@ mod harness_self_tests {
             rule_for("aniso_footprints", 2).reference,
             Reference::Llvmpipe
         );
+        assert_eq!(rule_for("cube_map", 5).reference, Reference::Llvmpipe);
+        assert_eq!(
+            rule_for("cube_map", 4).tolerance.level,
+            LLVMPIPE_BLEND_WEIGHT.level
+        );
+        assert_eq!(rule_for("cube_map", 6).tolerance.level, TOLERANCE.level);
+        assert_eq!(rule_for("cube_map", 8).reference, Reference::EitherDriver);
         let columns = rule_for("aniso_footprints", 3);
         assert_eq!(columns.reference, Reference::EitherDriver);
         assert_eq!(columns.tolerance.level, TOLERANCE.level);
