@@ -134,4 +134,34 @@ fn a_repeated_draw_allocates_nothing_for_its_geometry() {
     draw(&mut fb, &state);
     let combined = allocated(|| draw(&mut fb, &state));
     assert_eq!(combined, 0, "bytes allocated by repeated combine draws");
+
+    // A cube map (six faces' samplers resolved inline), with and without
+    // the seamless filters, on unit 1 after a 2D unit.
+    let mut cube = Texture::new_cube();
+    for face in parvo::texture::CubeFace::ALL {
+        let v = face.index() as f32 / 6.0;
+        cube.upload_face(
+            face,
+            0,
+            BaseFormat::Rgba,
+            4,
+            4,
+            Some(&[[v, 0.5, 1.0 - v, 1.0]; 16]),
+        )
+        .unwrap();
+    }
+    cube.sampler.min_filter = parvo::texture::MinFilter::Linear;
+    state.units[1] = Some(TextureUnit {
+        texture: Arc::new(cube),
+        env: TexEnv::default(),
+    });
+    for seamless in [false, true] {
+        state.seamless_cube_map = seamless;
+        draw(&mut fb, &state);
+        let cubed = allocated(|| draw(&mut fb, &state));
+        assert_eq!(
+            cubed, 0,
+            "bytes allocated by repeated cube map draws ({seamless})"
+        );
+    }
 }

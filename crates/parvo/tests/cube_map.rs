@@ -328,3 +328,31 @@ fn an_unresolvable_cube_map_leaves_the_unit_out() {
         img[0]
     );
 }
+
+/// ARCHITECTURE.md's other rule: one image for every thread count, on a
+/// cube map draw under the mipmap filters with the seamless option.
+#[test]
+fn thread_count_does_not_change_the_image() {
+    let mut tex = cube(32, true);
+    tex.sampler.min_filter = MinFilter::LinearMipmapLinear;
+    let coords = [
+        [-3.0, -1.0, 1.0, 1.0],
+        [3.0, -1.5, 0.5, 1.0],
+        [2.0, 2.5, -2.0, 0.8],
+        [-1.0, 2.0, -3.0, 1.2],
+    ];
+    for seamless in [false, true] {
+        let with_threads = |n: usize| {
+            rayon::ThreadPoolBuilder::new()
+                .num_threads(n)
+                .build()
+                .unwrap()
+                .install(|| render(&tex, coords, [1.0, 1.0, 6.0, 6.0], Isa::detect(), seamless))
+        };
+        let one = with_threads(1);
+        assert!(
+            with_threads(2) == one && with_threads(5) == one,
+            "seamless {seamless}"
+        );
+    }
+}
