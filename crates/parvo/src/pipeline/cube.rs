@@ -276,8 +276,10 @@ mod tests {
         out
     }
 
-    /// The block path (lane samplers for quads on one face, quad by quad,
-    /// per pixel for quads across faces) gives, bit for bit, what the
+    /// GL 1.5 §3.8.6 and §3.8.8 per block, and ARCHITECTURE.md's rule of
+    /// one image for every instruction set: the block path (lane samplers
+    /// for quads on one face, quad by quad, per pixel for quads across
+    /// faces) gives, bit for bit, what the
     /// per-pixel reference [`CubeSampler::sample_quad_pixel`] gives, under
     /// every min and mag filter, wrap mode, anisotropy and the seamless
     /// option, on every instruction set; EWA matches the reference up to

@@ -722,8 +722,8 @@ mod tests {
         }
     }
 
-    /// Near each edge: the face of the larger coordinate, s or t within a
-    /// hair of 0 or 1; every face's four edges.
+    /// GL 1.5 §3.8.6: near each edge and corner, the face of the larger
+    /// coordinate, s or t within a hair of 0 or 1; every face's four edges.
     #[test]
     fn near_edges_and_corners() {
         let e = 1.0 - 1e-6;
@@ -743,9 +743,9 @@ mod tests {
         assert_eq!(select([1.0 - 1e-6, 1.0, 1.0 - 1e-6]).0, CubeFace::PositiveY);
     }
 
-    /// The tie rule: z over y over x, the sign bit picks the face (−0 is
-    /// negative); zero, NaN and infinite vectors select a defined face and
-    /// never panic.
+    /// GL 1.5 §3.8.6 leaves ties to the implementation: parvo's rule is z
+    /// over y over x, the sign bit picks the face (−0 is negative); zero,
+    /// NaN and infinite vectors select a defined face and never panic.
     #[test]
     fn ties_zeros_nan_and_infinities() {
         let f = |d: [f32; 3]| select(d).0;
@@ -792,7 +792,8 @@ mod tests {
         }
     }
 
-    /// Folding: every texel one beyond an edge of every face of a 4x4 level
+    /// ARB_seamless_cube_map's adjacent texels, by folding: every texel one
+    /// beyond an edge of every face of a 4x4 level
     /// maps to an edge texel of the face across that edge, whose own
     /// neighbour across the same edge is the texel we came from, and whose
     /// texel centre is the nearest one on the cube.
@@ -951,8 +952,9 @@ mod tests {
         assert_eq!(Texture::new_cube().sample(0.5, 0.5, 0.0), [0.0; 4]);
     }
 
-    /// glGenerateMipmap on a cube: every face, from its base level, with the
-    /// cube's base level; refused unless the base levels are cube complete.
+    /// glGenerateMipmap on a cube (GL 3.0 §3.8.8): every face, from its base
+    /// level, with the cube's base level; refused (GL_INVALID_OPERATION)
+    /// unless the base levels are cube complete.
     #[test]
     fn cube_mipmap_generation() {
         let mut tex = Texture::new_cube();
@@ -987,8 +989,9 @@ mod tests {
             .is_none());
     }
 
-    /// Every min and mag filter on a flat-per-level cube: the face's colour
-    /// and the spec's level choice, per face.
+    /// GL 1.5 §3.8.8–3.8.9 on a cube: every min and mag filter on a
+    /// flat-per-level cube, the face's colour and the spec's level choice,
+    /// per face, with and without the seamless option.
     #[test]
     fn every_filter_reads_the_selected_face_and_level() {
         let mut tex = flat_cube(8);
@@ -1050,7 +1053,8 @@ mod tests {
     }
 
     /// [`ResolvedSampler::choose_level_numbers`] names the levels
-    /// [`ResolvedSampler::choose_levels`] reads, for every min filter.
+    /// [`ResolvedSampler::choose_levels`] reads (GL 1.5 §3.8.9), for every
+    /// min filter.
     #[test]
     fn level_numbers_agree_with_choose_levels() {
         use crate::texture::sampler::LevelChoice;
