@@ -2,6 +2,7 @@
 //! GL-shaped Rust API exactly as a GL 1.x program would draw it.
 
 pub(crate) mod common;
+mod cube_map;
 mod env;
 mod filters;
 mod lecture;
@@ -52,6 +53,7 @@ pub fn pictures() -> Vec<Picture> {
         texgen::SPHERE_MAP,
         multitexture::LIGHT_MAP,
         multitexture::DOT3,
+        cube_map::REFLECTION,
     ]);
     all
 }
