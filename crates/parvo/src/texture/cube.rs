@@ -647,7 +647,16 @@ impl<'a> CubeSampler<'a> {
             *slot = if inside(i) && inside(j) {
                 Some(img.texel(i as u32, j as u32))
             } else {
-                neighbour_texel(f, i, j, n).map(|(g, gi, gj)| image(g).texel(gi as u32, gj as u32))
+                neighbour_texel(f, i, j, n).map(|(g, gi, gj)| {
+                    // The faces of a complete cube map have one size; an
+                    // incomplete one's are clamped into range.
+                    let other = image(g);
+                    let (w, h) = (other.width(), other.height());
+                    if w == 0 || h == 0 {
+                        return [0; 4];
+                    }
+                    other.texel((gi as u32).min(w - 1), (gj as u32).min(h - 1))
+                })
             };
         }
         let w = [(1.0 - a) * (1.0 - b), a * (1.0 - b), (1.0 - a) * b, a * b];
@@ -926,6 +935,21 @@ mod tests {
             Err(Error::InvalidValue(_))
         ));
         assert!(tex.is_complete());
+        // Sampling an incomplete cube map (faces of different sizes, one
+        // empty) never panics, seamless or not.
+        for seamless in [false, true] {
+            let c = CubeSampler::new(&sizes, 0.0, Isa::Baseline, seamless).unwrap();
+            for k in 0..200 {
+                let a = k as f32 * 0.37;
+                let dir = [a.cos(), (a * 1.7).sin(), (a * 0.3).cos() - 0.5];
+                for l in [-1.0, 0.5, 3.0] {
+                    c.sample_direction(dir, l);
+                    for linear in [false, true] {
+                        c.seamless_level(0, linear, (k % 6) as u8, 1.0, (k as f32 / 200.0).fract());
+                    }
+                }
+            }
+        }
         // Empty faces are incomplete.
         let mut empty = Texture::new_cube();
         empty.sampler.min_filter = MinFilter::Nearest;
