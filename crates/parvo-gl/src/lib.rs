@@ -32,3 +32,4 @@ pub use context::{
     PixelStoreParam, PointParam, PolygonOffsetState, RasterCap, RasterGlState, TexEnvParam,
     TexGenCoord, TexGenFunction, TexGenParam, TexGenState, TexParam, TextureTarget, VertexArrays,
 };
+pub use parvo::texture::CubeFace;

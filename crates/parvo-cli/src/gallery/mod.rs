@@ -2,6 +2,7 @@
 //! GL-shaped Rust API exactly as a GL 1.x program would draw it.
 
 pub(crate) mod common;
+mod cube_map;
 mod env;
 mod filters;
 mod lecture;
@@ -56,6 +57,7 @@ pub fn pictures() -> Vec<Picture> {
         multitexture::DOT3,
         shadow::PICTURE,
         points_lines::PICTURE,
+        cube_map::REFLECTION,
     ]);
     all
 }

@@ -107,7 +107,7 @@ impl Context {
     #[allow(clippy::too_many_arguments)]
     pub fn tex_image_2d_depth(
         &mut self,
-        _target: TextureTarget,
+        target: TextureTarget,
         level: i32,
         precision: DepthPrecision,
         width: i32,
@@ -117,6 +117,11 @@ impl Context {
         data: Option<&[u8]>,
     ) -> GlResult {
         self.command(|c| {
+            // ARB_depth_texture has 2D depth textures only (cube maps of
+            // depth came with GL 3.0).
+            if target != TextureTarget::Texture2D {
+                return Err(GlError::InvalidOperation);
+            }
             check_image_args(level, width, height, border)?;
             let (w, h, b) = (width as u32, height as u32, border as u32);
             let depths = match data {
@@ -152,7 +157,7 @@ impl Context {
     #[allow(clippy::too_many_arguments)]
     pub fn tex_sub_image_2d_depth(
         &mut self,
-        _target: TextureTarget,
+        target: TextureTarget,
         level: i32,
         xoffset: i32,
         yoffset: i32,
@@ -162,6 +167,9 @@ impl Context {
         data: &[u8],
     ) -> GlResult {
         self.command(|c| {
+            if target != TextureTarget::Texture2D {
+                return Err(GlError::InvalidOperation);
+            }
             if !(0..=MAX_LEVEL).contains(&level) || width < 0 || height < 0 {
                 return Err(GlError::InvalidValue);
             }

@@ -15,6 +15,7 @@
 
 mod arrays;
 mod binding;
+mod cube;
 mod current;
 mod decode;
 pub mod draw;

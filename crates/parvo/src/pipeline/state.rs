@@ -134,7 +134,8 @@ impl Default for TexEnv {
 /// An enabled texture unit: the bound texture and its environment.
 #[derive(Debug, Clone)]
 pub struct TextureUnit {
-    /// The texture bound to GL_TEXTURE_2D on this unit.
+    /// The texture of the unit's enabled target: bound to GL_TEXTURE_2D, or
+    /// a cube map ([`Texture::is_cube`]) bound to GL_TEXTURE_CUBE_MAP.
     pub texture: Arc<Texture>,
     /// The unit's texture environment.
     pub env: TexEnv,
@@ -238,6 +239,9 @@ pub struct DrawState {
     /// The lights, materials and light model when GL_LIGHTING is on, else
     /// `None` (the vertex colour is used as it is).
     pub lighting: Option<Lighting>,
+    /// GL_TEXTURE_CUBE_MAP_SEAMLESS (ARB_seamless_cube_map): cube maps are
+    /// filtered across their faces' edges ([`crate::texture::cube`]).
+    pub seamless_cube_map: bool,
 }
 
 impl DrawState {
@@ -270,6 +274,7 @@ impl DrawState {
             polygon_offset: None,
             raster: super::lines::RasterState::default(),
             lighting: None,
+            seamless_cube_map: false,
         }
     }
 }
