@@ -185,6 +185,9 @@ pub const GL_STENCIL_TEST: GLenum = 0x0B90;
 pub const GL_TEXTURE_1D: GLenum = 0x0DE0;
 /// `GL_TEXTURE_2D`: one of the capabilities (glEnable, glDisable, glIsEnabled).
 pub const GL_TEXTURE_2D: GLenum = 0x0DE1;
+/// `GL_PROXY_TEXTURE_2D`: the proxy target of glTexImage2D and
+/// glGetTexLevelParameter (GL 1.5 §3.8.1).
+pub const GL_PROXY_TEXTURE_2D: GLenum = 0x8064;
 /// `GL_TEXTURE_3D`: one of the capabilities (glEnable, glDisable, glIsEnabled).
 pub const GL_TEXTURE_3D: GLenum = 0x806F;
 /// `GL_TEXTURE_CUBE_MAP`: one of the capabilities (glEnable, glDisable, glIsEnabled).
@@ -810,55 +813,58 @@ pub const GLU_INCOMPATIBLE_GL_VERSION: GLenum = 100903;
 pub const GLU_INVALID_OPERATION: GLenum = 100904;
 
 // OSMesa colour buffer formats.
-/// `OSMESA_COLOR_INDEX`: one of the oSMesa colour buffer formats.
+/// `OSMESA_COLOR_INDEX`: one of the OSMesa colour buffer formats.
 pub const OSMESA_COLOR_INDEX: GLenum = 0x1900;
-/// `OSMESA_RGBA`: one of the oSMesa colour buffer formats.
+/// `OSMESA_RGBA`: one of the OSMesa colour buffer formats.
 pub const OSMESA_RGBA: GLenum = 0x1908;
-/// `OSMESA_BGRA`: one of the oSMesa colour buffer formats.
+/// `OSMESA_BGRA`: one of the OSMesa colour buffer formats.
 pub const OSMESA_BGRA: GLenum = 0x1;
-/// `OSMESA_ARGB`: one of the oSMesa colour buffer formats.
+/// `OSMESA_ARGB`: one of the OSMesa colour buffer formats.
 pub const OSMESA_ARGB: GLenum = 0x2;
-/// `OSMESA_RGB`: one of the oSMesa colour buffer formats.
+/// `OSMESA_RGB`: one of the OSMesa colour buffer formats.
 pub const OSMESA_RGB: GLenum = 0x1907;
-/// `OSMESA_BGR`: one of the oSMesa colour buffer formats.
+/// `OSMESA_BGR`: one of the OSMesa colour buffer formats.
 pub const OSMESA_BGR: GLenum = 0x4;
-/// `OSMESA_RGB_565`: one of the oSMesa colour buffer formats.
+/// `OSMESA_RGB_565`: one of the OSMesa colour buffer formats.
 pub const OSMESA_RGB_565: GLenum = 0x5;
+/// `GL_UNSIGNED_SHORT_5_6_5`: the type of OSMESA_RGB_565 buffers (a GL 1.2
+/// packed pixel type; parvo's pixel transfer does not take it).
+pub const GL_UNSIGNED_SHORT_5_6_5: GLenum = 0x8363;
 
 // OSMesaPixelStore parameters.
-/// `OSMESA_ROW_LENGTH`: one of the oSMesaPixelStore parameters.
+/// `OSMESA_ROW_LENGTH`: one of the OSMesaPixelStore parameters.
 pub const OSMESA_ROW_LENGTH: GLenum = 0x10;
-/// `OSMESA_Y_UP`: one of the oSMesaPixelStore parameters.
+/// `OSMESA_Y_UP`: one of the OSMesaPixelStore parameters.
 pub const OSMESA_Y_UP: GLenum = 0x11;
 
 // OSMesaGetIntegerv parameters.
-/// `OSMESA_WIDTH`: one of the oSMesaGetIntegerv parameters.
+/// `OSMESA_WIDTH`: one of the OSMesaGetIntegerv parameters.
 pub const OSMESA_WIDTH: GLenum = 0x20;
-/// `OSMESA_HEIGHT`: one of the oSMesaGetIntegerv parameters.
+/// `OSMESA_HEIGHT`: one of the OSMesaGetIntegerv parameters.
 pub const OSMESA_HEIGHT: GLenum = 0x21;
-/// `OSMESA_FORMAT`: one of the oSMesaGetIntegerv parameters.
+/// `OSMESA_FORMAT`: one of the OSMesaGetIntegerv parameters.
 pub const OSMESA_FORMAT: GLenum = 0x22;
-/// `OSMESA_TYPE`: one of the oSMesaGetIntegerv parameters.
+/// `OSMESA_TYPE`: one of the OSMesaGetIntegerv parameters.
 pub const OSMESA_TYPE: GLenum = 0x23;
-/// `OSMESA_MAX_WIDTH`: one of the oSMesaGetIntegerv parameters.
+/// `OSMESA_MAX_WIDTH`: one of the OSMesaGetIntegerv parameters.
 pub const OSMESA_MAX_WIDTH: GLenum = 0x24;
-/// `OSMESA_MAX_HEIGHT`: one of the oSMesaGetIntegerv parameters.
+/// `OSMESA_MAX_HEIGHT`: one of the OSMesaGetIntegerv parameters.
 pub const OSMESA_MAX_HEIGHT: GLenum = 0x25;
 
 // OSMesaCreateContextAttribs attributes.
-/// `OSMESA_DEPTH_BITS`: one of the oSMesaCreateContextAttribs attributes.
+/// `OSMESA_DEPTH_BITS`: one of the OSMesaCreateContextAttribs attributes.
 pub const OSMESA_DEPTH_BITS: GLenum = 0x30;
-/// `OSMESA_STENCIL_BITS`: one of the oSMesaCreateContextAttribs attributes.
+/// `OSMESA_STENCIL_BITS`: one of the OSMesaCreateContextAttribs attributes.
 pub const OSMESA_STENCIL_BITS: GLenum = 0x31;
-/// `OSMESA_ACCUM_BITS`: one of the oSMesaCreateContextAttribs attributes.
+/// `OSMESA_ACCUM_BITS`: one of the OSMesaCreateContextAttribs attributes.
 pub const OSMESA_ACCUM_BITS: GLenum = 0x32;
-/// `OSMESA_PROFILE`: one of the oSMesaCreateContextAttribs attributes.
+/// `OSMESA_PROFILE`: one of the OSMesaCreateContextAttribs attributes.
 pub const OSMESA_PROFILE: GLenum = 0x33;
-/// `OSMESA_CORE_PROFILE`: one of the oSMesaCreateContextAttribs attributes.
+/// `OSMESA_CORE_PROFILE`: one of the OSMesaCreateContextAttribs attributes.
 pub const OSMESA_CORE_PROFILE: GLenum = 0x34;
-/// `OSMESA_COMPAT_PROFILE`: one of the oSMesaCreateContextAttribs attributes.
+/// `OSMESA_COMPAT_PROFILE`: one of the OSMesaCreateContextAttribs attributes.
 pub const OSMESA_COMPAT_PROFILE: GLenum = 0x35;
-/// `OSMESA_CONTEXT_MAJOR_VERSION`: one of the oSMesaCreateContextAttribs attributes.
+/// `OSMESA_CONTEXT_MAJOR_VERSION`: one of the OSMesaCreateContextAttribs attributes.
 pub const OSMESA_CONTEXT_MAJOR_VERSION: GLenum = 0x36;
-/// `OSMESA_CONTEXT_MINOR_VERSION`: one of the oSMesaCreateContextAttribs attributes.
+/// `OSMESA_CONTEXT_MINOR_VERSION`: one of the OSMesaCreateContextAttribs attributes.
 pub const OSMESA_CONTEXT_MINOR_VERSION: GLenum = 0x37;

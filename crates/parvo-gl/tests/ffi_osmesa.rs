@@ -117,7 +117,11 @@ fn make_current_refuses_bad_arguments() {
             OSMesaMakeCurrent(ctx, ptr::null_mut(), GL_UNSIGNED_BYTE, 4, 4),
             GL_FALSE
         );
-        assert_eq!(OSMesaMakeCurrent(ctx, p, GL_FLOAT, 4, 4), GL_FALSE);
+        assert_eq!(OSMesaMakeCurrent(ctx, p, GL_BYTE, 4, 4), GL_FALSE);
+        assert_eq!(
+            OSMesaMakeCurrent(ctx, p, GL_UNSIGNED_SHORT_5_6_5, 4, 4),
+            GL_FALSE
+        );
         assert_eq!(OSMesaMakeCurrent(ctx, p, GL_UNSIGNED_BYTE, 0, 4), GL_FALSE);
         assert_eq!(OSMesaMakeCurrent(ctx, p, GL_UNSIGNED_BYTE, 4, -1), GL_FALSE);
         assert_eq!(
@@ -146,27 +150,81 @@ fn make_current_refuses_bad_arguments() {
     OSMesaDestroyContext(0x41 as OSMesaContext); // never a handle: not a multiple of 16
 }
 
-// Unsupported formats and bad sizes make creation fail (NULL).
+// Creation takes what Mesa's takes: every OSMESA format (a colour-index
+// context is created but binds to no buffer), no negative size, a live
+// sharelist; OSMesaCreateContextAttribs refuses the core profile, unknown
+// attributes and versions above GL_VERSION's.
 #[test]
-fn create_refuses_unsupported_formats() {
-    assert!(OSMesaCreateContext(OSMESA_COLOR_INDEX, ptr::null_mut()).is_null());
-    assert!(OSMesaCreateContext(OSMESA_RGB_565, ptr::null_mut()).is_null());
+fn create_takes_what_mesa_takes() {
+    let ci = OSMesaCreateContext(OSMESA_COLOR_INDEX, ptr::null_mut());
+    assert!(!ci.is_null());
+    let mut buf = vec![0u8; 64];
+    for ty in [GL_UNSIGNED_BYTE, GL_UNSIGNED_SHORT, GL_FLOAT] {
+        // SAFETY: 4 x 4 pixels of up to 4 bytes; refused anyway.
+        let ok = unsafe { OSMesaMakeCurrent(ci, buf.as_mut_ptr().cast(), ty, 2, 2) };
+        assert_eq!(ok, GL_FALSE);
+    }
+    OSMesaDestroyContext(ci);
+    let c565 = OSMesaCreateContext(OSMESA_RGB_565, ptr::null_mut());
+    assert!(!c565.is_null());
+    OSMesaDestroyContext(c565);
+    assert!(OSMesaCreateContext(0x7777, ptr::null_mut()).is_null());
     assert!(OSMesaCreateContextExt(OSMESA_RGBA, -1, 0, 0, ptr::null_mut()).is_null());
+    assert!(OSMesaCreateContextExt(OSMESA_RGBA, 0, -1, 0, ptr::null_mut()).is_null());
+    assert!(OSMesaCreateContextExt(OSMESA_RGBA, 0, 0, -1, ptr::null_mut()).is_null());
     assert!(OSMesaCreateContext(OSMESA_RGBA, 0x1231 as OSMesaContext).is_null());
-    let attribs = [
-        OSMESA_FORMAT as i32,
-        OSMESA_BGR as i32,
-        OSMESA_DEPTH_BITS as i32,
+    let attribs = |list: &[GLenum]| {
+        let list: Vec<i32> = list.iter().map(|&v| v as i32).collect();
+        // SAFETY: a zero-terminated attribute list.
+        let ctx = unsafe { OSMesaCreateContextAttribs(list.as_ptr(), ptr::null_mut()) };
+        let made = !ctx.is_null();
+        OSMesaDestroyContext(ctx);
+        made
+    };
+    let (major, minor) = (OSMESA_CONTEXT_MAJOR_VERSION, OSMESA_CONTEXT_MINOR_VERSION);
+    assert!(attribs(&[
+        OSMESA_FORMAT,
+        OSMESA_BGR,
+        OSMESA_DEPTH_BITS,
         16,
-        0,
-    ];
-    // SAFETY: a zero-terminated attribute list.
-    let ctx = unsafe { OSMesaCreateContextAttribs(attribs.as_ptr(), ptr::null_mut()) };
+        0
+    ]));
+    assert!(attribs(&[OSMESA_PROFILE, OSMESA_COMPAT_PROFILE, 0]));
+    assert!(!attribs(&[OSMESA_PROFILE, OSMESA_CORE_PROFILE, 0]));
+    assert!(!attribs(&[OSMESA_PROFILE, 0x1234, 0]));
+    assert!(!attribs(&[OSMESA_FORMAT, 0x7777, 0]));
+    assert!(!attribs(&[0x7777, 1, 0]));
+    assert!(!attribs(&[OSMESA_DEPTH_BITS, (-1i32) as GLenum, 0]));
+    assert!(attribs(&[major, 1, minor, 0, 0]));
+    assert!(attribs(&[major, 1, minor, 1, 0]));
+    assert!(!attribs(&[major, 1, minor, 2, 0]), "GL_VERSION says 1.1");
+    assert!(!attribs(&[major, 2, 0]));
+    assert!(!attribs(&[
+        major,
+        3,
+        minor,
+        3,
+        OSMESA_PROFILE,
+        OSMESA_COMPAT_PROFILE,
+        0
+    ]));
+    assert!(!attribs(&[major, 0, 0]));
+    assert!(!attribs(&[minor, (-1i32) as GLenum, 0]));
+    // A NULL list is an empty one: RGBA, no depth buffer.
+    // SAFETY: NULL is allowed.
+    let ctx = unsafe { OSMesaCreateContextAttribs(ptr::null(), ptr::null_mut()) };
     assert!(!ctx.is_null());
+    let mut px = [0u8; 4];
+    // SAFETY: one RGBA pixel, alive until the context is destroyed.
+    unsafe { OSMesaMakeCurrent(ctx, px.as_mut_ptr().cast(), GL_UNSIGNED_BYTE, 1, 1) };
+    let mut bits = [-1; 2];
+    // SAFETY: room for one GLint each.
+    unsafe {
+        glGetIntegerv(GL_DEPTH_BITS, &mut bits[0]);
+        OSMesaGetIntegerv(OSMESA_FORMAT as GLint, &mut bits[1]);
+    }
+    assert_eq!(bits, [0, OSMESA_RGBA as GLint]);
     OSMesaDestroyContext(ctx);
-    let core = [OSMESA_PROFILE as i32, OSMESA_CORE_PROFILE as i32, 0];
-    // SAFETY: a zero-terminated attribute list.
-    assert!(unsafe { OSMesaCreateContextAttribs(core.as_ptr(), ptr::null_mut()) }.is_null());
 }
 
 // Destroying the current context leaves no context current, and GL calls

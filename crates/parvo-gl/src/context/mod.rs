@@ -82,6 +82,8 @@ pub struct Context {
     spare_vertices: Vec<VertexInput>,
     /// An index buffer kept between draws (rebased glDrawElements indices).
     spare_indices: Vec<u32>,
+    /// Whether the context has a depth buffer ([`Context::set_depth_buffer`]).
+    depth_buffer: bool,
 }
 
 impl Context {
@@ -101,6 +103,7 @@ impl Context {
             begin: None,
             spare_vertices: Vec::new(),
             spare_indices: Vec::new(),
+            depth_buffer: true,
         })
     }
 
@@ -109,6 +112,15 @@ impl Context {
     pub fn resize(&mut self, width: u32, height: u32) -> Result<(), parvo::Error> {
         self.framebuffer = Framebuffer::new(width, height)?;
         Ok(())
+    }
+
+    /// Gives the context a depth buffer or takes it away. Without one, as
+    /// GL 1.5 §4.1.5 says of a framebuffer with no depth buffer, the depth
+    /// test always passes and nothing is written to depth: a host that
+    /// offers contexts without depth (OSMesa with OSMESA_DEPTH_BITS 0)
+    /// turns it off. A new context has one.
+    pub fn set_depth_buffer(&mut self, present: bool) {
+        self.depth_buffer = present;
     }
 
     /// The framebuffer drawn into.
@@ -433,6 +445,9 @@ impl Context {
         d.perspective_correct = s.perspective_hint != HintMode::Fastest;
         d.depth_test = s.depth_test.then_some(s.depth_func);
         d.depth_write = s.depth_mask;
+        if !self.depth_buffer {
+            (d.depth_test, d.depth_write) = (None, false);
+        }
         d.alpha_test = s.alpha_test.then_some(s.alpha_func);
         d.blend = s.blend_enabled.then_some(s.blend);
         d.color_mask = s.color_mask;

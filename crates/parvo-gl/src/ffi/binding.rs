@@ -1,5 +1,5 @@
-//! One OSMesa context: the GL context, and the caller's colour buffer it
-//! is bound to.
+//! One OSMesa context: the GL context, the caller's colour buffer it is
+//! bound to, and the depth values it hands out.
 //!
 //! # Where the picture lives
 //!
@@ -10,79 +10,38 @@
 //! - when a context is bound to a buffer (`OSMesaMakeCurrent`), the
 //!   buffer's pixels are loaded into the framebuffer, because in OSMesa the
 //!   buffer *is* the colour buffer (drawing without glClear draws over what
-//!   the buffer held);
+//!   the buffer held; classic Mesa did this, Mesa's gallium OSMesa keeps its
+//!   own copy instead, so programs that draw without glClear after a
+//!   binding see what the buffer held on parvo and Mesa's last rendering of
+//!   that size on Mesa 22);
 //! - after rendering, the framebuffer is copied out to the buffer by
 //!   `glFinish`, `glFlush`, `glReadPixels`, `OSMesaGetColorBuffer`, and when
 //!   `OSMesaMakeCurrent` binds another buffer or context (switching away).
 //!
 //! A C program that reads its buffer after `glFinish` (as OSMesa programs
-//! do) therefore sees exactly the picture. Destroying a context does not
-//! write to its buffer, since the caller may already have freed it.
+//! do) therefore sees exactly the picture, in the layout of its format and
+//! type ([`super::buffer_format`]). Destroying a context does not write to
+//! its buffer, since the caller may already have freed it.
+//!
+//! # The depth buffer
+//!
+//! parvo's depth is f32 in tiles. `OSMesaGetDepthBuffer` hands out a copy
+//! in the layout Mesa's does: one value per pixel, bottom row first,
+//! `width` values per row, as GLushort (16-bit depth) or GLuint (24-bit
+//! depth, in the low 24 bits; the high 8, Mesa's stencil, are 0), the
+//! window z in [0, 1] scaled to the integer range and rounded (GL 1.5
+//! §2.11.1: z · (2^n − 1)). The copy is refreshed whenever the colour
+//! buffer is, and read only: writing to it does not change parvo's depth.
 
 use super::arrays::ClientArrays;
+use super::buffer_format::{OsFormat, PixelLayout};
 use crate::gl::*;
 use crate::Context;
-use parvo::framebuffer::TILE;
+use parvo::framebuffer::{Tile, TILE};
 use parvo::Framebuffer;
 use rayon::prelude::*;
 use std::collections::BTreeSet;
-
-/// The byte layout of one pixel in the caller's buffer (the OSMesa format).
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
-pub(crate) enum ColorLayout {
-    /// OSMESA_RGBA: R, G, B, A.
-    Rgba,
-    /// OSMESA_BGRA: B, G, R, A.
-    Bgra,
-    /// OSMESA_ARGB: A, R, G, B.
-    Argb,
-    /// OSMESA_RGB: R, G, B.
-    Rgb,
-    /// OSMESA_BGR: B, G, R.
-    Bgr,
-}
-
-impl ColorLayout {
-    /// The layout of an OSMesa format, or `None` for one parvo lacks
-    /// (OSMESA_COLOR_INDEX, OSMESA_RGB_565, anything else).
-    pub(crate) fn from_osmesa(format: GLenum) -> Option<ColorLayout> {
-        Some(match format {
-            OSMESA_RGBA => ColorLayout::Rgba,
-            OSMESA_BGRA => ColorLayout::Bgra,
-            OSMESA_ARGB => ColorLayout::Argb,
-            OSMESA_RGB => ColorLayout::Rgb,
-            OSMESA_BGR => ColorLayout::Bgr,
-            _ => return None,
-        })
-    }
-
-    /// The OSMesa format value (OSMESA_FORMAT).
-    pub(crate) fn to_osmesa(self) -> GLenum {
-        match self {
-            ColorLayout::Rgba => OSMESA_RGBA,
-            ColorLayout::Bgra => OSMESA_BGRA,
-            ColorLayout::Argb => OSMESA_ARGB,
-            ColorLayout::Rgb => OSMESA_RGB,
-            ColorLayout::Bgr => OSMESA_BGR,
-        }
-    }
-
-    /// For each byte of a stored pixel, the RGBA component it holds.
-    fn components(self) -> &'static [usize] {
-        match self {
-            ColorLayout::Rgba => &[0, 1, 2, 3],
-            ColorLayout::Bgra => &[2, 1, 0, 3],
-            ColorLayout::Argb => &[3, 0, 1, 2],
-            ColorLayout::Rgb => &[0, 1, 2],
-            ColorLayout::Bgr => &[2, 1, 0],
-        }
-    }
-
-    /// Bytes per pixel.
-    pub(crate) fn bytes_per_pixel(self) -> usize {
-        self.components().len()
-    }
-}
+use std::thread::ThreadId;
 
 /// The caller's colour buffer (from `OSMesaMakeCurrent`).
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -93,6 +52,10 @@ pub(crate) struct ClientBuffer {
     pub width: u32,
     /// Height in pixels (at least 1).
     pub height: u32,
+    /// The type given to OSMesaMakeCurrent (OSMESA_TYPE).
+    pub ty: GLenum,
+    /// How its pixels are stored.
+    pub layout: PixelLayout,
 }
 
 // SAFETY: the pointer is only dereferenced while the owning context's mutex
@@ -101,16 +64,53 @@ pub(crate) struct ClientBuffer {
 // threads is then harmless.
 unsafe impl Send for ClientBuffer {}
 
+/// The depth values OSMesaGetDepthBuffer hands out (see the module notes).
+#[derive(Debug)]
+pub(crate) enum DepthValues {
+    /// 16-bit depth: one GLushort per pixel.
+    U16(Vec<u16>),
+    /// 24-bit depth: one GLuint per pixel, depth in the low 24 bits.
+    U32(Vec<u32>),
+}
+
+impl DepthValues {
+    /// The first value, bytes per value and the number of values.
+    pub(crate) fn raw(&mut self) -> (*mut std::ffi::c_void, usize, usize) {
+        match self {
+            DepthValues::U16(v) => (v.as_mut_ptr().cast(), 2, v.len()),
+            DepthValues::U32(v) => (v.as_mut_ptr().cast(), 4, v.len()),
+        }
+    }
+}
+
+/// The depth buffer a context has, chosen at creation from the depth and
+/// stencil bits asked for, as Mesa chooses: with stencil bits, a 24-bit
+/// depth buffer if depth bits are asked for too and none otherwise (parvo
+/// has no stencil buffer); without, 24 bits for 24 or more, 16 for 16 to
+/// 23, none below 16.
+pub(crate) fn depth_buffer_bits(depth_bits: i32, stencil_bits: i32) -> i32 {
+    match (depth_bits, stencil_bits) {
+        (d, s) if d > 0 && s > 0 => 24,
+        (_, s) if s > 0 => 0,
+        (d, _) if d >= 24 => 24,
+        (d, _) if d >= 16 => 16,
+        _ => 0,
+    }
+}
+
 /// An OSMesa context: GL state plus what OSMesa adds around it.
 pub(crate) struct OsContext {
     /// The GL state machine and its framebuffer.
     pub gl: Context,
-    /// The pixel layout of bound buffers.
-    pub layout: ColorLayout,
-    /// The depth bits asked for at creation (reported by GL_DEPTH_BITS).
+    /// The colour format of bound buffers (OSMESA_FORMAT).
+    pub format: OsFormat,
+    /// The depth buffer's bits: 0, 16 or 24 ([`depth_buffer_bits`];
+    /// GL_DEPTH_BITS).
     pub depth_bits: i32,
     /// The bound buffer, once `OSMesaMakeCurrent` has given one.
     pub buffer: Option<ClientBuffer>,
+    /// The depth values handed out by OSMesaGetDepthBuffer, once asked for.
+    pub depth_values: Option<DepthValues>,
     /// OSMESA_ROW_LENGTH: pixels per buffer row; 0 means the width.
     pub row_length: i32,
     /// OSMESA_Y_UP: whether the buffer's first row is the bottom one.
@@ -121,6 +121,9 @@ pub(crate) struct OsContext {
     pub dirty: bool,
     /// Set by OSMesaDestroyContext; a destroyed context ignores all calls.
     pub destroyed: bool,
+    /// The thread the context is current on, if any: a context is current
+    /// on one thread at a time.
+    pub owner: Option<ThreadId>,
     /// The client-side vertex arrays (glVertexPointer and friends).
     pub arrays: ClientArrays,
     /// GL capabilities parvo accepts but does not implement (GL_LIGHTING,
@@ -131,28 +134,35 @@ pub(crate) struct OsContext {
     pub skipped_begin: bool,
     /// The `internalformat` each texture level was specified with.
     pub internal_formats: super::internal_format::InternalFormats,
+    /// The levels of GL_PROXY_TEXTURE_2D.
+    pub proxy_2d: super::proxy::ProxyLevels,
     /// The converted arrays and indices of the last vertex-array draw, kept
     /// for the next one.
     pub converted: super::draw::Converted,
 }
 
 impl OsContext {
-    /// A new, unbound context.
-    pub(crate) fn new(gl: Context, layout: ColorLayout, depth_bits: i32) -> OsContext {
+    /// A new, unbound context for buffers of `format` with a depth buffer
+    /// of `depth_bits` (0, 16 or 24).
+    pub(crate) fn new(mut gl: Context, format: OsFormat, depth_bits: i32) -> OsContext {
+        gl.set_depth_buffer(depth_bits > 0);
         OsContext {
             gl,
-            layout,
+            format,
             depth_bits,
             buffer: None,
+            depth_values: None,
             row_length: 0,
             y_up: true,
             viewport_initialized: false,
             dirty: false,
             destroyed: false,
+            owner: None,
             arrays: ClientArrays::default(),
             other_caps: BTreeSet::new(),
             skipped_begin: false,
             internal_formats: Default::default(),
+            proxy_2d: Default::default(),
             converted: Default::default(),
         }
     }
@@ -173,9 +183,21 @@ impl OsContext {
         self.skipped_begin || self.gl.in_begin()
     }
 
+    /// The bits of red, green, blue and alpha of the colour buffer: of
+    /// the bound buffer's layout, or of the format's 8-bit layout before
+    /// any binding.
+    pub(crate) fn color_bits(&self) -> [i32; 4] {
+        self.buffer
+            .map(|b| b.layout)
+            .or_else(|| PixelLayout::new(self.format, GL_UNSIGNED_BYTE))
+            .or_else(|| PixelLayout::new(self.format, GL_UNSIGNED_SHORT_5_6_5))
+            .map_or([0; 4], PixelLayout::color_bits)
+    }
+
     /// Binds the caller's buffer: resizes the framebuffer if the size
     /// changed, loads the buffer's pixels, and on the first binding sets
-    /// the viewport and scissor box to the whole buffer (as Mesa does).
+    /// the viewport and scissor box to the whole buffer (as Mesa does:
+    /// later bindings, of any size, keep them).
     pub(crate) fn bind(&mut self, buf: ClientBuffer) -> Result<(), parvo::Error> {
         let fb = self.gl.framebuffer();
         if fb.width() != buf.width || fb.height() != buf.height {
@@ -183,6 +205,9 @@ impl OsContext {
         }
         self.buffer = Some(buf);
         self.load_from_client();
+        if self.depth_values.is_some() {
+            self.export_depth();
+        }
         if !self.viewport_initialized {
             self.viewport_initialized = true;
             let (w, h) = (buf.width as i32, buf.height as i32);
@@ -195,7 +220,7 @@ impl OsContext {
     /// Bytes from the start of one buffer row to the next.
     fn stride(&self, buf: &ClientBuffer) -> usize {
         let row = (self.row_length.max(0) as u32).max(buf.width);
-        row as usize * self.layout.bytes_per_pixel()
+        row as usize * buf.layout.bytes_per_pixel()
     }
 
     /// The buffer row that holds window row `y` (OSMESA_Y_UP).
@@ -207,25 +232,28 @@ impl OsContext {
         }
     }
 
-    /// Copies the framebuffer's colour out to the bound buffer, if there is
-    /// rendering not yet copied.
+    /// Copies the framebuffer out to the bound buffer (and to the depth
+    /// values, once handed out), if there is rendering not yet copied.
     pub(crate) fn sync_to_client(&mut self) {
         if !self.dirty {
             return;
         }
         self.dirty = false;
+        if self.depth_values.is_some() {
+            self.export_depth();
+        }
         let Some(buf) = self.buffer else { return };
         let fb = self.gl.framebuffer();
         if fb.width() != buf.width || fb.height() != buf.height {
             return;
         }
-        let comps = self.layout.components();
-        let bpp = comps.len();
+        let layout = buf.layout;
+        let bpp = layout.bytes_per_pixel();
         let stride = self.stride(&buf);
         // SAFETY: `buf` is the bound buffer; OSMesaMakeCurrent checked it is
         // non-NULL and the caller keeps it valid while bound.
         let bytes = unsafe { client_bytes(&buf, stride, bpp) };
-        let rgba = comps == [0, 1, 2, 3];
+        let rgba = layout.is_rgba8();
         let (height, y_up) = (buf.height, self.y_up);
         let tiles_x = fb.tiles_x() as usize;
         let tiles = fb.tiles();
@@ -254,11 +282,10 @@ impl OsContext {
                         }
                         tile.read_row(y, &mut texels);
                         let texels = &texels[..tile.width as usize];
-                        for (dx, c) in texels.iter().enumerate() {
-                            let at = (tile.x0 as usize + dx) * bpp;
-                            for (k, &comp) in comps.iter().enumerate() {
-                                row[at + k] = c[comp];
-                            }
+                        let at = tile.x0 as usize * bpp;
+                        let out = &mut row[at..at + texels.len() * bpp];
+                        for (c, px) in texels.iter().zip(out.chunks_exact_mut(bpp)) {
+                            layout.encode(*c, px);
                         }
                     }
                 }
@@ -268,8 +295,8 @@ impl OsContext {
     /// Loads the bound buffer's pixels into the framebuffer's colour.
     pub(crate) fn load_from_client(&mut self) {
         let Some(buf) = self.buffer else { return };
-        let comps = self.layout.components();
-        let bpp = comps.len();
+        let layout = buf.layout;
+        let bpp = layout.bytes_per_pixel();
         let stride = self.stride(&buf);
         let rows: Vec<usize> = (0..buf.height).map(|y| self.buffer_row(&buf, y)).collect();
         // SAFETY: `buf` is the bound buffer, just validated by
@@ -279,21 +306,63 @@ impl OsContext {
         if fb.width() != buf.width || fb.height() != buf.height {
             return;
         }
-        for tile in fb.tiles_mut() {
+        fb.tiles_mut().par_iter_mut().for_each(|tile| {
             for y in tile.y0..tile.y0 + tile.height {
                 let row = rows[y as usize] * stride;
                 for dx in 0..tile.width {
                     let at = row + (tile.x0 + dx) as usize * bpp;
-                    let mut c = [0, 0, 0, 255];
-                    for (k, &comp) in comps.iter().enumerate() {
-                        c[comp] = bytes[at + k];
-                    }
+                    let c = layout.decode(&bytes[at..at + bpp]);
                     tile.set_color(tile.x0 + dx, y, c);
                 }
             }
-        }
+        });
         self.dirty = false;
     }
+
+    /// Fills the depth values handed out by OSMesaGetDepthBuffer from the
+    /// framebuffer (allocating them on the first call or after a resize)
+    /// and returns them; `None` without a depth buffer or a bound buffer.
+    pub(crate) fn export_depth(&mut self) -> Option<&mut DepthValues> {
+        self.buffer?;
+        let fb = self.gl.framebuffer();
+        let (w, h) = (fb.width() as usize, fb.height() as usize);
+        let values = match (self.depth_bits, self.depth_values.take()) {
+            (16, Some(DepthValues::U16(v))) if v.len() == w * h => DepthValues::U16(v),
+            (24, Some(DepthValues::U32(v))) if v.len() == w * h => DepthValues::U32(v),
+            (16, _) => DepthValues::U16(vec![0; w * h]),
+            (24, _) => DepthValues::U32(vec![0; w * h]),
+            _ => return None,
+        };
+        let tiles_x = fb.tiles_x() as usize;
+        let tiles = fb.tiles();
+        let depth = |x: usize, y: usize| {
+            let tile: &Tile = &tiles[(y / TILE as usize) * tiles_x + x / TILE as usize];
+            tile.depth_at(tile.index(x as u32, y as u32))
+        };
+        let mut values = values;
+        match &mut values {
+            DepthValues::U16(v) => fill_depth(v, w, depth, |z| (z * 65535.0).round() as u16),
+            DepthValues::U32(v) => fill_depth(v, w, depth, |z| (z * 16_777_215.0).round() as u32),
+        }
+        self.depth_values = Some(values);
+        self.depth_values.as_mut()
+    }
+}
+
+/// Fills `out` (rows of `width` values, bottom row first) with `to_int` of
+/// each pixel's depth, clamped to [0, 1] (NaN read as 0).
+fn fill_depth<T: Send>(
+    out: &mut [T],
+    width: usize,
+    depth: impl Fn(usize, usize) -> f32 + Sync,
+    to_int: impl Fn(f64) -> T + Sync,
+) {
+    out.par_chunks_mut(width).enumerate().for_each(|(y, row)| {
+        for (x, v) in row.iter_mut().enumerate() {
+            let z = depth(x, y) as f64;
+            *v = to_int(if z.is_nan() { 0.0 } else { z.clamp(0.0, 1.0) });
+        }
+    });
 }
 
 /// The bound buffer as a byte slice covering every pixel parvo touches:

@@ -5,15 +5,19 @@
 //! looked up there, so a stale, foreign or garbage pointer is refused
 //! instead of followed. The current context is per thread, as in Mesa.
 //!
-//! Each context sits behind its own mutex, so that even a C program making
-//! one context current on two threads at once (which OSMesa does not allow)
-//! cannot cause a data race: the calls are serialised.
+//! A context is current on at most one thread: OSMesaMakeCurrent refuses
+//! (GL_FALSE) a context current on another thread, and a thread that ends
+//! gives its current context up. Each context also sits behind its own
+//! mutex, so that a C program that shares one across threads anyway (say,
+//! by calling GL on a thread after another made the context current there
+//! too) cannot cause a data race: the calls are serialised.
 
 use super::binding::OsContext;
 use crate::gl::GLenum;
 use std::cell::RefCell;
 use std::collections::BTreeMap;
 use std::sync::{Arc, Mutex, MutexGuard, PoisonError};
+use std::thread::ThreadId;
 
 /// The C type behind `OSMesaContext` (`struct osmesa_context`): opaque.
 #[repr(C)]
@@ -42,6 +46,19 @@ static REGISTRY: Mutex<Registry> = Mutex::new(Registry {
 struct Current {
     handle: usize,
     ctx: Shared,
+    /// This thread.
+    thread: ThreadId,
+}
+
+impl Drop for Current {
+    /// Giving the context up (another made current, released, or the
+    /// thread ending) frees it for other threads.
+    fn drop(&mut self) {
+        let mut ctx = lock(&self.ctx);
+        if ctx.owner == Some(self.thread) {
+            ctx.owner = None;
+        }
+    }
 }
 
 thread_local! {
@@ -80,12 +97,19 @@ pub(crate) fn unregister(handle: OSMesaContext) -> Option<Shared> {
 }
 
 /// Makes `ctx` (registered as `handle`) current on this thread, or none.
+/// The caller has made this thread the context's owner (and holds no
+/// context's lock: the previous current context is locked to give it up).
 pub(crate) fn set_current(current: Option<(OSMesaContext, Shared)>) {
+    let thread = std::thread::current().id();
     let _ = CURRENT.try_with(|c| {
-        *c.borrow_mut() = current.map(|(handle, ctx)| Current {
+        let new = current.map(|(handle, ctx)| Current {
             handle: handle as usize,
             ctx,
+            thread,
         });
+        let old = std::mem::replace(&mut *c.borrow_mut(), new);
+        // Dropped outside the borrow: its Drop locks the old context.
+        drop(old);
     });
 }
 

@@ -19,6 +19,7 @@
 
 mod arrays;
 mod binding;
+pub mod buffer_format;
 mod current;
 mod decode;
 pub mod draw;
@@ -29,6 +30,7 @@ pub mod matrix;
 pub mod osmesa;
 pub mod pixels;
 mod procs;
+mod proxy;
 pub mod query;
 pub mod state;
 pub mod texgen;

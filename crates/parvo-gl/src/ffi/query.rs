@@ -22,12 +22,55 @@ pub extern "C" fn glGetError() -> GLenum {
 const VENDOR: &[u8] = b"parvo\0";
 /// GL_RENDERER.
 const RENDERER: &[u8] = b"parvo software renderer\0";
-/// GL_VERSION: 1.1, the version parvo implements whole. GL 1.2 also needs
-/// 3D textures and the packed pixel types, and GL 1.3 cube maps,
-/// compressed textures and multisampling, which parvo does not have yet;
-/// the later features it does have (multitexture, GL_COMBINE, texture
-/// border clamp, …) are announced as the extensions below.
-const VERSION: &[u8] = concat!("1.1 parvo ", env!("CARGO_PKG_VERSION"), "\0").as_bytes();
+
+/// The number GL_VERSION starts with, `major.minor`: the one place parvo's
+/// GL version is written. GL_VERSION and [`GL_API_VERSION`] (which
+/// OSMesaCreateContextAttribs checks a requested version against) are
+/// read from it.
+///
+/// 1.1 is the API level of parvo's entry points (texture objects, vertex
+/// arrays, glGetTexLevelParameter, GL_PROXY_TEXTURE_2D, ...). It is not a
+/// claim to all of GL 1.1: lighting, points and lines, display lists,
+/// fog, stencil, accumulation, glDrawPixels and glCopyTexImage are not
+/// implemented yet (the README lists them). GL 1.2 also needs 3D textures
+/// and the packed pixel types, and GL 1.3 cube maps, compressed textures
+/// and multisampling; the later features parvo does have (multitexture,
+/// GL_COMBINE, texture border clamp, ...) are announced as the extensions
+/// below.
+macro_rules! version_number {
+    () => {
+        "1.1"
+    };
+}
+
+/// GL_VERSION: the version number, then parvo's own version.
+const VERSION: &[u8] = concat!(
+    version_number!(),
+    " parvo ",
+    env!("CARGO_PKG_VERSION"),
+    "\0"
+)
+.as_bytes();
+
+/// The GL version GL_VERSION reports, as (major, minor).
+pub const GL_API_VERSION: (i32, i32) = parse_version(version_number!());
+
+/// (major, minor) of a `major.minor` version number.
+const fn parse_version(s: &str) -> (i32, i32) {
+    let b = s.as_bytes();
+    let (mut i, mut major, mut minor) = (0, 0, 0);
+    while i < b.len() && b[i] != b'.' {
+        major = major * 10 + (b[i] - b'0') as i32;
+        i += 1;
+    }
+    i += 1;
+    while i < b.len() {
+        minor = minor * 10 + (b[i] - b'0') as i32;
+        i += 1;
+    }
+    (major, minor)
+}
+
 /// GL_EXTENSIONS: the extensions whose entry points and enums parvo honours.
 /// EXT_texture_env_combine has the same enum values as the ARB extension,
 /// whose superset parvo accepts (as Mesa does); EXT_texture_env_dot3 has
@@ -113,10 +156,7 @@ pub(crate) fn query(os: &mut OsContext, pname: GLenum) -> Option<Vec<Value>> {
     let unit = &s.units[s.active_unit];
     let arrays = &os.arrays;
     let tex_array = &arrays.texcoord[arrays.client_active_unit];
-    let alpha_bits = match os.layout {
-        super::binding::ColorLayout::Rgb | super::binding::ColorLayout::Bgr => 0,
-        _ => 8,
-    };
+    let [red_bits, green_bits, blue_bits, alpha_bits] = os.color_bits();
     Some(match pname {
         GL_VIEWPORT => ints(&s.viewport),
         GL_SCISSOR_BOX => ints(&s.scissor),
@@ -162,8 +202,10 @@ pub(crate) fn query(os: &mut OsContext, pname: GLenum) -> Option<Vec<Value>> {
         GL_CURRENT_COLOR => norms(&s.color),
         GL_CURRENT_NORMAL => norms(&s.normal),
         GL_CURRENT_TEXTURE_COORDS => unit.texcoord.iter().map(|&x| Float(x as f64)).collect(),
-        GL_RED_BITS | GL_GREEN_BITS | GL_BLUE_BITS => vec![Int(8)],
-        GL_ALPHA_BITS => vec![Int(alpha_bits)],
+        GL_RED_BITS => vec![Int(red_bits as i64)],
+        GL_GREEN_BITS => vec![Int(green_bits as i64)],
+        GL_BLUE_BITS => vec![Int(blue_bits as i64)],
+        GL_ALPHA_BITS => vec![Int(alpha_bits as i64)],
         GL_DEPTH_BITS => vec![Int(os.depth_bits as i64)],
         GL_STENCIL_BITS => vec![Int(0)],
         GL_SUBPIXEL_BITS => vec![Int(parvo::raster::SUBPIXEL_BITS as i64)],

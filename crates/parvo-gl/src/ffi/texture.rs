@@ -120,6 +120,13 @@ pub unsafe extern "C" fn glTexImage2D(
     pixels: *const c_void,
 ) {
     with_gl((), |os| {
+        if target == GL_PROXY_TEXTURE_2D {
+            if !refuse_in_begin(os) {
+                let (w, h) = (width, height);
+                super::proxy::tex_image(os, level, internalformat, w, h, border, format, ty);
+            }
+            return;
+        }
         let Some(t) = target_2d(os, target) else {
             return;
         };
@@ -646,6 +653,9 @@ fn get_tex_level_parameter(
     level: GLint,
     pname: GLenum,
 ) -> Option<GLint> {
+    if target == GL_PROXY_TEXTURE_2D {
+        return super::proxy::level_parameter(os, level, pname);
+    }
     target_2d(os, target)?;
     if !(0..parvo::texture::object::MAX_LEVELS as GLint).contains(&level) {
         fail(os, GlError::InvalidValue);
