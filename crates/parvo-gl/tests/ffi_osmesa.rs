@@ -271,14 +271,18 @@ fn buffer_and_size_queries() {
     assert_eq!(get(OSMESA_HEIGHT), 3);
     assert_eq!(get(OSMESA_TYPE) as GLenum, GL_UNSIGNED_BYTE);
     assert_eq!(get(OSMESA_Y_UP), 1);
+    // Unknown names and bad values change nothing and, as in Mesa, are no
+    // GL errors.
     assert_eq!(get(0x7777), -1);
-    expect_error(GL_INVALID_ENUM);
+    expect_error(GL_NO_ERROR);
     let mut vp = [0; 4];
     // SAFETY: room for four GLints.
     unsafe { glGetIntegerv(GL_VIEWPORT, vp.as_mut_ptr()) };
     assert_eq!(vp, [0, 0, 5, 3]);
     OSMesaPixelStore(OSMESA_ROW_LENGTH as GLint, -1);
-    expect_error(GL_INVALID_VALUE);
+    OSMesaPixelStore(0x7777, 1);
+    expect_error(GL_NO_ERROR);
+    assert_eq!(get(OSMESA_ROW_LENGTH), 0);
 }
 
 // OSMesaGetProcAddress finds every exported entry point by its C name.

@@ -260,9 +260,11 @@ pub extern "C" fn OSMesaGetCurrentContext() -> OSMesaContext {
 }
 
 /// `OSMesaPixelStore`: OSMESA_ROW_LENGTH (pixels per buffer row, 0 = the
-/// width; negative is GL_INVALID_VALUE) or OSMESA_Y_UP (non-zero: the
-/// buffer's first row is the bottom one) of the current context; other
-/// names are GL_INVALID_ENUM. Without a current context, nothing.
+/// width) or OSMESA_Y_UP (non-zero: the buffer's first row is the bottom
+/// one) of the current context. Other names, a negative row length, or no
+/// current context change nothing. No GL error is recorded, as in Mesa
+/// (OSMesa calls are not GL commands: a GL error here would surface at the
+/// program's next glGetError, after some unrelated command).
 #[no_mangle]
 pub extern "C" fn OSMesaPixelStore(pname: GLint, value: GLint) {
     guard((), || {
@@ -270,10 +272,9 @@ pub extern "C" fn OSMesaPixelStore(pname: GLint, value: GLint) {
             // Rendering so far is laid out with the old settings.
             os.sync_to_client();
             match pname as GLenum {
-                OSMESA_ROW_LENGTH if value < 0 => os.record_error_code(GL_INVALID_VALUE),
-                OSMESA_ROW_LENGTH => os.row_length = value,
+                OSMESA_ROW_LENGTH if value >= 0 => os.row_length = value,
                 OSMESA_Y_UP => os.y_up = value != 0,
-                _ => os.record_error_code(GL_INVALID_ENUM),
+                _ => {}
             }
         })
     })
@@ -282,8 +283,8 @@ pub extern "C" fn OSMesaPixelStore(pname: GLint, value: GLint) {
 /// `OSMesaGetIntegerv`: OSMESA_WIDTH, HEIGHT (of the bound buffer, 0
 /// before one), FORMAT, TYPE (the bound type, 0 before one), ROW_LENGTH,
 /// Y_UP, MAX_WIDTH or MAX_HEIGHT of the current context into `*value`.
-/// Unknown names are GL_INVALID_ENUM; a NULL `value` is ignored; without a
-/// current context, nothing is written.
+/// For an unknown name, a NULL `value` or no current context nothing is
+/// written, and no GL error recorded (as in Mesa).
 ///
 /// # Safety
 /// `value` must be NULL or point to a writable GLint.
@@ -302,10 +303,7 @@ pub unsafe extern "C" fn OSMesaGetIntegerv(pname: GLint, value: *mut GLint) {
                 OSMESA_ROW_LENGTH => os.row_length,
                 OSMESA_Y_UP => os.y_up as GLint,
                 OSMESA_MAX_WIDTH | OSMESA_MAX_HEIGHT => MAX_SIZE,
-                _ => {
-                    os.record_error_code(GL_INVALID_ENUM);
-                    return;
-                }
+                _ => return,
             };
             // SAFETY: NULL or a writable GLint, per the contract.
             unsafe { put(value, v) };
