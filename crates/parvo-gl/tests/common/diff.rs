@@ -323,6 +323,19 @@ pub fn compare_parvo_with_mesa(
     let parvo = program
         .parse(&bytes)
         .unwrap_or_else(|e| panic!("{name} under parvo: {e}"));
+    compare_with_mesa(name, &dir, &parvo, mesa, rule_for);
+}
+
+/// Compares parvo's images of a program (however they were rendered) with
+/// Mesa's, image by image under `rule_for(k)`; on failure writes the
+/// images and difference maps to `dir` and panics with their paths.
+pub fn compare_with_mesa(
+    name: &str,
+    dir: &Path,
+    parvo: &[Image],
+    mesa: &MesaRender,
+    rule_for: &dyn Fn(usize) -> ImageRule,
+) {
     assert_eq!(
         parvo.len(),
         mesa.images[0].len(),
@@ -358,7 +371,7 @@ pub fn compare_parvo_with_mesa(
         }
         println!("{name} image {k}: parvo\n{}", lines.join("\n"));
         if !accepted {
-            let written = write_failure_images(&dir, name, k, image, mesa);
+            let written = write_failure_images(dir, name, k, image, mesa);
             failures.push(format!(
                 "{name} image {k}: parvo differs from Mesa ({:?}) by more than {} levels on more \
                  than {}% of the pixels ({} allowed):\n{}\n  images: {}",

@@ -18,9 +18,12 @@ pub fn examples_dir() -> PathBuf {
     Path::new(env!("CARGO_MANIFEST_DIR")).join("../../examples")
 }
 
-/// The directory holding the C programs and `harness.h`.
+/// The directory holding the C programs and `harness.h`. Written from the
+/// including crate's manifest directory, a sibling of `crates/parvo-gl`,
+/// so that `crates/parvo-osmesa`'s tests can include these helpers too.
 pub fn c_source_dir() -> PathBuf {
     Path::new(env!("CARGO_MANIFEST_DIR"))
+        .join("../parvo-gl")
         .join("tests")
         .join("c")
 }
