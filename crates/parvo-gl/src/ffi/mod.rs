@@ -39,6 +39,12 @@ pub mod vertex;
 
 pub use current::{osmesa_context, OSMesaContext};
 
+/// The C name of every entry point the C ABI exports (OSMesaGetProcAddress
+/// finds each), for tools and tests that check a build of the library.
+pub fn exported_names() -> &'static [&'static str] {
+    procs::NAMES
+}
+
 use crate::gl::*;
 use crate::{Context, GlError};
 use binding::OsContext;

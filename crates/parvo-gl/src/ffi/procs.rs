@@ -11,8 +11,7 @@ macro_rules! proc_table {
             })
         }
 
-        /// Every name the table knows, for tests.
-        #[cfg(test)]
+        /// Every name the table knows: every exported entry point.
         pub(crate) const NAMES: &[&str] = &[$($(stringify!($name),)*)*];
     };
 }
