@@ -24,11 +24,11 @@ all: mesa parvo
 mesa: $(MESA_BIN)
 parvo: $(PARVO_BIN)
 
-build/mesa/%: %.c
+build/mesa/%: %.c example.h
 	@mkdir -p $(@D)
 	$(CC) $(CFLAGS) $< -o $@ -lOSMesa -lGLU -lm
 
-build/parvo/%: %.c $(PARVO_LIB)/libparvo_gl.so
+build/parvo/%: %.c example.h $(PARVO_LIB)/libparvo_gl.so
 	@mkdir -p $(@D)
 	$(CC) $(CFLAGS) $< -o $@ -L$(PARVO_LIB) -lparvo_gl -Wl,-rpath,$(PARVO_LIB) -lm
 
