@@ -83,6 +83,15 @@ use common::toolchain;
 /// gives the numbers): the checkerboard under anisotropy 4 and 16 and under
 /// parvo's EWA, where Mesa's Gaussian differs from any box-like filter on
 /// about a quarter of the pixels, magnified ones included.
+///
+/// Not compared either (`lighting.c` image 4): colour material tracking
+/// the back faces alone (glColorMaterial(GL_BACK, GL_DIFFUSE)) with a
+/// colour per vertex on a two-sided bowl, which Mesa 22.3.6 gets wrong:
+/// softpipe and llvmpipe differ from each other on 8% of the pixels, by up
+/// to 224 levels, and from the lighting equation (GL_FRONT_AND_BACK and
+/// GL_FRONT tracking, and GL_BACK with one colour, agree within 1 level,
+/// images 2 and 0-1). parvo's image of that case is held against the
+/// equation instead, in `tests/lighting.rs`.
 const IMAGE_RULES: &[(&str, &[usize], ImageRule)] = &[
     (
         "mipmap_levels",
@@ -251,6 +260,11 @@ mesa_diff_tests! {
     /// GL_COMBINE: every RGB and alpha function, operands, sources, scales, two units, the
     /// crossbar, LUMINANCE_ALPHA / ALPHA / INTENSITY textures (GL 1.5 §3.13.2, tables 3.24-3.26).
     combine_modes,
+    /// Lighting on hand-tessellated spheres: directional, positional (attenuated, local
+    /// viewer) and spot lights, two-sided bowls, separate specular with a texture, colour
+    /// material modes, eight lights, GL_RESCALE_NORMAL / GL_NORMALIZE, glMaterial inside
+    /// glBegin/glEnd, flat shading (GL 2.1 §2.14.1-2.14.3, §2.14.6-2.14.7, §2.11.3, §3.9).
+    lighting,
 }
 
 /// The list above names every `tests/c/*.c` file, so no program goes untested.

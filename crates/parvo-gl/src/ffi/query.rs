@@ -30,7 +30,7 @@ const RENDERER: &[u8] = b"parvo software renderer\0";
 ///
 /// 1.1 is the API level of parvo's entry points (texture objects, vertex
 /// arrays, glGetTexLevelParameter, GL_PROXY_TEXTURE_2D, ...). It is not a
-/// claim to all of GL 1.1: lighting, points and lines, display lists,
+/// claim to all of GL 1.1: points and lines, display lists,
 /// fog, stencil, accumulation, glDrawPixels and glCopyTexImage are not
 /// implemented yet (the README lists them). GL 1.2 also needs 3D textures
 /// and the packed pixel types, and GL 1.3 cube maps, compressed textures
@@ -80,7 +80,7 @@ GL_ARB_texture_mirrored_repeat GL_EXT_texture_edge_clamp GL_SGIS_texture_edge_cl
 GL_SGIS_texture_lod GL_EXT_texture_lod_bias GL_EXT_texture_env_add GL_EXT_bgra \
 GL_EXT_texture_filter_anisotropic GL_SGIS_generate_mipmap GL_ARB_texture_env_combine \
 GL_ARB_texture_env_crossbar GL_ARB_texture_env_dot3 GL_EXT_texture_env_combine \
-GL_EXT_rescale_normal GL_NV_texgen_reflection\0";
+GL_EXT_rescale_normal GL_NV_texgen_reflection GL_EXT_separate_specular_color\0";
 
 /// `glGetString`: GL_VENDOR, GL_RENDERER, GL_VERSION or GL_EXTENSIONS, as a
 /// static NUL-terminated string; NULL (with GL_INVALID_ENUM) for others.
@@ -153,6 +153,9 @@ pub(crate) fn query(os: &mut OsContext, pname: GLenum) -> Option<Vec<Value>> {
         return Some(vec![Bool(on)]);
     }
     let s = os.gl.state();
+    if let Some(v) = super::lighting::query(s, pname) {
+        return Some(v);
+    }
     let unit = &s.units[s.active_unit];
     let arrays = &os.arrays;
     let tex_array = &arrays.texcoord[arrays.client_active_unit];

@@ -12,9 +12,9 @@
  * <GL/glext.h> included after this header redefines them identically.
  *
  * GL_VERSION_1_1 stands for the API level of these entry points, not for
- * all of GL 1.1 (parvo has no lighting, lines, points, display lists, fog,
- * stencil or accumulation yet); later features parvo has are announced as
- * the extensions glGetString(GL_EXTENSIONS) lists, each defined below.
+ * all of GL 1.1 (parvo has no lines, points, display lists, fog, stencil
+ * or accumulation yet); later features parvo has are announced as the
+ * extensions glGetString(GL_EXTENSIONS) lists, each defined below.
  *
  * crates/parvo-osmesa/tests/headers.rs keeps this file true: the functions
  * declared are the library's exports, every prototype is checked against
@@ -165,6 +165,33 @@ typedef double GLclampd;
 #define GL_LIGHT5 0x4005
 #define GL_LIGHT6 0x4006
 #define GL_LIGHT7 0x4007
+
+/* Lighting (glLight, glMaterial, glLightModel, glColorMaterial, GL 1.5
+ * §2.14). */
+#define GL_AMBIENT 0x1200
+#define GL_DIFFUSE 0x1201
+#define GL_SPECULAR 0x1202
+#define GL_POSITION 0x1203
+#define GL_SPOT_DIRECTION 0x1204
+#define GL_SPOT_EXPONENT 0x1205
+#define GL_SPOT_CUTOFF 0x1206
+#define GL_CONSTANT_ATTENUATION 0x1207
+#define GL_LINEAR_ATTENUATION 0x1208
+#define GL_QUADRATIC_ATTENUATION 0x1209
+#define GL_EMISSION 0x1600
+#define GL_SHININESS 0x1601
+#define GL_AMBIENT_AND_DIFFUSE 0x1602
+#define GL_COLOR_INDEXES 0x1603
+#define GL_LIGHT_MODEL_LOCAL_VIEWER 0x0B51
+#define GL_LIGHT_MODEL_TWO_SIDE 0x0B52
+#define GL_LIGHT_MODEL_AMBIENT 0x0B53
+#define GL_LIGHT_MODEL_COLOR_CONTROL 0x81F8
+#define GL_SINGLE_COLOR 0x81F9
+#define GL_SEPARATE_SPECULAR_COLOR 0x81FA
+#define GL_COLOR_MATERIAL_FACE 0x0B55
+#define GL_COLOR_MATERIAL_PARAMETER 0x0B56
+#define GL_MAX_LIGHTS 0x0D31
+#define GL_PER_PIXEL_LIGHTING_PARVO 0x6A03
 
 /* Comparison functions (glDepthFunc, glAlphaFunc,
  * GL_TEXTURE_COMPARE_FUNC). */
@@ -577,6 +604,11 @@ typedef double GLclampd;
 #define GL_NORMAL_MAP_NV 0x8511
 #define GL_REFLECTION_MAP_NV 0x8512
 
+#define GL_EXT_separate_specular_color 1
+#define GL_LIGHT_MODEL_COLOR_CONTROL_EXT 0x81F8
+#define GL_SINGLE_COLOR_EXT 0x81F9
+#define GL_SEPARATE_SPECULAR_COLOR_EXT 0x81FA
+
 /* Errors, strings and queries (GL 1.5 §2.5, §6.1) */
 GLAPI GLenum GLAPIENTRY glGetError(void);
 GLAPI const GLubyte *GLAPIENTRY glGetString(GLenum name);
@@ -638,6 +670,29 @@ GLAPI void GLAPIENTRY glFrustum(
 GLAPI void GLAPIENTRY glOrtho(
     GLdouble left, GLdouble right, GLdouble bottom, GLdouble top,
     GLdouble near, GLdouble far);
+
+/* Lighting (GL 1.5 §2.14) */
+GLAPI void GLAPIENTRY glLightf(GLenum light, GLenum pname, GLfloat param);
+GLAPI void GLAPIENTRY glLighti(GLenum light, GLenum pname, GLint param);
+GLAPI void GLAPIENTRY glLightfv(GLenum light, GLenum pname, const GLfloat *params);
+GLAPI void GLAPIENTRY glLightiv(GLenum light, GLenum pname, const GLint *params);
+GLAPI void GLAPIENTRY glGetLightfv(GLenum light, GLenum pname, GLfloat *params);
+GLAPI void GLAPIENTRY glGetLightiv(GLenum light, GLenum pname, GLint *params);
+GLAPI void GLAPIENTRY glLightModelf(GLenum pname, GLfloat param);
+GLAPI void GLAPIENTRY glLightModeli(GLenum pname, GLint param);
+GLAPI void GLAPIENTRY glLightModelfv(GLenum pname, const GLfloat *params);
+GLAPI void GLAPIENTRY glLightModeliv(GLenum pname, const GLint *params);
+GLAPI void GLAPIENTRY glMaterialf(GLenum face, GLenum pname, GLfloat param);
+GLAPI void GLAPIENTRY glMateriali(GLenum face, GLenum pname, GLint param);
+GLAPI void GLAPIENTRY glMaterialfv(
+    GLenum face, GLenum pname, const GLfloat *params);
+GLAPI void GLAPIENTRY glMaterialiv(
+    GLenum face, GLenum pname, const GLint *params);
+GLAPI void GLAPIENTRY glGetMaterialfv(
+    GLenum face, GLenum pname, GLfloat *params);
+GLAPI void GLAPIENTRY glGetMaterialiv(
+    GLenum face, GLenum pname, GLint *params);
+GLAPI void GLAPIENTRY glColorMaterial(GLenum face, GLenum mode);
 
 /* glBegin / glEnd and the current vertex attributes (GL 1.5 §2.6, §2.7) */
 GLAPI void GLAPIENTRY glBegin(GLenum mode);
