@@ -156,11 +156,12 @@ impl Built {
     }
 }
 
-// Mesa's libGLU on parvo's GL: quadrics with texture coordinates and a
-// mipmapped texture built by Mesa's gluBuild2DMipmaps from a 100x60 image
-// (through GL_PROXY_TEXTURE_2D and Mesa's own scaling), under Mesa's
-// gluPerspective and gluLookAt. The glu* functions come from Mesa's
-// libGLU, glTexImage2D from parvo's libOSMesa.
+// Mesa's libGLU on parvo's GL: quadrics with texture coordinates and
+// normals and a mipmapped texture built by Mesa's gluBuild2DMipmaps from a
+// 100x60 image (through GL_PROXY_TEXTURE_2D and Mesa's own scaling), under
+// Mesa's gluPerspective and gluLookAt, unlit and then lit by two lights.
+// The glu* functions come from Mesa's libGLU, glTexImage2D from parvo's
+// libOSMesa.
 //
 // Against llvmpipe only, whose level selection is the spec's exact ρ
 // (softpipe approximates ρ, which moves the GL_LINEAR_MIPMAP_NEAREST level

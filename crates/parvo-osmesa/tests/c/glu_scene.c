@@ -4,8 +4,9 @@
  * texture whose mipmaps Mesa's gluBuild2DMipmaps builds from a
  * non-power-of-two image (it asks GL_PROXY_TEXTURE_2D which size fits,
  * scales the image with its own gluScaleImage and uploads every level
- * with glTexImage2D), under a gluPerspective / gluLookAt camera. Unlit:
- * each object's colour modulates the texture.
+ * with glTexImage2D), under a gluPerspective / gluLookAt camera: first
+ * unlit (each object's colour modulates the texture), then lit by two
+ * lights through the quadrics' normals.
  *
  * Linked `-lGLU -lOSMesa`, GLU first, so that every glu* call resolves to
  * Mesa's libGLU (parvo's libOSMesa also exports gluPerspective, gluLookAt,
@@ -14,7 +15,8 @@
  * each of gluSphere, gluBuild2DMipmaps and glTexImage2D comes from.
  *
  * GLU 1.3 §3.1-3.2 (mipmaps), §6 (quadrics), §4.1 (matrices);
- * GL 1.5 §3.8.1 (proxy textures), §3.8.8-3.8.9 (mipmap filtering).
+ * GL 1.5 §3.8.1 (proxy textures), §3.8.8-3.8.9 (mipmap filtering), §2.14
+ * (lighting).
  */
 #define _GNU_SOURCE
 #include <dlfcn.h>
@@ -124,6 +126,40 @@ int main(int argc, char **argv)
     draw_objects(q);
     harness_check("quadrics");
     harness_write_framebuffer(&h, IMAGE_COMPARED);
+
+    /* The same, lit (GL 1.5 §2.14): a directional and a positional light,
+       the quadrics' smooth normals, each object's colour as its ambient
+       and diffuse material (GL_COLOR_MATERIAL), a white specular, and the
+       texture modulating the lit colour. */
+    {
+        static const GLfloat sun[4] = {-0.4f, 0.7f, 0.6f, 0.0f};
+        static const GLfloat lamp[4] = {1.5f, 1.0f, 2.0f, 1.0f};
+        static const GLfloat warm[4] = {0.9f, 0.8f, 0.6f, 1.0f};
+        static const GLfloat cool[4] = {0.3f, 0.4f, 0.6f, 1.0f};
+        static const GLfloat white[4] = {1.0f, 1.0f, 1.0f, 1.0f};
+        static const GLfloat dim[4] = {0.15f, 0.15f, 0.15f, 1.0f};
+        glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+        glLoadIdentity();
+        gluLookAt(0.0, 1.2, 5.0, 0.0, -0.1, 0.0, 0.0, 1.0, 0.0);
+        glLightfv(GL_LIGHT0, GL_POSITION, sun);
+        glLightfv(GL_LIGHT0, GL_DIFFUSE, warm);
+        glLightfv(GL_LIGHT0, GL_SPECULAR, white);
+        glLightfv(GL_LIGHT1, GL_POSITION, lamp);
+        glLightfv(GL_LIGHT1, GL_DIFFUSE, cool);
+        glLightf(GL_LIGHT1, GL_LINEAR_ATTENUATION, 0.1f);
+        glLightModelfv(GL_LIGHT_MODEL_AMBIENT, dim);
+        glMaterialfv(GL_FRONT_AND_BACK, GL_SPECULAR, white);
+        glMaterialf(GL_FRONT_AND_BACK, GL_SHININESS, 24.0f);
+        glColorMaterial(GL_FRONT_AND_BACK, GL_AMBIENT_AND_DIFFUSE);
+        glEnable(GL_COLOR_MATERIAL);
+        glEnable(GL_LIGHT0);
+        glEnable(GL_LIGHT1);
+        glEnable(GL_LIGHTING);
+        draw_objects(q);
+        glDisable(GL_LIGHTING);
+        harness_check("lit quadrics");
+        harness_write_framebuffer(&h, IMAGE_COMPARED);
+    }
 
     gluDeleteQuadric(q);
     glDeleteTextures(1, &tex);
