@@ -1,6 +1,6 @@
-//! Lighting entry points (GL 1.5 §2.14, §6.1.3): glLight{f,i}[v],
-//! glGetLight{f,i}v, glMaterial{f,i}[v], glGetMaterial{f,i}v,
-//! glLightModel{f,i}[v] and glColorMaterial; and the lighting state glGet
+//! Lighting entry points (GL 1.5 §2.14, §6.1.3): glLight{f,i}\[v\],
+//! glGetLight{f,i}v, glMaterial{f,i}\[v\], glGetMaterial{f,i}v,
+//! glLightModel{f,i}\[v\] and glColorMaterial; and the lighting state glGet
 //! reports (GL_MAX_LIGHTS, GL_LIGHT_MODEL_*, GL_COLOR_MATERIAL_FACE and
 //! _PARAMETER).
 //!

@@ -30,12 +30,12 @@
 //!
 //! # Resolved per draw
 //!
-//! [`ResolvedLighting`] holds what a draw's lights and materials make
+//! `ResolvedLighting` holds what a draw's lights and materials make
 //! constant: the enabled lights in order, positional lights' P/w,
 //! directional lights' unit VP and (for the infinite viewer) ĥ, the spot
 //! cones' unit directions and cosines, the products a_cm·a_cli, d_cm·d_cli,
 //! s_cm·s_cli and e_cm + a_cm·a_cs per face, and which material components
-//! colour material takes from the vertex colour instead. [`light_normal`]
+//! colour material takes from the vertex colour instead. `light_normal`
 //! is the equation over N lanes; the vertex stage runs it with N = 1, the
 //! fragment stage with N = 16, so a pixel at a vertex gets the vertex's
 //! colour up to the interpolation of its inputs (the same operations in
