@@ -43,6 +43,7 @@
 
 use super::state::{DrawState, FrontFace, NormalMode, ShadeModel};
 use super::vertex::{slot, VaryingLayout};
+use crate::cpu::Isa;
 use crate::raster::{group, group_mut, Bits, Facing, BLOCK_PIXELS, GROUP, LIGHTING_VARYINGS};
 
 /// The number of lights (GL_MAX_LIGHTS).
@@ -971,6 +972,79 @@ impl PixelLighting {
         self.lit.separate.then_some(self.normal)
     }
 
+    /// The equation for sixteen pixels of one group with the draw's
+    /// lights and the front or `back` material: eye-space normals `n` (the
+    /// back's already negated), eye positions `v`, vertex colours `color`
+    /// (for colour material); the primary colour into `primary`, the
+    /// secondary into `secondary` when the draw separates it. The hook for
+    /// a per-pixel normal from elsewhere than interpolation (a normal
+    /// map): [`PixelLighting::shade`] takes its normals from the
+    /// varyings, another stage may give any.
+    #[inline(always)]
+    pub(crate) fn light_group(
+        &self,
+        back: bool,
+        n: &[[f32; GROUP]; 3],
+        v: &[[f32; GROUP]; 3],
+        color: &[[f32; GROUP]; 4],
+        primary: &mut [[f32; GROUP]; 4],
+        secondary: &mut [[f32; GROUP]; 3],
+    ) {
+        let face = &self.lit.faces[back as usize];
+        light_normal::<GROUP>(&self.lit, face, n, v, color, primary, secondary);
+    }
+
+    /// [`PixelLighting::shade`] compiled for the draw's instruction set
+    /// `isa` (one the CPU supports), out of line: the fragment stage of a
+    /// draw without per-pixel lighting keeps its size, and so the same
+    /// inlining of its other block loops.
+    #[inline(never)]
+    pub(crate) fn shade_isa(
+        &self,
+        isa: Isa,
+        color: &mut Lanes4,
+        coords: &mut [[f32; BLOCK_PIXELS]],
+        facing: Facing,
+        groups: u8,
+    ) {
+        #[cfg(target_arch = "x86_64")]
+        {
+            #[target_feature(enable = "avx2")]
+            fn avx2(
+                l: &PixelLighting,
+                color: &mut Lanes4,
+                coords: &mut [[f32; BLOCK_PIXELS]],
+                facing: Facing,
+                groups: u8,
+            ) {
+                l.shade(color, coords, facing, groups)
+            }
+            #[target_feature(enable = "avx512f,avx512bw,avx512vl,avx512dq,avx2")]
+            fn avx512(
+                l: &PixelLighting,
+                color: &mut Lanes4,
+                coords: &mut [[f32; BLOCK_PIXELS]],
+                facing: Facing,
+                groups: u8,
+            ) {
+                l.shade(color, coords, facing, groups)
+            }
+            match isa {
+                // SAFETY: the fragment stage passes an Isa the CPU
+                // supports, so the enabled target features are present.
+                Isa::Avx512 => unsafe { avx512(self, color, coords, facing, groups) },
+                // SAFETY: as above.
+                Isa::Avx2 => unsafe { avx2(self, color, coords, facing, groups) },
+                Isa::Baseline => self.shade(color, coords, facing, groups),
+            }
+        }
+        #[cfg(not(target_arch = "x86_64"))]
+        {
+            let _ = isa;
+            self.shade(color, coords, facing, groups)
+        }
+    }
+
     /// Lights the live `groups` of a block of winding `facing`: reads the
     /// interpolated normal (renormalized, and scaled to the interpolated
     /// length unless the draw normalizes), eye position and vertex colour
@@ -986,7 +1060,6 @@ impl PixelLighting {
         groups: u8,
     ) {
         let back = self.lit.two_side && !is_front(facing, self.front_face);
-        let face = &self.lit.faces[back as usize];
         let sign = if back { -1.0f32 } else { 1.0 };
         for g in Bits(groups as u64) {
             let mut n = [[0.0f32; GROUP]; 3];
@@ -1012,7 +1085,7 @@ impl PixelLighting {
             }
             let mut p = [[0.0f32; GROUP]; 4];
             let mut s = [[0.0f32; GROUP]; 3];
-            light_normal::<GROUP>(&self.lit, face, &n, &v, &col, &mut p, &mut s);
+            self.light_group(back, &n, &v, &col, &mut p, &mut s);
             for (dst, src) in color.iter_mut().zip(&p) {
                 *group_mut(dst, g) = *src;
             }
