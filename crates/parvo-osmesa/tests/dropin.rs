@@ -619,3 +619,20 @@ fn mesa_programs_run_unchanged() {
         built.compare_images(&[], &|_| DEFAULT_RULE);
     }
 }
+
+/// Every program in this crate's `tests/c` is run by a test.
+#[test]
+fn every_c_program_has_a_test() {
+    let mut found: Vec<String> =
+        std::fs::read_dir(Path::new(env!("CARGO_MANIFEST_DIR")).join("tests/c"))
+            .expect("tests/c exists")
+            .filter_map(|entry| entry.ok()?.file_name().into_string().ok())
+            .filter_map(|file| file.strip_suffix(".c").map(str::to_string))
+            .collect();
+    found.sort();
+    // procs.c is run by tests/exports.rs.
+    assert_eq!(
+        found,
+        ["bad_input", "buffers", "glu_scene", "procs", "switching"]
+    );
+}

@@ -1,6 +1,8 @@
 //! The C ABI: GL 1.x, GLU and OSMesa entry points under their C names and
 //! signatures, so that a C program written for Mesa's OSMesa links against
-//! `libparvo_gl.so` alone.
+//! `libparvo_gl.so` alone. The `parvo-osmesa` crate exports the same entry
+//! points as `libOSMesa.so.8`, Mesa's name, so that programs already built
+//! against Mesa run on parvo unchanged.
 //!
 //! Every entry point is a thin decoder: it checks the C arguments (NULL
 //! pointers, negative sizes, enum values), turns them into the typed Rust
