@@ -1,6 +1,8 @@
 //! The C ABI: GL 1.x, GLU and OSMesa entry points under their C names and
 //! signatures, so that a C program written for Mesa's OSMesa links against
-//! `libparvo_gl.so` alone.
+//! `libparvo_gl.so` alone. The `parvo-osmesa` crate exports the same entry
+//! points as `libOSMesa.so.8`, Mesa's name, so that programs already built
+//! against Mesa run on parvo unchanged.
 //!
 //! Every entry point is a thin decoder: it checks the C arguments (NULL
 //! pointers, negative sizes, enum values), turns them into the typed Rust
@@ -15,6 +17,7 @@
 
 mod arrays;
 mod binding;
+pub mod buffer_format;
 mod cube;
 mod current;
 mod decode;
@@ -27,6 +30,7 @@ pub mod matrix;
 pub mod osmesa;
 pub mod pixels;
 mod procs;
+mod proxy;
 pub mod query;
 pub mod raster;
 pub mod shadow;
@@ -36,6 +40,12 @@ pub mod texture;
 pub mod vertex;
 
 pub use current::{osmesa_context, OSMesaContext};
+
+/// The C name of every entry point the C ABI exports (OSMesaGetProcAddress
+/// finds each), for tools and tests that check a build of the library.
+pub fn exported_names() -> &'static [&'static str] {
+    procs::NAMES
+}
 
 use crate::gl::*;
 use crate::{Context, GlError};
