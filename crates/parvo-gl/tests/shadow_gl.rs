@@ -627,3 +627,97 @@ fn a_shadow_through_the_api() {
     assert_eq!(fb.pixel(2, 2), [255, 255, 255, 255]);
     assert_eq!(fb.pixel(20, 15), [255, 255, 255, 255]);
 }
+
+/// GL 1.5 §3.8.2 with the face targets of §3.8.6: glCopyTexImage2D and
+/// glCopyTexSubImage2D into each face of the bound cube map take the
+/// framebuffer's pixels into that face alone (the way an environment is
+/// captured from six renders); GL_TEXTURE_CUBE_MAP names no image
+/// (GL_INVALID_ENUM), a non-square copy into a face is GL_INVALID_VALUE,
+/// and a depth format on a face GL_INVALID_OPERATION (ARB_depth_texture has
+/// 2D depth textures only).
+#[test]
+fn copies_into_cube_map_faces() {
+    use parvo::texture::CubeFace;
+    let mut gl = Context::new(W, H).unwrap();
+    let cube = gl.gen_textures(1).unwrap()[0];
+    gl.bind_texture(TextureTarget::CubeMap, cube).unwrap();
+    paint(&mut gl);
+    for (k, face) in CubeFace::ALL.into_iter().enumerate() {
+        // Face k takes the 8x8 square at (k, k).
+        let k = k as i32;
+        gl.copy_tex_image_2d(
+            TextureTarget::CubeMapFace(face),
+            0,
+            CopyFormat::Color(BaseFormat::Rgba),
+            k,
+            k,
+            8,
+            8,
+            0,
+        )
+        .unwrap();
+        let img = gl
+            .bound_image_levels(TextureTarget::CubeMapFace(face))
+            .and_then(|t| t.level(0))
+            .unwrap();
+        for j in 0..8 {
+            for i in 0..8 {
+                let got = img.texel(i as u32, j as u32);
+                assert_eq!(got, pattern(k + i, k + j), "{face:?} ({i}, {j})");
+            }
+        }
+    }
+    // A sub-image copy changes only its rectangle of its face.
+    gl.copy_tex_sub_image_2d(
+        TextureTarget::CubeMapFace(CubeFace::NegativeY),
+        0,
+        2,
+        3,
+        10,
+        11,
+        4,
+        4,
+    )
+    .unwrap();
+    let img = gl
+        .bound_image_levels(TextureTarget::CubeMapFace(CubeFace::NegativeY))
+        .and_then(|t| t.level(0))
+        .unwrap();
+    assert_eq!(img.texel(2, 3), pattern(10, 11));
+    assert_eq!(img.texel(0, 0), pattern(3, 3));
+
+    let err = |gl: &mut Context| gl.get_error();
+    let _ = gl.copy_tex_image_2d(
+        TextureTarget::CubeMap,
+        0,
+        CopyFormat::Color(BaseFormat::Rgb),
+        0,
+        0,
+        8,
+        8,
+        0,
+    );
+    assert_eq!(err(&mut gl), Some(GlError::InvalidEnum));
+    let _ = gl.copy_tex_image_2d(
+        TextureTarget::CubeMapFace(CubeFace::PositiveX),
+        0,
+        CopyFormat::Color(BaseFormat::Rgb),
+        0,
+        0,
+        8,
+        4,
+        0,
+    );
+    assert_eq!(err(&mut gl), Some(GlError::InvalidValue));
+    let _ = gl.copy_tex_image_2d(
+        TextureTarget::CubeMapFace(CubeFace::PositiveX),
+        0,
+        CopyFormat::Color(BaseFormat::DepthComponent),
+        0,
+        0,
+        8,
+        8,
+        0,
+    );
+    assert_eq!(err(&mut gl), Some(GlError::InvalidOperation));
+}

@@ -4,6 +4,7 @@
 pub(crate) mod common;
 mod cube_map;
 mod env;
+mod env_map;
 mod filters;
 mod lecture;
 mod lecture_mipmap;
@@ -58,6 +59,7 @@ pub fn pictures() -> Vec<Picture> {
         shadow::PICTURE,
         points_lines::PICTURE,
         cube_map::REFLECTION,
+        env_map::PICTURE,
     ]);
     all
 }

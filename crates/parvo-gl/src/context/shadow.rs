@@ -213,7 +213,7 @@ impl Context {
     #[allow(clippy::too_many_arguments)]
     pub fn copy_tex_image_2d(
         &mut self,
-        _target: TextureTarget,
+        target: TextureTarget,
         level: i32,
         internal: impl Into<CopyFormat>,
         x: i32,
@@ -232,15 +232,32 @@ impl Context {
             check_image_args(level, width, height, border)?;
             let (w, h, b) = (width as u32, height as u32, border as u32);
             let (iw, ih) = (w - 2 * b, h - 2 * b);
-            match internal {
-                CopyFormat::Color(format) => {
+            let face = match target {
+                TextureTarget::Texture2D => None,
+                TextureTarget::CubeMapFace(face) => Some(face),
+                TextureTarget::CubeMap => return Err(GlError::InvalidEnum),
+            };
+            match (internal, face) {
+                (CopyFormat::Color(format), Some(face)) => {
+                    // A face of a cube map: GL 1.5 §3.8.2 with the face
+                    // targets of §3.8.6 (square faces only).
+                    let px = c.framebuffer.read_rgba8(x, y, w, h);
+                    let rgba: Vec<[f32; 4]> = px.iter().map(|p| p.map(from_unorm8)).collect();
+                    let rgba = strip(rgba, w, h, b);
+                    let tex = c.bound_cube_map_mut();
+                    tex.upload_face(face, level as usize, format, iw, ih, Some(&rgba))?;
+                    return super::cube::regenerate_face_if_auto(tex, face, level);
+                }
+                // ARB_depth_texture has no cube maps of depth.
+                (CopyFormat::Depth(_), Some(_)) => return Err(GlError::InvalidOperation),
+                (CopyFormat::Color(format), None) => {
                     let px = c.framebuffer.read_rgba8(x, y, w, h);
                     let rgba: Vec<[f32; 4]> = px.iter().map(|p| p.map(from_unorm8)).collect();
                     let rgba = strip(rgba, w, h, b);
                     c.bound_texture_mut()
                         .upload(level as usize, format, iw, ih, Some(&rgba))?;
                 }
-                CopyFormat::Depth(precision) => {
+                (CopyFormat::Depth(precision), None) => {
                     let depths = strip(c.framebuffer.read_depth(x, y, w, h), w, h, b);
                     c.bound_texture_mut().upload_depth(
                         level as usize,
@@ -268,7 +285,7 @@ impl Context {
     #[allow(clippy::too_many_arguments)]
     pub fn copy_tex_sub_image_2d(
         &mut self,
-        _target: TextureTarget,
+        target: TextureTarget,
         level: i32,
         xoffset: i32,
         yoffset: i32,
@@ -280,6 +297,35 @@ impl Context {
         self.command(|c| {
             if !(0..=MAX_LEVEL).contains(&level) || width < 0 || height < 0 {
                 return Err(GlError::InvalidValue);
+            }
+            match target {
+                TextureTarget::Texture2D => {}
+                TextureTarget::CubeMap => return Err(GlError::InvalidEnum),
+                TextureTarget::CubeMapFace(face) => {
+                    // A face of the bound cube map (colour only).
+                    if xoffset < 0 || yoffset < 0 {
+                        return Err(GlError::InvalidValue);
+                    }
+                    let Some(img) = c
+                        .bound_cube_map()
+                        .and_then(|t| t.face(face))
+                        .and_then(|f| f.level(level as usize))
+                    else {
+                        return Err(GlError::InvalidOperation);
+                    };
+                    let (w, h) = (width as u32, height as u32);
+                    let (ox, oy) = (xoffset as u32, yoffset as u32);
+                    if ox as u64 + w as u64 > img.width() as u64
+                        || oy as u64 + h as u64 > img.height() as u64
+                    {
+                        return Err(GlError::InvalidValue);
+                    }
+                    let px = c.framebuffer.read_rgba8(x, y, w, h);
+                    let rgba: Vec<[f32; 4]> = px.iter().map(|p| p.map(from_unorm8)).collect();
+                    let tex = c.bound_cube_map_mut();
+                    tex.face_sub_image(face, level as usize, ox, oy, w, h, &rgba)?;
+                    return super::cube::regenerate_face_if_auto(tex, face, level);
+                }
             }
             let Some(format) = c
                 .bound_texture()

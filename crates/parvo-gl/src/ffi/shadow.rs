@@ -5,7 +5,6 @@
 //! parameters (ARB_depth_texture, ARB_shadow, EXT_shadow_funcs), which
 //! glTexParameter and glGetTexParameter (in `texture.rs`) decode with them.
 
-use super::binding::OsContext;
 use super::decode::{base_internal_format, GlEnum};
 use super::{fail, refuse_in_begin, with_gl};
 use crate::gl::*;
@@ -60,20 +59,8 @@ pub(crate) fn depth_precision(internal: GLint) -> Option<DepthPrecision> {
     }
 }
 
-/// The texture target: only GL_TEXTURE_2D (else GL_INVALID_ENUM).
-fn target_2d(os: &mut OsContext, target: GLenum) -> Option<TextureTarget> {
-    if refuse_in_begin(os) {
-        return None;
-    }
-    if target == GL_TEXTURE_2D {
-        Some(TextureTarget::Texture2D)
-    } else {
-        fail(os, GlError::InvalidEnum);
-        None
-    }
-}
-
 /// `glCopyTexImage2D`: level `level` of the texture bound to GL_TEXTURE_2D
+/// (or of a face of the cube map bound to GL_TEXTURE_CUBE_MAP)
 /// from the `width` x `height` rectangle at window (x, y) of the colour
 /// buffer, or of the depth buffer for a depth `internalformat`
 /// (ARB_depth_texture). Texels from outside the framebuffer are zero.
@@ -95,7 +82,7 @@ pub extern "C" fn glCopyTexImage2D(
     border: GLint,
 ) {
     with_gl((), |os| {
-        let Some(t) = target_2d(os, target) else {
+        let Some(t) = super::cube::image_target(os, target) else {
             return;
         };
         let Some(base) = base_internal_format(internalformat as GLint) else {
@@ -106,15 +93,15 @@ pub extern "C" fn glCopyTexImage2D(
             Some(p) => CopyFormat::Depth(p),
             None => CopyFormat::Color(base),
         };
-        let name = os.bound_texture_name();
         if os
             .gl
             .copy_tex_image_2d(t, level, format, x, y, width, height, border)
             .is_ok()
         {
-            os.internal_formats
-                .record(name, level as usize, internalformat as GLint);
-            super::texture::note_generated_levels(os, level);
+            os.note_image(t, level as usize, internalformat as GLint);
+            if t == TextureTarget::Texture2D {
+                super::texture::note_generated_levels(os, level);
+            }
         }
     })
 }
@@ -139,7 +126,7 @@ pub extern "C" fn glCopyTexSubImage2D(
     height: GLsizei,
 ) {
     with_gl((), |os| {
-        let Some(t) = target_2d(os, target) else {
+        let Some(t) = super::cube::image_target(os, target) else {
             return;
         };
         let depth_level = (0..parvo::texture::MAX_LEVELS as GLint).contains(&level)
