@@ -32,3 +32,7 @@ pub use context::{
     PixelStoreParam, PointParam, PolygonOffsetState, RasterCap, RasterGlState, TexEnvParam,
     TexGenCoord, TexGenFunction, TexGenParam, TexGenState, TexParam, TextureTarget, VertexArrays,
 };
+pub use context::{
+    CopyPixelsType, PixelDataType, PixelGlState, PixelMap, PixelTransfer, PixelTransferParam,
+    StoreModes,
+};

@@ -10,6 +10,7 @@ mod error;
 mod immediate;
 mod lighting;
 pub mod matrix;
+mod pixels;
 mod raster;
 mod shadow;
 mod state;
@@ -21,6 +22,10 @@ pub use error::{GlError, GlResult};
 pub use immediate::{ClientArray, VertexArrays};
 pub use lighting::{LightModelParam, LightParam, LightingState, MaterialParam};
 pub use matrix::{MatrixMode, MatrixStack};
+pub use pixels::{
+    zoom_span, CopyPixelsType, PixelDataType, PixelGlState, PixelMap, PixelTransfer,
+    PixelTransferParam, StoreModes, MAX_PIXEL_MAP, MAX_PIXEL_RECT,
+};
 pub use raster::{bitmap_layout, limits, PointParam, RasterCap, RasterGlState};
 pub use shadow::{CopyFormat, PolygonOffsetState};
 pub use state::{Cap, GlState, HintMode, HintTarget, UnitState};
@@ -383,7 +388,31 @@ impl Context {
                     }
                     store.alignment = value as u32;
                 }
+                PixelStoreParam::SwapBytes | PixelStoreParam::LsbFirst => {
+                    let modes = if pack {
+                        &mut c.state.pixels.pack_modes
+                    } else {
+                        &mut c.state.pixels.unpack_modes
+                    };
+                    if param == PixelStoreParam::SwapBytes {
+                        modes.swap_bytes = value != 0;
+                    } else {
+                        modes.lsb_first = value != 0;
+                    }
+                }
                 _ if value < 0 => return Err(GlError::InvalidValue),
+                PixelStoreParam::ImageHeight | PixelStoreParam::SkipImages => {
+                    let modes = if pack {
+                        &mut c.state.pixels.pack_modes
+                    } else {
+                        &mut c.state.pixels.unpack_modes
+                    };
+                    if param == PixelStoreParam::ImageHeight {
+                        modes.image_height = value as u32;
+                    } else {
+                        modes.skip_images = value as u32;
+                    }
+                }
                 PixelStoreParam::RowLength => store.row_length = value as u32,
                 PixelStoreParam::SkipRows => store.skip_rows = value as u32,
                 PixelStoreParam::SkipPixels => store.skip_pixels = value as u32,
@@ -513,6 +542,14 @@ pub enum PixelStoreParam {
     SkipRows,
     /// GL_*_SKIP_PIXELS.
     SkipPixels,
+    /// GL_*_SWAP_BYTES (any non-zero value is GL_TRUE).
+    SwapBytes,
+    /// GL_*_LSB_FIRST (any non-zero value is GL_TRUE).
+    LsbFirst,
+    /// GL_*_IMAGE_HEIGHT.
+    ImageHeight,
+    /// GL_*_SKIP_IMAGES.
+    SkipImages,
 }
 
 /// Clamps to [0, 1], NaN to 0.

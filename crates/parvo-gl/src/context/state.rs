@@ -191,6 +191,8 @@ pub struct GlState {
     pub raster: super::raster::RasterGlState,
     /// Lights, materials, the light model and colour material.
     pub lighting: LightingState,
+    /// The raster position, pixel zoom, transfer and the other store modes.
+    pub pixels: super::PixelGlState,
 }
 
 impl GlState {
@@ -232,6 +234,7 @@ impl GlState {
             polygon_offset: super::PolygonOffsetState::default(),
             raster: Default::default(),
             lighting: LightingState::default(),
+            pixels: super::PixelGlState::new(),
         }
     }
 }

@@ -28,6 +28,7 @@ pub mod pixels;
 mod procs;
 pub mod query;
 pub mod raster;
+pub mod raster_pos;
 pub mod shadow;
 pub mod state;
 pub mod texgen;

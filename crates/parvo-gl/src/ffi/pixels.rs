@@ -57,22 +57,14 @@ fn pixel_store(os: &mut OsContext, pname: GLenum, value: GLint) {
         GL_UNPACK_ROW_LENGTH => (false, RowLength),
         GL_UNPACK_SKIP_ROWS => (false, SkipRows),
         GL_UNPACK_SKIP_PIXELS => (false, SkipPixels),
-        // Valid modes parvo does not implement: byte swapping and bit
-        // order (for 8-bit and float data in native order they change
-        // nothing unless set), and the 3D image modes.
-        GL_PACK_SWAP_BYTES
-        | GL_PACK_LSB_FIRST
-        | GL_UNPACK_SWAP_BYTES
-        | GL_UNPACK_LSB_FIRST
-        | GL_PACK_IMAGE_HEIGHT
-        | GL_PACK_SKIP_IMAGES
-        | GL_UNPACK_IMAGE_HEIGHT
-        | GL_UNPACK_SKIP_IMAGES => {
-            if value < 0 {
-                fail(os, GlError::InvalidValue);
-            }
-            return;
-        }
+        GL_PACK_SWAP_BYTES => (true, SwapBytes),
+        GL_PACK_LSB_FIRST => (true, LsbFirst),
+        GL_PACK_IMAGE_HEIGHT => (true, ImageHeight),
+        GL_PACK_SKIP_IMAGES => (true, SkipImages),
+        GL_UNPACK_SWAP_BYTES => (false, SwapBytes),
+        GL_UNPACK_LSB_FIRST => (false, LsbFirst),
+        GL_UNPACK_IMAGE_HEIGHT => (false, ImageHeight),
+        GL_UNPACK_SKIP_IMAGES => (false, SkipImages),
         _ => return fail(os, GlError::InvalidEnum),
     };
     let _ = os.gl.pixel_store(pack, param, value);

@@ -13,6 +13,7 @@ pub mod fragment;
 pub mod lighting;
 pub mod lines;
 pub mod pack;
+pub mod pixels;
 pub mod primitive;
 mod shadow;
 pub mod state;
