@@ -342,6 +342,19 @@ mesa_diff_tests! {
     /// material modes, eight lights, GL_RESCALE_NORMAL / GL_NORMALIZE, glMaterial inside
     /// glBegin/glEnd, flat shading (GL 2.1 §2.14.1-2.14.3, §2.14.6-2.14.7, §2.11.3, §3.9).
     lighting,
+    /// Bitmapped text with an 8x8 font: glRasterPos/glWindowPos, glBitmap's bit order, moves,
+    /// unpack modes (LSB_FIRST, skips, row length), invalid raster positions, the depth and
+    /// alpha tests, blending and texturing of bitmap fragments (GL 1.5 §2.13, §3.6.1, §3.7).
+    bitmap_text,
+    /// glDrawPixels in every colour format and component type, unpack skips, glPixelZoom
+    /// (the zoomed rectangle rule), scale/bias and MAP_COLOR; glCopyPixels of colour and depth,
+    /// GL_DEPTH_COMPONENT fragments, textured pixel rectangles (GL 1.5 §3.6.4-3.6.5, §4.3.1,
+    /// §4.3.3). Mesa rounds the raster position of pixel rectangles to integers and does not
+    /// keep the spec's edge rule, so the zooms put no pixel centre on a zoomed edge;
+    /// llvmpipe's GL_MAP_COLOR lookup differs from softpipe's (0.5% of image 0), and parvo
+    /// (the spec's round(c·(n − 1))) equals softpipe there. The bitmap program calls glFlush
+    /// after state changes: Mesa's bitmap cache draws with the state of its flush.
+    draw_pixels,
 }
 
 /// The list above names every `tests/c/*.c` file, so no program goes untested.

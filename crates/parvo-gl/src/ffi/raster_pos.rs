@@ -450,6 +450,7 @@ pub unsafe extern "C" fn glBitmap(
         let _ = os
             .gl
             .bitmap(width, height, xorig, yorig, xmove, ymove, data);
+        os.dirty = true;
     })
 }
 
@@ -734,6 +735,7 @@ pub unsafe extern "C" fn glDrawPixels(
             Some(unsafe { std::slice::from_raw_parts(pixels.cast::<u8>(), layout.needed) })
         };
         let _ = os.gl.draw_pixels(width, height, f, t, data);
+        os.dirty = true;
     })
 }
 
@@ -752,6 +754,7 @@ pub extern "C" fn glCopyPixels(x: GLint, y: GLint, width: GLsizei, height: GLsiz
             _ => return fail(os, GlError::InvalidEnum),
         };
         let _ = os.gl.copy_pixels(x, y, width, height, t);
+        os.dirty = true;
     })
 }
 
