@@ -12,6 +12,7 @@ mod lighting;
 pub mod matrix;
 mod pixels;
 mod raster;
+mod readback;
 mod shadow;
 mod state;
 mod texgen;

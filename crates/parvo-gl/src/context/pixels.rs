@@ -462,8 +462,8 @@ impl PixelDataType {
         }
     }
 
-    /// The unsigned type of the same size (for the memory layout).
-    fn layout_type(self) -> PixelType {
+    /// The unsigned type of the same size (its memory layout).
+    pub fn layout_type(self) -> PixelType {
         match self.size() {
             1 => PixelType::UnsignedByte,
             2 => PixelType::UnsignedShort,

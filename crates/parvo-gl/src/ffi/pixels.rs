@@ -2,7 +2,6 @@
 //! glReadPixels (§4.3.2).
 
 use super::binding::OsContext;
-use super::texture::format_and_type;
 use super::{fail, refuse_in_begin, with_gl};
 use crate::gl::*;
 use crate::{GlError, PixelStoreParam};
@@ -101,8 +100,14 @@ pub unsafe extern "C" fn glReadPixels(
     pixels: *mut c_void,
 ) {
     with_gl((), |os| {
-        let Some((f, t)) = format_and_type(os, format, ty) else {
+        if refuse_in_begin(os) {
             return;
+        }
+        let Some(f) = super::decode::<PixelFormat>(os, format) else {
+            return;
+        };
+        let Some(t) = super::raster_pos::data_type(ty) else {
+            return fail(os, GlError::InvalidEnum);
         };
         if width < 0 || height < 0 {
             return fail(os, GlError::InvalidValue);
@@ -111,11 +116,57 @@ pub unsafe extern "C" fn glReadPixels(
         if pixels.is_null() {
             return;
         }
-        let len = client_image_bytes(&os.gl.state().pack, width, height, f, t);
+        let len = client_image_bytes(&os.gl.state().pack, width, height, f, t.layout_type());
         // SAFETY: the caller's memory has room for `len` bytes (the
         // rectangle under the pack modes), per the contract.
         let out = unsafe { std::slice::from_raw_parts_mut(pixels.cast::<u8>(), len) };
-        let _ = os.gl.read_pixels(x, y, width, height, f, t, out);
+        let _ = os.gl.read_pixels_as(x, y, width, height, f, t, out);
+    })
+}
+
+/// `glGetTexImage` (GL 1.5 §6.1.4): a level of the bound 2D texture,
+/// packed with the pack modes. GL_INVALID_ENUM for another target or an
+/// unknown format or type, GL_INVALID_VALUE for a bad level. NULL `pixels`
+/// reads nothing.
+///
+/// # Safety
+/// `pixels` must be NULL or have room for the level as the pack modes
+/// lay it out.
+#[no_mangle]
+pub unsafe extern "C" fn glGetTexImage(
+    target: GLenum,
+    level: GLint,
+    format: GLenum,
+    ty: GLenum,
+    pixels: *mut c_void,
+) {
+    with_gl((), |os| {
+        if refuse_in_begin(os) {
+            return;
+        }
+        if target != GL_TEXTURE_2D {
+            return fail(os, GlError::InvalidEnum);
+        }
+        let Some(f) = super::decode::<PixelFormat>(os, format) else {
+            return;
+        };
+        let Some(t) = super::raster_pos::data_type(ty) else {
+            return fail(os, GlError::InvalidEnum);
+        };
+        let (w, h) = match os.gl.tex_level_size(level) {
+            Some(s) => s,
+            None if !(0..=14).contains(&level) => return fail(os, GlError::InvalidValue),
+            None => return,
+        };
+        if pixels.is_null() {
+            return;
+        }
+        let len = client_image_bytes(&os.gl.state().pack, w as i32, h as i32, f, t.layout_type());
+        // SAFETY: room for the level under the pack modes, per the contract.
+        let out = unsafe { std::slice::from_raw_parts_mut(pixels.cast::<u8>(), len) };
+        let _ = os
+            .gl
+            .get_tex_image(crate::TextureTarget::Texture2D, level, f, t, out);
     })
 }
 

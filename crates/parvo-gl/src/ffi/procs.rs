@@ -93,6 +93,7 @@ proc_table! {
         glPixelStorei,
         glPixelStoref,
         glReadPixels,
+        glGetTexImage,
     }
     query::{
         glGetError,

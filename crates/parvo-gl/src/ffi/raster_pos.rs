@@ -668,7 +668,7 @@ pub unsafe extern "C" fn glGetPixelMapusv(map: GLenum, values: *mut GLushort) {
 
 /// The type of glDrawPixels data (GL_BITMAP and unknown types are
 /// GL_INVALID_ENUM).
-fn data_type(ty: GLenum) -> Option<PixelDataType> {
+pub(crate) fn data_type(ty: GLenum) -> Option<PixelDataType> {
     Some(match ty {
         GL_UNSIGNED_BYTE => PixelDataType::UnsignedByte,
         GL_BYTE => PixelDataType::Byte,

@@ -1,0 +1,297 @@
+//! Packing pixels into client memory in every format and type of GL 1.5
+//! (§4.3.2, tables 4.6–4.7): glReadPixels of colour and depth with the
+//! pixel transfer and every pack mode (GL_PACK_SWAP_BYTES included), and
+//! glGetTexImage (§6.1.4).
+
+use super::pixels::{PixelDataType, PixelTransfer, StoreModes};
+use super::{Context, GlError, GlResult, TextureTarget};
+use parvo::texture::{BaseFormat, PixelFormat, PixelStore, PixelType};
+
+/// One pixel's components before packing.
+#[derive(Clone, Copy)]
+enum Source {
+    /// RGBA8, exact (no pixel transfer changed it).
+    Exact([u8; 4]),
+    /// RGBA floats after pixel transfer, in [0, 1].
+    Float([f32; 4]),
+}
+
+/// An unsigned component of `bits` bits from a unorm8 value, exactly
+/// (c / 255 · (2^bits − 1)): 8 → v, 16 → 257 v, 32 → 0x01010101 v.
+fn widen(v: u8, bits: u32) -> i64 {
+    match bits {
+        8 => v as i64,
+        16 => v as i64 * 257,
+        _ => v as i64 * 0x0101_0101,
+    }
+}
+
+/// Writes component value `c` (a unorm8 value or a float in [0, 1]) as
+/// `ty` into `dst` (GL 1.5 table 4.7: unsigned (2^b − 1) c, signed
+/// ((2^b − 1) c − 1) / 2 as Mesa computes it, floats as they are).
+fn put(dst: &mut [u8], ty: PixelDataType, exact: Option<u8>, c: f32, swap: bool) {
+    let bits = 8 * ty.size() as u32;
+    let unsigned = || match exact {
+        Some(v) => widen(v, bits),
+        None => (clamp01(c) as f64 * ((1u64 << bits) - 1) as f64).round() as i64,
+    };
+    let n = ty.size();
+    let mut b = [0u8; 4];
+    match ty {
+        PixelDataType::UnsignedByte => b[0] = unsigned() as u8,
+        PixelDataType::Byte => b[0] = ((unsigned() - 1) / 2) as i8 as u8,
+        PixelDataType::UnsignedShort => b[..2].copy_from_slice(&(unsigned() as u16).to_ne_bytes()),
+        PixelDataType::Short => {
+            b[..2].copy_from_slice(&(((unsigned() - 1) / 2) as i16).to_ne_bytes())
+        }
+        PixelDataType::UnsignedInt => b.copy_from_slice(&(unsigned() as u32).to_ne_bytes()),
+        PixelDataType::Int => b.copy_from_slice(&(((unsigned() - 1) / 2) as i32).to_ne_bytes()),
+        PixelDataType::Float => {
+            let f = match exact {
+                Some(v) => parvo::color::from_unorm8(v),
+                None => c,
+            };
+            b.copy_from_slice(&f.to_ne_bytes())
+        }
+    }
+    if swap {
+        b[..n].reverse();
+    }
+    dst[..n].copy_from_slice(&b[..n]);
+}
+
+fn clamp01(v: f32) -> f32 {
+    if v > 0.0 {
+        v.min(1.0)
+    } else {
+        0.0
+    }
+}
+
+/// The components of `format` from one pixel, in memory order (GL 1.5
+/// §4.3.2: L = R + G + B clamped; with `l_is_r`, L = R as glGetTexImage
+/// has it).
+fn components(format: PixelFormat, s: Source, l_is_r: bool) -> ([(Option<u8>, f32); 4], usize) {
+    let (e, f): ([Option<u8>; 4], [f32; 4]) = match s {
+        Source::Exact(p) => (p.map(Some), p.map(parvo::color::from_unorm8)),
+        Source::Float(p) => ([None; 4], p),
+    };
+    let at = |k: usize| (e[k], f[k]);
+    let l = if l_is_r {
+        at(0)
+    } else {
+        match s {
+            Source::Exact(p) => {
+                let v = (p[0] as u16 + p[1] as u16 + p[2] as u16).min(255) as u8;
+                (Some(v), parvo::color::from_unorm8(v))
+            }
+            Source::Float(p) => (None, (p[0] + p[1] + p[2]).min(1.0)),
+        }
+    };
+    let z = (None, 0.0);
+    match format {
+        PixelFormat::Red => ([at(0), z, z, z], 1),
+        PixelFormat::Green => ([at(1), z, z, z], 1),
+        PixelFormat::Blue => ([at(2), z, z, z], 1),
+        PixelFormat::Alpha => ([at(3), z, z, z], 1),
+        PixelFormat::Rgb => ([at(0), at(1), at(2), z], 3),
+        PixelFormat::Rgba => ([at(0), at(1), at(2), at(3)], 4),
+        PixelFormat::Bgr => ([at(2), at(1), at(0), z], 3),
+        PixelFormat::Bgra => ([at(2), at(1), at(0), at(3)], 4),
+        PixelFormat::Luminance => ([l, z, z, z], 1),
+        PixelFormat::LuminanceAlpha => ([l, at(3), z, z], 2),
+        PixelFormat::DepthComponent => ([at(0), z, z, z], 1),
+    }
+}
+
+/// Where the groups of a `w` x `h` rectangle go under the pack modes.
+fn layout(
+    store: &PixelStore,
+    w: u32,
+    h: u32,
+    format: PixelFormat,
+    ty: PixelDataType,
+    out_len: usize,
+) -> GlResult<parvo::texture::PixelLayout> {
+    let lt = match ty.size() {
+        1 => PixelType::UnsignedByte,
+        2 => PixelType::UnsignedShort,
+        _ => PixelType::UnsignedInt,
+    };
+    let layout = store.layout(w, h, format, lt)?;
+    if out_len < layout.needed {
+        return Err(GlError::InvalidOperation);
+    }
+    Ok(layout)
+}
+
+/// Packs `w` x `h` colour pixels (row-major, first row first) into `out`.
+#[allow(clippy::too_many_arguments)]
+fn pack_colors(
+    pixels: &[[u8; 4]],
+    w: u32,
+    h: u32,
+    format: PixelFormat,
+    ty: PixelDataType,
+    store: &PixelStore,
+    modes: &StoreModes,
+    transfer: Option<&PixelTransfer>,
+    l_is_r: bool,
+    out: &mut [u8],
+) -> GlResult {
+    let layout = layout(store, w, h, format, ty, out.len())?;
+    let size = ty.size();
+    let swap = modes.swap_bytes && size > 1;
+    for j in 0..h as usize {
+        for i in 0..w as usize {
+            let p = pixels[j * w as usize + i];
+            let s = match transfer {
+                Some(t) => Source::Float(t.color(p.map(parvo::color::from_unorm8))),
+                None => Source::Exact(p),
+            };
+            let (comps, n) = components(format, s, l_is_r);
+            let at = layout.start + j * layout.row_stride + i * layout.pixel_size;
+            let group = &mut out[at..at + layout.pixel_size];
+            for (k, &(e, c)) in comps[..n].iter().enumerate() {
+                put(&mut group[k * size..], ty, e, c, swap);
+            }
+        }
+    }
+    Ok(())
+}
+
+impl Context {
+    /// The size of level `level` of the texture bound to the active unit,
+    /// if it has an image.
+    pub fn tex_level_size(&self, level: i32) -> Option<(u32, u32)> {
+        let unit = &self.state.units[self.state.active_unit];
+        let img = self
+            .textures
+            .get(&unit.binding)?
+            .level(usize::try_from(level).ok()?)?;
+        Some((img.width(), img.height()))
+    }
+
+    /// glReadPixels in any format and component type of GL 1.5 (§4.3.2):
+    /// colour through the pixel transfer (scale, bias, GL_MAP_COLOR), then
+    /// GL_LUMINANCE = R + G + B clamped; GL_DEPTH_COMPONENT through the
+    /// depth scale and bias; packed with every pack mode incl.
+    /// GL_PACK_SWAP_BYTES (bytes between rows and skipped groups are left
+    /// as they are). Pixels outside the framebuffer read as zero.
+    /// GL_INVALID_VALUE for a negative size, GL_INVALID_OPERATION for an
+    /// `out` shorter than the rectangle.
+    #[allow(clippy::too_many_arguments)]
+    pub fn read_pixels_as(
+        &mut self,
+        x: i32,
+        y: i32,
+        width: i32,
+        height: i32,
+        format: PixelFormat,
+        ty: PixelDataType,
+        out: &mut [u8],
+    ) -> GlResult {
+        self.command(|c| {
+            if width < 0 || height < 0 {
+                return Err(GlError::InvalidValue);
+            }
+            let (w, h) = (width as u32, height as u32);
+            let store = c.state.pack;
+            let modes = c.state.pixels.pack_modes;
+            let t = &c.state.pixels.transfer;
+            if format == PixelFormat::DepthComponent {
+                let layout = layout(&store, w, h, format, ty, out.len())?;
+                let depths = c.framebuffer.read_depth(x, y, w, h);
+                let swap = modes.swap_bytes && ty.size() > 1;
+                for j in 0..h as usize {
+                    for i in 0..w as usize {
+                        let d = t.depth(depths[j * w as usize + i]);
+                        let at = layout.start + j * layout.row_stride + i * layout.pixel_size;
+                        put(&mut out[at..], ty, None, d, swap);
+                    }
+                }
+                return Ok(());
+            }
+            // Checked before reading: a short `out` reads nothing.
+            layout(&store, w, h, format, ty, out.len())?;
+            let pixels = c.framebuffer.read_rgba8(x, y, w, h);
+            let transfer = (!t.color_identity()).then_some(t);
+            pack_colors(
+                &pixels, w, h, format, ty, &store, &modes, transfer, false, out,
+            )
+        })
+    }
+
+    /// glGetTexImage (GL 1.5 §6.1.4): level `level` of the texture bound
+    /// to the active unit, its texels as table 6.1 gives them (LUMINANCE
+    /// (L, 0, 0, 1), LUMINANCE_ALPHA (L, 0, 0, A), INTENSITY (I, 0, 0, 1),
+    /// ALPHA (0, 0, 0, A), RGB (R, G, B, 1)), then packed as glReadPixels
+    /// packs them with the pixel transfer, except that GL_LUMINANCE is R.
+    /// A depth texture gives its depths for GL_DEPTH_COMPONENT. Errors:
+    /// GL_INVALID_VALUE for a level outside [0, log2 max], GL_INVALID_OPERATION
+    /// for a short `out` or GL_DEPTH_COMPONENT of a colour texture (and a
+    /// colour format of a depth texture). A level without an image writes
+    /// nothing.
+    pub fn get_tex_image(
+        &mut self,
+        target: TextureTarget,
+        level: i32,
+        format: PixelFormat,
+        ty: PixelDataType,
+        out: &mut [u8],
+    ) -> GlResult {
+        self.command(|c| {
+            let _ = target;
+            let max_level = parvo::MAX_TEXTURE_SIZE.trailing_zeros() as i32;
+            if !(0..=max_level).contains(&level) {
+                return Err(GlError::InvalidValue);
+            }
+            let unit = &c.state.units[c.state.active_unit];
+            let Some(tex) = c.textures.get(&unit.binding) else {
+                return Ok(());
+            };
+            let Some(img) = tex.level(level as usize) else {
+                return Ok(());
+            };
+            let base = tex.level_format(level as usize);
+            let (w, h) = (img.width(), img.height());
+            let store = c.state.pack;
+            let modes = c.state.pixels.pack_modes;
+            let is_depth = base == Some(BaseFormat::DepthComponent);
+            if (format == PixelFormat::DepthComponent) != is_depth {
+                return Err(GlError::InvalidOperation);
+            }
+            if is_depth {
+                let layout = layout(&store, w, h, format, ty, out.len())?;
+                let swap = modes.swap_bytes && ty.size() > 1;
+                let t = &c.state.pixels.transfer;
+                let depths = img.depth().unwrap_or(&[]);
+                for j in 0..h as usize {
+                    for i in 0..w as usize {
+                        let d = depths.get(j * w as usize + i).copied().unwrap_or(0.0);
+                        let at = layout.start + j * layout.row_stride + i * layout.pixel_size;
+                        put(&mut out[at..], ty, None, t.depth(d), swap);
+                    }
+                }
+                return Ok(());
+            }
+            layout(&store, w, h, format, ty, out.len())?;
+            let texels: Vec<[u8; 4]> = img
+                .texels()
+                .iter()
+                .map(|&[r, g, b, a]| match base {
+                    Some(BaseFormat::Luminance) | Some(BaseFormat::Intensity) => [r, 0, 0, 255],
+                    Some(BaseFormat::LuminanceAlpha) => [r, 0, 0, a],
+                    Some(BaseFormat::Alpha) => [0, 0, 0, a],
+                    Some(BaseFormat::Rgb) => [r, g, b, 255],
+                    _ => [r, g, b, a],
+                })
+                .collect();
+            let t = &c.state.pixels.transfer;
+            let transfer = (!t.color_identity()).then_some(t);
+            pack_colors(
+                &texels, w, h, format, ty, &store, &modes, transfer, true, out,
+            )
+        })
+    }
+}
