@@ -212,3 +212,124 @@ fn swap_bytes_per_3_6_1() {
     // 0xFF00 / 65535 = 0.9961 → 254, 0x00FF → 1, 0x8000 → 128.
     assert_eq!(s.pixel(0, 0), [254, 1, 128, 255]);
 }
+
+const GL_PROXY_TEXTURE_2D: GLenum = 0x8064;
+
+fn level_i(target: GLenum, level: i32, pname: GLenum) -> i32 {
+    let mut v = -7;
+    // SAFETY: one value.
+    unsafe { glGetTexLevelParameteriv(target, level, pname, &mut v) };
+    v
+}
+
+// GL 1.5 §3.8.1 (proxy textures): glTexImage2D on GL_PROXY_TEXTURE_2D
+// sets only the proxy's level state — to the image's when parvo could
+// hold it, else to zero without an error; the usual errors still apply.
+#[test]
+fn proxy_texture_2d_per_3_8_1() {
+    let _s = Session::new(4, 4);
+    let p = GL_PROXY_TEXTURE_2D;
+    // SAFETY: NULL data.
+    unsafe {
+        glTexImage2D(
+            p,
+            0,
+            GL_RGBA as i32,
+            64,
+            32,
+            0,
+            GL_RGBA,
+            GL_UNSIGNED_BYTE,
+            std::ptr::null(),
+        )
+    };
+    expect_error(GL_NO_ERROR);
+    assert_eq!(level_i(p, 0, GL_TEXTURE_WIDTH), 64);
+    assert_eq!(level_i(p, 0, GL_TEXTURE_HEIGHT), 32);
+    assert_eq!(level_i(p, 0, GL_TEXTURE_INTERNAL_FORMAT), GL_RGBA as i32);
+    assert_eq!(level_i(p, 0, GL_TEXTURE_RED_SIZE), 8);
+    // The real texture is untouched.
+    assert_eq!(level_i(GL_TEXTURE_2D, 0, GL_TEXTURE_WIDTH), 0);
+    // Too large: zeros, no error.
+    // SAFETY: NULL data.
+    unsafe {
+        glTexImage2D(
+            p,
+            0,
+            GL_RGB as i32,
+            32768,
+            1,
+            0,
+            GL_RGB,
+            GL_UNSIGNED_BYTE,
+            std::ptr::null(),
+        )
+    };
+    expect_error(GL_NO_ERROR);
+    assert_eq!(level_i(p, 0, GL_TEXTURE_WIDTH), 0);
+    assert_eq!(level_i(p, 0, GL_TEXTURE_INTERNAL_FORMAT), 0);
+    assert_eq!(level_i(p, 0, GL_TEXTURE_RED_SIZE), 0);
+    // SAFETY: NULL data.
+    unsafe {
+        glTexImage2D(
+            p,
+            1,
+            GL_RGB as i32,
+            16384,
+            2,
+            0,
+            GL_RGB,
+            GL_UNSIGNED_BYTE,
+            std::ptr::null(),
+        )
+    };
+    assert_eq!(level_i(p, 1, GL_TEXTURE_WIDTH), 0);
+    // SAFETY: NULL data.
+    unsafe {
+        glTexImage2D(
+            p,
+            1,
+            GL_RGB as i32,
+            8192,
+            2,
+            0,
+            GL_RGB,
+            GL_UNSIGNED_BYTE,
+            std::ptr::null(),
+        )
+    };
+    assert_eq!(level_i(p, 1, GL_TEXTURE_WIDTH), 8192);
+    // The usual errors.
+    // SAFETY: NULL data.
+    unsafe {
+        glTexImage2D(
+            p,
+            0,
+            GL_RGB as i32,
+            -1,
+            2,
+            0,
+            GL_RGB,
+            GL_UNSIGNED_BYTE,
+            std::ptr::null(),
+        )
+    };
+    expect_error(GL_INVALID_VALUE);
+    // SAFETY: NULL data.
+    unsafe {
+        glTexImage2D(
+            p,
+            0,
+            GL_RGB as i32,
+            1,
+            2,
+            0,
+            GL_RGB,
+            0x1234,
+            std::ptr::null(),
+        )
+    };
+    expect_error(GL_INVALID_ENUM);
+    assert_eq!(level_i(p, 99, GL_TEXTURE_WIDTH), -7);
+    expect_error(GL_INVALID_VALUE);
+}

@@ -495,4 +495,22 @@ fn copy_pixels_per_4_3_3() {
         gl.copy_pixels(0, 0, -1, 1, CopyPixelsType::Color),
         Err(GlError::InvalidValue)
     );
+    // A source reaching past the framebuffer: only its inside is copied,
+    // in place; an absurd size costs nothing.
+    let mut gl = self::gl(16, 16);
+    gl.window_pos(0.0, 0.0, 0.0).unwrap();
+    gl.draw_pixels(
+        2,
+        2,
+        PixelFormat::Rgba,
+        PixelDataType::UnsignedByte,
+        Some(&data),
+    )
+    .unwrap();
+    gl.window_pos(10.0, 10.0, 0.0).unwrap();
+    gl.copy_pixels(-3, -2, i32::MAX, i32::MAX, CopyPixelsType::Color)
+        .unwrap();
+    assert_eq!(gl.framebuffer().pixel(13, 12), [50, 50, 9, 255]);
+    assert_eq!(gl.framebuffer().pixel(14, 13), [150, 150, 9, 255]);
+    assert_eq!(gl.framebuffer().pixel(12, 12), [0, 0, 0, 0]);
 }

@@ -25,7 +25,7 @@ pub use lighting::{LightModelParam, LightParam, LightingState, MaterialParam};
 pub use matrix::{MatrixMode, MatrixStack};
 pub use pixels::{
     zoom_span, CopyPixelsType, PixelDataType, PixelGlState, PixelMap, PixelTransfer,
-    PixelTransferParam, StoreModes, MAX_PIXEL_MAP, MAX_PIXEL_RECT,
+    PixelTransferParam, StoreModes, MAX_PIXEL_MAP,
 };
 pub use raster::{bitmap_layout, limits, PointParam, RasterCap, RasterGlState};
 pub use shadow::{CopyFormat, PolygonOffsetState};

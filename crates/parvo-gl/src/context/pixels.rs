@@ -9,11 +9,6 @@ use parvo::pipeline::VertexInput;
 use parvo::texture::{PixelFormat, PixelStore, PixelType};
 use parvo::MAX_TEXTURE_UNITS;
 
-/// The largest side of a pixel rectangle or bitmap parvo draws (larger
-/// sizes are accepted and drawn only as far as this many pixels reach:
-/// nothing past it can land in a framebuffer).
-pub const MAX_PIXEL_RECT: i64 = 1 << 20;
-
 /// The pixel-store modes beyond table 3.1's first four, per direction.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
 pub struct StoreModes {
@@ -392,13 +387,17 @@ impl Context {
         height: u32,
         colors: Option<&[[f32; 4]]>,
         depths: Option<&[f32]>,
+        skipped: [u32; 2],
     ) {
         let rp = self.state.pixels.raster_pos;
         if !rp.valid || width == 0 || height == 0 {
             return;
         }
         let [zx, zy] = self.state.pixels.zoom.map(|z| z as f64);
-        let (xr, yr) = (rp.window[0] as f64, rp.window[1] as f64);
+        // Groups skipped before the first one given (glCopyPixels' source
+        // cut to the framebuffer) move the origin by their zoomed size.
+        let xr = rp.window[0] as f64 + zx * skipped[0] as f64;
+        let yr = rp.window[1] as f64 + zy * skipped[1] as f64;
         let (fw, fh) = (
             self.framebuffer.width() as i64,
             self.framebuffer.height() as i64,
@@ -602,13 +601,13 @@ impl Context {
             let t = &c.state.pixels.transfer;
             if format == PixelFormat::DepthComponent {
                 let depths: Vec<f32> = comps.iter().map(|&d| t.depth(d)).collect();
-                c.draw_rect(w, h, None, Some(&depths));
+                c.draw_rect(w, h, None, Some(&depths), [0, 0]);
             } else {
                 let colors: Vec<[f32; 4]> = comps
                     .chunks_exact(n)
                     .map(|g| t.color(group_rgba(format, g)))
                     .collect();
-                c.draw_rect(w, h, Some(&colors), None);
+                c.draw_rect(w, h, Some(&colors), None, [0, 0]);
             }
             Ok(())
         })
@@ -617,8 +616,9 @@ impl Context {
     /// glCopyPixels (GL 1.5 §4.3.3): the framebuffer rectangle at
     /// (`x`, `y`) read (colour through pixel transfer, or depth through the
     /// depth scale and bias), then drawn as glDrawPixels would draw it,
-    /// zoomed from the raster position. Pixels outside the framebuffer read
-    /// as zero. GL_INVALID_VALUE for a negative size.
+    /// zoomed from the raster position. Source pixels outside the
+    /// framebuffer (undefined in GL) are not drawn. GL_INVALID_VALUE for a
+    /// negative size.
     pub fn copy_pixels(
         &mut self,
         x: i32,
@@ -634,10 +634,19 @@ impl Context {
             if !c.state.pixels.raster_pos.valid || width == 0 || height == 0 {
                 return Ok(());
             }
-            // Nothing past the framebuffer's sides can be read but zeros;
-            // a huge rectangle is cut to what the zoom can place.
-            let max = MAX_PIXEL_RECT as i32;
-            let (w, h) = (width.min(max) as u32, height.min(max) as u32);
+            // GL 1.5 §4.3.2: pixels outside the framebuffer are undefined;
+            // parvo copies only the part of the source inside it (so an
+            // absurd rectangle costs nothing), placed where it would be.
+            let (fw, fh) = (c.framebuffer.width() as i64, c.framebuffer.height() as i64);
+            let (x0, y0) = ((x as i64).max(0), (y as i64).max(0));
+            let x1 = (x as i64 + width as i64).min(fw);
+            let y1 = (y as i64 + height as i64).min(fh);
+            if x1 <= x0 || y1 <= y0 {
+                return Ok(());
+            }
+            let skipped = [(x0 - x as i64) as u32, (y0 - y as i64) as u32];
+            let (x, y) = (x0 as i32, y0 as i32);
+            let (w, h) = ((x1 - x0) as u32, (y1 - y0) as u32);
             let t = c.state.pixels.transfer.clone();
             match ty {
                 CopyPixelsType::Color => {
@@ -646,12 +655,12 @@ impl Context {
                         .iter()
                         .map(|p| t.color(p.map(|v| v as f32 / 255.0)))
                         .collect();
-                    c.draw_rect(w, h, Some(&colors), None);
+                    c.draw_rect(w, h, Some(&colors), None, skipped);
                 }
                 CopyPixelsType::Depth => {
                     let src = c.framebuffer.read_depth(x, y, w, h);
                     let depths: Vec<f32> = src.iter().map(|&d| t.depth(d)).collect();
-                    c.draw_rect(w, h, None, Some(&depths));
+                    c.draw_rect(w, h, None, Some(&depths), skipped);
                 }
             }
             Ok(())

@@ -119,6 +119,8 @@ pub(crate) struct OsContext {
     pub viewport_initialized: bool,
     /// Whether the framebuffer holds rendering not yet copied to the buffer.
     pub dirty: bool,
+    /// The levels of GL_PROXY_TEXTURE_2D (`ffi/proxy.rs`).
+    pub proxy_levels: Vec<super::proxy::ProxyLevel>,
     /// Set by OSMesaDestroyContext; a destroyed context ignores all calls.
     pub destroyed: bool,
     /// The client-side vertex arrays (glVertexPointer and friends).
@@ -145,6 +147,7 @@ impl OsContext {
             y_up: true,
             viewport_initialized: false,
             dirty: false,
+            proxy_levels: Vec::new(),
             destroyed: false,
             arrays: ClientArrays::default(),
             other_caps: BTreeSet::new(),

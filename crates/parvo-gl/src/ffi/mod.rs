@@ -26,6 +26,7 @@ pub mod matrix;
 pub mod osmesa;
 pub mod pixels;
 mod procs;
+mod proxy;
 pub mod query;
 pub mod raster;
 pub mod raster_pos;

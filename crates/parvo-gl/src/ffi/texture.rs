@@ -120,6 +120,11 @@ pub unsafe extern "C" fn glTexImage2D(
     pixels: *const c_void,
 ) {
     with_gl((), |os| {
+        if target == super::proxy::GL_PROXY_TEXTURE_2D && !refuse_in_begin(os) {
+            let args = (level, internalformat, width, height, border, format, ty);
+            let (l, i, w, h, b, f, t) = args;
+            return super::proxy::tex_image(os, l, i, w, h, b, f, t);
+        }
         let Some(t) = target_2d(os, target) else {
             return;
         };
@@ -657,6 +662,9 @@ fn get_tex_level_parameter(
     level: GLint,
     pname: GLenum,
 ) -> Option<GLint> {
+    if target == super::proxy::GL_PROXY_TEXTURE_2D && !refuse_in_begin(os) {
+        return super::proxy::level_parameter(os, level, pname);
+    }
     target_2d(os, target)?;
     if !(0..parvo::texture::object::MAX_LEVELS as GLint).contains(&level) {
         fail(os, GlError::InvalidValue);
