@@ -355,6 +355,10 @@ mesa_diff_tests! {
     /// (the spec's round(c·(n − 1))) equals softpipe there. The bitmap program calls glFlush
     /// after state changes: Mesa's bitmap cache draws with the state of its flush.
     draw_pixels,
+    /// glReadPixels in every colour format, GL_DEPTH_COMPONENT and every component type, the
+    /// pack modes (GL_PACK_SWAP_BYTES too), the pixel transfer on reads, glGetTexImage and
+    /// GL_PROXY_TEXTURE_2D (GL 1.5 §4.3.2, tables 4.5-4.7, §6.1.4, table 6.1, §3.8.1).
+    read_formats,
 }
 
 /// The list above names every `tests/c/*.c` file, so no program goes untested.
