@@ -514,3 +514,15 @@ fn copy_pixels_per_4_3_3() {
     assert_eq!(gl.framebuffer().pixel(14, 13), [150, 150, 9, 255]);
     assert_eq!(gl.framebuffer().pixel(12, 12), [0, 0, 0, 0]);
 }
+
+/// GL 1.5 §3.6.4: GL_UNPACK_LSB_FIRST also orders glPolygonStipple's bits.
+#[test]
+fn polygon_stipple_lsb_first_per_3_6_4() {
+    let mut gl = gl(4, 4);
+    gl.pixel_store(false, PixelStoreParam::LsbFirst, 1).unwrap();
+    gl.polygon_stipple(&[0b0000_0001; 128]).unwrap();
+    assert_eq!(gl.state().raster.stipple_rows[0] & 0xFF, 0b0000_0001);
+    gl.pixel_store(false, PixelStoreParam::LsbFirst, 0).unwrap();
+    gl.polygon_stipple(&[0b0000_0001; 128]).unwrap();
+    assert_eq!(gl.state().raster.stipple_rows[0] & 0xFF, 0b1000_0000);
+}

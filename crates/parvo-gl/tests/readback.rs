@@ -238,3 +238,44 @@ fn get_tex_image_per_6_1_4() {
         Err(GlError::InvalidOperation)
     );
 }
+
+/// GL 1.5 §3.8.1 and §3.6.5: a texture image is unpacked with
+/// GL_UNPACK_SWAP_BYTES and goes through the pixel transfer.
+#[test]
+fn tex_image_unpack_goes_through_transfer_per_3_8_1() {
+    let mut gl = Context::new(4, 4).unwrap();
+    let t = gl.gen_textures(1).unwrap()[0];
+    gl.bind_texture(TextureTarget::Texture2D, t).unwrap();
+    gl.pixel_transfer(PixelTransferParam::Scale(0), 0.5)
+        .unwrap();
+    gl.pixel_store(false, PixelStoreParam::SwapBytes, 1)
+        .unwrap();
+    let data: Vec<u8> = [65535u16, 0x00FF, 0, 65535]
+        .iter()
+        .flat_map(|v| v.swap_bytes().to_ne_bytes())
+        .collect();
+    gl.tex_image_2d(
+        TextureTarget::Texture2D,
+        0,
+        BaseFormat::Rgba,
+        1,
+        1,
+        0,
+        PixelFormat::Rgba,
+        PixelType::UnsignedShort,
+        Some(&data),
+    )
+    .unwrap();
+    gl.pixel_transfer(PixelTransferParam::Scale(0), 1.0)
+        .unwrap();
+    let mut out = vec![0u8; 4];
+    gl.get_tex_image(
+        TextureTarget::Texture2D,
+        0,
+        PixelFormat::Rgba,
+        PixelDataType::UnsignedByte,
+        &mut out,
+    )
+    .unwrap();
+    assert_eq!(out, [128, 1, 0, 255]);
+}

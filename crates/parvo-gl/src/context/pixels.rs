@@ -558,6 +558,37 @@ fn group_rgba(format: PixelFormat, g: &[f32]) -> [f32; 4] {
 }
 
 impl Context {
+    /// Client pixels of a texture image unpacked as glTexImage2D takes
+    /// them (GL 1.5 §3.8.1: unpacked, GL_UNPACK_SWAP_BYTES honoured, then
+    /// through the pixel transfer of §3.6.5).
+    pub(crate) fn unpack_texels(
+        &self,
+        w: u32,
+        h: u32,
+        format: PixelFormat,
+        ty: PixelType,
+        data: &[u8],
+    ) -> GlResult<Vec<[f32; 4]>> {
+        let store = &self.state.unpack;
+        let size = ty.size();
+        let mut rgba = if self.state.pixels.unpack_modes.swap_bytes && size > 1 {
+            let mut swapped = data.to_vec();
+            for c in swapped.chunks_exact_mut(size) {
+                c.reverse();
+            }
+            parvo::texture::pixel::unpack(w, h, format, ty, store, &swapped)?
+        } else {
+            parvo::texture::pixel::unpack(w, h, format, ty, store, data)?
+        };
+        let t = &self.state.pixels.transfer;
+        if !t.color_identity() {
+            for p in &mut rgba {
+                *p = t.color(*p);
+            }
+        }
+        Ok(rgba)
+    }
+
     /// glDrawPixels (GL 1.5 §3.6.4, §4.3.1): a `width` x `height`
     /// rectangle of client pixels unpacked with the unpack modes (incl.
     /// GL_UNPACK_SWAP_BYTES), through pixel transfer (scale, bias,

@@ -201,6 +201,7 @@ impl Context {
     pub fn polygon_stipple(&mut self, data: &[u8]) -> GlResult {
         self.command(|c| {
             let store = c.state.unpack;
+            let lsb = c.state.pixels.unpack_modes.lsb_first;
             let (row, needed) = bitmap_layout(&store, 32, 32);
             if data.len() < needed {
                 return Err(GlError::InvalidOperation);
@@ -211,7 +212,9 @@ impl Context {
                 for x in 0..32 {
                     let b = store.skip_pixels as usize + x;
                     let byte = data[base + b / 8];
-                    if (byte >> (7 - b % 8)) & 1 == 1 {
+                    // GL_UNPACK_LSB_FIRST (GL 1.5 §3.6.4) picks the bit order.
+                    let bit = if lsb { b % 8 } else { 7 - b % 8 };
+                    if (byte >> bit) & 1 == 1 {
                         *out |= 1 << x;
                     }
                 }

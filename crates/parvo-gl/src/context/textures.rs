@@ -8,8 +8,8 @@ use parvo::pipeline::{
 };
 use parvo::raster::CompareFunc;
 use parvo::texture::{
-    pixel, AreaFilter, BaseFormat, DepthPrecision, DepthTextureMode, MagFilter, MinFilter,
-    PixelFormat, PixelType, Texture, TextureCompareMode, Wrap,
+    AreaFilter, BaseFormat, DepthPrecision, DepthTextureMode, MagFilter, MinFilter, PixelFormat,
+    PixelType, Texture, TextureCompareMode, Wrap,
 };
 use parvo::{MAX_TEXTURE_SIZE, MAX_TEXTURE_UNITS};
 use std::sync::Arc;
@@ -222,7 +222,7 @@ impl Context {
             let pixels = match data {
                 None => None,
                 Some(bytes) => {
-                    let rgba = pixel::unpack(w, h, format, ty, &c.state.unpack, bytes)?;
+                    let rgba = c.unpack_texels(w, h, format, ty, bytes)?;
                     Some(strip_border(rgba, w, h, border as u32))
                 }
             };
@@ -259,7 +259,6 @@ impl Context {
             if xoffset < 0 || yoffset < 0 {
                 return Err(GlError::InvalidValue);
             }
-            let store = c.state.unpack;
             let tex = c.bound_texture_mut();
             // ARB_depth_texture: colour pixels do not go into depth levels.
             let depth_level = tex.level_format(level as usize) == Some(BaseFormat::DepthComponent);
@@ -267,7 +266,8 @@ impl Context {
                 return Err(GlError::InvalidOperation);
             }
             let (w, h) = (width as u32, height as u32);
-            let rgba = pixel::unpack(w, h, format, ty, &store, data)?;
+            let rgba = c.unpack_texels(w, h, format, ty, data)?;
+            let tex = c.bound_texture_mut();
             tex.sub_image(level as usize, xoffset as u32, yoffset as u32, w, h, &rgba)?;
             regenerate_if_auto(tex, level)
         })
