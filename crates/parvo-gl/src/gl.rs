@@ -1018,3 +1018,76 @@ pub const GL_PROXY_TEXTURE_CUBE_MAP: GLenum = 0x851B;
 pub const GL_MAX_CUBE_MAP_TEXTURE_SIZE: GLenum = 0x851C;
 /// `GL_TEXTURE_CUBE_MAP_SEAMLESS`: a capability (glEnable, glDisable, glIsEnabled; ARB_seamless_cube_map).
 pub const GL_TEXTURE_CUBE_MAP_SEAMLESS: GLenum = 0x884F;
+
+// Pixel rectangles, bitmaps, the pixel transfer and the raster position
+// (GL 1.5 §2.13, §3.6-3.7, §4.3).
+/// `GL_MAP_COLOR`: pixel-rectangle state (GL 1.5 §2.13, §3.6–3.7, §4.3).
+pub const GL_MAP_COLOR: GLenum = 0x0D10;
+/// `GL_MAP_STENCIL`: pixel-rectangle state (GL 1.5 §2.13, §3.6–3.7, §4.3).
+pub const GL_MAP_STENCIL: GLenum = 0x0D11;
+/// `GL_INDEX_SHIFT`: pixel-rectangle state (GL 1.5 §2.13, §3.6–3.7, §4.3).
+pub const GL_INDEX_SHIFT: GLenum = 0x0D12;
+/// `GL_INDEX_OFFSET`: pixel-rectangle state (GL 1.5 §2.13, §3.6–3.7, §4.3).
+pub const GL_INDEX_OFFSET: GLenum = 0x0D13;
+/// `GL_RED_SCALE`: pixel-rectangle state (GL 1.5 §2.13, §3.6–3.7, §4.3).
+pub const GL_RED_SCALE: GLenum = 0x0D14;
+/// `GL_RED_BIAS`: pixel-rectangle state (GL 1.5 §2.13, §3.6–3.7, §4.3).
+pub const GL_RED_BIAS: GLenum = 0x0D15;
+/// `GL_ZOOM_X`: pixel-rectangle state (GL 1.5 §2.13, §3.6–3.7, §4.3).
+pub const GL_ZOOM_X: GLenum = 0x0D16;
+/// `GL_ZOOM_Y`: pixel-rectangle state (GL 1.5 §2.13, §3.6–3.7, §4.3).
+pub const GL_ZOOM_Y: GLenum = 0x0D17;
+/// `GL_GREEN_SCALE`: pixel-rectangle state (GL 1.5 §2.13, §3.6–3.7, §4.3).
+pub const GL_GREEN_SCALE: GLenum = 0x0D18;
+/// `GL_GREEN_BIAS`: pixel-rectangle state (GL 1.5 §2.13, §3.6–3.7, §4.3).
+pub const GL_GREEN_BIAS: GLenum = 0x0D19;
+/// `GL_BLUE_SCALE`: pixel-rectangle state (GL 1.5 §2.13, §3.6–3.7, §4.3).
+pub const GL_BLUE_SCALE: GLenum = 0x0D1A;
+/// `GL_BLUE_BIAS`: pixel-rectangle state (GL 1.5 §2.13, §3.6–3.7, §4.3).
+pub const GL_BLUE_BIAS: GLenum = 0x0D1B;
+/// `GL_ALPHA_BIAS`: pixel-rectangle state (GL 1.5 §2.13, §3.6–3.7, §4.3).
+pub const GL_ALPHA_BIAS: GLenum = 0x0D1D;
+/// `GL_DEPTH_SCALE`: pixel-rectangle state (GL 1.5 §2.13, §3.6–3.7, §4.3).
+pub const GL_DEPTH_SCALE: GLenum = 0x0D1E;
+/// `GL_DEPTH_BIAS`: pixel-rectangle state (GL 1.5 §2.13, §3.6–3.7, §4.3).
+pub const GL_DEPTH_BIAS: GLenum = 0x0D1F;
+/// `GL_PIXEL_MAP_I_TO_I`: pixel-rectangle state (GL 1.5 §2.13, §3.6–3.7, §4.3).
+pub const GL_PIXEL_MAP_I_TO_I: GLenum = 0x0C70;
+/// `GL_PIXEL_MAP_S_TO_S`: pixel-rectangle state (GL 1.5 §2.13, §3.6–3.7, §4.3).
+pub const GL_PIXEL_MAP_S_TO_S: GLenum = 0x0C71;
+/// `GL_PIXEL_MAP_I_TO_R`: pixel-rectangle state (GL 1.5 §2.13, §3.6–3.7, §4.3).
+pub const GL_PIXEL_MAP_I_TO_R: GLenum = 0x0C72;
+/// `GL_PIXEL_MAP_I_TO_G`: pixel-rectangle state (GL 1.5 §2.13, §3.6–3.7, §4.3).
+pub const GL_PIXEL_MAP_I_TO_G: GLenum = 0x0C73;
+/// `GL_PIXEL_MAP_I_TO_B`: pixel-rectangle state (GL 1.5 §2.13, §3.6–3.7, §4.3).
+pub const GL_PIXEL_MAP_I_TO_B: GLenum = 0x0C74;
+/// `GL_PIXEL_MAP_I_TO_A`: pixel-rectangle state (GL 1.5 §2.13, §3.6–3.7, §4.3).
+pub const GL_PIXEL_MAP_I_TO_A: GLenum = 0x0C75;
+/// `GL_PIXEL_MAP_R_TO_R`: pixel-rectangle state (GL 1.5 §2.13, §3.6–3.7, §4.3).
+pub const GL_PIXEL_MAP_R_TO_R: GLenum = 0x0C76;
+/// `GL_PIXEL_MAP_G_TO_G`: pixel-rectangle state (GL 1.5 §2.13, §3.6–3.7, §4.3).
+pub const GL_PIXEL_MAP_G_TO_G: GLenum = 0x0C77;
+/// `GL_PIXEL_MAP_B_TO_B`: pixel-rectangle state (GL 1.5 §2.13, §3.6–3.7, §4.3).
+pub const GL_PIXEL_MAP_B_TO_B: GLenum = 0x0C78;
+/// `GL_PIXEL_MAP_A_TO_A`: pixel-rectangle state (GL 1.5 §2.13, §3.6–3.7, §4.3).
+pub const GL_PIXEL_MAP_A_TO_A: GLenum = 0x0C79;
+/// `GL_COLOR`: pixel-rectangle state (GL 1.5 §2.13, §3.6–3.7, §4.3).
+pub const GL_COLOR: GLenum = 0x1800;
+/// `GL_DEPTH`: pixel-rectangle state (GL 1.5 §2.13, §3.6–3.7, §4.3).
+pub const GL_DEPTH: GLenum = 0x1801;
+/// `GL_STENCIL`: pixel-rectangle state (GL 1.5 §2.13, §3.6–3.7, §4.3).
+pub const GL_STENCIL: GLenum = 0x1802;
+/// `GL_BITMAP`: pixel-rectangle state (GL 1.5 §2.13, §3.6–3.7, §4.3).
+pub const GL_BITMAP: GLenum = 0x1A00;
+/// `GL_CURRENT_RASTER_COLOR`: pixel-rectangle state (GL 1.5 §2.13, §3.6–3.7, §4.3).
+pub const GL_CURRENT_RASTER_COLOR: GLenum = 0x0B04;
+/// `GL_CURRENT_RASTER_INDEX`: pixel-rectangle state (GL 1.5 §2.13, §3.6–3.7, §4.3).
+pub const GL_CURRENT_RASTER_INDEX: GLenum = 0x0B05;
+/// `GL_CURRENT_RASTER_TEXTURE_COORDS`: pixel-rectangle state (GL 1.5 §2.13, §3.6–3.7, §4.3).
+pub const GL_CURRENT_RASTER_TEXTURE_COORDS: GLenum = 0x0B06;
+/// `GL_CURRENT_RASTER_POSITION`: pixel-rectangle state (GL 1.5 §2.13, §3.6–3.7, §4.3).
+pub const GL_CURRENT_RASTER_POSITION: GLenum = 0x0B07;
+/// `GL_CURRENT_RASTER_POSITION_VALID`: pixel-rectangle state (GL 1.5 §2.13, §3.6–3.7, §4.3).
+pub const GL_CURRENT_RASTER_POSITION_VALID: GLenum = 0x0B08;
+/// `GL_CURRENT_RASTER_DISTANCE`: pixel-rectangle state (GL 1.5 §2.13, §3.6–3.7, §4.3).
+pub const GL_CURRENT_RASTER_DISTANCE: GLenum = 0x0B09;

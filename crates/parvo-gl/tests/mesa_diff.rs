@@ -386,6 +386,23 @@ mesa_diff_tests! {
     /// explicit (s, t, r), an 8x8 cube map magnified with and without GL_TEXTURE_CUBE_MAP_SEAMLESS
     /// (GL 2.1 §2.11.4, §3.8.6, §3.8.8-3.8.10, §3.8.15; ARB_seamless_cube_map).
     cube_map,
+    /// Bitmapped text with an 8x8 font: glRasterPos/glWindowPos, glBitmap's bit order, moves,
+    /// unpack modes (LSB_FIRST, skips, row length), invalid raster positions, the depth and
+    /// alpha tests, blending and texturing of bitmap fragments (GL 1.5 §2.13, §3.6.1, §3.7).
+    bitmap_text,
+    /// glDrawPixels in every colour format and component type, unpack skips, glPixelZoom
+    /// (the zoomed rectangle rule), scale/bias and MAP_COLOR; glCopyPixels of colour and depth,
+    /// GL_DEPTH_COMPONENT fragments, textured pixel rectangles (GL 1.5 §3.6.4-3.6.5, §4.3.1,
+    /// §4.3.3). Mesa rounds the raster position of pixel rectangles to integers and does not
+    /// keep the spec's edge rule, so the zooms put no pixel centre on a zoomed edge;
+    /// llvmpipe's GL_MAP_COLOR lookup differs from softpipe's (0.5% of image 0), and parvo
+    /// (the spec's round(c·(n − 1))) equals softpipe there. The bitmap program calls glFlush
+    /// after state changes: Mesa's bitmap cache draws with the state of its flush.
+    draw_pixels,
+    /// glReadPixels in every colour format, GL_DEPTH_COMPONENT and every component type, the
+    /// pack modes (GL_PACK_SWAP_BYTES too), the pixel transfer on reads, glGetTexImage and
+    /// GL_PROXY_TEXTURE_2D (GL 1.5 §4.3.2, tables 4.5-4.7, §6.1.4, table 6.1, §3.8.1).
+    read_formats,
 }
 
 /// The list above names every `tests/c/*.c` file, so no program goes untested.

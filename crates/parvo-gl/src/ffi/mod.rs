@@ -33,6 +33,7 @@ mod procs;
 mod proxy;
 pub mod query;
 pub mod raster;
+pub mod raster_pos;
 pub mod shadow;
 pub mod state;
 pub mod texgen;
