@@ -983,3 +983,70 @@ pub const GL_POINT_SIZE_MAX: GLenum = 0x8127;
 pub const GL_POINT_FADE_THRESHOLD_SIZE: GLenum = 0x8128;
 /// `GL_POINT_DISTANCE_ATTENUATION`: one of the point parameters (glPointParameter, GL 1.5 §3.3).
 pub const GL_POINT_DISTANCE_ATTENUATION: GLenum = 0x8129;
+
+// Blending beyond glBlendFunc and the logical operation (GL 1.5 §4.1.7,
+// §4.1.10).
+/// `GL_CONSTANT_COLOR`: a blend factor (glBlendColor, GL 1.4).
+pub const GL_CONSTANT_COLOR: GLenum = 0x8001;
+/// `GL_ONE_MINUS_CONSTANT_COLOR`: a blend factor (GL 1.4).
+pub const GL_ONE_MINUS_CONSTANT_COLOR: GLenum = 0x8002;
+/// `GL_CONSTANT_ALPHA`: a blend factor (GL 1.4).
+pub const GL_CONSTANT_ALPHA: GLenum = 0x8003;
+/// `GL_ONE_MINUS_CONSTANT_ALPHA`: a blend factor (GL 1.4).
+pub const GL_ONE_MINUS_CONSTANT_ALPHA: GLenum = 0x8004;
+/// `GL_BLEND_COLOR`: glBlendColor's colour (glGet).
+pub const GL_BLEND_COLOR: GLenum = 0x8005;
+/// `GL_FUNC_ADD`: a blend equation (glBlendEquation).
+pub const GL_FUNC_ADD: GLenum = 0x8006;
+/// `GL_MIN`: a blend equation.
+pub const GL_MIN: GLenum = 0x8007;
+/// `GL_MAX`: a blend equation.
+pub const GL_MAX: GLenum = 0x8008;
+/// `GL_BLEND_EQUATION`: the blend equation (glGet).
+pub const GL_BLEND_EQUATION: GLenum = 0x8009;
+/// `GL_FUNC_SUBTRACT`: a blend equation.
+pub const GL_FUNC_SUBTRACT: GLenum = 0x800A;
+/// `GL_FUNC_REVERSE_SUBTRACT`: a blend equation.
+pub const GL_FUNC_REVERSE_SUBTRACT: GLenum = 0x800B;
+/// `GL_BLEND_DST_RGB`: glBlendFuncSeparate's destination RGB factor (glGet).
+pub const GL_BLEND_DST_RGB: GLenum = 0x80C8;
+/// `GL_BLEND_SRC_RGB`: glBlendFuncSeparate's source RGB factor (glGet).
+pub const GL_BLEND_SRC_RGB: GLenum = 0x80C9;
+/// `GL_BLEND_DST_ALPHA`: glBlendFuncSeparate's destination alpha factor (glGet).
+pub const GL_BLEND_DST_ALPHA: GLenum = 0x80CA;
+/// `GL_BLEND_SRC_ALPHA`: glBlendFuncSeparate's source alpha factor (glGet).
+pub const GL_BLEND_SRC_ALPHA: GLenum = 0x80CB;
+/// `GL_LOGIC_OP_MODE`: glLogicOp's operation (glGet).
+pub const GL_LOGIC_OP_MODE: GLenum = 0x0BF0;
+/// `GL_CLEAR`: a logical operation (glLogicOp, GL 1.5 table 4.5).
+pub const GL_CLEAR: GLenum = 0x1500;
+/// `GL_AND`: a logical operation.
+pub const GL_AND: GLenum = 0x1501;
+/// `GL_AND_REVERSE`: a logical operation.
+pub const GL_AND_REVERSE: GLenum = 0x1502;
+/// `GL_COPY`: a logical operation (the initial one).
+pub const GL_COPY: GLenum = 0x1503;
+/// `GL_AND_INVERTED`: a logical operation.
+pub const GL_AND_INVERTED: GLenum = 0x1504;
+/// `GL_NOOP`: a logical operation.
+pub const GL_NOOP: GLenum = 0x1505;
+/// `GL_XOR`: a logical operation.
+pub const GL_XOR: GLenum = 0x1506;
+/// `GL_OR`: a logical operation.
+pub const GL_OR: GLenum = 0x1507;
+/// `GL_NOR`: a logical operation.
+pub const GL_NOR: GLenum = 0x1508;
+/// `GL_EQUIV`: a logical operation.
+pub const GL_EQUIV: GLenum = 0x1509;
+/// `GL_INVERT`: a logical operation.
+pub const GL_INVERT: GLenum = 0x150A;
+/// `GL_OR_REVERSE`: a logical operation.
+pub const GL_OR_REVERSE: GLenum = 0x150B;
+/// `GL_COPY_INVERTED`: a logical operation.
+pub const GL_COPY_INVERTED: GLenum = 0x150C;
+/// `GL_OR_INVERTED`: a logical operation.
+pub const GL_OR_INVERTED: GLenum = 0x150D;
+/// `GL_NAND`: a logical operation.
+pub const GL_NAND: GLenum = 0x150E;
+/// `GL_SET`: a logical operation.
+pub const GL_SET: GLenum = 0x150F;

@@ -148,7 +148,7 @@ fn polygon_stipple_round_trips_through_the_pixel_store() {
     glPixelStorei(GL_UNPACK_SKIP_ROWS, 1);
     glPixelStorei(GL_UNPACK_SKIP_PIXELS, 3);
     let bit = |x: usize, y: usize| (x * 7 + y * 3) % 5 < 2;
-    let mut data = vec![0u8; 33 * 5];
+    let mut data = [0u8; 33 * 5];
     for y in 0..32 {
         for x in 0..32 {
             if bit(x, y) {

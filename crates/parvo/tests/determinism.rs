@@ -107,10 +107,10 @@ fn render_with_isa(isa: Isa) -> (Vec<u8>, Vec<u32>) {
 
     state.units[0] = None;
     state.depth_write = false;
-    state.blend = Some(Blend {
-        src: BlendFactor::SrcAlpha,
-        dst: BlendFactor::OneMinusSrcAlpha,
-    });
+    state.blend = Some(Blend::func(
+        BlendFactor::SrcAlpha,
+        BlendFactor::OneMinusSrcAlpha,
+    ));
     pipeline::draw(
         &mut fb,
         &state,
@@ -119,10 +119,7 @@ fn render_with_isa(isa: Isa) -> (Vec<u8>, Vec<u32>) {
     );
 
     state.depth_write = true;
-    state.blend = Some(Blend {
-        src: BlendFactor::One,
-        dst: BlendFactor::One,
-    });
+    state.blend = Some(Blend::func(BlendFactor::One, BlendFactor::One));
     state.units[0] = Some(unit);
     state.alpha_test = Some((CompareFunc::Greater, 0.4));
     pipeline::draw(
@@ -187,10 +184,10 @@ fn instruction_set_does_not_change_the_image() {
 fn blended_scene(rng: &mut Rng, n: usize) -> (DrawState, Vec<VertexInput>) {
     let mut state = DrawState::new(W as i32, H as i32);
     state.transforms.projection = to_mat4(&perspective(55.0, W as f64 / H as f64, 0.7, 30.0));
-    state.blend = Some(Blend {
-        src: BlendFactor::SrcAlpha,
-        dst: BlendFactor::OneMinusSrcAlpha,
-    });
+    state.blend = Some(Blend::func(
+        BlendFactor::SrcAlpha,
+        BlendFactor::OneMinusSrcAlpha,
+    ));
     let mut out = Vec::new();
     for _ in 0..n {
         let c = [

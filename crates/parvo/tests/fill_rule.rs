@@ -245,10 +245,7 @@ fn grids_cover_each_pixel_once() {
 fn counting_draw(w: u32, h: u32, mode: Primitive, pts: &[[f64; 2]]) -> Framebuffer {
     let mut fb = Framebuffer::new(w, h).unwrap();
     let mut state = DrawState::new(w as i32, h as i32);
-    state.blend = Some(Blend {
-        src: BlendFactor::One,
-        dst: BlendFactor::One,
-    });
+    state.blend = Some(Blend::func(BlendFactor::One, BlendFactor::One));
     let verts: Vec<VertexInput> = pts
         .iter()
         .map(|&[x, y]| VertexInput {

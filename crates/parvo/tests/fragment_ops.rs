@@ -200,7 +200,7 @@ fn blended(clear_to: [f32; 4], blend: Blend, src: [f32; 4], mask: [bool; 4]) -> 
 fn blend_functions_exact_bytes() {
     use BlendFactor::*;
     let all = [true; 4];
-    let b = |src, dst| Blend { src, dst };
+    let b = Blend::func;
     assert_eq!(
         blended(
             [0.0, 0.0, 1.0, 1.0],
@@ -252,18 +252,12 @@ fn blend_functions_exact_bytes() {
 fn color_mask_keeps_masked_channels() {
     let keep = [true, false, true, false];
     let under = [0.2, 0.4, 0.6, 0.8];
-    let replace = Blend {
-        src: BlendFactor::One,
-        dst: BlendFactor::Zero,
-    };
+    let replace = Blend::func(BlendFactor::One, BlendFactor::Zero);
     assert_eq!(
         blended(under, replace, [1.0; 4], keep),
         [255, 102, 255, 204]
     );
-    let add = Blend {
-        src: BlendFactor::One,
-        dst: BlendFactor::One,
-    };
+    let add = Blend::func(BlendFactor::One, BlendFactor::One);
     assert_eq!(
         blended(under, add, [0.2; 4], [false, true, false, true]),
         [51, 153, 153, 255]

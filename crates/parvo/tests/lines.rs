@@ -124,10 +124,10 @@ fn diamond_exit_rule_on_hand_built_segments() {
     let strip = [v(0.5, 0.5), v(4.5, 0.5), v(8.5, 0.5)];
     let mut fb = Framebuffer::new(32, 16).unwrap();
     let mut blend = s.clone();
-    blend.blend = Some(parvo::pipeline::Blend {
-        src: parvo::pipeline::BlendFactor::One,
-        dst: parvo::pipeline::BlendFactor::One,
-    });
+    blend.blend = Some(parvo::pipeline::Blend::func(
+        parvo::pipeline::BlendFactor::One,
+        parvo::pipeline::BlendFactor::One,
+    ));
     let dim = [0.25, 0.25, 0.25, 1.0];
     let strip: Vec<_> = strip
         .iter()
@@ -675,10 +675,10 @@ fn scene(isa: Isa) -> Vec<[u8; 4]> {
     s.isa = isa;
     s.transforms.projection = glam::Mat4::perspective_rh_gl(1.0, 1.5, 0.5, 50.0);
     s.depth_test = Some(parvo::pipeline::CompareFunc::Less);
-    s.blend = Some(parvo::pipeline::Blend {
-        src: parvo::pipeline::BlendFactor::SrcAlpha,
-        dst: parvo::pipeline::BlendFactor::OneMinusSrcAlpha,
-    });
+    s.blend = Some(parvo::pipeline::Blend::func(
+        parvo::pipeline::BlendFactor::SrcAlpha,
+        parvo::pipeline::BlendFactor::OneMinusSrcAlpha,
+    ));
     let mut verts = Vec::new();
     let mut k = 1u32;
     let mut rnd = || {

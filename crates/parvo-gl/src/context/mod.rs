@@ -7,6 +7,7 @@
 //! since it was last called, as glGetError does.
 
 mod error;
+mod fragops;
 mod immediate;
 mod lighting;
 pub mod matrix;
@@ -18,6 +19,7 @@ mod textures;
 mod transform;
 
 pub use error::{GlError, GlResult};
+pub use fragops::{FragCap, FragOpsState};
 pub use immediate::{ClientArray, VertexArrays};
 pub use lighting::{LightModelParam, LightParam, LightingState, MaterialParam};
 pub use matrix::{MatrixMode, MatrixStack};
@@ -189,6 +191,7 @@ impl Context {
             Cap::PolygonOffsetLine => s.polygon_offset.line = on,
             Cap::PolygonOffsetPoint => s.polygon_offset.point = on,
             Cap::Raster(r) => s.raster.set(r, on),
+            Cap::FragOps(f) => s.fragops.set(f, on),
             Cap::Lighting | Cap::Light(_) | Cap::ColorMaterial | Cap::PerPixelLighting => {
                 s.lighting.set_cap(cap, on, s.color)
             }
@@ -230,6 +233,7 @@ impl Context {
                 Cap::PolygonOffsetLine => s.polygon_offset.line,
                 Cap::PolygonOffsetPoint => s.polygon_offset.point,
                 Cap::Raster(r) => s.raster.enabled(r),
+                Cap::FragOps(f) => s.fragops.enabled(f),
                 Cap::Lighting | Cap::Light(_) | Cap::ColorMaterial | Cap::PerPixelLighting => {
                     s.lighting.is_enabled(cap)
                 }
@@ -362,7 +366,8 @@ impl Context {
             if dst == BlendFactor::SrcAlphaSaturate {
                 return Err(GlError::InvalidEnum);
             }
-            c.state.blend = parvo::pipeline::Blend { src, dst };
+            let b = &mut c.state.blend;
+            (b.src, b.dst, b.src_alpha, b.dst_alpha) = (src, dst, src, dst);
             Ok(())
         })
     }
@@ -462,6 +467,7 @@ impl Context {
         d.depth_write = s.depth_mask;
         d.alpha_test = s.alpha_test.then_some(s.alpha_func);
         d.blend = s.blend_enabled.then_some(s.blend);
+        s.fragops.resolve(&mut d);
         d.color_mask = s.color_mask;
         d.raster = s.raster.resolve();
         d.scissor = s.scissor_test.then_some(s.scissor);

@@ -52,6 +52,9 @@ pub enum Cap {
     ColorMaterial,
     /// GL_PER_PIXEL_LIGHTING_PARVO (parvo extension): light every pixel.
     PerPixelLighting,
+    /// GL_COLOR_LOGIC_OP and the other per-fragment operations of
+    /// `context/fragops.rs`.
+    FragOps(super::fragops::FragCap),
 }
 
 impl Cap {
@@ -191,6 +194,8 @@ pub struct GlState {
     pub raster: super::raster::RasterGlState,
     /// Lights, materials, the light model and colour material.
     pub lighting: LightingState,
+    /// The per-fragment operations of `context/fragops.rs`.
+    pub fragops: super::fragops::FragOpsState,
 }
 
 impl GlState {
@@ -232,6 +237,7 @@ impl GlState {
             polygon_offset: super::PolygonOffsetState::default(),
             raster: Default::default(),
             lighting: LightingState::default(),
+            fragops: Default::default(),
         }
     }
 }

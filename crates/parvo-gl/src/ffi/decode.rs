@@ -182,6 +182,37 @@ gl_enum!(BlendFactor {
     GL_DST_ALPHA => BlendFactor::DstAlpha,
     GL_ONE_MINUS_DST_ALPHA => BlendFactor::OneMinusDstAlpha,
     GL_SRC_ALPHA_SATURATE => BlendFactor::SrcAlphaSaturate,
+    GL_CONSTANT_COLOR => BlendFactor::ConstantColor,
+    GL_ONE_MINUS_CONSTANT_COLOR => BlendFactor::OneMinusConstantColor,
+    GL_CONSTANT_ALPHA => BlendFactor::ConstantAlpha,
+    GL_ONE_MINUS_CONSTANT_ALPHA => BlendFactor::OneMinusConstantAlpha,
+});
+
+gl_enum!(parvo::pipeline::BlendEquation {
+    GL_FUNC_ADD => parvo::pipeline::BlendEquation::Add,
+    GL_FUNC_SUBTRACT => parvo::pipeline::BlendEquation::Subtract,
+    GL_FUNC_REVERSE_SUBTRACT => parvo::pipeline::BlendEquation::ReverseSubtract,
+    GL_MIN => parvo::pipeline::BlendEquation::Min,
+    GL_MAX => parvo::pipeline::BlendEquation::Max,
+});
+
+gl_enum!(parvo::pipeline::LogicOp {
+    GL_CLEAR => parvo::pipeline::LogicOp::Clear,
+    GL_AND => parvo::pipeline::LogicOp::And,
+    GL_AND_REVERSE => parvo::pipeline::LogicOp::AndReverse,
+    GL_COPY => parvo::pipeline::LogicOp::Copy,
+    GL_AND_INVERTED => parvo::pipeline::LogicOp::AndInverted,
+    GL_NOOP => parvo::pipeline::LogicOp::Noop,
+    GL_XOR => parvo::pipeline::LogicOp::Xor,
+    GL_OR => parvo::pipeline::LogicOp::Or,
+    GL_NOR => parvo::pipeline::LogicOp::Nor,
+    GL_EQUIV => parvo::pipeline::LogicOp::Equiv,
+    GL_INVERT => parvo::pipeline::LogicOp::Invert,
+    GL_OR_REVERSE => parvo::pipeline::LogicOp::OrReverse,
+    GL_COPY_INVERTED => parvo::pipeline::LogicOp::CopyInverted,
+    GL_OR_INVERTED => parvo::pipeline::LogicOp::OrInverted,
+    GL_NAND => parvo::pipeline::LogicOp::Nand,
+    GL_SET => parvo::pipeline::LogicOp::Set,
 });
 
 gl_enum!(CullFace {
@@ -328,6 +359,16 @@ mod tests {
             GL_SRC_ALPHA_SATURATE,
             GL_ONE_MINUS_DST_ALPHA,
         ]);
+        round_trips::<BlendFactor>(&[GL_CONSTANT_COLOR, GL_ONE_MINUS_CONSTANT_ALPHA]);
+        round_trips::<parvo::pipeline::BlendEquation>(&[
+            GL_FUNC_ADD,
+            GL_FUNC_SUBTRACT,
+            GL_FUNC_REVERSE_SUBTRACT,
+            GL_MIN,
+            GL_MAX,
+        ]);
+        round_trips::<parvo::pipeline::LogicOp>(&(GL_CLEAR..=GL_SET).collect::<Vec<_>>());
+        assert_eq!(parvo::pipeline::LogicOp::from_gl(GL_SET + 1), None);
         assert_eq!(MagFilter::from_gl(GL_LINEAR_MIPMAP_LINEAR), None);
         assert_eq!(Wrap::from_gl(GL_NEAREST), None);
         round_trips::<Primitive>(&[GL_POINTS, GL_LINES, GL_LINE_STRIP, GL_LINE_LOOP, GL_POLYGON]);

@@ -18,6 +18,7 @@ mod binding;
 mod current;
 mod decode;
 pub mod draw;
+pub mod fragops;
 pub mod glu;
 mod guard;
 mod internal_format;

@@ -18,6 +18,15 @@ macro_rules! proc_table {
 }
 
 proc_table! {
+    fragops::{
+        glBlendFuncSeparate,
+        glBlendFuncSeparateEXT,
+        glBlendEquation,
+        glBlendEquationEXT,
+        glBlendColor,
+        glBlendColorEXT,
+        glLogicOp,
+    }
     draw::{
         glEnableClientState,
         glDisableClientState,

@@ -39,7 +39,8 @@ GL_EXT_texture_filter_anisotropic GL_SGIS_generate_mipmap GL_ARB_texture_env_com
 GL_ARB_texture_env_crossbar GL_ARB_texture_env_dot3 GL_EXT_texture_env_combine \
 GL_EXT_rescale_normal GL_NV_texgen_reflection GL_ARB_depth_texture GL_ARB_shadow \
 GL_EXT_shadow_funcs GL_EXT_polygon_offset GL_ARB_point_parameters GL_EXT_point_parameters \
-GL_EXT_separate_specular_color\0";
+GL_EXT_separate_specular_color GL_EXT_blend_color GL_EXT_blend_minmax GL_EXT_blend_subtract \
+GL_EXT_blend_func_separate\0";
 
 /// `glGetString`: GL_VENDOR, GL_RENDERER, GL_VERSION or GL_EXTENSIONS, as a
 /// static NUL-terminated string; NULL (with GL_INVALID_ENUM) for others.
@@ -116,6 +117,9 @@ pub(crate) fn query(os: &mut OsContext, pname: GLenum) -> Option<Vec<Value>> {
     }
     let s = os.gl.state();
     if let Some(v) = super::lighting::query(s, pname) {
+        return Some(v);
+    }
+    if let Some(v) = super::fragops::query(s, pname) {
         return Some(v);
     }
     let unit = &s.units[s.active_unit];

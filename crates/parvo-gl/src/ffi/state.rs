@@ -51,8 +51,9 @@ fn capability(cap: GLenum) -> Option<Capability> {
         GL_LIGHT0..=GL_LIGHT7 => Capability::Parvo(Cap::Light((cap - GL_LIGHT0) as usize)),
         GL_COLOR_MATERIAL => Capability::Parvo(Cap::ColorMaterial),
         GL_PER_PIXEL_LIGHTING_PARVO => Capability::Parvo(Cap::PerPixelLighting),
+        GL_COLOR_LOGIC_OP => Capability::Parvo(Cap::FragOps(crate::FragCap::ColorLogicOp)),
         GL_FOG | GL_TEXTURE_1D | GL_TEXTURE_3D | GL_TEXTURE_CUBE_MAP | GL_STENCIL_TEST
-        | GL_POLYGON_SMOOTH | GL_COLOR_LOGIC_OP => Capability::Other(cap),
+        | GL_POLYGON_SMOOTH => Capability::Other(cap),
         _ => return None,
     })
 }

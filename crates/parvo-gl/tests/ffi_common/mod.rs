@@ -2,6 +2,7 @@
 #![allow(dead_code, unused_imports)]
 
 pub use parvo_gl::ffi::draw::*;
+pub use parvo_gl::ffi::fragops::*;
 pub use parvo_gl::ffi::glu::*;
 pub use parvo_gl::ffi::lighting::*;
 pub use parvo_gl::ffi::matrix::*;

@@ -206,7 +206,9 @@ impl<'a> FragmentStage<'a> {
             sample_first,
             keep_primary,
             late_depth,
-            replace_all: state.blend.is_none() && state.color_mask == [true; 4],
+            replace_all: state.blend.is_none()
+                && state.logic_op.is_none()
+                && state.color_mask == [true; 4],
             isa,
             color_sum: lighting::color_sum_slot(layout, lighting.as_ref()),
             lighting,
@@ -496,11 +498,12 @@ impl FragmentStage<'_> {
         let cmask = self.state.color_mask;
         for p in Bits(mask) {
             let dst = &mut tile.color[base + p];
-            let src = match &self.state.blend {
-                Some(b) => super::blend::apply(b, pixel(p), dst.map(from_unorm8)),
-                None => pixel(p),
+            let out = match (&self.state.logic_op, &self.state.blend) {
+                // GL 1.5 §4.1.10: the logical operation replaces blending.
+                (Some(op), _) => super::blend::logic_op(*op, unorm8x4(pixel(p)), *dst),
+                (None, Some(b)) => unorm8x4(super::blend::apply(b, pixel(p), dst.map(from_unorm8))),
+                (None, None) => unorm8x4(pixel(p)),
             };
-            let out = unorm8x4(src);
             for k in 0..4 {
                 if cmask[k] {
                     dst[k] = out[k];

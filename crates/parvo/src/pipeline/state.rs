@@ -68,24 +68,108 @@ pub enum BlendFactor {
     OneMinusDstAlpha,
     /// GL_SRC_ALPHA_SATURATE.
     SrcAlphaSaturate,
+    /// GL_CONSTANT_COLOR (GL 1.4, the colour of glBlendColor).
+    ConstantColor,
+    /// GL_ONE_MINUS_CONSTANT_COLOR.
+    OneMinusConstantColor,
+    /// GL_CONSTANT_ALPHA.
+    ConstantAlpha,
+    /// GL_ONE_MINUS_CONSTANT_ALPHA.
+    OneMinusConstantAlpha,
 }
 
-/// glBlendFunc state.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
+/// glBlendEquation (GL 1.5 §4.1.7, table 4.1).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Default)]
+pub enum BlendEquation {
+    /// GL_FUNC_ADD (the default): s·S + d·D.
+    #[default]
+    Add,
+    /// GL_FUNC_SUBTRACT: s·S − d·D.
+    Subtract,
+    /// GL_FUNC_REVERSE_SUBTRACT: d·D − s·S.
+    ReverseSubtract,
+    /// GL_MIN: min(s, d), the factors unused.
+    Min,
+    /// GL_MAX: max(s, d), the factors unused.
+    Max,
+}
+
+/// Blending state: glBlendFuncSeparate (glBlendFunc sets RGB and alpha
+/// alike), glBlendEquation and glBlendColor.
+#[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Blend {
-    /// Source factor.
+    /// Source factor for R, G, B.
     pub src: BlendFactor,
-    /// Destination factor.
+    /// Destination factor for R, G, B.
     pub dst: BlendFactor,
+    /// Source factor for A.
+    pub src_alpha: BlendFactor,
+    /// Destination factor for A.
+    pub dst_alpha: BlendFactor,
+    /// The equation (one for RGB and alpha in GL 1.5).
+    pub equation: BlendEquation,
+    /// GL_BLEND_COLOR, components in [0, 1].
+    pub color: [f32; 4],
+}
+
+impl Blend {
+    /// glBlendFunc(`src`, `dst`): the same factors for RGB and alpha, the
+    /// other state initial (GL_FUNC_ADD, a blend colour of 0).
+    pub const fn func(src: BlendFactor, dst: BlendFactor) -> Blend {
+        Blend {
+            src,
+            dst,
+            src_alpha: src,
+            dst_alpha: dst,
+            equation: BlendEquation::Add,
+            color: [0.0; 4],
+        }
+    }
 }
 
 impl Default for Blend {
     fn default() -> Self {
-        Blend {
-            src: BlendFactor::One,
-            dst: BlendFactor::Zero,
-        }
+        Blend::func(BlendFactor::One, BlendFactor::Zero)
     }
+}
+
+/// glLogicOp (GL 1.5 §4.1.10, table 4.5): the operation on the bits of the
+/// source s and destination d values.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Default)]
+pub enum LogicOp {
+    /// GL_CLEAR: 0.
+    Clear,
+    /// GL_AND: s ∧ d.
+    And,
+    /// GL_AND_REVERSE: s ∧ ¬d.
+    AndReverse,
+    /// GL_COPY (the default): s.
+    #[default]
+    Copy,
+    /// GL_AND_INVERTED: ¬s ∧ d.
+    AndInverted,
+    /// GL_NOOP: d.
+    Noop,
+    /// GL_XOR: s xor d.
+    Xor,
+    /// GL_OR: s ∨ d.
+    Or,
+    /// GL_NOR: ¬(s ∨ d).
+    Nor,
+    /// GL_EQUIV: ¬(s xor d).
+    Equiv,
+    /// GL_INVERT: ¬d.
+    Invert,
+    /// GL_OR_REVERSE: s ∨ ¬d.
+    OrReverse,
+    /// GL_COPY_INVERTED: ¬s.
+    CopyInverted,
+    /// GL_OR_INVERTED: ¬s ∨ d.
+    OrInverted,
+    /// GL_NAND: ¬(s ∧ d).
+    Nand,
+    /// GL_SET: all ones.
+    Set,
 }
 
 /// The texture environment function (GL_TEXTURE_ENV_MODE, GL 1.5 §3.13).
@@ -219,6 +303,9 @@ pub struct DrawState {
     pub alpha_test: Option<(CompareFunc, f32)>,
     /// glBlendFunc when GL_BLEND is enabled.
     pub blend: Option<Blend>,
+    /// glLogicOp when GL_COLOR_LOGIC_OP is enabled: it replaces blending
+    /// (GL 1.5 §4.1.10).
+    pub logic_op: Option<LogicOp>,
     /// glColorMask.
     pub color_mask: [bool; 4],
     /// The scissor rectangle (x, y, width, height) when GL_SCISSOR_TEST is on.
@@ -262,6 +349,7 @@ impl DrawState {
             depth_write: true,
             alpha_test: None,
             blend: None,
+            logic_op: None,
             color_mask: [true; 4],
             scissor: None,
             units: Default::default(),
