@@ -1050,3 +1050,29 @@ pub const GL_OR_INVERTED: GLenum = 0x150D;
 pub const GL_NAND: GLenum = 0x150E;
 /// `GL_SET`: a logical operation.
 pub const GL_SET: GLenum = 0x150F;
+
+// Fog (GL 1.5 §3.10, table 6.9).
+/// `GL_FOG_INDEX`: a fog parameter (glFog).
+pub const GL_FOG_INDEX: GLenum = 0x0B61;
+/// `GL_FOG_DENSITY`: a fog parameter.
+pub const GL_FOG_DENSITY: GLenum = 0x0B62;
+/// `GL_FOG_START`: a fog parameter.
+pub const GL_FOG_START: GLenum = 0x0B63;
+/// `GL_FOG_END`: a fog parameter.
+pub const GL_FOG_END: GLenum = 0x0B64;
+/// `GL_FOG_MODE`: a fog parameter.
+pub const GL_FOG_MODE: GLenum = 0x0B65;
+/// `GL_FOG_COLOR`: a fog parameter.
+pub const GL_FOG_COLOR: GLenum = 0x0B66;
+/// `GL_EXP`: a fog mode.
+pub const GL_EXP: GLenum = 0x0800;
+/// `GL_EXP2`: a fog mode.
+pub const GL_EXP2: GLenum = 0x0801;
+/// `GL_FOG_COORDINATE_SOURCE`: a fog parameter (GL 1.4).
+pub const GL_FOG_COORDINATE_SOURCE: GLenum = 0x8450;
+/// `GL_FOG_COORDINATE`: a fog coordinate source (glFogCoord).
+pub const GL_FOG_COORDINATE: GLenum = 0x8451;
+/// `GL_FRAGMENT_DEPTH`: a fog coordinate source (the initial one).
+pub const GL_FRAGMENT_DEPTH: GLenum = 0x8452;
+/// `GL_CURRENT_FOG_COORDINATE`: the current fog coordinate (glGet).
+pub const GL_CURRENT_FOG_COORDINATE: GLenum = 0x8453;

@@ -27,9 +27,9 @@ pub mod gl;
 pub mod glu;
 
 pub use context::{
-    Cap, ClearMask, ClientArray, Context, CopyFormat, FragCap, FragOpsState, GlError, GlResult,
-    GlState, HintMode, HintTarget, LightModelParam, LightParam, LightingState, MaterialParam,
-    MatrixMode, PixelStoreParam, PointParam, PolygonOffsetState, RasterCap, RasterGlState,
-    TexEnvParam, TexGenCoord, TexGenFunction, TexGenParam, TexGenState, TexParam, TextureTarget,
-    VertexArrays,
+    Cap, ClearMask, ClientArray, Context, CopyFormat, FogGlState, FogParam, FragCap, FragOpsState,
+    GlError, GlResult, GlState, HintMode, HintTarget, LightModelParam, LightParam, LightingState,
+    MaterialParam, MatrixMode, PixelStoreParam, PointParam, PolygonOffsetState, RasterCap,
+    RasterGlState, TexEnvParam, TexGenCoord, TexGenFunction, TexGenParam, TexGenState, TexParam,
+    TextureTarget, VertexArrays,
 };

@@ -176,3 +176,124 @@ fn draws() {
     assert_eq!(s.pixel(6, 1), [0, 128, 128, 255]);
     expect_error(GL_NO_ERROR);
 }
+
+/// Fog (GL 1.5 §3.10, table 6.9): initial state, glFog* and glFogCoord*
+/// read back, GL_FOG_HINT recorded, the errors.
+#[test]
+fn fog_state_and_errors() {
+    let _s = Session::new(4, 4);
+    assert_eq!(glIsEnabled(GL_FOG), GL_FALSE);
+    assert_eq!(get_i(GL_FOG_MODE)[0], GL_EXP as GLint);
+    assert_eq!(get_f(GL_FOG_DENSITY)[0], 1.0);
+    assert_eq!(get_f(GL_FOG_START)[0], 0.0);
+    assert_eq!(get_f(GL_FOG_END)[0], 1.0);
+    assert_eq!(get_f(GL_FOG_COLOR), [0.0; 4]);
+    assert_eq!(
+        get_i(GL_FOG_COORDINATE_SOURCE)[0],
+        GL_FRAGMENT_DEPTH as GLint
+    );
+    assert_eq!(get_i(GL_FOG_HINT)[0], GL_DONT_CARE as GLint);
+    glEnable(GL_FOG);
+    assert_eq!(glIsEnabled(GL_FOG), GL_TRUE);
+    glFogi(GL_FOG_MODE, GL_LINEAR as GLint);
+    assert_eq!(get_i(GL_FOG_MODE)[0], GL_LINEAR as GLint);
+    glFogf(GL_FOG_MODE, GL_EXP2 as GLfloat);
+    assert_eq!(get_i(GL_FOG_MODE)[0], GL_EXP2 as GLint);
+    glFogf(GL_FOG_DENSITY, 0.25);
+    glFogi(GL_FOG_START, 3);
+    let end = [7.5f32];
+    // SAFETY: one value.
+    unsafe { glFogfv(GL_FOG_END, end.as_ptr()) };
+    assert_eq!(
+        (
+            get_f(GL_FOG_DENSITY)[0],
+            get_f(GL_FOG_START)[0],
+            get_f(GL_FOG_END)[0]
+        ),
+        (0.25, 3.0, 7.5)
+    );
+    let color = [0.25f32, 2.0, -1.0, 0.5];
+    // SAFETY: four values.
+    unsafe { glFogfv(GL_FOG_COLOR, color.as_ptr()) };
+    assert_eq!(get_f(GL_FOG_COLOR), [0.25, 1.0, 0.0, 0.5]);
+    let icolor = [GLint::MAX, 0, GLint::MAX, 0];
+    // SAFETY: four values.
+    unsafe { glFogiv(GL_FOG_COLOR, icolor.as_ptr()) };
+    assert_eq!(get_f(GL_FOG_COLOR)[0], 1.0);
+    glFogi(GL_FOG_COORDINATE_SOURCE, GL_FOG_COORDINATE as GLint);
+    assert_eq!(
+        get_i(GL_FOG_COORDINATE_SOURCE)[0],
+        GL_FOG_COORDINATE as GLint
+    );
+    glFogCoordf(4.5);
+    assert_eq!(get_f(GL_CURRENT_FOG_COORDINATE)[0], 4.5);
+    glFogCoorddEXT(-2.0);
+    assert_eq!(get_f(GL_CURRENT_FOG_COORDINATE)[0], -2.0);
+    glHint(GL_FOG_HINT, GL_NICEST);
+    assert_eq!(get_i(GL_FOG_HINT)[0], GL_NICEST as GLint);
+    expect_error(GL_NO_ERROR);
+
+    glFogf(GL_FOG_DENSITY, -1.0);
+    expect_error(GL_INVALID_VALUE);
+    assert_eq!(get_f(GL_FOG_DENSITY)[0], 0.25);
+    glFogi(GL_FOG_MODE, GL_NEAREST as GLint);
+    expect_error(GL_INVALID_ENUM);
+    glFogi(GL_FOG_COORDINATE_SOURCE, GL_LINEAR as GLint);
+    expect_error(GL_INVALID_ENUM);
+    glFogf(GL_FOG_COLOR, 1.0);
+    expect_error(GL_INVALID_ENUM);
+    glFogf(0x0B67, 1.0);
+    expect_error(GL_INVALID_ENUM);
+    glBegin(GL_POINTS);
+    glFogCoordf(1.0); // allowed between glBegin and glEnd
+    glFogf(GL_FOG_START, 1.0);
+    glEnd();
+    expect_error(GL_INVALID_OPERATION);
+    assert_eq!(get_f(GL_FOG_START)[0], 3.0);
+    for name in [
+        "glFogf",
+        "glFogiv",
+        "glFogCoordf",
+        "glFogCoorddv",
+        "glFogCoordfEXT",
+    ] {
+        let c = CString::new(name).unwrap();
+        // SAFETY: a NUL-terminated name.
+        assert!(
+            unsafe { OSMesaGetProcAddress(c.as_ptr()) }.is_some(),
+            "{name}"
+        );
+    }
+}
+
+/// A whole draw: linear fog over GL_FOG_COORDINATE with per-vertex
+/// coordinates, and GL_FRAGMENT_DEPTH under an orthographic projection.
+#[test]
+fn fog_draws() {
+    let s = Session::new(8, 8);
+    pixel_projection(8, 8);
+    glEnable(GL_FOG);
+    glFogi(GL_FOG_MODE, GL_LINEAR as GLint);
+    glFogf(GL_FOG_START, 0.0);
+    glFogf(GL_FOG_END, 4.0);
+    let blue = [0.0f32, 0.0, 1.0, 1.0];
+    // SAFETY: four values.
+    unsafe { glFogfv(GL_FOG_COLOR, blue.as_ptr()) };
+    glFogi(GL_FOG_COORDINATE_SOURCE, GL_FOG_COORDINATE as GLint);
+    glColor4f(1.0, 0.0, 0.0, 0.25);
+    glFogCoordf(1.0);
+    rect(0.0, 0.0, 8.0, 4.0);
+    glFinish();
+    assert_eq!(s.pixel(3, 1), [191, 0, 64, 64]);
+    // Depth: glOrtho(…, −1, 1) puts z_e = −z_o; a quad at z_o = 0.5 has
+    // |z_e| = 0.5, f = (4 − 0.5) / 4.
+    glFogi(GL_FOG_COORDINATE_SOURCE, GL_FRAGMENT_DEPTH as GLint);
+    glBegin(GL_QUADS);
+    for (x, y) in [(0.0, 4.0), (8.0, 4.0), (8.0, 8.0), (0.0, 8.0)] {
+        glVertex3f(x, y, 0.5);
+    }
+    glEnd();
+    glFinish();
+    assert_eq!(s.pixel(3, 6), [223, 0, 32, 64]);
+    expect_error(GL_NO_ERROR);
+}

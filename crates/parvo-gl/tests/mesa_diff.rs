@@ -53,13 +53,6 @@ use common::toolchain;
 ///   on the checkerboard at most 6 for GL_LINEAR_MIPMAP_LINEAR, and for
 ///   GL_NEAREST_MIPMAP_LINEAR 2 pixels (0.005%) over 8 levels, at most 24.)
 ///
-/// Llvmpipe for `blend_logic` (blend equations, constant colours,
-/// separate factors, logical operations): Mesa 22.3.6's softpipe differs
-/// from llvmpipe on 75% of the pixels of both images, by up to 251 levels
-/// (it also differs from parvo on the same pixels), while parvo vs
-/// llvmpipe is at most 2 levels on 6 pixels of image 0 and identical on
-/// image 1 (the 16 logical operations).
-///
 /// Anisotropic filtering (EXT_texture_filter_anisotropic leaves the filter
 /// to the implementation; parvo probes along the major axis, Mesa runs an
 /// elliptical Gaussian) is compared only where the result is pinned down,
@@ -137,14 +130,6 @@ use common::toolchain;
 /// images 2 and 0-1). parvo's image of that case is held against the
 /// equation instead, in `tests/lighting.rs`.
 const IMAGE_RULES: &[(&str, &[usize], ImageRule)] = &[
-    (
-        "blend_logic",
-        &[0, 1],
-        ImageRule {
-            reference: Reference::Llvmpipe,
-            tolerance: TOLERANCE,
-        },
-    ),
     (
         "mipmap_levels",
         &[0, 1, 2],
@@ -304,6 +289,9 @@ mesa_diff_tests! {
     /// Blend equations, glBlendColor factors, glBlendFuncSeparate (and the EXT names), the 16
     /// logical operations replacing blending (GL 1.5 §4.1.7 tables 4.1-4.2, §4.1.10, §4.2.2).
     blend_logic,
+    /// Fog: GL_LINEAR, GL_EXP, GL_EXP2 over GL_FRAGMENT_DEPTH (|z_e|) and GL_FOG_COORDINATE
+    /// (glFogCoordf), fog before blending (GL 1.5 §3.10, §2.7).
+    fog,
     /// (h) Colour mask and scissor test (GL 2.1 §4.1.2, §4.2.2-4.2.3).
     mask_scissor,
     /// (i) glDrawArrays / glDrawElements with vertex, colour and texcoord arrays (GL 2.1 §2.8).

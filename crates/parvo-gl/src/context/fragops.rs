@@ -1,15 +1,52 @@
 //! Per-fragment operations beyond glBlendFunc (GL 1.5 §4.1):
-//! glBlendFuncSeparate, glBlendEquation, glBlendColor (§4.1.7) and
-//! glLogicOp with GL_COLOR_LOGIC_OP (§4.1.10).
+//! glBlendFuncSeparate, glBlendEquation, glBlendColor (§4.1.7),
+//! glLogicOp with GL_COLOR_LOGIC_OP (§4.1.10), and fog (§3.10: glFog,
+//! glFogCoord, GL_FOG, GL_FOG_HINT).
 
-use super::{clamp01, Context, GlError, GlResult};
-use parvo::pipeline::{BlendEquation, BlendFactor, DrawState, LogicOp};
+use super::{clamp01, Context, GlError, GlResult, HintMode};
+use parvo::pipeline::{BlendEquation, BlendFactor, DrawState, Fog, FogMode, FogSource, LogicOp};
+
+/// A parameter of glFog.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum FogParam {
+    /// GL_FOG_MODE.
+    Mode(FogMode),
+    /// GL_FOG_DENSITY (GL_INVALID_VALUE if negative).
+    Density(f32),
+    /// GL_FOG_START.
+    Start(f32),
+    /// GL_FOG_END.
+    End(f32),
+    /// GL_FOG_COLOR (clamped to [0, 1]).
+    Color([f32; 4]),
+    /// GL_FOG_INDEX (colour-index mode: recorded).
+    Index(f32),
+    /// GL_FOG_COORDINATE_SOURCE.
+    CoordSource(FogSource),
+}
+
+/// The fog state (GL 1.5 table 6.9) and the current fog coordinate.
+#[derive(Debug, Clone, PartialEq, Default)]
+pub struct FogGlState {
+    /// GL_FOG.
+    pub enabled: bool,
+    /// glFog's mode, density, start, end, colour and coordinate source.
+    pub params: Fog,
+    /// GL_FOG_INDEX.
+    pub index: f32,
+    /// GL_CURRENT_FOG_COORDINATE (glFogCoord).
+    pub coord: f32,
+    /// GL_FOG_HINT (recorded: fog is computed per pixel whatever it is).
+    pub hint: HintMode,
+}
 
 /// A capability of the per-fragment operations (glEnable).
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
 pub enum FragCap {
     /// GL_COLOR_LOGIC_OP: glLogicOp replaces blending.
     ColorLogicOp,
+    /// GL_FOG.
+    Fog,
 }
 
 /// The GL state of the per-fragment operations this module adds, as glGet
@@ -21,6 +58,8 @@ pub struct FragOpsState {
     pub logic_op_enabled: bool,
     /// glLogicOp (GL_LOGIC_OP_MODE, initially GL_COPY).
     pub logic_op: LogicOp,
+    /// glFog, GL_FOG and glFogCoord.
+    pub fog: FogGlState,
 }
 
 impl FragOpsState {
@@ -28,6 +67,7 @@ impl FragOpsState {
     pub fn set(&mut self, cap: FragCap, on: bool) {
         match cap {
             FragCap::ColorLogicOp => self.logic_op_enabled = on,
+            FragCap::Fog => self.fog.enabled = on,
         }
     }
 
@@ -35,12 +75,14 @@ impl FragOpsState {
     pub fn enabled(&self, cap: FragCap) -> bool {
         match cap {
             FragCap::ColorLogicOp => self.logic_op_enabled,
+            FragCap::Fog => self.fog.enabled,
         }
     }
 
     /// Fills in a draw's state.
     pub(super) fn resolve(&self, d: &mut DrawState) {
         d.logic_op = self.logic_op_enabled.then_some(self.logic_op);
+        d.fog = self.fog.enabled.then_some(self.fog.params);
     }
 }
 
@@ -93,5 +135,29 @@ impl Context {
             c.state.fragops.logic_op = op;
             Ok(())
         })
+    }
+
+    /// glFog: GL_INVALID_VALUE for a negative density (GL 1.5 §3.10).
+    pub fn fog(&mut self, param: FogParam) -> GlResult {
+        self.command(|c| {
+            let f = &mut c.state.fragops.fog;
+            match param {
+                FogParam::Mode(m) => f.params.mode = m,
+                FogParam::Density(d) if d < 0.0 || d.is_nan() => return Err(GlError::InvalidValue),
+                FogParam::Density(d) => f.params.density = d,
+                FogParam::Start(v) => f.params.start = v,
+                FogParam::End(v) => f.params.end = v,
+                FogParam::Color(col) => f.params.color = col.map(clamp01),
+                FogParam::Index(i) => f.index = i,
+                FogParam::CoordSource(src) => f.params.source = src,
+            }
+            Ok(())
+        })
+    }
+
+    /// glFogCoord: the current fog coordinate (allowed between glBegin
+    /// and glEnd; each vertex takes it).
+    pub fn fog_coord(&mut self, coord: f32) {
+        self.state.fragops.fog.coord = coord;
     }
 }

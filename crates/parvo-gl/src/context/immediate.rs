@@ -41,6 +41,7 @@ impl Context {
             color: s.color,
             normal: s.normal,
             texcoords: std::array::from_fn(|u| s.units[u].texcoord),
+            fog_coord: s.fragops.fog.coord,
         }
     }
 

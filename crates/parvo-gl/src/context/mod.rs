@@ -19,7 +19,7 @@ mod textures;
 mod transform;
 
 pub use error::{GlError, GlResult};
-pub use fragops::{FragCap, FragOpsState};
+pub use fragops::{FogGlState, FogParam, FragCap, FragOpsState};
 pub use immediate::{ClientArray, VertexArrays};
 pub use lighting::{LightModelParam, LightParam, LightingState, MaterialParam};
 pub use matrix::{MatrixMode, MatrixStack};
@@ -246,6 +246,9 @@ impl Context {
         self.command(|c| {
             if target == HintTarget::PerspectiveCorrection {
                 c.state.perspective_hint = mode;
+            }
+            if target == HintTarget::Other(crate::gl::GL_FOG_HINT) {
+                c.state.fragops.fog.hint = mode;
             }
             Ok(())
         })

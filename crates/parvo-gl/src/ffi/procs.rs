@@ -26,6 +26,16 @@ proc_table! {
         glBlendColor,
         glBlendColorEXT,
         glLogicOp,
+        glFogf,
+        glFogi,
+        glFogfv,
+        glFogiv,
+        glFogCoordf,
+        glFogCoordd,
+        glFogCoordfv,
+        glFogCoorddv,
+        glFogCoordfEXT,
+        glFogCoorddEXT,
     }
     draw::{
         glEnableClientState,

@@ -52,7 +52,8 @@ fn capability(cap: GLenum) -> Option<Capability> {
         GL_COLOR_MATERIAL => Capability::Parvo(Cap::ColorMaterial),
         GL_PER_PIXEL_LIGHTING_PARVO => Capability::Parvo(Cap::PerPixelLighting),
         GL_COLOR_LOGIC_OP => Capability::Parvo(Cap::FragOps(crate::FragCap::ColorLogicOp)),
-        GL_FOG | GL_TEXTURE_1D | GL_TEXTURE_3D | GL_TEXTURE_CUBE_MAP | GL_STENCIL_TEST
+        GL_FOG => Capability::Parvo(Cap::FragOps(crate::FragCap::Fog)),
+        GL_TEXTURE_1D | GL_TEXTURE_3D | GL_TEXTURE_CUBE_MAP | GL_STENCIL_TEST
         | GL_POLYGON_SMOOTH => Capability::Other(cap),
         _ => return None,
     })

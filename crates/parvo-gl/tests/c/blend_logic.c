@@ -1,6 +1,6 @@
 /*
  * Blending beyond glBlendFunc, and the logical operation. Every cell
- * draws a smooth background quad (colour and alpha varying across the
+ * draws a smooth background square (colour and alpha varying across the
  * cell) and then a smooth translucent triangle over it.
  * Image 0, bottom row: glBlendEquation FUNC_ADD, FUNC_SUBTRACT,
  * FUNC_REVERSE_SUBTRACT, MIN, MAX with (SRC_ALPHA, ONE); then the
@@ -25,7 +25,9 @@ static void background(void)
 {
     glDisable(GL_BLEND);
     glDisable(GL_COLOR_LOGIC_OP);
-    glBegin(GL_QUADS);
+    /* Two triangles, not a quad: the colours are not affine over the
+     * square, so a quad's decomposition (which GL leaves open) would show. */
+    glBegin(GL_TRIANGLE_FAN);
     glColor4f(0.9f, 0.2f, 0.1f, 0.1f); glVertex2f(-1.0f, -1.0f);
     glColor4f(0.9f, 0.8f, 0.1f, 0.9f); glVertex2f(1.0f, -1.0f);
     glColor4f(0.1f, 0.8f, 0.9f, 0.6f); glVertex2f(1.0f, 1.0f);

@@ -91,6 +91,9 @@ pub struct FragmentStage<'a> {
     /// The secondary colour's first varying after the colour, when the
     /// colour sum adds one after the texture units (GL 1.5 §3.9).
     color_sum: Option<usize>,
+    /// GL_FOG (GL 1.5 §3.10): the resolved fog and its coordinate's
+    /// varying after the colour, applied after the colour sum.
+    fog: Option<(super::fog::ResolvedFog, usize)>,
 }
 
 impl<'a> FragmentStage<'a> {
@@ -211,6 +214,11 @@ impl<'a> FragmentStage<'a> {
                 && state.color_mask == [true; 4],
             isa,
             color_sum: lighting::color_sum_slot(layout, lighting.as_ref()),
+            fog: state
+                .fog
+                .as_ref()
+                .zip(layout.fog())
+                .map(|(f, k)| (super::fog::ResolvedFog::new(f), k - slot::TEXCOORDS)),
             lighting,
         }
     }
@@ -461,6 +469,9 @@ impl FragmentStage<'_> {
         }
         if let Some(k) = self.color_sum {
             lighting::color_sum(color, &coords[k..k + 3], groups);
+        }
+        if let Some((fog, k)) = &self.fog {
+            fog.apply(color, &coords[*k], groups);
         }
         if *alpha_scale {
             // GL 1.5 §3.12: a smooth point's or line's coverage (and a

@@ -9,6 +9,7 @@ pub mod blend;
 pub mod combine;
 pub mod draw;
 pub mod env;
+pub mod fog;
 pub mod fragment;
 pub mod lighting;
 pub mod lines;
@@ -21,6 +22,7 @@ pub mod vertex;
 
 pub use combine::{AlphaOperand, Combine, CombineAlpha, CombineRgb, CombineSource, RgbOperand};
 pub use draw::{draw, draw_indexed};
+pub use fog::{Fog, FogMode, FogSource};
 pub use lighting::{
     ColorControl, ColorMaterial, ColorMaterialMode, Face, Light, LightModel, Lighting, Material,
     MaterialChange, MAX_LIGHTS,

@@ -306,6 +306,8 @@ pub struct DrawState {
     /// glLogicOp when GL_COLOR_LOGIC_OP is enabled: it replaces blending
     /// (GL 1.5 §4.1.10).
     pub logic_op: Option<LogicOp>,
+    /// glFog when GL_FOG is enabled (GL 1.5 §3.10), else `None`.
+    pub fog: Option<super::fog::Fog>,
     /// glColorMask.
     pub color_mask: [bool; 4],
     /// The scissor rectangle (x, y, width, height) when GL_SCISSOR_TEST is on.
@@ -350,6 +352,7 @@ impl DrawState {
             alpha_test: None,
             blend: None,
             logic_op: None,
+            fog: None,
             color_mask: [true; 4],
             scissor: None,
             units: Default::default(),

@@ -20,6 +20,9 @@ pub struct VertexInput {
     pub normal: [f32; 3],
     /// Texture coordinates (s, t, r, q) per unit.
     pub texcoords: [[f32; 4]; MAX_TEXTURE_UNITS],
+    /// The fog coordinate (glFogCoord), read when fog takes it as its
+    /// source (GL_FOG_COORDINATE).
+    pub fog_coord: f32,
 }
 
 impl Default for VertexInput {
@@ -29,6 +32,7 @@ impl Default for VertexInput {
             color: [1.0; 4],
             normal: [0.0, 0.0, 1.0],
             texcoords: [[0.0, 0.0, 0.0, 1.0]; MAX_TEXTURE_UNITS],
+            fog_coord: 0.0,
         }
     }
 }
@@ -60,6 +64,7 @@ pub struct VaryingLayout {
     secondary: Option<u8>,
     normal: Option<u8>,
     normal_length: Option<u8>,
+    fog: Option<u8>,
     back: Option<u8>,
     stored: usize,
 }
@@ -73,6 +78,17 @@ impl VaryingLayout {
     /// The layout for the units whose `enabled` entry is set and the
     /// varyings `lit` of a draw's lighting.
     pub fn with_lighting(enabled: &[bool; MAX_TEXTURE_UNITS], lit: LitVaryings) -> VaryingLayout {
+        VaryingLayout::for_draw(enabled, lit, false)
+    }
+
+    /// The layout for the units whose `enabled` entry is set, the
+    /// varyings `lit` of a draw's lighting and, with `fog`, the fog
+    /// coordinate (one varying after lighting's).
+    pub fn for_draw(
+        enabled: &[bool; MAX_TEXTURE_UNITS],
+        lit: LitVaryings,
+        fog: bool,
+    ) -> VaryingLayout {
         let mut texcoord = [None; MAX_TEXTURE_UNITS];
         let mut next = slot::TEXCOORDS;
         for (slot, on) in texcoord.iter_mut().zip(enabled) {
@@ -90,6 +106,7 @@ impl VaryingLayout {
         let secondary = take(&mut next, lit.secondary, 3);
         let normal = take(&mut next, lit.per_pixel, 6);
         let normal_length = take(&mut next, lit.per_pixel && lit.normal_length, 1);
+        let fog = take(&mut next, fog, 1);
         let len = next;
         let back = take(&mut next, lit.back, if lit.secondary { 7 } else { 4 });
         VaryingLayout {
@@ -98,6 +115,7 @@ impl VaryingLayout {
             secondary,
             normal,
             normal_length,
+            fog,
             back,
             stored: next,
         }
@@ -121,6 +139,12 @@ impl VaryingLayout {
     #[inline]
     pub fn normal_length(&self) -> Option<usize> {
         self.normal_length.map(usize::from)
+    }
+
+    /// GL_FOG: the fog coordinate's varying.
+    #[inline]
+    pub fn fog(&self) -> Option<usize> {
+        self.fog.map(usize::from)
     }
 
     /// Two-sided lighting: the first of the back colours' varyings (the
@@ -189,6 +213,8 @@ pub struct VertexStage {
     layout: VaryingLayout,
     /// GL_LIGHTING: the lighting, resolved, and whether it is per pixel.
     lighting: Option<(ResolvedLighting, bool)>,
+    /// GL_FOG: the fog state and its varying.
+    fog: Option<(super::fog::Fog, usize)>,
 }
 
 impl VertexStage {
@@ -196,7 +222,7 @@ impl VertexStage {
     pub fn new(state: &DrawState) -> VertexStage {
         let t = &state.transforms;
         let enabled: [bool; MAX_TEXTURE_UNITS] = std::array::from_fn(|u| state.units[u].is_some());
-        let layout = VaryingLayout::with_lighting(&enabled, LitVaryings::of(state));
+        let layout = VaryingLayout::for_draw(&enabled, LitVaryings::of(state), state.fog.is_some());
         let units = std::array::from_fn(|u| {
             let slot = layout.texcoord(u)?;
             let m = t.texture[u];
@@ -223,6 +249,7 @@ impl VertexStage {
                 .lighting
                 .as_ref()
                 .map(|l| (ResolvedLighting::new(l, true), l.per_pixel_in(state))),
+            fog: state.fog.zip(layout.fog()),
         }
     }
 
@@ -287,6 +314,9 @@ impl VertexStage {
                 normal = Some(n);
                 self.light(lit, *per_pixel, index, v, eye, n, varyings);
             }
+        }
+        if let Some((fog, k)) = &self.fog {
+            varyings[*k] = fog.vertex_coord(eye.z, v.fog_coord);
         }
         if !self.any_unit {
             return;
