@@ -1076,3 +1076,23 @@ pub const GL_FOG_COORDINATE: GLenum = 0x8451;
 pub const GL_FRAGMENT_DEPTH: GLenum = 0x8452;
 /// `GL_CURRENT_FOG_COORDINATE`: the current fog coordinate (glGet).
 pub const GL_CURRENT_FOG_COORDINATE: GLenum = 0x8453;
+/// `GL_FOG_COORDINATE_ARRAY_TYPE`: fog coordinate array state (glGet).
+pub const GL_FOG_COORDINATE_ARRAY_TYPE: GLenum = 0x8454;
+/// `GL_FOG_COORDINATE_ARRAY_STRIDE`: fog coordinate array state (glGet).
+pub const GL_FOG_COORDINATE_ARRAY_STRIDE: GLenum = 0x8455;
+/// `GL_FOG_COORDINATE_ARRAY`: a client array (glFogCoordPointer).
+pub const GL_FOG_COORDINATE_ARRAY: GLenum = 0x8457;
+
+// The colour sum without lighting (GL 1.5 §2.7, §3.9).
+/// `GL_COLOR_SUM`: a capability (the secondary colour added after texturing).
+pub const GL_COLOR_SUM: GLenum = 0x8458;
+/// `GL_CURRENT_SECONDARY_COLOR`: the current secondary colour (glGet).
+pub const GL_CURRENT_SECONDARY_COLOR: GLenum = 0x8459;
+/// `GL_SECONDARY_COLOR_ARRAY_SIZE`: secondary colour array state (glGet).
+pub const GL_SECONDARY_COLOR_ARRAY_SIZE: GLenum = 0x845A;
+/// `GL_SECONDARY_COLOR_ARRAY_TYPE`: secondary colour array state (glGet).
+pub const GL_SECONDARY_COLOR_ARRAY_TYPE: GLenum = 0x845B;
+/// `GL_SECONDARY_COLOR_ARRAY_STRIDE`: secondary colour array state (glGet).
+pub const GL_SECONDARY_COLOR_ARRAY_STRIDE: GLenum = 0x845C;
+/// `GL_SECONDARY_COLOR_ARRAY`: a client array (glSecondaryColorPointer).
+pub const GL_SECONDARY_COLOR_ARRAY: GLenum = 0x845E;

@@ -297,3 +297,111 @@ fn fog_draws() {
     assert_eq!(s.pixel(3, 6), [223, 0, 32, 64]);
     expect_error(GL_NO_ERROR);
 }
+
+/// GL 1.4 §2.7, §3.9: glSecondaryColor* and GL_COLOR_SUM, their state,
+/// and a draw; glSecondaryColorPointer and glFogCoordPointer with their
+/// client arrays through glDrawArrays and glArrayElement; the errors.
+#[test]
+fn secondary_colour_and_arrays() {
+    let s = Session::new(8, 8);
+    assert_eq!(glIsEnabled(GL_COLOR_SUM), GL_FALSE);
+    assert_eq!(get_f(GL_CURRENT_SECONDARY_COLOR), [0.0; 4]);
+    glSecondaryColor3ub(255, 0, 51);
+    assert_eq!(get_f(GL_CURRENT_SECONDARY_COLOR), [1.0, 0.0, 0.2, 0.0]);
+    glSecondaryColor3f(0.25, 0.5, 0.0);
+    assert_eq!(get_f(GL_CURRENT_SECONDARY_COLOR), [0.25, 0.5, 0.0, 0.0]);
+    glEnable(GL_COLOR_SUM);
+    assert_eq!(glIsEnabled(GL_COLOR_SUM), GL_TRUE);
+
+    pixel_projection(8, 8);
+    glColor4f(0.5, 0.25, 0.0, 0.5);
+    rect(0.0, 0.0, 8.0, 8.0);
+    glFinish();
+    assert_eq!(s.pixel(2, 2), [191, 191, 0, 128]);
+
+    // Arrays: secondary colours (GL_UNSIGNED_BYTE, normalized) and fog
+    // coordinates, on a quad fogged towards black.
+    let pos: [f32; 8] = [0.0, 0.0, 8.0, 0.0, 8.0, 8.0, 0.0, 8.0];
+    let sec: [u8; 12] = [0, 255, 0, 0, 255, 0, 0, 255, 0, 0, 255, 0];
+    let fog: [f32; 4] = [0.5; 4];
+    glVertexPointer(2, GL_FLOAT, 0, pos.as_ptr().cast());
+    glSecondaryColorPointer(3, GL_UNSIGNED_BYTE, 0, sec.as_ptr().cast());
+    glFogCoordPointer(GL_FLOAT, 0, fog.as_ptr().cast());
+    glEnableClientState(GL_VERTEX_ARRAY);
+    glEnableClientState(GL_SECONDARY_COLOR_ARRAY);
+    glEnableClientState(GL_FOG_COORDINATE_ARRAY);
+    assert_eq!(glIsEnabled(GL_SECONDARY_COLOR_ARRAY), GL_TRUE);
+    assert_eq!(glIsEnabled(GL_FOG_COORDINATE_ARRAY), GL_TRUE);
+    assert_eq!(get_i(GL_SECONDARY_COLOR_ARRAY_SIZE)[0], 3);
+    assert_eq!(
+        get_i(GL_SECONDARY_COLOR_ARRAY_TYPE)[0],
+        GL_UNSIGNED_BYTE as GLint
+    );
+    assert_eq!(get_i(GL_FOG_COORDINATE_ARRAY_TYPE)[0], GL_FLOAT as GLint);
+    glEnable(GL_FOG);
+    glFogi(GL_FOG_MODE, GL_LINEAR as GLint);
+    glFogf(GL_FOG_START, 0.0);
+    glFogf(GL_FOG_END, 1.0);
+    glFogi(GL_FOG_COORDINATE_SOURCE, GL_FOG_COORDINATE as GLint);
+    glColor4f(0.5, 0.0, 0.0, 1.0);
+    // SAFETY: the enabled arrays hold four elements.
+    unsafe { glDrawArrays(GL_QUADS, 0, 4) };
+    glFinish();
+    // (0.5, 1, 0) fogged halfway to black.
+    assert_eq!(s.pixel(4, 4), [64, 128, 0, 255]);
+    glBegin(GL_QUADS);
+    for i in 0..4 {
+        // SAFETY: the enabled arrays hold element i.
+        unsafe { glArrayElement(i) };
+    }
+    glEnd();
+    glFinish();
+    assert_eq!(s.pixel(4, 4), [64, 128, 0, 255]);
+    glDisableClientState(GL_SECONDARY_COLOR_ARRAY);
+    glDisableClientState(GL_FOG_COORDINATE_ARRAY);
+    glDisableClientState(GL_VERTEX_ARRAY);
+    expect_error(GL_NO_ERROR);
+
+    glSecondaryColorPointer(4, GL_FLOAT, 0, sec.as_ptr().cast());
+    expect_error(GL_INVALID_VALUE);
+    glSecondaryColorPointer(3, GL_FLOAT, -1, sec.as_ptr().cast());
+    expect_error(GL_INVALID_VALUE);
+    glFogCoordPointer(GL_INT, 0, fog.as_ptr().cast());
+    expect_error(GL_INVALID_ENUM);
+    for name in [
+        "glSecondaryColor3f",
+        "glSecondaryColor3ubv",
+        "glSecondaryColor3fEXT",
+        "glSecondaryColorPointer",
+        "glFogCoordPointer",
+        "glFogCoordPointerEXT",
+    ] {
+        let c = CString::new(name).unwrap();
+        // SAFETY: a NUL-terminated name.
+        assert!(
+            unsafe { OSMesaGetProcAddress(c.as_ptr()) }.is_some(),
+            "{name}"
+        );
+    }
+}
+
+/// GL 1.5 §3.9 then §3.10: the colour sum is clamped before fog (Mesa
+/// 22.3.6 fogs the unclamped sum: 191 here).
+#[test]
+fn colour_sum_clamped_before_fog() {
+    let s = Session::new(4, 4);
+    pixel_projection(4, 4);
+    glEnable(GL_COLOR_SUM);
+    glEnable(GL_FOG);
+    glFogi(GL_FOG_MODE, GL_LINEAR as GLint);
+    glFogi(GL_FOG_COORDINATE_SOURCE, GL_FOG_COORDINATE as GLint);
+    glFogf(GL_FOG_START, 0.0);
+    glFogf(GL_FOG_END, 1.0);
+    glFogCoordf(0.5);
+    glColor4f(0.75, 0.0, 0.0, 1.0);
+    glSecondaryColor3f(0.75, 0.0, 0.0);
+    rect(0.0, 0.0, 4.0, 4.0);
+    glFinish();
+    assert_eq!(s.pixel(1, 1), [128, 0, 0, 255]);
+    expect_error(GL_NO_ERROR);
+}

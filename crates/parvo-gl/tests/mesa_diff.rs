@@ -292,6 +292,9 @@ mesa_diff_tests! {
     /// Fog: GL_LINEAR, GL_EXP, GL_EXP2 over GL_FRAGMENT_DEPTH (|z_e|) and GL_FOG_COORDINATE
     /// (glFogCoordf), fog before blending (GL 1.5 §3.10, §2.7).
     fog,
+    /// The colour sum without lighting (glSecondaryColor, GL_COLOR_SUM, flat shading) and the
+    /// secondary colour and fog coordinate arrays (GL 1.5 §2.7, §2.8, §3.9, §3.10).
+    color_sum,
     /// (h) Colour mask and scissor test (GL 2.1 §4.1.2, §4.2.2-4.2.3).
     mask_scissor,
     /// (i) glDrawArrays / glDrawElements with vertex, colour and texcoord arrays (GL 2.1 §2.8).

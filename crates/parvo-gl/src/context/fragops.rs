@@ -47,6 +47,9 @@ pub enum FragCap {
     ColorLogicOp,
     /// GL_FOG.
     Fog,
+    /// GL_COLOR_SUM: without lighting, the secondary colour is added after
+    /// texturing (GL 1.5 §3.9).
+    ColorSum,
 }
 
 /// The GL state of the per-fragment operations this module adds, as glGet
@@ -60,6 +63,10 @@ pub struct FragOpsState {
     pub logic_op: LogicOp,
     /// glFog, GL_FOG and glFogCoord.
     pub fog: FogGlState,
+    /// GL_COLOR_SUM.
+    pub color_sum: bool,
+    /// GL_CURRENT_SECONDARY_COLOR (glSecondaryColor; r, g, b).
+    pub secondary_color: [f32; 3],
 }
 
 impl FragOpsState {
@@ -68,6 +75,7 @@ impl FragOpsState {
         match cap {
             FragCap::ColorLogicOp => self.logic_op_enabled = on,
             FragCap::Fog => self.fog.enabled = on,
+            FragCap::ColorSum => self.color_sum = on,
         }
     }
 
@@ -76,6 +84,7 @@ impl FragOpsState {
         match cap {
             FragCap::ColorLogicOp => self.logic_op_enabled,
             FragCap::Fog => self.fog.enabled,
+            FragCap::ColorSum => self.color_sum,
         }
     }
 
@@ -83,6 +92,7 @@ impl FragOpsState {
     pub(super) fn resolve(&self, d: &mut DrawState) {
         d.logic_op = self.logic_op_enabled.then_some(self.logic_op);
         d.fog = self.fog.enabled.then_some(self.fog.params);
+        d.color_sum = self.color_sum;
     }
 }
 
@@ -159,5 +169,11 @@ impl Context {
     /// and glEnd; each vertex takes it).
     pub fn fog_coord(&mut self, coord: f32) {
         self.state.fragops.fog.coord = coord;
+    }
+
+    /// glSecondaryColor3f (GL 1.4 §2.7): the current secondary colour
+    /// (allowed between glBegin and glEnd; each vertex takes it).
+    pub fn secondary_color3f(&mut self, r: f32, g: f32, b: f32) {
+        self.state.fragops.secondary_color = [r, g, b];
     }
 }

@@ -42,6 +42,7 @@ impl Context {
             normal: s.normal,
             texcoords: std::array::from_fn(|u| s.units[u].texcoord),
             fog_coord: s.fragops.fog.coord,
+            secondary_color: s.fragops.secondary_color,
         }
     }
 
@@ -329,6 +330,13 @@ impl Context {
                 let n = a.fetch(i, [0.0; 4]).ok_or(GlError::InvalidOperation)?;
                 v.normal = [n[0], n[1], n[2]];
             }
+            if let Some(a) = &arrays.fog_coord {
+                v.fog_coord = a.fetch(i, [0.0; 4]).ok_or(GlError::InvalidOperation)?[0];
+            }
+            if let Some(a) = &arrays.secondary_color {
+                let c = a.fetch(i, [0.0; 4]).ok_or(GlError::InvalidOperation)?;
+                v.secondary_color = [c[0], c[1], c[2]];
+            }
             for (u, tc) in arrays.texcoord.iter().enumerate() {
                 if let Some(a) = tc {
                     v.texcoords[u] = a
@@ -387,4 +395,8 @@ pub struct VertexArrays<'a> {
     /// GL_EDGE_FLAG_ARRAY: one component per element, non-zero for a
     /// boundary edge.
     pub edge_flag: Option<ClientArray<'a>>,
+    /// GL_FOG_COORDINATE_ARRAY: one component per element.
+    pub fog_coord: Option<ClientArray<'a>>,
+    /// GL_SECONDARY_COLOR_ARRAY: three components per element.
+    pub secondary_color: Option<ClientArray<'a>>,
 }

@@ -108,6 +108,11 @@ pub(crate) struct ClientArrays {
     pub texcoord: [ArrayPointer; parvo::MAX_TEXTURE_UNITS],
     /// GL_EDGE_FLAG_ARRAY (glEdgeFlagPointer: one GLboolean per element).
     pub edge_flag: ArrayPointer,
+    /// GL_FOG_COORDINATE_ARRAY (glFogCoordPointer: one value per element).
+    pub fog_coord: ArrayPointer,
+    /// GL_SECONDARY_COLOR_ARRAY (glSecondaryColorPointer: three
+    /// components).
+    pub secondary_color: ArrayPointer,
     /// glClientActiveTexture: the unit glTexCoordPointer and the
     /// GL_TEXTURE_COORD_ARRAY client state refer to.
     pub client_active_unit: usize,
@@ -124,6 +129,8 @@ impl Default for ClientArrays {
                 ty: GL_UNSIGNED_BYTE,
                 ..ArrayPointer::initial(1)
             },
+            fog_coord: ArrayPointer::initial(1),
+            secondary_color: ArrayPointer::initial(3),
             client_active_unit: 0,
         }
     }

@@ -24,6 +24,8 @@ pub(crate) fn set_client_state(os: &mut OsContext, array: GLenum, on: bool) {
         GL_COLOR_ARRAY => a.color.enabled = on,
         GL_TEXTURE_COORD_ARRAY => a.texcoord[a.client_active_unit].enabled = on,
         GL_EDGE_FLAG_ARRAY => a.edge_flag.enabled = on,
+        GL_FOG_COORDINATE_ARRAY => a.fog_coord.enabled = on,
+        GL_SECONDARY_COLOR_ARRAY => a.secondary_color.enabled = on,
         // The colour-index array does not affect RGBA rendering.
         GL_INDEX_ARRAY => {}
         _ => fail(os, GlError::InvalidEnum),
@@ -39,6 +41,8 @@ pub(crate) fn client_state(os: &mut OsContext, array: GLenum) -> Option<bool> {
         GL_COLOR_ARRAY => a.color.enabled,
         GL_TEXTURE_COORD_ARRAY => a.texcoord[a.client_active_unit].enabled,
         GL_EDGE_FLAG_ARRAY => a.edge_flag.enabled,
+        GL_FOG_COORDINATE_ARRAY => a.fog_coord.enabled,
+        GL_SECONDARY_COLOR_ARRAY => a.secondary_color.enabled,
         GL_INDEX_ARRAY => false,
         _ => {
             fail(os, GlError::InvalidEnum);
@@ -66,6 +70,8 @@ enum Which {
     Normal,
     Color,
     TexCoord,
+    FogCoord,
+    SecondaryColor,
 }
 
 /// Validates and stores a pointer command's arguments.
@@ -81,8 +87,13 @@ fn set_pointer(
         Which::Vertex => (&[2, 3, 4], &[GL_SHORT, GL_INT, GL_FLOAT, GL_DOUBLE]),
         Which::TexCoord => (&[1, 2, 3, 4], &[GL_SHORT, GL_INT, GL_FLOAT, GL_DOUBLE]),
         Which::Normal => (&[3], &[GL_BYTE, GL_SHORT, GL_INT, GL_FLOAT, GL_DOUBLE]),
-        Which::Color => (
-            &[3, 4],
+        Which::FogCoord => (&[1], &[GL_FLOAT, GL_DOUBLE]),
+        Which::Color | Which::SecondaryColor => (
+            if matches!(which, Which::Color) {
+                &[3, 4]
+            } else {
+                &[3]
+            },
             &[
                 GL_BYTE,
                 GL_UNSIGNED_BYTE,
@@ -107,6 +118,8 @@ fn set_pointer(
         Which::Normal => &mut a.normal,
         Which::Color => &mut a.color,
         Which::TexCoord => &mut a.texcoord[a.client_active_unit],
+        Which::FogCoord => &mut a.fog_coord,
+        Which::SecondaryColor => &mut a.secondary_color,
     };
     slot.size = size;
     slot.ty = ty;
@@ -137,6 +150,46 @@ pub extern "C" fn glColorPointer(size: GLint, ty: GLenum, stride: GLsizei, ptr: 
     with_gl((), |os| {
         set_pointer(os, Which::Color, size, ty, stride, ptr)
     })
+}
+
+/// `glFogCoordPointer` (GL 1.4; EXT_fog_coord): GL_FLOAT or GL_DOUBLE,
+/// one value per element.
+#[no_mangle]
+pub extern "C" fn glFogCoordPointer(ty: GLenum, stride: GLsizei, ptr: *const c_void) {
+    with_gl((), |os| {
+        set_pointer(os, Which::FogCoord, 1, ty, stride, ptr)
+    })
+}
+
+/// `glFogCoordPointerEXT`: [`glFogCoordPointer`].
+#[no_mangle]
+pub extern "C" fn glFogCoordPointerEXT(ty: GLenum, stride: GLsizei, ptr: *const c_void) {
+    glFogCoordPointer(ty, stride, ptr)
+}
+
+/// `glSecondaryColorPointer` (GL 1.4; EXT_secondary_color): size 3, the
+/// colour types.
+#[no_mangle]
+pub extern "C" fn glSecondaryColorPointer(
+    size: GLint,
+    ty: GLenum,
+    stride: GLsizei,
+    ptr: *const c_void,
+) {
+    with_gl((), |os| {
+        set_pointer(os, Which::SecondaryColor, size, ty, stride, ptr)
+    })
+}
+
+/// `glSecondaryColorPointerEXT`: [`glSecondaryColorPointer`].
+#[no_mangle]
+pub extern "C" fn glSecondaryColorPointerEXT(
+    size: GLint,
+    ty: GLenum,
+    stride: GLsizei,
+    ptr: *const c_void,
+) {
+    glSecondaryColorPointer(size, ty, stride, ptr)
 }
 
 /// `glNormalPointer`: GL_BYTE, GL_SHORT, GL_INT, GL_FLOAT or GL_DOUBLE.
@@ -223,16 +276,23 @@ impl Converted {
             color: view(2),
             texcoord: std::array::from_fn(|u| view(3 + u)),
             edge_flag: view(EDGE_FLAGS),
+            fog_coord: view(FOG_COORDS),
+            secondary_color: view(SECONDARY_COLORS),
         }
     }
 }
 
 /// How many arrays [`Converted`] holds: vertex, normal, colour, the
-/// units' coordinates, the edge flags.
-const ARRAYS: usize = 4 + parvo::MAX_TEXTURE_UNITS;
+/// units' coordinates, the edge flags, the fog coordinates, the secondary
+/// colours.
+const ARRAYS: usize = 6 + parvo::MAX_TEXTURE_UNITS;
 
 /// The edge flags' place among them.
 const EDGE_FLAGS: usize = 3 + parvo::MAX_TEXTURE_UNITS;
+/// The fog coordinates' place.
+const FOG_COORDS: usize = EDGE_FLAGS + 1;
+/// The secondary colours' place.
+const SECONDARY_COLORS: usize = EDGE_FLAGS + 2;
 
 /// The client arrays in [`Converted`]'s order, with their conversions.
 fn arrays_in_order(a: &super::arrays::ClientArrays) -> [(&ArrayPointer, Conversion); ARRAYS] {
@@ -241,6 +301,8 @@ fn arrays_in_order(a: &super::arrays::ClientArrays) -> [(&ArrayPointer, Conversi
         1 => (&a.normal, Conversion::Normalized),
         2 => (&a.color, Conversion::Normalized),
         EDGE_FLAGS => (&a.edge_flag, Conversion::Direct),
+        FOG_COORDS => (&a.fog_coord, Conversion::Direct),
+        SECONDARY_COLORS => (&a.secondary_color, Conversion::Normalized),
         _ => (&a.texcoord[k - 3], Conversion::Direct),
     })
 }
@@ -412,6 +474,14 @@ pub unsafe extern "C" fn glArrayElement(i: GLint) {
             if a.edge_flag.active() {
                 let f = a.edge_flag.read(i, Conversion::Direct, fill);
                 os.gl.edge_flag(f[0] != 0.0);
+            }
+            if a.fog_coord.active() {
+                let f = a.fog_coord.read(i, Conversion::Direct, fill);
+                os.gl.fog_coord(f[0]);
+            }
+            if a.secondary_color.active() {
+                let c = a.secondary_color.read(i, Conversion::Normalized, fill);
+                os.gl.secondary_color3f(c[0], c[1], c[2]);
             }
             if a.vertex.active() {
                 let v = a.vertex.read(i, Conversion::Direct, fill);

@@ -286,6 +286,13 @@ fn fog_query(s: &GlState, pname: GLenum) -> Option<Vec<Value>> {
         GL_FOG_INDEX => vec![Value::Float(f.index as f64)],
         GL_FOG_COLOR => p.color.iter().map(|&c| Value::Norm(c as f64)).collect(),
         GL_CURRENT_FOG_COORDINATE => vec![Value::Float(f.coord as f64)],
+        GL_CURRENT_SECONDARY_COLOR => {
+            let c = s.fragops.secondary_color;
+            [c[0], c[1], c[2], 0.0]
+                .iter()
+                .map(|&v| Value::Norm(v as f64))
+                .collect()
+        }
         GL_FOG_HINT => enum_(match f.hint {
             HintMode::Fastest => GL_FASTEST,
             HintMode::Nicest => GL_NICEST,
@@ -293,4 +300,63 @@ fn fog_query(s: &GlState, pname: GLenum) -> Option<Vec<Value>> {
         }),
         _ => return None,
     })
+}
+
+/// Declares glSecondaryColor3{b,s,i,ub,us,ui,f,d} and their vector forms,
+/// converting as GL 1.5 table 2.6 does for colours.
+macro_rules! secondary_color {
+    ($($name:ident, $vname:ident, $ty:ty, $conv:expr;)*) => {$(
+        #[doc = concat!("`", stringify!($name), "` (GL 1.4 §2.7): the current secondary colour.")]
+        #[no_mangle]
+        pub extern "C" fn $name(r: $ty, g: $ty, b: $ty) {
+            let conv = $conv;
+            with_gl((), |os| os.gl.secondary_color3f(conv(r), conv(g), conv(b)))
+        }
+
+        #[doc = concat!("`", stringify!($vname), "`.")]
+        ///
+        /// # Safety
+        /// `v` must be NULL or point to three values.
+        #[no_mangle]
+        pub unsafe extern "C" fn $vname(v: *const $ty) {
+            if !v.is_null() {
+                // SAFETY: three values, per the contract.
+                let (r, g, b) = unsafe { (*v, *v.add(1), *v.add(2)) };
+                $name(r, g, b)
+            }
+        }
+    )*};
+}
+
+secondary_color! {
+    glSecondaryColor3f, glSecondaryColor3fv, GLfloat, |c: GLfloat| c;
+    glSecondaryColor3d, glSecondaryColor3dv, GLdouble, |c: GLdouble| c as f32;
+    glSecondaryColor3ub, glSecondaryColor3ubv, GLubyte, |c: GLubyte| c as f32 / 255.0;
+    glSecondaryColor3us, glSecondaryColor3usv, GLushort, |c: GLushort| c as f32 / 65535.0;
+    glSecondaryColor3ui, glSecondaryColor3uiv, GLuint, |c: GLuint| (c as f64 / 4294967295.0) as f32;
+    glSecondaryColor3b, glSecondaryColor3bv, GLbyte, |c: GLbyte| (2.0 * c as f32 + 1.0) / 255.0;
+    glSecondaryColor3s, glSecondaryColor3sv, GLshort, |c: GLshort| (2.0 * c as f32 + 1.0) / 65535.0;
+    glSecondaryColor3i, glSecondaryColor3iv, GLint, |c: GLint| ((2.0 * c as f64 + 1.0) / 4294967295.0) as f32;
+}
+
+/// `glSecondaryColor3fEXT`: [`glSecondaryColor3f`].
+#[no_mangle]
+pub extern "C" fn glSecondaryColor3fEXT(r: GLfloat, g: GLfloat, b: GLfloat) {
+    glSecondaryColor3f(r, g, b)
+}
+
+/// `glSecondaryColor3ubEXT`: [`glSecondaryColor3ub`].
+#[no_mangle]
+pub extern "C" fn glSecondaryColor3ubEXT(r: GLubyte, g: GLubyte, b: GLubyte) {
+    glSecondaryColor3ub(r, g, b)
+}
+
+/// `glSecondaryColor3fvEXT`: [`glSecondaryColor3fv`].
+///
+/// # Safety
+/// As [`glSecondaryColor3fv`].
+#[no_mangle]
+pub unsafe extern "C" fn glSecondaryColor3fvEXT(v: *const GLfloat) {
+    // SAFETY: the same contract.
+    unsafe { glSecondaryColor3fv(v) }
 }

@@ -40,7 +40,7 @@ GL_ARB_texture_env_crossbar GL_ARB_texture_env_dot3 GL_EXT_texture_env_combine \
 GL_EXT_rescale_normal GL_NV_texgen_reflection GL_ARB_depth_texture GL_ARB_shadow \
 GL_EXT_shadow_funcs GL_EXT_polygon_offset GL_ARB_point_parameters GL_EXT_point_parameters \
 GL_EXT_separate_specular_color GL_EXT_blend_color GL_EXT_blend_minmax GL_EXT_blend_subtract \
-GL_EXT_blend_func_separate\0";
+GL_EXT_blend_func_separate GL_EXT_fog_coord GL_EXT_secondary_color\0";
 
 /// `glGetString`: GL_VENDOR, GL_RENDERER, GL_VERSION or GL_EXTENSIONS, as a
 /// static NUL-terminated string; NULL (with GL_INVALID_ENUM) for others.
@@ -208,6 +208,11 @@ pub(crate) fn query(os: &mut OsContext, pname: GLenum) -> Option<Vec<Value>> {
         GL_VERTEX_ARRAY_STRIDE => vec![Int(arrays.vertex.stride as i64)],
         GL_NORMAL_ARRAY_TYPE => enum_(arrays.normal.ty),
         GL_NORMAL_ARRAY_STRIDE => vec![Int(arrays.normal.stride as i64)],
+        GL_FOG_COORDINATE_ARRAY_TYPE => enum_(arrays.fog_coord.ty),
+        GL_FOG_COORDINATE_ARRAY_STRIDE => vec![Int(arrays.fog_coord.stride as i64)],
+        GL_SECONDARY_COLOR_ARRAY_SIZE => vec![Int(arrays.secondary_color.size as i64)],
+        GL_SECONDARY_COLOR_ARRAY_TYPE => enum_(arrays.secondary_color.ty),
+        GL_SECONDARY_COLOR_ARRAY_STRIDE => vec![Int(arrays.secondary_color.stride as i64)],
         GL_COLOR_ARRAY_SIZE => vec![Int(arrays.color.size as i64)],
         GL_COLOR_ARRAY_TYPE => enum_(arrays.color.ty),
         GL_COLOR_ARRAY_STRIDE => vec![Int(arrays.color.stride as i64)],

@@ -53,6 +53,8 @@ fn capability(cap: GLenum) -> Option<Capability> {
         GL_PER_PIXEL_LIGHTING_PARVO => Capability::Parvo(Cap::PerPixelLighting),
         GL_COLOR_LOGIC_OP => Capability::Parvo(Cap::FragOps(crate::FragCap::ColorLogicOp)),
         GL_FOG => Capability::Parvo(Cap::FragOps(crate::FragCap::Fog)),
+        GL_COLOR_SUM => Capability::Parvo(Cap::FragOps(crate::FragCap::ColorSum)),
+        GL_FOG_COORDINATE_ARRAY | GL_SECONDARY_COLOR_ARRAY => Capability::Client(cap),
         GL_TEXTURE_1D | GL_TEXTURE_3D | GL_TEXTURE_CUBE_MAP | GL_STENCIL_TEST
         | GL_POLYGON_SMOOTH => Capability::Other(cap),
         _ => return None,

@@ -338,7 +338,12 @@ impl LitVaryings {
     /// The varyings a draw with `state` needs for its lighting.
     pub fn of(state: &DrawState) -> LitVaryings {
         let Some(l) = &state.lighting else {
-            return LitVaryings::default();
+            // GL 1.5 §3.9: without lighting, GL_COLOR_SUM adds the
+            // vertices' secondary colour (glSecondaryColor).
+            return LitVaryings {
+                secondary: state.color_sum,
+                ..LitVaryings::default()
+            };
         };
         if l.per_pixel_in(state) {
             LitVaryings {

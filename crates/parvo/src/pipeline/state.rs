@@ -308,6 +308,10 @@ pub struct DrawState {
     pub logic_op: Option<LogicOp>,
     /// glFog when GL_FOG is enabled (GL 1.5 §3.10), else `None`.
     pub fog: Option<super::fog::Fog>,
+    /// GL_COLOR_SUM (GL 1.5 §3.9): without lighting, the vertices'
+    /// secondary colour is added after texturing. (With lighting, the sum
+    /// follows GL_SEPARATE_SPECULAR_COLOR.)
+    pub color_sum: bool,
     /// glColorMask.
     pub color_mask: [bool; 4],
     /// The scissor rectangle (x, y, width, height) when GL_SCISSOR_TEST is on.
@@ -353,6 +357,7 @@ impl DrawState {
             blend: None,
             logic_op: None,
             fog: None,
+            color_sum: false,
             color_mask: [true; 4],
             scissor: None,
             units: Default::default(),

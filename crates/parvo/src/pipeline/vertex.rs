@@ -23,6 +23,9 @@ pub struct VertexInput {
     /// The fog coordinate (glFogCoord), read when fog takes it as its
     /// source (GL_FOG_COORDINATE).
     pub fog_coord: f32,
+    /// The secondary colour (glSecondaryColor; r, g, b), added after
+    /// texturing under GL_COLOR_SUM when lighting is off.
+    pub secondary_color: [f32; 3],
 }
 
 impl Default for VertexInput {
@@ -33,6 +36,7 @@ impl Default for VertexInput {
             normal: [0.0, 0.0, 1.0],
             texcoords: [[0.0, 0.0, 0.0, 1.0]; MAX_TEXTURE_UNITS],
             fog_coord: 0.0,
+            secondary_color: [0.0; 3],
         }
     }
 }
@@ -307,8 +311,15 @@ impl VertexStage {
         *position = (self.projection * eye).to_array();
         let mut normal = None;
         match &self.lighting {
-            None => varyings[slot::COLOR..slot::COLOR + 4]
-                .copy_from_slice(&v.color.map(|c| c.clamp(0.0, 1.0))),
+            None => {
+                varyings[slot::COLOR..slot::COLOR + 4]
+                    .copy_from_slice(&v.color.map(|c| c.clamp(0.0, 1.0)));
+                // GL_COLOR_SUM without lighting (GL 1.5 §2.7, §3.9).
+                if let Some(k) = self.layout.secondary() {
+                    varyings[k..k + 3]
+                        .copy_from_slice(&v.secondary_color.map(|c| c.clamp(0.0, 1.0)));
+                }
+            }
             Some((lit, per_pixel)) => {
                 let n = self.eye_normal(v.normal);
                 normal = Some(n);
