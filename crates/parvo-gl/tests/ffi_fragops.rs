@@ -247,6 +247,7 @@ fn fog_state_and_errors() {
     glBegin(GL_POINTS);
     glFogCoordf(1.0); // allowed between glBegin and glEnd
     glFogf(GL_FOG_START, 1.0);
+    glFogi(GL_FOG_COLOR, 1);
     glEnd();
     expect_error(GL_INVALID_OPERATION);
     assert_eq!(get_f(GL_FOG_START)[0], 3.0);

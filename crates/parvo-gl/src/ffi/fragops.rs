@@ -155,6 +155,9 @@ fn set_fog(os: &mut super::binding::OsContext, pname: GLenum, v: [f32; 4], e: GL
 #[no_mangle]
 pub extern "C" fn glFogf(pname: GLenum, param: GLfloat) {
     with_gl((), |os| {
+        if super::refuse_in_begin(os) {
+            return;
+        }
         if pname == GL_FOG_COLOR {
             return super::fail(os, GlError::InvalidEnum);
         }
@@ -166,6 +169,9 @@ pub extern "C" fn glFogf(pname: GLenum, param: GLfloat) {
 #[no_mangle]
 pub extern "C" fn glFogi(pname: GLenum, param: GLint) {
     with_gl((), |os| {
+        if super::refuse_in_begin(os) {
+            return;
+        }
         if pname == GL_FOG_COLOR {
             return super::fail(os, GlError::InvalidEnum);
         }
