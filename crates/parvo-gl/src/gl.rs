@@ -1091,3 +1091,116 @@ pub const GL_CURRENT_RASTER_POSITION: GLenum = 0x0B07;
 pub const GL_CURRENT_RASTER_POSITION_VALID: GLenum = 0x0B08;
 /// `GL_CURRENT_RASTER_DISTANCE`: pixel-rectangle state (GL 1.5 §2.13, §3.6–3.7, §4.3).
 pub const GL_CURRENT_RASTER_DISTANCE: GLenum = 0x0B09;
+
+// Blending beyond glBlendFunc and the logical operation (GL 1.5 §4.1.7,
+// §4.1.10).
+/// `GL_CONSTANT_COLOR`: a blend factor (glBlendColor, GL 1.4).
+pub const GL_CONSTANT_COLOR: GLenum = 0x8001;
+/// `GL_ONE_MINUS_CONSTANT_COLOR`: a blend factor (GL 1.4).
+pub const GL_ONE_MINUS_CONSTANT_COLOR: GLenum = 0x8002;
+/// `GL_CONSTANT_ALPHA`: a blend factor (GL 1.4).
+pub const GL_CONSTANT_ALPHA: GLenum = 0x8003;
+/// `GL_ONE_MINUS_CONSTANT_ALPHA`: a blend factor (GL 1.4).
+pub const GL_ONE_MINUS_CONSTANT_ALPHA: GLenum = 0x8004;
+/// `GL_BLEND_COLOR`: glBlendColor's colour (glGet).
+pub const GL_BLEND_COLOR: GLenum = 0x8005;
+/// `GL_FUNC_ADD`: a blend equation (glBlendEquation).
+pub const GL_FUNC_ADD: GLenum = 0x8006;
+/// `GL_MIN`: a blend equation.
+pub const GL_MIN: GLenum = 0x8007;
+/// `GL_MAX`: a blend equation.
+pub const GL_MAX: GLenum = 0x8008;
+/// `GL_BLEND_EQUATION`: the blend equation (glGet).
+pub const GL_BLEND_EQUATION: GLenum = 0x8009;
+/// `GL_FUNC_SUBTRACT`: a blend equation.
+pub const GL_FUNC_SUBTRACT: GLenum = 0x800A;
+/// `GL_FUNC_REVERSE_SUBTRACT`: a blend equation.
+pub const GL_FUNC_REVERSE_SUBTRACT: GLenum = 0x800B;
+/// `GL_BLEND_DST_RGB`: glBlendFuncSeparate's destination RGB factor (glGet).
+pub const GL_BLEND_DST_RGB: GLenum = 0x80C8;
+/// `GL_BLEND_SRC_RGB`: glBlendFuncSeparate's source RGB factor (glGet).
+pub const GL_BLEND_SRC_RGB: GLenum = 0x80C9;
+/// `GL_BLEND_DST_ALPHA`: glBlendFuncSeparate's destination alpha factor (glGet).
+pub const GL_BLEND_DST_ALPHA: GLenum = 0x80CA;
+/// `GL_BLEND_SRC_ALPHA`: glBlendFuncSeparate's source alpha factor (glGet).
+pub const GL_BLEND_SRC_ALPHA: GLenum = 0x80CB;
+/// `GL_LOGIC_OP_MODE`: glLogicOp's operation (glGet).
+pub const GL_LOGIC_OP_MODE: GLenum = 0x0BF0;
+/// `GL_CLEAR`: a logical operation (glLogicOp, GL 1.5 table 4.5).
+pub const GL_CLEAR: GLenum = 0x1500;
+/// `GL_AND`: a logical operation.
+pub const GL_AND: GLenum = 0x1501;
+/// `GL_AND_REVERSE`: a logical operation.
+pub const GL_AND_REVERSE: GLenum = 0x1502;
+/// `GL_COPY`: a logical operation (the initial one).
+pub const GL_COPY: GLenum = 0x1503;
+/// `GL_AND_INVERTED`: a logical operation.
+pub const GL_AND_INVERTED: GLenum = 0x1504;
+/// `GL_NOOP`: a logical operation.
+pub const GL_NOOP: GLenum = 0x1505;
+/// `GL_XOR`: a logical operation.
+pub const GL_XOR: GLenum = 0x1506;
+/// `GL_OR`: a logical operation.
+pub const GL_OR: GLenum = 0x1507;
+/// `GL_NOR`: a logical operation.
+pub const GL_NOR: GLenum = 0x1508;
+/// `GL_EQUIV`: a logical operation.
+pub const GL_EQUIV: GLenum = 0x1509;
+/// `GL_INVERT`: a logical operation.
+pub const GL_INVERT: GLenum = 0x150A;
+/// `GL_OR_REVERSE`: a logical operation.
+pub const GL_OR_REVERSE: GLenum = 0x150B;
+/// `GL_COPY_INVERTED`: a logical operation.
+pub const GL_COPY_INVERTED: GLenum = 0x150C;
+/// `GL_OR_INVERTED`: a logical operation.
+pub const GL_OR_INVERTED: GLenum = 0x150D;
+/// `GL_NAND`: a logical operation.
+pub const GL_NAND: GLenum = 0x150E;
+/// `GL_SET`: a logical operation.
+pub const GL_SET: GLenum = 0x150F;
+
+// Fog (GL 1.5 §3.10, table 6.9).
+/// `GL_FOG_INDEX`: a fog parameter (glFog).
+pub const GL_FOG_INDEX: GLenum = 0x0B61;
+/// `GL_FOG_DENSITY`: a fog parameter.
+pub const GL_FOG_DENSITY: GLenum = 0x0B62;
+/// `GL_FOG_START`: a fog parameter.
+pub const GL_FOG_START: GLenum = 0x0B63;
+/// `GL_FOG_END`: a fog parameter.
+pub const GL_FOG_END: GLenum = 0x0B64;
+/// `GL_FOG_MODE`: a fog parameter.
+pub const GL_FOG_MODE: GLenum = 0x0B65;
+/// `GL_FOG_COLOR`: a fog parameter.
+pub const GL_FOG_COLOR: GLenum = 0x0B66;
+/// `GL_EXP`: a fog mode.
+pub const GL_EXP: GLenum = 0x0800;
+/// `GL_EXP2`: a fog mode.
+pub const GL_EXP2: GLenum = 0x0801;
+/// `GL_FOG_COORDINATE_SOURCE`: a fog parameter (GL 1.4).
+pub const GL_FOG_COORDINATE_SOURCE: GLenum = 0x8450;
+/// `GL_FOG_COORDINATE`: a fog coordinate source (glFogCoord).
+pub const GL_FOG_COORDINATE: GLenum = 0x8451;
+/// `GL_FRAGMENT_DEPTH`: a fog coordinate source (the initial one).
+pub const GL_FRAGMENT_DEPTH: GLenum = 0x8452;
+/// `GL_CURRENT_FOG_COORDINATE`: the current fog coordinate (glGet).
+pub const GL_CURRENT_FOG_COORDINATE: GLenum = 0x8453;
+/// `GL_FOG_COORDINATE_ARRAY_TYPE`: fog coordinate array state (glGet).
+pub const GL_FOG_COORDINATE_ARRAY_TYPE: GLenum = 0x8454;
+/// `GL_FOG_COORDINATE_ARRAY_STRIDE`: fog coordinate array state (glGet).
+pub const GL_FOG_COORDINATE_ARRAY_STRIDE: GLenum = 0x8455;
+/// `GL_FOG_COORDINATE_ARRAY`: a client array (glFogCoordPointer).
+pub const GL_FOG_COORDINATE_ARRAY: GLenum = 0x8457;
+
+// The colour sum without lighting (GL 1.5 §2.7, §3.9).
+/// `GL_COLOR_SUM`: a capability (the secondary colour added after texturing).
+pub const GL_COLOR_SUM: GLenum = 0x8458;
+/// `GL_CURRENT_SECONDARY_COLOR`: the current secondary colour (glGet).
+pub const GL_CURRENT_SECONDARY_COLOR: GLenum = 0x8459;
+/// `GL_SECONDARY_COLOR_ARRAY_SIZE`: secondary colour array state (glGet).
+pub const GL_SECONDARY_COLOR_ARRAY_SIZE: GLenum = 0x845A;
+/// `GL_SECONDARY_COLOR_ARRAY_TYPE`: secondary colour array state (glGet).
+pub const GL_SECONDARY_COLOR_ARRAY_TYPE: GLenum = 0x845B;
+/// `GL_SECONDARY_COLOR_ARRAY_STRIDE`: secondary colour array state (glGet).
+pub const GL_SECONDARY_COLOR_ARRAY_STRIDE: GLenum = 0x845C;
+/// `GL_SECONDARY_COLOR_ARRAY`: a client array (glSecondaryColorPointer).
+pub const GL_SECONDARY_COLOR_ARRAY: GLenum = 0x845E;

@@ -8,6 +8,7 @@
 
 mod cube;
 mod error;
+mod fragops;
 mod immediate;
 mod lighting;
 pub mod matrix;
@@ -21,6 +22,7 @@ mod textures;
 mod transform;
 
 pub use error::{GlError, GlResult};
+pub use fragops::{FogGlState, FogParam, FragCap, FragOpsState};
 pub use immediate::{ClientArray, VertexArrays};
 pub use lighting::{LightModelParam, LightParam, LightingState, MaterialParam};
 pub use matrix::{MatrixMode, MatrixStack};
@@ -215,6 +217,7 @@ impl Context {
             Cap::PolygonOffsetLine => s.polygon_offset.line = on,
             Cap::PolygonOffsetPoint => s.polygon_offset.point = on,
             Cap::Raster(r) => s.raster.set(r, on),
+            Cap::FragOps(f) => s.fragops.set(f, on),
             Cap::Lighting | Cap::Light(_) | Cap::ColorMaterial | Cap::PerPixelLighting => {
                 s.lighting.set_cap(cap, on, s.color)
             }
@@ -258,6 +261,7 @@ impl Context {
                 Cap::PolygonOffsetLine => s.polygon_offset.line,
                 Cap::PolygonOffsetPoint => s.polygon_offset.point,
                 Cap::Raster(r) => s.raster.enabled(r),
+                Cap::FragOps(f) => s.fragops.enabled(f),
                 Cap::Lighting | Cap::Light(_) | Cap::ColorMaterial | Cap::PerPixelLighting => {
                     s.lighting.is_enabled(cap)
                 }
@@ -270,6 +274,9 @@ impl Context {
         self.command(|c| {
             if target == HintTarget::PerspectiveCorrection {
                 c.state.perspective_hint = mode;
+            }
+            if target == HintTarget::Other(crate::gl::GL_FOG_HINT) {
+                c.state.fragops.fog.hint = mode;
             }
             Ok(())
         })
@@ -390,7 +397,8 @@ impl Context {
             if dst == BlendFactor::SrcAlphaSaturate {
                 return Err(GlError::InvalidEnum);
             }
-            c.state.blend = parvo::pipeline::Blend { src, dst };
+            let b = &mut c.state.blend;
+            (b.src, b.dst, b.src_alpha, b.dst_alpha) = (src, dst, src, dst);
             Ok(())
         })
     }
@@ -517,6 +525,7 @@ impl Context {
         }
         d.alpha_test = s.alpha_test.then_some(s.alpha_func);
         d.blend = s.blend_enabled.then_some(s.blend);
+        s.fragops.resolve(&mut d);
         d.color_mask = s.color_mask;
         d.raster = s.raster.resolve();
         d.scissor = s.scissor_test.then_some(s.scissor);

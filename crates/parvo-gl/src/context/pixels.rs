@@ -211,6 +211,8 @@ impl Context {
                 color: s.color,
                 normal: s.normal,
                 texcoords: std::array::from_fn(|u| s.units[u].texcoord),
+                fog_coord: s.fragops.fog.coord,
+                secondary_color: s.fragops.secondary_color,
             };
             let d = c.draw_state();
             c.state.pixels.raster_pos = raster_position(&d, &v, &s.pixels.raster_pos);

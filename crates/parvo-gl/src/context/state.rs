@@ -58,6 +58,9 @@ pub enum Cap {
     ColorMaterial,
     /// GL_PER_PIXEL_LIGHTING_PARVO (parvo extension): light every pixel.
     PerPixelLighting,
+    /// GL_COLOR_LOGIC_OP and the other per-fragment operations of
+    /// `context/fragops.rs`.
+    FragOps(super::fragops::FragCap),
 }
 
 impl Cap {
@@ -208,6 +211,8 @@ pub struct GlState {
     pub lighting: LightingState,
     /// The raster position, pixel zoom, transfer and the other store modes.
     pub pixels: super::PixelGlState,
+    /// The per-fragment operations of `context/fragops.rs`.
+    pub fragops: super::fragops::FragOpsState,
 }
 
 impl GlState {
@@ -251,6 +256,7 @@ impl GlState {
             raster: Default::default(),
             lighting: LightingState::default(),
             pixels: super::PixelGlState::new(),
+            fragops: Default::default(),
         }
     }
 }

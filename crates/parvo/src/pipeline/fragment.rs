@@ -95,6 +95,9 @@ pub struct FragmentStage<'a> {
     /// The secondary colour's first varying after the colour, when the
     /// colour sum adds one after the texture units (GL 1.5 §3.9).
     color_sum: Option<usize>,
+    /// GL_FOG (GL 1.5 §3.10): the resolved fog and its coordinate's
+    /// varying after the colour, applied after the colour sum.
+    fog: Option<(super::fog::ResolvedFog, usize)>,
 }
 
 impl<'a> FragmentStage<'a> {
@@ -222,9 +225,16 @@ impl<'a> FragmentStage<'a> {
             sample_first,
             keep_primary,
             late_depth,
-            replace_all: state.blend.is_none() && state.color_mask == [true; 4],
+            replace_all: state.blend.is_none()
+                && state.logic_op.is_none()
+                && state.color_mask == [true; 4],
             isa,
             color_sum: lighting::color_sum_slot(layout, lighting.as_ref()),
+            fog: state
+                .fog
+                .as_ref()
+                .zip(layout.fog())
+                .map(|(f, k)| (super::fog::ResolvedFog::new(f), k - slot::TEXCOORDS)),
             lighting,
         }
     }
@@ -499,6 +509,9 @@ impl FragmentStage<'_> {
         if let Some(k) = self.color_sum {
             lighting::color_sum(color, &coords[k..k + 3], groups);
         }
+        if let Some((fog, k)) = &self.fog {
+            fog.apply(color, &coords[*k], groups);
+        }
         if *alpha_scale {
             // GL 1.5 §3.12: a smooth point's or line's coverage (and a
             // point's fade) scales the alpha after texturing.
@@ -535,11 +548,12 @@ impl FragmentStage<'_> {
         let cmask = self.state.color_mask;
         for p in Bits(mask) {
             let dst = &mut tile.color[base + p];
-            let src = match &self.state.blend {
-                Some(b) => super::blend::apply(b, pixel(p), dst.map(from_unorm8)),
-                None => pixel(p),
+            let out = match (&self.state.logic_op, &self.state.blend) {
+                // GL 1.5 §4.1.10: the logical operation replaces blending.
+                (Some(op), _) => super::blend::logic_op(*op, unorm8x4(pixel(p)), *dst),
+                (None, Some(b)) => unorm8x4(super::blend::apply(b, pixel(p), dst.map(from_unorm8))),
+                (None, None) => unorm8x4(pixel(p)),
             };
-            let out = unorm8x4(src);
             for k in 0..4 {
                 if cmask[k] {
                     dst[k] = out[k];

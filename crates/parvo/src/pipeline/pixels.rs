@@ -181,6 +181,7 @@ pub fn draw_fragments(
             color: f.color.map(|c| if c.is_nan() { 0.0 } else { c }),
             normal: [0.0, 0.0, 1.0],
             texcoords: *texcoords,
+            ..VertexInput::default()
         });
         if batch.len() == CHUNK {
             flush(fb, &mut batch);
