@@ -185,6 +185,9 @@ pub const GL_STENCIL_TEST: GLenum = 0x0B90;
 pub const GL_TEXTURE_1D: GLenum = 0x0DE0;
 /// `GL_TEXTURE_2D`: one of the capabilities (glEnable, glDisable, glIsEnabled).
 pub const GL_TEXTURE_2D: GLenum = 0x0DE1;
+/// `GL_PROXY_TEXTURE_2D`: the proxy target of glTexImage2D and
+/// glGetTexLevelParameter (GL 1.5 §3.8.1).
+pub const GL_PROXY_TEXTURE_2D: GLenum = 0x8064;
 /// `GL_TEXTURE_3D`: one of the capabilities (glEnable, glDisable, glIsEnabled).
 pub const GL_TEXTURE_3D: GLenum = 0x806F;
 /// `GL_TEXTURE_CUBE_MAP`: one of the capabilities (glEnable, glDisable, glIsEnabled).
@@ -211,6 +214,9 @@ pub const GL_POLYGON_OFFSET_FACTOR: GLenum = 0x8038;
 pub const GL_POLYGON_OFFSET_UNITS: GLenum = 0x2A00;
 /// `GL_POLYGON_OFFSET_BIAS_EXT`: one of the state queries (EXT_polygon_offset).
 pub const GL_POLYGON_OFFSET_BIAS_EXT: GLenum = 0x8039;
+/// `GL_POLYGON_OFFSET_EXT`: EXT_polygon_offset's capability (the value of
+/// GL_POLYGON_OFFSET_FILL).
+pub const GL_POLYGON_OFFSET_EXT: GLenum = 0x8037;
 /// `GL_POINT_SMOOTH`: one of the capabilities (glEnable, glDisable, glIsEnabled).
 pub const GL_POINT_SMOOTH: GLenum = 0x0B10;
 /// `GL_LINE_SMOOTH`: one of the capabilities (glEnable, glDisable, glIsEnabled).
@@ -921,57 +927,60 @@ pub const GLU_INCOMPATIBLE_GL_VERSION: GLenum = 100903;
 pub const GLU_INVALID_OPERATION: GLenum = 100904;
 
 // OSMesa colour buffer formats.
-/// `OSMESA_COLOR_INDEX`: one of the oSMesa colour buffer formats.
+/// `OSMESA_COLOR_INDEX`: one of the OSMesa colour buffer formats.
 pub const OSMESA_COLOR_INDEX: GLenum = 0x1900;
-/// `OSMESA_RGBA`: one of the oSMesa colour buffer formats.
+/// `OSMESA_RGBA`: one of the OSMesa colour buffer formats.
 pub const OSMESA_RGBA: GLenum = 0x1908;
-/// `OSMESA_BGRA`: one of the oSMesa colour buffer formats.
+/// `OSMESA_BGRA`: one of the OSMesa colour buffer formats.
 pub const OSMESA_BGRA: GLenum = 0x1;
-/// `OSMESA_ARGB`: one of the oSMesa colour buffer formats.
+/// `OSMESA_ARGB`: one of the OSMesa colour buffer formats.
 pub const OSMESA_ARGB: GLenum = 0x2;
-/// `OSMESA_RGB`: one of the oSMesa colour buffer formats.
+/// `OSMESA_RGB`: one of the OSMesa colour buffer formats.
 pub const OSMESA_RGB: GLenum = 0x1907;
-/// `OSMESA_BGR`: one of the oSMesa colour buffer formats.
+/// `OSMESA_BGR`: one of the OSMesa colour buffer formats.
 pub const OSMESA_BGR: GLenum = 0x4;
-/// `OSMESA_RGB_565`: one of the oSMesa colour buffer formats.
+/// `OSMESA_RGB_565`: one of the OSMesa colour buffer formats.
 pub const OSMESA_RGB_565: GLenum = 0x5;
+/// `GL_UNSIGNED_SHORT_5_6_5`: the type of OSMESA_RGB_565 buffers (a GL 1.2
+/// packed pixel type; parvo's pixel transfer does not take it).
+pub const GL_UNSIGNED_SHORT_5_6_5: GLenum = 0x8363;
 
 // OSMesaPixelStore parameters.
-/// `OSMESA_ROW_LENGTH`: one of the oSMesaPixelStore parameters.
+/// `OSMESA_ROW_LENGTH`: one of the OSMesaPixelStore parameters.
 pub const OSMESA_ROW_LENGTH: GLenum = 0x10;
-/// `OSMESA_Y_UP`: one of the oSMesaPixelStore parameters.
+/// `OSMESA_Y_UP`: one of the OSMesaPixelStore parameters.
 pub const OSMESA_Y_UP: GLenum = 0x11;
 
 // OSMesaGetIntegerv parameters.
-/// `OSMESA_WIDTH`: one of the oSMesaGetIntegerv parameters.
+/// `OSMESA_WIDTH`: one of the OSMesaGetIntegerv parameters.
 pub const OSMESA_WIDTH: GLenum = 0x20;
-/// `OSMESA_HEIGHT`: one of the oSMesaGetIntegerv parameters.
+/// `OSMESA_HEIGHT`: one of the OSMesaGetIntegerv parameters.
 pub const OSMESA_HEIGHT: GLenum = 0x21;
-/// `OSMESA_FORMAT`: one of the oSMesaGetIntegerv parameters.
+/// `OSMESA_FORMAT`: one of the OSMesaGetIntegerv parameters.
 pub const OSMESA_FORMAT: GLenum = 0x22;
-/// `OSMESA_TYPE`: one of the oSMesaGetIntegerv parameters.
+/// `OSMESA_TYPE`: one of the OSMesaGetIntegerv parameters.
 pub const OSMESA_TYPE: GLenum = 0x23;
-/// `OSMESA_MAX_WIDTH`: one of the oSMesaGetIntegerv parameters.
+/// `OSMESA_MAX_WIDTH`: one of the OSMesaGetIntegerv parameters.
 pub const OSMESA_MAX_WIDTH: GLenum = 0x24;
-/// `OSMESA_MAX_HEIGHT`: one of the oSMesaGetIntegerv parameters.
+/// `OSMESA_MAX_HEIGHT`: one of the OSMesaGetIntegerv parameters.
 pub const OSMESA_MAX_HEIGHT: GLenum = 0x25;
 
 // OSMesaCreateContextAttribs attributes.
-/// `OSMESA_DEPTH_BITS`: one of the oSMesaCreateContextAttribs attributes.
+/// `OSMESA_DEPTH_BITS`: one of the OSMesaCreateContextAttribs attributes.
 pub const OSMESA_DEPTH_BITS: GLenum = 0x30;
-/// `OSMESA_STENCIL_BITS`: one of the oSMesaCreateContextAttribs attributes.
+/// `OSMESA_STENCIL_BITS`: one of the OSMesaCreateContextAttribs attributes.
 pub const OSMESA_STENCIL_BITS: GLenum = 0x31;
-/// `OSMESA_ACCUM_BITS`: one of the oSMesaCreateContextAttribs attributes.
+/// `OSMESA_ACCUM_BITS`: one of the OSMesaCreateContextAttribs attributes.
 pub const OSMESA_ACCUM_BITS: GLenum = 0x32;
-/// `OSMESA_PROFILE`: one of the oSMesaCreateContextAttribs attributes.
+/// `OSMESA_PROFILE`: one of the OSMesaCreateContextAttribs attributes.
 pub const OSMESA_PROFILE: GLenum = 0x33;
-/// `OSMESA_CORE_PROFILE`: one of the oSMesaCreateContextAttribs attributes.
+/// `OSMESA_CORE_PROFILE`: one of the OSMesaCreateContextAttribs attributes.
 pub const OSMESA_CORE_PROFILE: GLenum = 0x34;
-/// `OSMESA_COMPAT_PROFILE`: one of the oSMesaCreateContextAttribs attributes.
+/// `OSMESA_COMPAT_PROFILE`: one of the OSMesaCreateContextAttribs attributes.
 pub const OSMESA_COMPAT_PROFILE: GLenum = 0x35;
-/// `OSMESA_CONTEXT_MAJOR_VERSION`: one of the oSMesaCreateContextAttribs attributes.
+/// `OSMESA_CONTEXT_MAJOR_VERSION`: one of the OSMesaCreateContextAttribs attributes.
 pub const OSMESA_CONTEXT_MAJOR_VERSION: GLenum = 0x36;
-/// `OSMESA_CONTEXT_MINOR_VERSION`: one of the oSMesaCreateContextAttribs attributes.
+/// `OSMESA_CONTEXT_MINOR_VERSION`: one of the OSMesaCreateContextAttribs attributes.
 pub const OSMESA_CONTEXT_MINOR_VERSION: GLenum = 0x37;
 
 /// `GL_POINT`: one of the polygon modes (glPolygonMode, GL 1.5 §3.5.4).
@@ -1026,3 +1035,215 @@ pub const GL_POINT_SIZE_MAX: GLenum = 0x8127;
 pub const GL_POINT_FADE_THRESHOLD_SIZE: GLenum = 0x8128;
 /// `GL_POINT_DISTANCE_ATTENUATION`: one of the point parameters (glPointParameter, GL 1.5 §3.3).
 pub const GL_POINT_DISTANCE_ATTENUATION: GLenum = 0x8129;
+/// `GL_DISTANCE_ATTENUATION_EXT`: EXT_point_parameters' name for
+/// GL_POINT_DISTANCE_ATTENUATION.
+pub const GL_DISTANCE_ATTENUATION_EXT: GLenum = 0x8129;
+// ARB_texture_cube_map (GL 1.3 core; EXT_texture_cube_map has the same
+// values) and ARB_seamless_cube_map (GL 3.2 core).
+
+/// `GL_TEXTURE_BINDING_CUBE_MAP`: the cube map bound to the active unit (glGet*).
+pub const GL_TEXTURE_BINDING_CUBE_MAP: GLenum = 0x8514;
+/// `GL_TEXTURE_CUBE_MAP_POSITIVE_X`: an image target (glTexImage2D, glTexSubImage2D, glGetTexLevelParameter).
+pub const GL_TEXTURE_CUBE_MAP_POSITIVE_X: GLenum = 0x8515;
+/// `GL_TEXTURE_CUBE_MAP_NEGATIVE_X`: an image target.
+pub const GL_TEXTURE_CUBE_MAP_NEGATIVE_X: GLenum = 0x8516;
+/// `GL_TEXTURE_CUBE_MAP_POSITIVE_Y`: an image target.
+pub const GL_TEXTURE_CUBE_MAP_POSITIVE_Y: GLenum = 0x8517;
+/// `GL_TEXTURE_CUBE_MAP_NEGATIVE_Y`: an image target.
+pub const GL_TEXTURE_CUBE_MAP_NEGATIVE_Y: GLenum = 0x8518;
+/// `GL_TEXTURE_CUBE_MAP_POSITIVE_Z`: an image target.
+pub const GL_TEXTURE_CUBE_MAP_POSITIVE_Z: GLenum = 0x8519;
+/// `GL_TEXTURE_CUBE_MAP_NEGATIVE_Z`: an image target.
+pub const GL_TEXTURE_CUBE_MAP_NEGATIVE_Z: GLenum = 0x851A;
+/// `GL_PROXY_TEXTURE_CUBE_MAP`: the proxy target (not supported: GL_INVALID_ENUM, as GL_PROXY_TEXTURE_2D).
+pub const GL_PROXY_TEXTURE_CUBE_MAP: GLenum = 0x851B;
+/// `GL_MAX_CUBE_MAP_TEXTURE_SIZE`: the largest face side (glGet*).
+pub const GL_MAX_CUBE_MAP_TEXTURE_SIZE: GLenum = 0x851C;
+/// `GL_TEXTURE_CUBE_MAP_SEAMLESS`: a capability (glEnable, glDisable, glIsEnabled; ARB_seamless_cube_map).
+pub const GL_TEXTURE_CUBE_MAP_SEAMLESS: GLenum = 0x884F;
+
+// Pixel rectangles, bitmaps, the pixel transfer and the raster position
+// (GL 1.5 §2.13, §3.6-3.7, §4.3).
+/// `GL_MAP_COLOR`: pixel-rectangle state (GL 1.5 §2.13, §3.6–3.7, §4.3).
+pub const GL_MAP_COLOR: GLenum = 0x0D10;
+/// `GL_MAP_STENCIL`: pixel-rectangle state (GL 1.5 §2.13, §3.6–3.7, §4.3).
+pub const GL_MAP_STENCIL: GLenum = 0x0D11;
+/// `GL_INDEX_SHIFT`: pixel-rectangle state (GL 1.5 §2.13, §3.6–3.7, §4.3).
+pub const GL_INDEX_SHIFT: GLenum = 0x0D12;
+/// `GL_INDEX_OFFSET`: pixel-rectangle state (GL 1.5 §2.13, §3.6–3.7, §4.3).
+pub const GL_INDEX_OFFSET: GLenum = 0x0D13;
+/// `GL_RED_SCALE`: pixel-rectangle state (GL 1.5 §2.13, §3.6–3.7, §4.3).
+pub const GL_RED_SCALE: GLenum = 0x0D14;
+/// `GL_RED_BIAS`: pixel-rectangle state (GL 1.5 §2.13, §3.6–3.7, §4.3).
+pub const GL_RED_BIAS: GLenum = 0x0D15;
+/// `GL_ZOOM_X`: pixel-rectangle state (GL 1.5 §2.13, §3.6–3.7, §4.3).
+pub const GL_ZOOM_X: GLenum = 0x0D16;
+/// `GL_ZOOM_Y`: pixel-rectangle state (GL 1.5 §2.13, §3.6–3.7, §4.3).
+pub const GL_ZOOM_Y: GLenum = 0x0D17;
+/// `GL_GREEN_SCALE`: pixel-rectangle state (GL 1.5 §2.13, §3.6–3.7, §4.3).
+pub const GL_GREEN_SCALE: GLenum = 0x0D18;
+/// `GL_GREEN_BIAS`: pixel-rectangle state (GL 1.5 §2.13, §3.6–3.7, §4.3).
+pub const GL_GREEN_BIAS: GLenum = 0x0D19;
+/// `GL_BLUE_SCALE`: pixel-rectangle state (GL 1.5 §2.13, §3.6–3.7, §4.3).
+pub const GL_BLUE_SCALE: GLenum = 0x0D1A;
+/// `GL_BLUE_BIAS`: pixel-rectangle state (GL 1.5 §2.13, §3.6–3.7, §4.3).
+pub const GL_BLUE_BIAS: GLenum = 0x0D1B;
+/// `GL_ALPHA_BIAS`: pixel-rectangle state (GL 1.5 §2.13, §3.6–3.7, §4.3).
+pub const GL_ALPHA_BIAS: GLenum = 0x0D1D;
+/// `GL_DEPTH_SCALE`: pixel-rectangle state (GL 1.5 §2.13, §3.6–3.7, §4.3).
+pub const GL_DEPTH_SCALE: GLenum = 0x0D1E;
+/// `GL_DEPTH_BIAS`: pixel-rectangle state (GL 1.5 §2.13, §3.6–3.7, §4.3).
+pub const GL_DEPTH_BIAS: GLenum = 0x0D1F;
+/// `GL_PIXEL_MAP_I_TO_I`: pixel-rectangle state (GL 1.5 §2.13, §3.6–3.7, §4.3).
+pub const GL_PIXEL_MAP_I_TO_I: GLenum = 0x0C70;
+/// `GL_PIXEL_MAP_S_TO_S`: pixel-rectangle state (GL 1.5 §2.13, §3.6–3.7, §4.3).
+pub const GL_PIXEL_MAP_S_TO_S: GLenum = 0x0C71;
+/// `GL_PIXEL_MAP_I_TO_R`: pixel-rectangle state (GL 1.5 §2.13, §3.6–3.7, §4.3).
+pub const GL_PIXEL_MAP_I_TO_R: GLenum = 0x0C72;
+/// `GL_PIXEL_MAP_I_TO_G`: pixel-rectangle state (GL 1.5 §2.13, §3.6–3.7, §4.3).
+pub const GL_PIXEL_MAP_I_TO_G: GLenum = 0x0C73;
+/// `GL_PIXEL_MAP_I_TO_B`: pixel-rectangle state (GL 1.5 §2.13, §3.6–3.7, §4.3).
+pub const GL_PIXEL_MAP_I_TO_B: GLenum = 0x0C74;
+/// `GL_PIXEL_MAP_I_TO_A`: pixel-rectangle state (GL 1.5 §2.13, §3.6–3.7, §4.3).
+pub const GL_PIXEL_MAP_I_TO_A: GLenum = 0x0C75;
+/// `GL_PIXEL_MAP_R_TO_R`: pixel-rectangle state (GL 1.5 §2.13, §3.6–3.7, §4.3).
+pub const GL_PIXEL_MAP_R_TO_R: GLenum = 0x0C76;
+/// `GL_PIXEL_MAP_G_TO_G`: pixel-rectangle state (GL 1.5 §2.13, §3.6–3.7, §4.3).
+pub const GL_PIXEL_MAP_G_TO_G: GLenum = 0x0C77;
+/// `GL_PIXEL_MAP_B_TO_B`: pixel-rectangle state (GL 1.5 §2.13, §3.6–3.7, §4.3).
+pub const GL_PIXEL_MAP_B_TO_B: GLenum = 0x0C78;
+/// `GL_PIXEL_MAP_A_TO_A`: pixel-rectangle state (GL 1.5 §2.13, §3.6–3.7, §4.3).
+pub const GL_PIXEL_MAP_A_TO_A: GLenum = 0x0C79;
+/// `GL_COLOR`: pixel-rectangle state (GL 1.5 §2.13, §3.6–3.7, §4.3).
+pub const GL_COLOR: GLenum = 0x1800;
+/// `GL_DEPTH`: pixel-rectangle state (GL 1.5 §2.13, §3.6–3.7, §4.3).
+pub const GL_DEPTH: GLenum = 0x1801;
+/// `GL_STENCIL`: pixel-rectangle state (GL 1.5 §2.13, §3.6–3.7, §4.3).
+pub const GL_STENCIL: GLenum = 0x1802;
+/// `GL_BITMAP`: pixel-rectangle state (GL 1.5 §2.13, §3.6–3.7, §4.3).
+pub const GL_BITMAP: GLenum = 0x1A00;
+/// `GL_CURRENT_RASTER_COLOR`: pixel-rectangle state (GL 1.5 §2.13, §3.6–3.7, §4.3).
+pub const GL_CURRENT_RASTER_COLOR: GLenum = 0x0B04;
+/// `GL_CURRENT_RASTER_INDEX`: pixel-rectangle state (GL 1.5 §2.13, §3.6–3.7, §4.3).
+pub const GL_CURRENT_RASTER_INDEX: GLenum = 0x0B05;
+/// `GL_CURRENT_RASTER_TEXTURE_COORDS`: pixel-rectangle state (GL 1.5 §2.13, §3.6–3.7, §4.3).
+pub const GL_CURRENT_RASTER_TEXTURE_COORDS: GLenum = 0x0B06;
+/// `GL_CURRENT_RASTER_POSITION`: pixel-rectangle state (GL 1.5 §2.13, §3.6–3.7, §4.3).
+pub const GL_CURRENT_RASTER_POSITION: GLenum = 0x0B07;
+/// `GL_CURRENT_RASTER_POSITION_VALID`: pixel-rectangle state (GL 1.5 §2.13, §3.6–3.7, §4.3).
+pub const GL_CURRENT_RASTER_POSITION_VALID: GLenum = 0x0B08;
+/// `GL_CURRENT_RASTER_DISTANCE`: pixel-rectangle state (GL 1.5 §2.13, §3.6–3.7, §4.3).
+pub const GL_CURRENT_RASTER_DISTANCE: GLenum = 0x0B09;
+
+// Blending beyond glBlendFunc and the logical operation (GL 1.5 §4.1.7,
+// §4.1.10).
+/// `GL_CONSTANT_COLOR`: a blend factor (glBlendColor, GL 1.4).
+pub const GL_CONSTANT_COLOR: GLenum = 0x8001;
+/// `GL_ONE_MINUS_CONSTANT_COLOR`: a blend factor (GL 1.4).
+pub const GL_ONE_MINUS_CONSTANT_COLOR: GLenum = 0x8002;
+/// `GL_CONSTANT_ALPHA`: a blend factor (GL 1.4).
+pub const GL_CONSTANT_ALPHA: GLenum = 0x8003;
+/// `GL_ONE_MINUS_CONSTANT_ALPHA`: a blend factor (GL 1.4).
+pub const GL_ONE_MINUS_CONSTANT_ALPHA: GLenum = 0x8004;
+/// `GL_BLEND_COLOR`: glBlendColor's colour (glGet).
+pub const GL_BLEND_COLOR: GLenum = 0x8005;
+/// `GL_FUNC_ADD`: a blend equation (glBlendEquation).
+pub const GL_FUNC_ADD: GLenum = 0x8006;
+/// `GL_MIN`: a blend equation.
+pub const GL_MIN: GLenum = 0x8007;
+/// `GL_MAX`: a blend equation.
+pub const GL_MAX: GLenum = 0x8008;
+/// `GL_BLEND_EQUATION`: the blend equation (glGet).
+pub const GL_BLEND_EQUATION: GLenum = 0x8009;
+/// `GL_FUNC_SUBTRACT`: a blend equation.
+pub const GL_FUNC_SUBTRACT: GLenum = 0x800A;
+/// `GL_FUNC_REVERSE_SUBTRACT`: a blend equation.
+pub const GL_FUNC_REVERSE_SUBTRACT: GLenum = 0x800B;
+/// `GL_BLEND_DST_RGB`: glBlendFuncSeparate's destination RGB factor (glGet).
+pub const GL_BLEND_DST_RGB: GLenum = 0x80C8;
+/// `GL_BLEND_SRC_RGB`: glBlendFuncSeparate's source RGB factor (glGet).
+pub const GL_BLEND_SRC_RGB: GLenum = 0x80C9;
+/// `GL_BLEND_DST_ALPHA`: glBlendFuncSeparate's destination alpha factor (glGet).
+pub const GL_BLEND_DST_ALPHA: GLenum = 0x80CA;
+/// `GL_BLEND_SRC_ALPHA`: glBlendFuncSeparate's source alpha factor (glGet).
+pub const GL_BLEND_SRC_ALPHA: GLenum = 0x80CB;
+/// `GL_LOGIC_OP_MODE`: glLogicOp's operation (glGet).
+pub const GL_LOGIC_OP_MODE: GLenum = 0x0BF0;
+/// `GL_CLEAR`: a logical operation (glLogicOp, GL 1.5 table 4.5).
+pub const GL_CLEAR: GLenum = 0x1500;
+/// `GL_AND`: a logical operation.
+pub const GL_AND: GLenum = 0x1501;
+/// `GL_AND_REVERSE`: a logical operation.
+pub const GL_AND_REVERSE: GLenum = 0x1502;
+/// `GL_COPY`: a logical operation (the initial one).
+pub const GL_COPY: GLenum = 0x1503;
+/// `GL_AND_INVERTED`: a logical operation.
+pub const GL_AND_INVERTED: GLenum = 0x1504;
+/// `GL_NOOP`: a logical operation.
+pub const GL_NOOP: GLenum = 0x1505;
+/// `GL_XOR`: a logical operation.
+pub const GL_XOR: GLenum = 0x1506;
+/// `GL_OR`: a logical operation.
+pub const GL_OR: GLenum = 0x1507;
+/// `GL_NOR`: a logical operation.
+pub const GL_NOR: GLenum = 0x1508;
+/// `GL_EQUIV`: a logical operation.
+pub const GL_EQUIV: GLenum = 0x1509;
+/// `GL_INVERT`: a logical operation.
+pub const GL_INVERT: GLenum = 0x150A;
+/// `GL_OR_REVERSE`: a logical operation.
+pub const GL_OR_REVERSE: GLenum = 0x150B;
+/// `GL_COPY_INVERTED`: a logical operation.
+pub const GL_COPY_INVERTED: GLenum = 0x150C;
+/// `GL_OR_INVERTED`: a logical operation.
+pub const GL_OR_INVERTED: GLenum = 0x150D;
+/// `GL_NAND`: a logical operation.
+pub const GL_NAND: GLenum = 0x150E;
+/// `GL_SET`: a logical operation.
+pub const GL_SET: GLenum = 0x150F;
+
+// Fog (GL 1.5 §3.10, table 6.9).
+/// `GL_FOG_INDEX`: a fog parameter (glFog).
+pub const GL_FOG_INDEX: GLenum = 0x0B61;
+/// `GL_FOG_DENSITY`: a fog parameter.
+pub const GL_FOG_DENSITY: GLenum = 0x0B62;
+/// `GL_FOG_START`: a fog parameter.
+pub const GL_FOG_START: GLenum = 0x0B63;
+/// `GL_FOG_END`: a fog parameter.
+pub const GL_FOG_END: GLenum = 0x0B64;
+/// `GL_FOG_MODE`: a fog parameter.
+pub const GL_FOG_MODE: GLenum = 0x0B65;
+/// `GL_FOG_COLOR`: a fog parameter.
+pub const GL_FOG_COLOR: GLenum = 0x0B66;
+/// `GL_EXP`: a fog mode.
+pub const GL_EXP: GLenum = 0x0800;
+/// `GL_EXP2`: a fog mode.
+pub const GL_EXP2: GLenum = 0x0801;
+/// `GL_FOG_COORDINATE_SOURCE`: a fog parameter (GL 1.4).
+pub const GL_FOG_COORDINATE_SOURCE: GLenum = 0x8450;
+/// `GL_FOG_COORDINATE`: a fog coordinate source (glFogCoord).
+pub const GL_FOG_COORDINATE: GLenum = 0x8451;
+/// `GL_FRAGMENT_DEPTH`: a fog coordinate source (the initial one).
+pub const GL_FRAGMENT_DEPTH: GLenum = 0x8452;
+/// `GL_CURRENT_FOG_COORDINATE`: the current fog coordinate (glGet).
+pub const GL_CURRENT_FOG_COORDINATE: GLenum = 0x8453;
+/// `GL_FOG_COORDINATE_ARRAY_TYPE`: fog coordinate array state (glGet).
+pub const GL_FOG_COORDINATE_ARRAY_TYPE: GLenum = 0x8454;
+/// `GL_FOG_COORDINATE_ARRAY_STRIDE`: fog coordinate array state (glGet).
+pub const GL_FOG_COORDINATE_ARRAY_STRIDE: GLenum = 0x8455;
+/// `GL_FOG_COORDINATE_ARRAY`: a client array (glFogCoordPointer).
+pub const GL_FOG_COORDINATE_ARRAY: GLenum = 0x8457;
+
+// The colour sum without lighting (GL 1.5 §2.7, §3.9).
+/// `GL_COLOR_SUM`: a capability (the secondary colour added after texturing).
+pub const GL_COLOR_SUM: GLenum = 0x8458;
+/// `GL_CURRENT_SECONDARY_COLOR`: the current secondary colour (glGet).
+pub const GL_CURRENT_SECONDARY_COLOR: GLenum = 0x8459;
+/// `GL_SECONDARY_COLOR_ARRAY_SIZE`: secondary colour array state (glGet).
+pub const GL_SECONDARY_COLOR_ARRAY_SIZE: GLenum = 0x845A;
+/// `GL_SECONDARY_COLOR_ARRAY_TYPE`: secondary colour array state (glGet).
+pub const GL_SECONDARY_COLOR_ARRAY_TYPE: GLenum = 0x845B;
+/// `GL_SECONDARY_COLOR_ARRAY_STRIDE`: secondary colour array state (glGet).
+pub const GL_SECONDARY_COLOR_ARRAY_STRIDE: GLenum = 0x845C;
+/// `GL_SECONDARY_COLOR_ARRAY`: a client array (glSecondaryColorPointer).
+pub const GL_SECONDARY_COLOR_ARRAY: GLenum = 0x845E;

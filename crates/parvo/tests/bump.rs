@@ -711,3 +711,44 @@ fn bad_normals_and_tangents_give_no_nan() {
         }
     }
 }
+
+/// The widest layouts fit the varyings a vertex carries: all eight units
+/// on, with GL_FOG's coordinate, and either per-vertex two-sided lighting
+/// with a separate specular colour (a secondary colour and the back
+/// face's two colours) or a bump unit (the normal, the eye position, the
+/// normal's length and the tangent): drawn without a panic, and the bump
+/// draw lit as it is with fewer units.
+#[test]
+fn widest_layouts_fit_with_fog() {
+    use parvo::pipeline::Fog;
+    let flat = texture(2, 2, |_, _| [1.0; 4], MinFilter::Nearest);
+    let white = TextureUnit {
+        texture: Arc::new(flat.clone()),
+        env: TexEnv::default(),
+    };
+    let mut l = lighting([0.3, 0.5, 0.8]);
+    l.model.two_side = true;
+    l.model.color_control = ColorControl::SeparateSpecularColor;
+    let verts = plane([1.0, 0.0, 0.0, 1.0], [0.0, 0.0, 1.0]);
+    // Per vertex.
+    let mut s = state(l.clone(), vec![white.clone(); parvo::MAX_TEXTURE_UNITS]);
+    s.fog = Some(Fog {
+        density: 0.0,
+        ..Fog::default()
+    });
+    let per_vertex = render(&s, Primitive::Quads, &verts);
+    // With a bump unit of a flat height map first.
+    let mut units = vec![bump_unit(flat.clone(), BumpMap::Height, 1.0)];
+    units.extend(vec![white.clone(); parvo::MAX_TEXTURE_UNITS - 1]);
+    let mut s = state(l.clone(), units);
+    s.fog = Some(Fog {
+        density: 0.0,
+        ..Fog::default()
+    });
+    let bumped = render(&s, Primitive::Quads, &verts);
+    for (a, b) in per_vertex.iter().zip(&bumped) {
+        for c in 0..4 {
+            assert!((a[c] as i32 - b[c] as i32).abs() <= 1, "{a:?} {b:?}");
+        }
+    }
+}

@@ -4,7 +4,9 @@
 mod bump_textures;
 mod bump_wall;
 pub(crate) mod common;
+mod cube_map;
 mod env;
+mod env_map;
 mod filters;
 mod lecture;
 mod lecture_mipmap;
@@ -63,6 +65,8 @@ pub fn pictures() -> Vec<Picture> {
         per_pixel::PER_VERTEX_VS_PER_PIXEL,
         shadow::PICTURE,
         points_lines::PICTURE,
+        cube_map::REFLECTION,
+        env_map::PICTURE,
     ]);
     all
 }

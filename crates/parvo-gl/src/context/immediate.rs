@@ -42,6 +42,8 @@ impl Context {
             normal: s.normal,
             texcoords: std::array::from_fn(|u| s.units[u].texcoord),
             tangent: s.tangent,
+            fog_coord: s.fragops.fog.coord,
+            secondary_color: s.fragops.secondary_color,
         }
     }
 
@@ -334,6 +336,13 @@ impl Context {
                     .fetch(i, [0.0, 0.0, 0.0, 1.0])
                     .ok_or(GlError::InvalidOperation)?;
             }
+            if let Some(a) = &arrays.fog_coord {
+                v.fog_coord = a.fetch(i, [0.0; 4]).ok_or(GlError::InvalidOperation)?[0];
+            }
+            if let Some(a) = &arrays.secondary_color {
+                let c = a.fetch(i, [0.0; 4]).ok_or(GlError::InvalidOperation)?;
+                v.secondary_color = [c[0], c[1], c[2]];
+            }
             for (u, tc) in arrays.texcoord.iter().enumerate() {
                 if let Some(a) = tc {
                     v.texcoords[u] = a
@@ -395,4 +404,8 @@ pub struct VertexArrays<'a> {
     /// GL_TANGENT_ARRAY_PARVO (parvo extension): 3 or 4 components per
     /// element (w = 1 when 3).
     pub tangent: Option<ClientArray<'a>>,
+    /// GL_FOG_COORDINATE_ARRAY: one component per element.
+    pub fog_coord: Option<ClientArray<'a>>,
+    /// GL_SECONDARY_COLOR_ARRAY: three components per element.
+    pub secondary_color: Option<ClientArray<'a>>,
 }

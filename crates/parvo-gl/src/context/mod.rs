@@ -7,11 +7,15 @@
 //! since it was last called, as glGetError does.
 
 mod bump;
+mod cube;
 mod error;
+mod fragops;
 mod immediate;
 mod lighting;
 pub mod matrix;
+mod pixels;
 mod raster;
+mod readback;
 mod shadow;
 mod state;
 mod texgen;
@@ -19,9 +23,14 @@ mod textures;
 mod transform;
 
 pub use error::{GlError, GlResult};
+pub use fragops::{FogGlState, FogParam, FragCap, FragOpsState};
 pub use immediate::{ClientArray, VertexArrays};
 pub use lighting::{LightModelParam, LightParam, LightingState, MaterialParam};
 pub use matrix::{MatrixMode, MatrixStack};
+pub use pixels::{
+    zoom_span, CopyPixelsType, PixelDataType, PixelGlState, PixelMap, PixelTransfer,
+    PixelTransferParam, StoreModes, MAX_PIXEL_MAP,
+};
 pub use raster::{bitmap_layout, limits, PointParam, RasterCap, RasterGlState};
 pub use shadow::{CopyFormat, PolygonOffsetState};
 pub use state::{Cap, GlState, HintMode, HintTarget, UnitState};
@@ -80,6 +89,10 @@ pub struct Context {
     framebuffer: Framebuffer,
     error: Option<GlError>,
     textures: HashMap<u32, Arc<Texture>>,
+    /// The cube maps, by name (0: the default cube map). A name other than
+    /// 0 names a 2D texture in `textures` or a cube map here, never both:
+    /// a texture's target is fixed by its first bind.
+    cube_textures: HashMap<u32, Arc<Texture>>,
     next_texture_name: u32,
     /// Names returned by glGenTextures and not yet bound.
     reserved_names: HashSet<u32>,
@@ -92,6 +105,8 @@ pub struct Context {
     edge_flags: Vec<bool>,
     /// An index buffer kept between draws (rebased glDrawElements indices).
     spare_indices: Vec<u32>,
+    /// Whether the context has a depth buffer ([`Context::set_depth_buffer`]).
+    depth_buffer: bool,
 }
 
 impl Context {
@@ -106,12 +121,14 @@ impl Context {
             framebuffer,
             error: None,
             textures,
+            cube_textures: HashMap::from([(0, Arc::new(Texture::new_cube()))]),
             next_texture_name: 1,
             reserved_names: HashSet::new(),
             begin: None,
             spare_vertices: Vec::new(),
             edge_flags: Vec::new(),
             spare_indices: Vec::new(),
+            depth_buffer: true,
         })
     }
 
@@ -120,6 +137,15 @@ impl Context {
     pub fn resize(&mut self, width: u32, height: u32) -> Result<(), parvo::Error> {
         self.framebuffer = Framebuffer::new(width, height)?;
         Ok(())
+    }
+
+    /// Gives the context a depth buffer or takes it away. Without one, as
+    /// GL 1.5 §4.1.5 says of a framebuffer with no depth buffer, the depth
+    /// test always passes and nothing is written to depth: a host that
+    /// offers contexts without depth (OSMesa with OSMESA_DEPTH_BITS 0)
+    /// turns it off. A new context has one.
+    pub fn set_depth_buffer(&mut self, present: bool) {
+        self.depth_buffer = present;
     }
 
     /// The framebuffer drawn into.
@@ -177,6 +203,8 @@ impl Context {
         let s = &mut self.state;
         match cap {
             Cap::Texture2D => s.units[s.active_unit].texture_2d = on,
+            Cap::TextureCubeMap => s.units[s.active_unit].texture_cube_map = on,
+            Cap::TextureCubeMapSeamless => s.seamless_cube_map = on,
             Cap::TextureGen(k) => s.units[s.active_unit].texgen[k.index()].enabled = on,
             Cap::Normalize => s.normalize = on,
             Cap::RescaleNormal => s.rescale_normal = on,
@@ -190,6 +218,7 @@ impl Context {
             Cap::PolygonOffsetLine => s.polygon_offset.line = on,
             Cap::PolygonOffsetPoint => s.polygon_offset.point = on,
             Cap::Raster(r) => s.raster.set(r, on),
+            Cap::FragOps(f) => s.fragops.set(f, on),
             Cap::Lighting | Cap::Light(_) | Cap::ColorMaterial | Cap::PerPixelLighting => {
                 s.lighting.set_cap(cap, on, s.color)
             }
@@ -218,6 +247,8 @@ impl Context {
             let s = &c.state;
             Ok(match cap.check()? {
                 Cap::Texture2D => s.units[s.active_unit].texture_2d,
+                Cap::TextureCubeMap => s.units[s.active_unit].texture_cube_map,
+                Cap::TextureCubeMapSeamless => s.seamless_cube_map,
                 Cap::TextureGen(k) => s.units[s.active_unit].texgen[k.index()].enabled,
                 Cap::Normalize => s.normalize,
                 Cap::RescaleNormal => s.rescale_normal,
@@ -231,6 +262,7 @@ impl Context {
                 Cap::PolygonOffsetLine => s.polygon_offset.line,
                 Cap::PolygonOffsetPoint => s.polygon_offset.point,
                 Cap::Raster(r) => s.raster.enabled(r),
+                Cap::FragOps(f) => s.fragops.enabled(f),
                 Cap::Lighting | Cap::Light(_) | Cap::ColorMaterial | Cap::PerPixelLighting => {
                     s.lighting.is_enabled(cap)
                 }
@@ -243,6 +275,9 @@ impl Context {
         self.command(|c| {
             if target == HintTarget::PerspectiveCorrection {
                 c.state.perspective_hint = mode;
+            }
+            if target == HintTarget::Other(crate::gl::GL_FOG_HINT) {
+                c.state.fragops.fog.hint = mode;
             }
             Ok(())
         })
@@ -363,7 +398,8 @@ impl Context {
             if dst == BlendFactor::SrcAlphaSaturate {
                 return Err(GlError::InvalidEnum);
             }
-            c.state.blend = parvo::pipeline::Blend { src, dst };
+            let b = &mut c.state.blend;
+            (b.src, b.dst, b.src_alpha, b.dst_alpha) = (src, dst, src, dst);
             Ok(())
         })
     }
@@ -384,7 +420,31 @@ impl Context {
                     }
                     store.alignment = value as u32;
                 }
+                PixelStoreParam::SwapBytes | PixelStoreParam::LsbFirst => {
+                    let modes = if pack {
+                        &mut c.state.pixels.pack_modes
+                    } else {
+                        &mut c.state.pixels.unpack_modes
+                    };
+                    if param == PixelStoreParam::SwapBytes {
+                        modes.swap_bytes = value != 0;
+                    } else {
+                        modes.lsb_first = value != 0;
+                    }
+                }
                 _ if value < 0 => return Err(GlError::InvalidValue),
+                PixelStoreParam::ImageHeight | PixelStoreParam::SkipImages => {
+                    let modes = if pack {
+                        &mut c.state.pixels.pack_modes
+                    } else {
+                        &mut c.state.pixels.unpack_modes
+                    };
+                    if param == PixelStoreParam::ImageHeight {
+                        modes.image_height = value as u32;
+                    } else {
+                        modes.skip_images = value as u32;
+                    }
+                }
                 PixelStoreParam::RowLength => store.row_length = value as u32,
                 PixelStoreParam::SkipRows => store.skip_rows = value as u32,
                 PixelStoreParam::SkipPixels => store.skip_pixels = value as u32,
@@ -461,8 +521,12 @@ impl Context {
         d.perspective_correct = s.perspective_hint != HintMode::Fastest;
         d.depth_test = s.depth_test.then_some(s.depth_func);
         d.depth_write = s.depth_mask;
+        if !self.depth_buffer {
+            (d.depth_test, d.depth_write) = (None, false);
+        }
         d.alpha_test = s.alpha_test.then_some(s.alpha_func);
         d.blend = s.blend_enabled.then_some(s.blend);
+        s.fragops.resolve(&mut d);
         d.color_mask = s.color_mask;
         d.raster = s.raster.resolve();
         d.scissor = s.scissor_test.then_some(s.scissor);
@@ -476,12 +540,18 @@ impl Context {
         } else {
             NormalMode::AsGiven
         };
+        d.seamless_cube_map = s.seamless_cube_map;
         for (u, unit) in s.units.iter().enumerate() {
             d.texgen[u] = texgen::resolve(&unit.texgen);
-            if !unit.texture_2d {
-                continue;
-            }
-            let Some(tex) = self.textures.get(&unit.binding) else {
+            // GL 1.5 §3.8.15: the cube map target wins over the 2D one.
+            let tex = if unit.texture_cube_map {
+                self.cube_textures.get(&unit.cube_binding)
+            } else if unit.texture_2d {
+                self.textures.get(&unit.binding)
+            } else {
+                None
+            };
+            let Some(tex) = tex else {
                 continue;
             };
             // GL 1.5 §3.8.10: an incomplete texture disables its unit.
@@ -514,6 +584,14 @@ pub enum PixelStoreParam {
     SkipRows,
     /// GL_*_SKIP_PIXELS.
     SkipPixels,
+    /// GL_*_SWAP_BYTES (any non-zero value is GL_TRUE).
+    SwapBytes,
+    /// GL_*_LSB_FIRST (any non-zero value is GL_TRUE).
+    LsbFirst,
+    /// GL_*_IMAGE_HEIGHT.
+    ImageHeight,
+    /// GL_*_SKIP_IMAGES.
+    SkipImages,
 }
 
 /// Clamps to [0, 1], NaN to 0.

@@ -110,6 +110,11 @@ pub(crate) struct ClientArrays {
     pub edge_flag: ArrayPointer,
     /// GL_TANGENT_ARRAY_PARVO (glTangentPointerPARVO, parvo extension).
     pub tangent: ArrayPointer,
+    /// GL_FOG_COORDINATE_ARRAY (glFogCoordPointer: one value per element).
+    pub fog_coord: ArrayPointer,
+    /// GL_SECONDARY_COLOR_ARRAY (glSecondaryColorPointer: three
+    /// components).
+    pub secondary_color: ArrayPointer,
     /// glClientActiveTexture: the unit glTexCoordPointer and the
     /// GL_TEXTURE_COORD_ARRAY client state refer to.
     pub client_active_unit: usize,
@@ -127,6 +132,8 @@ impl Default for ClientArrays {
                 ..ArrayPointer::initial(1)
             },
             tangent: ArrayPointer::initial(3),
+            fog_coord: ArrayPointer::initial(1),
+            secondary_color: ArrayPointer::initial(3),
             client_active_unit: 0,
         }
     }

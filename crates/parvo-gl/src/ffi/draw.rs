@@ -25,6 +25,8 @@ pub(crate) fn set_client_state(os: &mut OsContext, array: GLenum, on: bool) {
         GL_TEXTURE_COORD_ARRAY => a.texcoord[a.client_active_unit].enabled = on,
         GL_EDGE_FLAG_ARRAY => a.edge_flag.enabled = on,
         GL_TANGENT_ARRAY_PARVO => a.tangent.enabled = on,
+        GL_FOG_COORDINATE_ARRAY => a.fog_coord.enabled = on,
+        GL_SECONDARY_COLOR_ARRAY => a.secondary_color.enabled = on,
         // The colour-index array does not affect RGBA rendering.
         GL_INDEX_ARRAY => {}
         _ => fail(os, GlError::InvalidEnum),
@@ -41,6 +43,8 @@ pub(crate) fn client_state(os: &mut OsContext, array: GLenum) -> Option<bool> {
         GL_TEXTURE_COORD_ARRAY => a.texcoord[a.client_active_unit].enabled,
         GL_EDGE_FLAG_ARRAY => a.edge_flag.enabled,
         GL_TANGENT_ARRAY_PARVO => a.tangent.enabled,
+        GL_FOG_COORDINATE_ARRAY => a.fog_coord.enabled,
+        GL_SECONDARY_COLOR_ARRAY => a.secondary_color.enabled,
         GL_INDEX_ARRAY => false,
         _ => {
             fail(os, GlError::InvalidEnum);
@@ -70,6 +74,8 @@ enum Which {
     TexCoord,
     /// GL_TANGENT_ARRAY_PARVO.
     Tangent,
+    FogCoord,
+    SecondaryColor,
 }
 
 /// Validates and stores a pointer command's arguments.
@@ -86,8 +92,13 @@ fn set_pointer(
         Which::TexCoord => (&[1, 2, 3, 4], &[GL_SHORT, GL_INT, GL_FLOAT, GL_DOUBLE]),
         Which::Normal => (&[3], &[GL_BYTE, GL_SHORT, GL_INT, GL_FLOAT, GL_DOUBLE]),
         Which::Tangent => (&[3, 4], &[GL_BYTE, GL_SHORT, GL_INT, GL_FLOAT, GL_DOUBLE]),
-        Which::Color => (
-            &[3, 4],
+        Which::FogCoord => (&[1], &[GL_FLOAT, GL_DOUBLE]),
+        Which::Color | Which::SecondaryColor => (
+            if matches!(which, Which::Color) {
+                &[3, 4]
+            } else {
+                &[3]
+            },
             &[
                 GL_BYTE,
                 GL_UNSIGNED_BYTE,
@@ -113,6 +124,8 @@ fn set_pointer(
         Which::Color => &mut a.color,
         Which::TexCoord => &mut a.texcoord[a.client_active_unit],
         Which::Tangent => &mut a.tangent,
+        Which::FogCoord => &mut a.fog_coord,
+        Which::SecondaryColor => &mut a.secondary_color,
     };
     slot.size = size;
     slot.ty = ty;
@@ -143,6 +156,46 @@ pub extern "C" fn glColorPointer(size: GLint, ty: GLenum, stride: GLsizei, ptr: 
     with_gl((), |os| {
         set_pointer(os, Which::Color, size, ty, stride, ptr)
     })
+}
+
+/// `glFogCoordPointer` (GL 1.4; EXT_fog_coord): GL_FLOAT or GL_DOUBLE,
+/// one value per element.
+#[no_mangle]
+pub extern "C" fn glFogCoordPointer(ty: GLenum, stride: GLsizei, ptr: *const c_void) {
+    with_gl((), |os| {
+        set_pointer(os, Which::FogCoord, 1, ty, stride, ptr)
+    })
+}
+
+/// `glFogCoordPointerEXT`: [`glFogCoordPointer`].
+#[no_mangle]
+pub extern "C" fn glFogCoordPointerEXT(ty: GLenum, stride: GLsizei, ptr: *const c_void) {
+    glFogCoordPointer(ty, stride, ptr)
+}
+
+/// `glSecondaryColorPointer` (GL 1.4; EXT_secondary_color): size 3, the
+/// colour types.
+#[no_mangle]
+pub extern "C" fn glSecondaryColorPointer(
+    size: GLint,
+    ty: GLenum,
+    stride: GLsizei,
+    ptr: *const c_void,
+) {
+    with_gl((), |os| {
+        set_pointer(os, Which::SecondaryColor, size, ty, stride, ptr)
+    })
+}
+
+/// `glSecondaryColorPointerEXT`: [`glSecondaryColorPointer`].
+#[no_mangle]
+pub extern "C" fn glSecondaryColorPointerEXT(
+    size: GLint,
+    ty: GLenum,
+    stride: GLsizei,
+    ptr: *const c_void,
+) {
+    glSecondaryColorPointer(size, ty, stride, ptr)
 }
 
 /// `glNormalPointer`: GL_BYTE, GL_SHORT, GL_INT, GL_FLOAT or GL_DOUBLE.
@@ -245,19 +298,26 @@ impl Converted {
             texcoord: std::array::from_fn(|u| view(3 + u)),
             edge_flag: view(EDGE_FLAGS),
             tangent: view(TANGENTS),
+            fog_coord: view(FOG_COORDS),
+            secondary_color: view(SECONDARY_COLORS),
         }
     }
 }
 
 /// How many arrays [`Converted`] holds: vertex, normal, colour, the
-/// units' coordinates, the edge flags, the tangents.
-const ARRAYS: usize = 5 + parvo::MAX_TEXTURE_UNITS;
+/// units' coordinates, the edge flags, the fog coordinates, the secondary
+/// colours, the tangents.
+const ARRAYS: usize = 7 + parvo::MAX_TEXTURE_UNITS;
 
 /// The edge flags' place among them.
 const EDGE_FLAGS: usize = 3 + parvo::MAX_TEXTURE_UNITS;
+/// The fog coordinates' place.
+const FOG_COORDS: usize = EDGE_FLAGS + 1;
+/// The secondary colours' place.
+const SECONDARY_COLORS: usize = EDGE_FLAGS + 2;
 
-/// The tangents' place among them.
-const TANGENTS: usize = 4 + parvo::MAX_TEXTURE_UNITS;
+/// The tangents' place.
+const TANGENTS: usize = EDGE_FLAGS + 3;
 
 /// The client arrays in [`Converted`]'s order, with their conversions.
 fn arrays_in_order(a: &super::arrays::ClientArrays) -> [(&ArrayPointer, Conversion); ARRAYS] {
@@ -267,6 +327,8 @@ fn arrays_in_order(a: &super::arrays::ClientArrays) -> [(&ArrayPointer, Conversi
         2 => (&a.color, Conversion::Normalized),
         EDGE_FLAGS => (&a.edge_flag, Conversion::Direct),
         TANGENTS => (&a.tangent, Conversion::Normalized),
+        FOG_COORDS => (&a.fog_coord, Conversion::Direct),
+        SECONDARY_COLORS => (&a.secondary_color, Conversion::Normalized),
         _ => (&a.texcoord[k - 3], Conversion::Direct),
     })
 }
@@ -442,6 +504,14 @@ pub unsafe extern "C" fn glArrayElement(i: GLint) {
             if a.edge_flag.active() {
                 let f = a.edge_flag.read(i, Conversion::Direct, fill);
                 os.gl.edge_flag(f[0] != 0.0);
+            }
+            if a.fog_coord.active() {
+                let f = a.fog_coord.read(i, Conversion::Direct, fill);
+                os.gl.fog_coord(f[0]);
+            }
+            if a.secondary_color.active() {
+                let c = a.secondary_color.read(i, Conversion::Normalized, fill);
+                os.gl.secondary_color3f(c[0], c[1], c[2]);
             }
             if a.vertex.active() {
                 let v = a.vertex.read(i, Conversion::Direct, fill);

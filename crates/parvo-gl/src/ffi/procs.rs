@@ -11,13 +11,50 @@ macro_rules! proc_table {
             })
         }
 
-        /// Every name the table knows, for tests.
-        #[cfg(test)]
+        /// Every name the table knows: every exported entry point.
         pub(crate) const NAMES: &[&str] = &[$($(stringify!($name),)*)*];
     };
 }
 
 proc_table! {
+    fragops::{
+        glBlendFuncSeparate,
+        glBlendFuncSeparateEXT,
+        glBlendEquation,
+        glBlendEquationEXT,
+        glBlendColor,
+        glBlendColorEXT,
+        glLogicOp,
+        glFogf,
+        glFogi,
+        glFogfv,
+        glFogiv,
+        glFogCoordf,
+        glFogCoordd,
+        glFogCoordfv,
+        glFogCoorddv,
+        glFogCoordfEXT,
+        glFogCoorddEXT,
+        glSecondaryColor3f,
+        glSecondaryColor3fv,
+        glSecondaryColor3d,
+        glSecondaryColor3dv,
+        glSecondaryColor3ub,
+        glSecondaryColor3ubv,
+        glSecondaryColor3us,
+        glSecondaryColor3usv,
+        glSecondaryColor3ui,
+        glSecondaryColor3uiv,
+        glSecondaryColor3b,
+        glSecondaryColor3bv,
+        glSecondaryColor3s,
+        glSecondaryColor3sv,
+        glSecondaryColor3i,
+        glSecondaryColor3iv,
+        glSecondaryColor3fEXT,
+        glSecondaryColor3ubEXT,
+        glSecondaryColor3fvEXT,
+    }
     draw::{
         glEnableClientState,
         glDisableClientState,
@@ -29,6 +66,10 @@ proc_table! {
         glDrawArrays,
         glDrawElements,
         glArrayElement,
+        glFogCoordPointer,
+        glFogCoordPointerEXT,
+        glSecondaryColorPointer,
+        glSecondaryColorPointerEXT,
     }
     glu::{
         gluPerspective,
@@ -94,6 +135,7 @@ proc_table! {
         glPixelStorei,
         glPixelStoref,
         glReadPixels,
+        glGetTexImage,
     }
     query::{
         glGetError,
@@ -121,6 +163,60 @@ proc_table! {
         glEdgeFlag,
         glEdgeFlagv,
         glEdgeFlagPointer,
+    }
+    raster_pos::{
+        glRasterPos2s,
+        glRasterPos2sv,
+        glRasterPos2i,
+        glRasterPos2iv,
+        glRasterPos2f,
+        glRasterPos2fv,
+        glRasterPos2d,
+        glRasterPos2dv,
+        glRasterPos3s,
+        glRasterPos3sv,
+        glRasterPos3i,
+        glRasterPos3iv,
+        glRasterPos3f,
+        glRasterPos3fv,
+        glRasterPos3d,
+        glRasterPos3dv,
+        glRasterPos4s,
+        glRasterPos4sv,
+        glRasterPos4i,
+        glRasterPos4iv,
+        glRasterPos4f,
+        glRasterPos4fv,
+        glRasterPos4d,
+        glRasterPos4dv,
+        glWindowPos2s,
+        glWindowPos2sv,
+        glWindowPos2i,
+        glWindowPos2iv,
+        glWindowPos2f,
+        glWindowPos2fv,
+        glWindowPos2d,
+        glWindowPos2dv,
+        glWindowPos3s,
+        glWindowPos3sv,
+        glWindowPos3i,
+        glWindowPos3iv,
+        glWindowPos3f,
+        glWindowPos3fv,
+        glWindowPos3d,
+        glWindowPos3dv,
+        glBitmap,
+        glPixelZoom,
+        glPixelTransferf,
+        glPixelTransferi,
+        glPixelMapfv,
+        glPixelMapuiv,
+        glPixelMapusv,
+        glGetPixelMapfv,
+        glGetPixelMapuiv,
+        glGetPixelMapusv,
+        glDrawPixels,
+        glCopyPixels,
     }
     state::{
         glEnable,

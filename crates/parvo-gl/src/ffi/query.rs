@@ -22,16 +22,59 @@ pub extern "C" fn glGetError() -> GLenum {
 const VENDOR: &[u8] = b"parvo\0";
 /// GL_RENDERER.
 const RENDERER: &[u8] = b"parvo software renderer\0";
-/// GL_VERSION: 1.1, the version parvo implements whole. GL 1.2 also needs
-/// 3D textures and the packed pixel types, and GL 1.3 cube maps,
-/// compressed textures and multisampling, which parvo does not have yet;
-/// the later features it does have (multitexture, GL_COMBINE, texture
-/// border clamp, …) are announced as the extensions below.
-const VERSION: &[u8] = concat!("1.1 parvo ", env!("CARGO_PKG_VERSION"), "\0").as_bytes();
+
+/// The number GL_VERSION starts with, `major.minor`: the one place parvo's
+/// GL version is written. GL_VERSION and [`GL_API_VERSION`] (which
+/// OSMesaCreateContextAttribs checks a requested version against) are
+/// read from it.
+///
+/// 1.1 is the API level of parvo's entry points (texture objects, vertex
+/// arrays, glGetTexLevelParameter, GL_PROXY_TEXTURE_2D, ...). It is not a
+/// claim to all of GL 1.1: display lists, fog, stencil, accumulation and
+/// glDrawPixels are not implemented yet (the README lists them). GL 1.2
+/// also needs 3D textures and the packed pixel types, and GL 1.3
+/// compressed textures and multisampling; the later features parvo does have (multitexture,
+/// GL_COMBINE, texture border clamp, ...) are announced as the extensions
+/// below.
+macro_rules! version_number {
+    () => {
+        "1.1"
+    };
+}
+
+/// GL_VERSION: the version number, then parvo's own version.
+const VERSION: &[u8] = concat!(
+    version_number!(),
+    " parvo ",
+    env!("CARGO_PKG_VERSION"),
+    "\0"
+)
+.as_bytes();
+
+/// The GL version GL_VERSION reports, as (major, minor).
+pub const GL_API_VERSION: (i32, i32) = parse_version(version_number!());
+
+/// (major, minor) of a `major.minor` version number.
+const fn parse_version(s: &str) -> (i32, i32) {
+    let b = s.as_bytes();
+    let (mut i, mut major, mut minor) = (0, 0, 0);
+    while i < b.len() && b[i] != b'.' {
+        major = major * 10 + (b[i] - b'0') as i32;
+        i += 1;
+    }
+    i += 1;
+    while i < b.len() {
+        minor = minor * 10 + (b[i] - b'0') as i32;
+        i += 1;
+    }
+    (major, minor)
+}
+
 /// GL_EXTENSIONS: the extensions whose entry points and enums parvo honours.
 /// EXT_texture_env_combine has the same enum values as the ARB extension,
 /// whose superset parvo accepts (as Mesa does); EXT_texture_env_dot3 has
-/// other values and is not offered.
+/// other values and is not offered. EXT_texture_cube_map has the values of
+/// ARB_texture_cube_map.
 const EXTENSIONS: &[u8] = b"GL_ARB_multitexture GL_ARB_texture_border_clamp \
 GL_ARB_texture_mirrored_repeat GL_EXT_texture_edge_clamp GL_SGIS_texture_edge_clamp \
 GL_SGIS_texture_lod GL_EXT_texture_lod_bias GL_EXT_texture_env_add GL_EXT_bgra \
@@ -39,7 +82,9 @@ GL_EXT_texture_filter_anisotropic GL_SGIS_generate_mipmap GL_ARB_texture_env_com
 GL_ARB_texture_env_crossbar GL_ARB_texture_env_dot3 GL_EXT_texture_env_combine \
 GL_EXT_rescale_normal GL_NV_texgen_reflection GL_ARB_depth_texture GL_ARB_shadow \
 GL_EXT_shadow_funcs GL_EXT_polygon_offset GL_ARB_point_parameters GL_EXT_point_parameters \
-GL_EXT_separate_specular_color\0";
+GL_EXT_separate_specular_color GL_ARB_texture_cube_map GL_EXT_texture_cube_map \
+GL_ARB_seamless_cube_map GL_EXT_blend_color GL_EXT_blend_minmax GL_EXT_blend_subtract \
+GL_EXT_blend_func_separate GL_EXT_fog_coord GL_EXT_secondary_color\0";
 
 /// `glGetString`: GL_VENDOR, GL_RENDERER, GL_VERSION or GL_EXTENSIONS, as a
 /// static NUL-terminated string; NULL (with GL_INVALID_ENUM) for others.
@@ -114,17 +159,20 @@ pub(crate) fn query(os: &mut OsContext, pname: GLenum) -> Option<Vec<Value>> {
     if let Some(values) = super::raster::query(os, pname) {
         return Some(values);
     }
+    if let Some(values) = super::raster_pos::query(os, pname) {
+        return Some(values);
+    }
     let s = os.gl.state();
     if let Some(v) = super::lighting::query(s, pname) {
+        return Some(v);
+    }
+    if let Some(v) = super::fragops::query(s, pname) {
         return Some(v);
     }
     let unit = &s.units[s.active_unit];
     let arrays = &os.arrays;
     let tex_array = &arrays.texcoord[arrays.client_active_unit];
-    let alpha_bits = match os.layout {
-        super::binding::ColorLayout::Rgb | super::binding::ColorLayout::Bgr => 0,
-        _ => 8,
-    };
+    let [red_bits, green_bits, blue_bits, alpha_bits] = os.color_bits();
     Some(match pname {
         GL_VIEWPORT => ints(&s.viewport),
         GL_SCISSOR_BOX => ints(&s.scissor),
@@ -167,12 +215,18 @@ pub(crate) fn query(os: &mut OsContext, pname: GLenum) -> Option<Vec<Value>> {
         GL_ACTIVE_TEXTURE => enum_(GL_TEXTURE0 + s.active_unit as GLenum),
         GL_CLIENT_ACTIVE_TEXTURE => enum_(GL_TEXTURE0 + arrays.client_active_unit as GLenum),
         GL_TEXTURE_BINDING_2D => vec![Int(unit.binding as i64)],
+        GL_TEXTURE_BINDING_CUBE_MAP => vec![Int(unit.cube_binding as i64)],
+        GL_MAX_CUBE_MAP_TEXTURE_SIZE => {
+            vec![Int(parvo::texture::cube::MAX_CUBE_MAP_TEXTURE_SIZE as i64)]
+        }
         GL_CURRENT_COLOR => norms(&s.color),
         GL_CURRENT_NORMAL => norms(&s.normal),
         GL_CURRENT_TANGENT_PARVO => norms(&s.tangent),
         GL_CURRENT_TEXTURE_COORDS => unit.texcoord.iter().map(|&x| Float(x as f64)).collect(),
-        GL_RED_BITS | GL_GREEN_BITS | GL_BLUE_BITS => vec![Int(8)],
-        GL_ALPHA_BITS => vec![Int(alpha_bits)],
+        GL_RED_BITS => vec![Int(red_bits as i64)],
+        GL_GREEN_BITS => vec![Int(green_bits as i64)],
+        GL_BLUE_BITS => vec![Int(blue_bits as i64)],
+        GL_ALPHA_BITS => vec![Int(alpha_bits as i64)],
         GL_DEPTH_BITS => vec![Int(os.depth_bits as i64)],
         GL_STENCIL_BITS => vec![Int(0)],
         GL_SUBPIXEL_BITS => vec![Int(parvo::raster::SUBPIXEL_BITS as i64)],
@@ -205,6 +259,11 @@ pub(crate) fn query(os: &mut OsContext, pname: GLenum) -> Option<Vec<Value>> {
         GL_VERTEX_ARRAY_STRIDE => vec![Int(arrays.vertex.stride as i64)],
         GL_NORMAL_ARRAY_TYPE => enum_(arrays.normal.ty),
         GL_NORMAL_ARRAY_STRIDE => vec![Int(arrays.normal.stride as i64)],
+        GL_FOG_COORDINATE_ARRAY_TYPE => enum_(arrays.fog_coord.ty),
+        GL_FOG_COORDINATE_ARRAY_STRIDE => vec![Int(arrays.fog_coord.stride as i64)],
+        GL_SECONDARY_COLOR_ARRAY_SIZE => vec![Int(arrays.secondary_color.size as i64)],
+        GL_SECONDARY_COLOR_ARRAY_TYPE => enum_(arrays.secondary_color.ty),
+        GL_SECONDARY_COLOR_ARRAY_STRIDE => vec![Int(arrays.secondary_color.stride as i64)],
         GL_COLOR_ARRAY_SIZE => vec![Int(arrays.color.size as i64)],
         GL_COLOR_ARRAY_TYPE => enum_(arrays.color.ty),
         GL_COLOR_ARRAY_STRIDE => vec![Int(arrays.color.stride as i64)],

@@ -22,6 +22,8 @@ enum Capability {
 fn capability(cap: GLenum) -> Option<Capability> {
     Some(match cap {
         GL_TEXTURE_2D => Capability::Parvo(Cap::Texture2D),
+        GL_TEXTURE_CUBE_MAP => Capability::Parvo(Cap::TextureCubeMap),
+        GL_TEXTURE_CUBE_MAP_SEAMLESS => Capability::Parvo(Cap::TextureCubeMapSeamless),
         GL_DEPTH_TEST => Capability::Parvo(Cap::DepthTest),
         GL_CULL_FACE => Capability::Parvo(Cap::CullFace),
         GL_BLEND => Capability::Parvo(Cap::Blend),
@@ -52,8 +54,13 @@ fn capability(cap: GLenum) -> Option<Capability> {
         GL_LIGHT0..=GL_LIGHT7 => Capability::Parvo(Cap::Light((cap - GL_LIGHT0) as usize)),
         GL_COLOR_MATERIAL => Capability::Parvo(Cap::ColorMaterial),
         GL_PER_PIXEL_LIGHTING_PARVO => Capability::Parvo(Cap::PerPixelLighting),
-        GL_FOG | GL_TEXTURE_1D | GL_TEXTURE_3D | GL_TEXTURE_CUBE_MAP | GL_STENCIL_TEST
-        | GL_POLYGON_SMOOTH | GL_COLOR_LOGIC_OP => Capability::Other(cap),
+        GL_COLOR_LOGIC_OP => Capability::Parvo(Cap::FragOps(crate::FragCap::ColorLogicOp)),
+        GL_FOG => Capability::Parvo(Cap::FragOps(crate::FragCap::Fog)),
+        GL_COLOR_SUM => Capability::Parvo(Cap::FragOps(crate::FragCap::ColorSum)),
+        GL_FOG_COORDINATE_ARRAY | GL_SECONDARY_COLOR_ARRAY => Capability::Client(cap),
+        GL_TEXTURE_1D | GL_TEXTURE_3D | GL_STENCIL_TEST | GL_POLYGON_SMOOTH => {
+            Capability::Other(cap)
+        }
         _ => return None,
     })
 }

@@ -222,7 +222,8 @@ impl BumpStage {
         units: &[Option<ActiveUnit<'_>>; MAX_TEXTURE_UNITS],
     ) -> Option<BumpStage> {
         let u = bump_unit(state)?;
-        let au = units[u].as_ref()?;
+        // A cube map has no (s, t) to differentiate along: no bump.
+        let au = units[u].as_ref().filter(|au| au.cube.is_none())?;
         let tangent = layout.tangent()? - slot::TEXCOORDS;
         let bump = au.unit.env.bump;
         let [w, h] = au.sampler.base_size();

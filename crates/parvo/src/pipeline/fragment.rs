@@ -18,7 +18,7 @@ use crate::raster::{
 };
 use crate::texture::lanes::{LANES, WIDE};
 use crate::texture::simd::unorm8x4;
-use crate::texture::{lod, ResolvedSampler, ShadowSampler};
+use crate::texture::{lod, CubeSampler, ResolvedSampler, ShadowSampler};
 use crate::MAX_TEXTURE_UNITS;
 
 /// The block's lanes after its coordinates (the scratch lanes from index
@@ -48,11 +48,15 @@ pub(crate) struct ActiveUnit<'a> {
     pub(crate) unit: &'a TextureUnit,
     /// The unit's environment, for its base format.
     env: UnitEnv,
-    /// The unit's texture sampling, resolved for the draw.
+    /// The unit's texture sampling, resolved for the draw (a cube map's +X
+    /// face, for its format).
     pub(crate) sampler: ResolvedSampler<'a>,
     /// For a depth texture, its sampling (with the texture comparison):
     /// the unit samples through `super::shadow` instead.
     pub(crate) shadow: Option<ShadowSampler>,
+    /// A cube map's sampling, when the unit's texture is one: it then
+    /// samples in direction (s, t, r)/q ([`super::cube`]).
+    pub(crate) cube: Option<CubeSampler<'a>>,
     /// Whether q varies over the draw: else every vertex has q = 1
     /// exactly, and s/q, t/q are s, t (the interpolated q would only add
     /// rounding).
@@ -95,6 +99,9 @@ pub struct FragmentStage<'a> {
     /// GL_BUMP_PARVO: the unit whose texture perturbs the per-pixel normal
     /// (with `lighting`).
     bump: Option<BumpStage>,
+    /// GL_FOG (GL 1.5 §3.10): the resolved fog and its coordinate's
+    /// varying after the colour, applied after the colour sum.
+    fog: Option<(super::fog::ResolvedFog, usize)>,
 }
 
 impl<'a> FragmentStage<'a> {
@@ -123,9 +130,20 @@ impl<'a> FragmentStage<'a> {
             let unit = state.units[index].as_ref()?;
             let tex = &unit.texture;
             let bias = lod::clamped_unit_bias(unit.env.lod_bias, tex.sampler.lod_bias);
-            let sampler = ResolvedSampler::with_isa(tex, bias, isa)?;
-            // A depth texture's texels have its depth texture mode's format.
-            let shadow = ShadowSampler::new(tex);
+            let cube = match tex.is_cube() {
+                true => Some(CubeSampler::new(tex, bias, isa, state.seamless_cube_map)?),
+                false => None,
+            };
+            let sampler = match &cube {
+                Some(c) => c.face(0).clone(),
+                None => ResolvedSampler::with_isa(tex, bias, isa)?,
+            };
+            // A depth texture's texels have its depth texture mode's format
+            // (2D depth textures only: cube maps are colour textures here).
+            let shadow = match cube {
+                Some(_) => None,
+                None => ShadowSampler::new(tex),
+            };
             let format = shadow
                 .as_ref()
                 .map_or(sampler.format(), ShadowSampler::format);
@@ -138,6 +156,7 @@ impl<'a> FragmentStage<'a> {
                 },
                 sampler,
                 shadow,
+                cube,
                 projective: projective[index],
                 sampled: false,
                 texels: 0,
@@ -215,9 +234,16 @@ impl<'a> FragmentStage<'a> {
             sample_first,
             keep_primary,
             late_depth,
-            replace_all: state.blend.is_none() && state.color_mask == [true; 4],
+            replace_all: state.blend.is_none()
+                && state.logic_op.is_none()
+                && state.color_mask == [true; 4],
             isa,
             color_sum: lighting::color_sum_slot(layout, lighting.as_ref()),
+            fog: state
+                .fog
+                .as_ref()
+                .zip(layout.fog())
+                .map(|(f, k)| (super::fog::ResolvedFog::new(f), k - slot::TEXCOORDS)),
             lighting,
             bump,
         }
@@ -225,6 +251,31 @@ impl<'a> FragmentStage<'a> {
 }
 
 impl ActiveUnit<'_> {
+    /// The unit's filtered texels at the live quads (bit q of `quads`) in
+    /// the live `groups` of a block whose coordinate varyings (those after
+    /// the colour) are `coords`, into `out`, with `s`, `t` as scratch:
+    /// through [`super::cube`] for a cube map, else the divide and the 2D
+    /// sampling below.
+    #[inline(always)]
+    fn sample_into(
+        &self,
+        coords: &[[f32; BLOCK_PIXELS]],
+        s: &mut [f32; BLOCK_PIXELS],
+        t: &mut [f32; BLOCK_PIXELS],
+        groups: u8,
+        quads: u16,
+        out: &mut BlockColors,
+    ) {
+        if let Some(cube) = &self.cube {
+            let base = self.slot - slot::TEXCOORDS;
+            let v = std::array::from_fn(|k| &coords[base + k]);
+            super::cube::sample_block(cube, v, self.projective, s, t, groups, quads, out);
+            return;
+        }
+        self.coordinates(coords, s, t, groups);
+        self.sample_block(coords, s, t, quads, out);
+    }
+
     /// The unit's s/q and t/q in lanes into `s`, `t` (the divide skipped
     /// where q is 1 throughout the draw), from the block's coordinate
     /// varyings `coords` (those after the colour), in the live `groups`.
@@ -462,8 +513,7 @@ impl FragmentStage<'_> {
         if self.sample_first {
             for au in self.units.iter().flatten() {
                 if au.sampled {
-                    au.coordinates(coords, s, t, groups);
-                    au.sample_block(coords, s, t, quads, texels_mut(lanes, au.texels));
+                    au.sample_into(coords, s, t, groups, quads, texels_mut(lanes, au.texels));
                 }
             }
             for au in self.units.iter().flatten() {
@@ -472,8 +522,7 @@ impl FragmentStage<'_> {
         } else {
             for au in self.units.iter().flatten() {
                 if au.sampled {
-                    au.coordinates(coords, s, t, groups);
-                    au.sample_block(coords, s, t, quads, texels_mut(lanes, au.texels));
+                    au.sample_into(coords, s, t, groups, quads, texels_mut(lanes, au.texels));
                 }
                 // The uncovered pixels of live groups are never written.
                 au.apply_env(color, lanes, groups);
@@ -481,6 +530,9 @@ impl FragmentStage<'_> {
         }
         if let Some(k) = self.color_sum {
             lighting::color_sum(color, &coords[k..k + 3], groups);
+        }
+        if let Some((fog, k)) = &self.fog {
+            fog.apply(color, &coords[*k], groups);
         }
         if *alpha_scale {
             // GL 1.5 §3.12: a smooth point's or line's coverage (and a
@@ -518,11 +570,12 @@ impl FragmentStage<'_> {
         let cmask = self.state.color_mask;
         for p in Bits(mask) {
             let dst = &mut tile.color[base + p];
-            let src = match &self.state.blend {
-                Some(b) => super::blend::apply(b, pixel(p), dst.map(from_unorm8)),
-                None => pixel(p),
+            let out = match (&self.state.logic_op, &self.state.blend) {
+                // GL 1.5 §4.1.10: the logical operation replaces blending.
+                (Some(op), _) => super::blend::logic_op(*op, unorm8x4(pixel(p)), *dst),
+                (None, Some(b)) => unorm8x4(super::blend::apply(b, pixel(p), dst.map(from_unorm8))),
+                (None, None) => unorm8x4(pixel(p)),
             };
-            let out = unorm8x4(src);
             for k in 0..4 {
                 if cmask[k] {
                     dst[k] = out[k];

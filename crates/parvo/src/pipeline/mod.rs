@@ -8,12 +8,15 @@
 pub mod blend;
 pub mod bump;
 pub mod combine;
+mod cube;
 pub mod draw;
 pub mod env;
+pub mod fog;
 pub mod fragment;
 pub mod lighting;
 pub mod lines;
 pub mod pack;
+pub mod pixels;
 pub mod primitive;
 mod shadow;
 pub mod state;
@@ -23,6 +26,7 @@ pub mod vertex;
 pub use bump::{Bump, BumpMap};
 pub use combine::{AlphaOperand, Combine, CombineAlpha, CombineRgb, CombineSource, RgbOperand};
 pub use draw::{draw, draw_indexed};
+pub use fog::{Fog, FogMode, FogSource};
 pub use lighting::{
     ColorControl, ColorMaterial, ColorMaterialMode, Face, Light, LightModel, Lighting, Material,
     MaterialChange, MAX_LIGHTS,

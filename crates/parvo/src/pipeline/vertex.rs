@@ -25,6 +25,12 @@ pub struct VertexInput {
     /// and its length counts (see [`super::bump`]); w's sign is the
     /// handedness, the bitangent being sign(w)·(n × t).
     pub tangent: [f32; 4],
+    /// The fog coordinate (glFogCoord), read when fog takes it as its
+    /// source (GL_FOG_COORDINATE).
+    pub fog_coord: f32,
+    /// The secondary colour (glSecondaryColor; r, g, b), added after
+    /// texturing under GL_COLOR_SUM when lighting is off.
+    pub secondary_color: [f32; 3],
 }
 
 impl Default for VertexInput {
@@ -35,6 +41,8 @@ impl Default for VertexInput {
             normal: [0.0, 0.0, 1.0],
             texcoords: [[0.0, 0.0, 0.0, 1.0]; MAX_TEXTURE_UNITS],
             tangent: [1.0, 0.0, 0.0, 1.0],
+            fog_coord: 0.0,
+            secondary_color: [0.0; 3],
         }
     }
 }
@@ -50,6 +58,14 @@ pub mod slot {
 
 // A colour and every unit's (s, t, r, q) fit in a vertex's varyings.
 const _: () = assert!(slot::TEXCOORDS + 4 * MAX_TEXTURE_UNITS <= MAX_VARYINGS);
+
+// And with every unit on, lighting's widest varyings (checked against
+// LIGHTING_VARYINGS in `lighting.rs`) and the fog coordinate.
+const FOG_VARYINGS: usize = 1;
+const _: () = assert!(
+    slot::TEXCOORDS + 4 * MAX_TEXTURE_UNITS + crate::raster::LIGHTING_VARYINGS + FOG_VARYINGS
+        <= MAX_VARYINGS
+);
 
 /// Which varyings a draw's vertices carry: the colour, then (s, t, r, q)
 /// for each enabled unit, packed in unit order, so that a draw with one
@@ -68,6 +84,7 @@ pub struct VaryingLayout {
     normal: Option<u8>,
     normal_length: Option<u8>,
     tangent: Option<u8>,
+    fog: Option<u8>,
     back: Option<u8>,
     stored: usize,
 }
@@ -81,6 +98,17 @@ impl VaryingLayout {
     /// The layout for the units whose `enabled` entry is set and the
     /// varyings `lit` of a draw's lighting.
     pub fn with_lighting(enabled: &[bool; MAX_TEXTURE_UNITS], lit: LitVaryings) -> VaryingLayout {
+        VaryingLayout::for_draw(enabled, lit, false)
+    }
+
+    /// The layout for the units whose `enabled` entry is set, the
+    /// varyings `lit` of a draw's lighting and, with `fog`, the fog
+    /// coordinate (one varying after lighting's).
+    pub fn for_draw(
+        enabled: &[bool; MAX_TEXTURE_UNITS],
+        lit: LitVaryings,
+        fog: bool,
+    ) -> VaryingLayout {
         let mut texcoord = [None; MAX_TEXTURE_UNITS];
         let mut next = slot::TEXCOORDS;
         for (slot, on) in texcoord.iter_mut().zip(enabled) {
@@ -99,6 +127,7 @@ impl VaryingLayout {
         let normal = take(&mut next, lit.per_pixel, 6);
         let normal_length = take(&mut next, lit.per_pixel && lit.normal_length, 1);
         let tangent = take(&mut next, lit.per_pixel && lit.tangent, 4);
+        let fog = take(&mut next, fog, 1);
         let len = next;
         let back = take(&mut next, lit.back, if lit.secondary { 7 } else { 4 });
         VaryingLayout {
@@ -108,6 +137,7 @@ impl VaryingLayout {
             normal,
             normal_length,
             tangent,
+            fog,
             back,
             stored: next,
         }
@@ -139,6 +169,12 @@ impl VaryingLayout {
     #[inline]
     pub fn tangent(&self) -> Option<usize> {
         self.tangent.map(usize::from)
+    }
+
+    /// GL_FOG: the fog coordinate's varying.
+    #[inline]
+    pub fn fog(&self) -> Option<usize> {
+        self.fog.map(usize::from)
     }
 
     /// Two-sided lighting: the first of the back colours' varyings (the
@@ -210,6 +246,8 @@ pub struct VertexStage {
     layout: VaryingLayout,
     /// GL_LIGHTING: the lighting, resolved, and whether it is per pixel.
     lighting: Option<(ResolvedLighting, bool)>,
+    /// GL_FOG: the fog state and its varying.
+    fog: Option<(super::fog::Fog, usize)>,
 }
 
 impl VertexStage {
@@ -217,7 +255,7 @@ impl VertexStage {
     pub fn new(state: &DrawState) -> VertexStage {
         let t = &state.transforms;
         let enabled: [bool; MAX_TEXTURE_UNITS] = std::array::from_fn(|u| state.units[u].is_some());
-        let layout = VaryingLayout::with_lighting(&enabled, LitVaryings::of(state));
+        let layout = VaryingLayout::for_draw(&enabled, LitVaryings::of(state), state.fog.is_some());
         let units = std::array::from_fn(|u| {
             let slot = layout.texcoord(u)?;
             let m = t.texture[u];
@@ -245,6 +283,7 @@ impl VertexStage {
                 .lighting
                 .as_ref()
                 .map(|l| (ResolvedLighting::new(l, true), l.per_pixel_in(state))),
+            fog: state.fog.zip(layout.fog()),
         }
     }
 
@@ -302,13 +341,23 @@ impl VertexStage {
         *position = (self.projection * eye).to_array();
         let mut normal = None;
         match &self.lighting {
-            None => varyings[slot::COLOR..slot::COLOR + 4]
-                .copy_from_slice(&v.color.map(|c| c.clamp(0.0, 1.0))),
+            None => {
+                varyings[slot::COLOR..slot::COLOR + 4]
+                    .copy_from_slice(&v.color.map(|c| c.clamp(0.0, 1.0)));
+                // GL_COLOR_SUM without lighting (GL 1.5 §2.7, §3.9).
+                if let Some(k) = self.layout.secondary() {
+                    varyings[k..k + 3]
+                        .copy_from_slice(&v.secondary_color.map(|c| c.clamp(0.0, 1.0)));
+                }
+            }
             Some((lit, per_pixel)) => {
                 let n = self.eye_normal(v.normal);
                 normal = Some(n);
                 self.light(lit, *per_pixel, index, v, eye, n, varyings);
             }
+        }
+        if let Some((fog, k)) = &self.fog {
+            varyings[*k] = fog.vertex_coord(eye.z, v.fog_coord);
         }
         if !self.any_unit {
             return;

@@ -23,10 +23,10 @@ pub use traverse::{
 };
 
 /// The most varyings (interpolated attributes) a vertex can carry: room
-/// for a colour, four coordinates per texture unit and
-/// [`LIGHTING_VARYINGS`] more (the pipeline checks its layouts against it
-/// at compile time).
-pub const MAX_VARYINGS: usize = 4 + 4 * crate::MAX_TEXTURE_UNITS + LIGHTING_VARYINGS;
+/// for a colour, four coordinates per texture unit, [`LIGHTING_VARYINGS`]
+/// more and the fog coordinate (the pipeline checks its layouts against
+/// it at compile time).
+pub const MAX_VARYINGS: usize = 4 + 4 * crate::MAX_TEXTURE_UNITS + LIGHTING_VARYINGS + 1;
 
 /// The varyings the pipeline's lighting may add after the texture
 /// coordinates: its widest layout (per pixel with a bump unit: the normal,

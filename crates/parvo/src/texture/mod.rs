@@ -6,6 +6,7 @@
 //! [`BaseFormat::expand`]).
 
 pub mod aniso;
+pub mod cube;
 pub mod depth;
 pub mod ewa;
 pub mod filter;
@@ -22,6 +23,7 @@ pub mod shadow;
 pub mod simd;
 pub mod wrap;
 
+pub use cube::{CubeFace, CubeSampler};
 pub use depth::{DepthPrecision, DepthTextureMode, TextureCompareMode};
 pub use filter::{sample_linear, sample_nearest, MagFilter, MinFilter};
 pub use format::BaseFormat;
