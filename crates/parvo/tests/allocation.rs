@@ -178,4 +178,20 @@ fn a_repeated_draw_allocates_nothing_for_its_geometry() {
             "bytes allocated by repeated cube map draws ({seamless})"
         );
     }
+
+    // A bump unit (parvo's GL_BUMP_PARVO) is resolved inline too: a height
+    // map on unit 2, sampled four times per pixel into the block's lanes,
+    // with lighting (which it needs) per pixel.
+    let texture = state.units[0].as_ref().unwrap().texture.clone();
+    state.units[2] = Some(TextureUnit {
+        texture,
+        env: TexEnv {
+            mode: TexEnvMode::Bump,
+            ..TexEnv::default()
+        },
+    });
+    assert!(state.lighting.is_some());
+    draw(&mut fb, &state);
+    let bumped = allocated(|| draw(&mut fb, &state));
+    assert_eq!(bumped, 0, "bytes allocated by repeated bump-mapped draws");
 }
