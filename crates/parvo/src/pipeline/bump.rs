@@ -28,6 +28,13 @@
 //!   object units, a unit tangent (what [`crate::mesh::tangents`] and
 //!   most tools give) a height in units of s. The ratio along t is taken
 //!   to be the same (the parameterization is assumed conformal locally).
+//!   s and t are the unit's coordinates as it samples them (after texgen
+//!   and the TEXTURE matrix), so for object-unit heights the tangent is
+//!   ∂P/∂s of that s: a map that the texture matrix repeats n times
+//!   wants a tangent n times shorter than the vertex's own ∂P/∂s (its
+//!   bumps are then n times steeper, as the same heights squeezed n times
+//!   are). With unit tangents the slopes are the map's own however often
+//!   it repeats, as a normal map's are.
 //! - [`BumpMap::TangentNormal`] (GL_TANGENT_NORMAL_MAP_PARVO): a
 //!   tangent-space normal map, RGB = ½ + ½·n with n in the frame
 //!   (T̂, B̂, N̂); N̂' ∝ scale·n_x·T̂ + scale·n_y·B̂ + n_z·N̂ (a scale of 1, the
