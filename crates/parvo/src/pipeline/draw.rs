@@ -122,6 +122,34 @@ pub fn draw_indexed(
     draw_impl(fb, state, mode, vertices, Some(indices))
 }
 
+/// The draw's viewport transform and the window rectangle it may write
+/// (x0, y0, x1, y1; the framebuffer cut by the scissor box when
+/// GL_SCISSOR_TEST is on), or `None` when that rectangle is empty.
+pub(super) fn window(fb: &Framebuffer, state: &DrawState) -> Option<(ViewportTransform, [i32; 4])> {
+    let vp = &state.viewport;
+    let viewport = ViewportTransform {
+        x: vp.x as f32,
+        y: vp.y as f32,
+        width: vp.width as f32,
+        height: vp.height as f32,
+        near: vp.near,
+        far: vp.far,
+    };
+    let mut bounds = [0, 0, fb.width() as i32, fb.height() as i32];
+    if let Some([sx, sy, sw, sh]) = state.scissor {
+        bounds = [
+            bounds[0].max(sx),
+            bounds[1].max(sy),
+            bounds[2].min(sx.saturating_add(sw.max(0))),
+            bounds[3].min(sy.saturating_add(sh.max(0))),
+        ];
+        if bounds[0] >= bounds[2] || bounds[1] >= bounds[3] {
+            return None;
+        }
+    }
+    Some((viewport, bounds))
+}
+
 /// The chunk length that splits `n` items into a few chunks per thread,
 /// no shorter than [`MIN_CHUNK`]. The image does not depend on it.
 fn chunk_len(n: usize) -> usize {
@@ -144,27 +172,9 @@ fn draw_impl(
     // The varyings each vertex keeps: those interpolated, then the back
     // colours of two-sided lighting.
     let stride = layout.stored_len();
-    let vp = &state.viewport;
-    let viewport = ViewportTransform {
-        x: vp.x as f32,
-        y: vp.y as f32,
-        width: vp.width as f32,
-        height: vp.height as f32,
-        near: vp.near,
-        far: vp.far,
+    let Some((viewport, bounds)) = super::draw::window(fb, state) else {
+        return;
     };
-    let mut bounds = [0, 0, fb.width() as i32, fb.height() as i32];
-    if let Some([sx, sy, sw, sh]) = state.scissor {
-        bounds = [
-            bounds[0].max(sx),
-            bounds[1].max(sy),
-            bounds[2].min(sx.saturating_add(sw.max(0))),
-            bounds[3].min(sy.saturating_add(sh.max(0))),
-        ];
-        if bounds[0] >= bounds[2] || bounds[1] >= bounds[3] {
-            return;
-        }
-    }
     let ntri = mode.triangle_count(indices.map_or(vertices.len(), <[u32]>::len));
     if ntri == 0 {
         return;

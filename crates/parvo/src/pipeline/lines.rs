@@ -694,27 +694,9 @@ pub(super) fn draw_prims(
     let vertex_stage = VertexStage::new(state);
     let layout = *vertex_stage.layout();
     let nvary = layout.len();
-    let vp = &state.viewport;
-    let viewport = ViewportTransform {
-        x: vp.x as f32,
-        y: vp.y as f32,
-        width: vp.width as f32,
-        height: vp.height as f32,
-        near: vp.near,
-        far: vp.far,
+    let Some((viewport, bounds)) = super::draw::window(fb, state) else {
+        return;
     };
-    let mut bounds = [0, 0, fb.width() as i32, fb.height() as i32];
-    if let Some([sx, sy, sw, sh]) = state.scissor {
-        bounds = [
-            bounds[0].max(sx),
-            bounds[1].max(sy),
-            bounds[2].min(sx.saturating_add(sw.max(0))),
-            bounds[3].min(sy.saturating_add(sh.max(0))),
-        ];
-        if bounds[0] >= bounds[2] || bounds[1] >= bounds[3] {
-            return;
-        }
-    }
     let n = indices.map_or(vertices.len(), <[u32]>::len);
     if n == 0 {
         return;
