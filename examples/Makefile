@@ -11,7 +11,8 @@
 # GALLIUM_DRIVER=softpipe or llvmpipe picks Mesa's driver for `make render`.
 
 EXAMPLES  := projector texgen_stripes sphere_map light_map dot3 \
-             lecture_orange bump_vs_plain per_pixel_lighting
+             lecture_orange bump_vs_plain per_pixel_lighting \
+             shadow_map cube_map_reflection env_map_from_scene
 CC        ?= cc
 CFLAGS    ?= -std=c99 -O2 -Wall -Wextra
 PARVO_LIB ?= $(abspath ../target/release)
@@ -25,11 +26,11 @@ all: mesa parvo
 mesa: $(MESA_BIN)
 parvo: $(PARVO_BIN)
 
-build/mesa/%: %.c example.h parvo_ext.h
+build/mesa/%: %.c example.h parvo_ext.h shapes.h
 	@mkdir -p $(@D)
 	$(CC) $(CFLAGS) $< -o $@ -lOSMesa -lGLU -lm
 
-build/parvo/%: %.c example.h parvo_ext.h $(PARVO_LIB)/libparvo_gl.so
+build/parvo/%: %.c example.h parvo_ext.h shapes.h $(PARVO_LIB)/libparvo_gl.so
 	@mkdir -p $(@D)
 	$(CC) $(CFLAGS) $< -o $@ -L$(PARVO_LIB) -lparvo_gl -Wl,-rpath,$(PARVO_LIB) -lm
 
@@ -41,9 +42,11 @@ render-mesa: $(EXAMPLES:%=build/%.mesa.ppm)
 render-parvo: $(EXAMPLES:%=build/%.parvo.ppm)
 
 # The programs with parvo extensions keep their own aspect (SIZE is not
-# passed); under Mesa they draw their GL-only fallback.
-EXT_EXAMPLES := lecture_orange bump_vs_plain per_pixel_lighting
-size_of = $(if $(filter $(1),$(EXT_EXAMPLES)),,$(SIZE))
+# passed; under Mesa they draw their GL-only fallback), and so do the
+# gallery's wide pictures.
+OWN_SIZE := lecture_orange bump_vs_plain per_pixel_lighting \
+            shadow_map cube_map_reflection env_map_from_scene
+size_of = $(if $(filter $(1),$(OWN_SIZE)),,$(SIZE))
 
 build/%.mesa.ppm: build/mesa/%
 	$< $@ $(call size_of,$*)

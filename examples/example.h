@@ -96,6 +96,18 @@ static inline void example_end(Example *ex)
     free(ex->pixels);
 }
 
+/* Sets the viewport and the scissor box to cell (col, row) of a grid of
+ * cols x rows equal cells over the buffer (row 0 at the top), leaving a
+ * gap-pixel margin, and enables the scissor test. */
+static inline void example_cell(const Example *ex, int cols, int rows, int col, int row, int gap)
+{
+    int cw = ex->width / cols, ch = ex->height / rows;
+    int x = col * cw + gap, y = ex->height - (row + 1) * ch + gap;
+    glViewport(x, y, cw - 2 * gap, ch - 2 * gap);
+    glScissor(x, y, cw - 2 * gap, ch - 2 * gap);
+    glEnable(GL_SCISSOR_TEST);
+}
+
 /* A 4x4 matrix in GL's order (column-major, m[col * 4 + row]), for the
  * examples that build their own transforms. */
 typedef struct {

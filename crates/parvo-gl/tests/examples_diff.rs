@@ -25,9 +25,10 @@
 #[allow(dead_code)] // the diff helpers this test does not use
 mod common;
 
-#[allow(unused_imports)] // named in the docs
-use common::diff::TOLERANCE;
-use common::diff::{self, ImageRule, Output, Program, DEFAULT_RULE};
+use common::compare::Tolerance;
+use common::diff::{
+    self, ImageRule, Output, Program, Reference, DEFAULT_RULE, LLVMPIPE_BLEND_WEIGHT, TOLERANCE,
+};
 use common::image::Image;
 use common::toolchain;
 
@@ -53,8 +54,15 @@ struct Case {
 /// (parvo there: 4 pixels over 2 levels from llvmpipe, 231 from softpipe).
 /// The GL-only fallbacks (768x256, 768x512, 768x384): lecture_orange 6,
 /// bump_vs_plain 43, per_pixel_lighting 2 (parvo: 0 from llvmpipe, 0 from
-/// softpipe, 0 from llvmpipe). So every picture is held to the default
-/// rule against either driver.
+/// softpipe, 0 from llvmpipe). So those pictures are held to the default
+/// rule against either driver. The environment pictures of issue 8:
+/// shadow_map (1024x480) parvo vs llvmpipe 0 over 2 levels (softpipe vs
+/// llvmpipe 7141: softpipe's depth compare under GL_LINEAR), held to the
+/// default rule; cube_map_reflection (1280x320) parvo vs llvmpipe 1446
+/// over 2 and 47 over 12 levels, all on the mipmapped mirrors' rims, where
+/// the footprints are largest (softpipe vs llvmpipe 7136 over 2; see the
+/// cube-map rules in `mesa_diff.rs`), held to llvmpipe with its blend
+/// weight; env_map_from_scene below its own rule.
 const CASES: &[Case] = &[
     // The slide projector and the spotlight, with the back-projection
     // cutoff (GL 1.5 §2.11.4 eye-linear texgen, the TEXTURE matrix,
@@ -124,7 +132,51 @@ const CASES: &[Case] = &[
         args: &["--gl-only"],
         rule: DEFAULT_RULE,
     },
+    // The two-pass shadow map, GL lighting in both parts, nearest beside
+    // percentage-closer filtering (§2.14, §3.5.5, §3.8.2, §3.8.14).
+    Case {
+        name: "shadow_map",
+        program: "shadow_map",
+        args: &[],
+        rule: DEFAULT_RULE,
+    },
+    // A mipmapped cube map reflected (GL_REFLECTION_MAP), and an 8x8 one
+    // magnified with and without GL_TEXTURE_CUBE_MAP_SEAMLESS (§2.11.4,
+    // §3.8.6).
+    Case {
+        name: "cube_map_reflection",
+        program: "cube_map_reflection",
+        args: &[],
+        rule: ImageRule {
+            reference: Reference::Llvmpipe,
+            tolerance: LLVMPIPE_BLEND_WEIGHT,
+        },
+    },
+    // A cube map captured from a lit room with glCopyTexImage2D, a sphere
+    // map resampled from it, mirrors with each (§2.11.4, §3.8.2, §3.8.6).
+    Case {
+        name: "env_map_from_scene",
+        program: "env_map_from_scene",
+        args: &[],
+        rule: ImageRule {
+            reference: Reference::Llvmpipe,
+            tolerance: THREE_MIPMAPPED_PASSES,
+        },
+    },
 ];
+
+/// [`LLVMPIPE_BLEND_WEIGHT`] with room for llvmpipe's blend weight
+/// compounded over three mipmapped passes (`env_map_from_scene`: the
+/// floor's trilinear texture in each captured face, the captured cube
+/// map's own mipmaps in the sphere map's resampling, both again in the
+/// final mirrors). Measured (Mesa 22.3.6, 960x960 = 921600 pixels): parvo
+/// vs llvmpipe 436 pixels over 12 levels, 113 over 16, 30 over 24; vs
+/// softpipe 8070 over 16 (softpipe vs llvmpipe 7644), softpipe's cube λ
+/// being max(|∂r|) over the unprojected direction (see `mesa_diff.rs`).
+const THREE_MIPMAPPED_PASSES: Tolerance = Tolerance {
+    level: 16,
+    max_percent: TOLERANCE.max_percent,
+};
 
 /// What a cell of a parvo-only program's picture must be against the
 /// same program's `--gl-only` picture.
@@ -249,6 +301,21 @@ fn per_pixel_lighting_gl_only() {
     check("per_pixel_lighting_gl_only");
 }
 
+#[test]
+fn shadow_map() {
+    check("shadow_map");
+}
+
+#[test]
+fn cube_map_reflection() {
+    check("cube_map_reflection");
+}
+
+#[test]
+fn env_map_from_scene() {
+    check("env_map_from_scene");
+}
+
 /// Compiles `program` against parvo alone and runs it with `args`: its
 /// picture, or a panic with the compiler's or the program's complaint (a
 /// GL error exits with 3).
@@ -350,6 +417,50 @@ fn per_pixel_lighting_parvo_only() {
     check_parvo_only("per_pixel_lighting");
 }
 
+/// The C programs that draw a picture of the Rust gallery, by name (the
+/// picture's and the program's), and the most any channel of parvo's
+/// render may differ from the gallery's PNG in `docs/gallery`.
+const GALLERY_PICTURES: &[(&str, u8)] = &[
+    ("shadow_map", 0),
+    ("cube_map_reflection", 0),
+    // glGenerateMipmap on the floor texture in the gallery,
+    // GL_GENERATE_MIPMAP in C; the same box filter, one rounding apart.
+    ("env_map_from_scene", 1),
+];
+
+/// The C programs draw the same triangles as the gallery's Rust code, so
+/// parvo renders them as the gallery's PNGs show them (a C ABI that drew
+/// differently from the Rust API would show here first).
+#[test]
+fn c_examples_draw_the_gallery_pictures() {
+    let Some(setup) = diff::setup() else { return };
+    let gallery = toolchain::examples_dir().join("../docs/gallery");
+    for &(name, max_diff) in GALLERY_PICTURES {
+        let ours = run_parvo(setup, name, &format!("{name}_gallery"), &[]);
+        let png = image::open(gallery.join(format!("{name}.png")))
+            .unwrap_or_else(|e| panic!("docs/gallery/{name}.png: {e}"))
+            .to_rgb8();
+        assert_eq!(
+            (ours.width, ours.height),
+            (png.width() as usize, png.height() as usize),
+            "{name}"
+        );
+        let mut worst = 0;
+        for (x, y, p) in png.enumerate_pixels() {
+            // The PNG's first row is the top one; the PPM image's y is
+            // counted from the bottom.
+            let q = ours.pixel(x as usize, ours.height - 1 - y as usize);
+            for c in 0..3 {
+                worst = worst.max(p[c].abs_diff(q[c]));
+            }
+        }
+        assert!(
+            worst <= max_diff,
+            "{name}: parvo's C render differs from docs/gallery/{name}.png by {worst} levels"
+        );
+    }
+}
+
 /// Every `examples/*.c` is run by some case, and every case has a test.
 #[test]
 fn every_example_has_a_case() {
@@ -374,6 +485,9 @@ fn every_example_has_a_case() {
         "lecture_orange_gl_only",
         "bump_vs_plain_gl_only",
         "per_pixel_lighting_gl_only",
+        "shadow_map",
+        "cube_map_reflection",
+        "env_map_from_scene",
     ];
     let mut names: Vec<&str> = CASES.iter().map(|c| c.name).collect();
     names.sort();

@@ -21,7 +21,9 @@
 mod common;
 
 use common::compare::Tolerance;
-use common::diff::{self, ImageRule, Output, Program, Reference, DEFAULT_RULE, TOLERANCE};
+use common::diff::{
+    self, ImageRule, Output, Program, Reference, DEFAULT_RULE, LLVMPIPE_BLEND_WEIGHT, TOLERANCE,
+};
 use common::toolchain;
 
 /// Per-image exceptions to [`DEFAULT_RULE`]: (program, image indices, rule).
@@ -256,13 +258,6 @@ const IMAGE_RULES: &[(&str, &[usize], ImageRule)] = &[
         },
     ),
 ];
-
-/// [`TOLERANCE`] with room for llvmpipe's mip-level blend weight (see
-/// [`IMAGE_RULES`]).
-const LLVMPIPE_BLEND_WEIGHT: Tolerance = Tolerance {
-    level: 12,
-    max_percent: TOLERANCE.max_percent,
-};
 
 /// The rule for image `k` of program `name`.
 fn rule_for(name: &str, k: usize) -> ImageRule {

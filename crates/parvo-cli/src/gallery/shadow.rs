@@ -9,18 +9,21 @@
 //! shadow map — eye-linear texgen with the identity's rows as planes given
 //! under the camera's view (world coordinates), T(½) S(½) P V of the light
 //! on the texture stack, GL_TEXTURE_COMPARE_MODE = GL_COMPARE_R_TO_TEXTURE,
-//! GL_MODULATE by the 0/1 (or filtered) result. Left GL_NEAREST, right
-//! GL_LINEAR: percentage-closer filtering softens the map's texel steps.
+//! GL_MODULATE by the 0/1 (or filtered) result. Both parts are GL lighting
+//! (a positional light, materials per object): the first the light model's
+//! ambient and a little diffuse, the second the rest of the diffuse and the
+//! specular, so a shadow keeps the ambient and loses the highlight. Left
+//! GL_NEAREST, right GL_LINEAR: percentage-closer filtering softens the
+//! map's texel steps. `examples/shadow_map.c` is the same program in C.
 
 use super::common::cell;
-use super::shapes::{cube, floor, sphere, torus, Shade};
+use super::shapes::{cube, floor, sphere, torus};
 use super::Picture;
-use glam::DVec3;
-use parvo::pipeline::{BlendFactor, CompareFunc, TexEnvMode};
+use parvo::pipeline::{BlendFactor, CompareFunc, Face, TexEnvMode};
 use parvo::texture::{BaseFormat, MagFilter, MinFilter, TextureCompareMode, Wrap};
 use parvo_gl::{
-    glu, Cap, ClearMask, Context, GlResult, MatrixMode, TexEnvParam, TexGenCoord, TexGenFunction,
-    TexGenParam, TexParam, TextureTarget,
+    glu, Cap, ClearMask, Context, GlResult, LightModelParam, LightParam, MaterialParam, MatrixMode,
+    TexEnvParam, TexGenCoord, TexGenFunction, TexGenParam, TexParam, TextureTarget,
 };
 
 /// Nearest and percentage-closer shadows side by side.
@@ -43,48 +46,64 @@ const LIGHT_FAR: f64 = 16.0;
 const CAMERA: [f64; 3] = [1.2, 3.4, 5.6];
 const LOOK_AT: [f64; 3] = [0.0, 0.8, -0.6];
 
+/// The eye pass's first (unshadowed) part: the light model's ambient and
+/// the light's diffuse intensity; the second, shadowed part adds the rest
+/// of the diffuse (1 − DIM) and the specular.
+const AMBIENT: f32 = 0.2;
+const DIM: f32 = 0.15;
+
 const T2D: TextureTarget = TextureTarget::Texture2D;
 
-/// The scene's objects, their vertex colours lit from the light's
-/// position with `ambient` and scaled by `intensity`.
-fn objects(gl: &mut Context, ambient: f32, intensity: f32) -> GlResult {
-    let shade = |color: [f32; 3], at: [f64; 3]| Shade {
-        color: color.map(|c| c * intensity),
-        light: (DVec3::from(LIGHT_AT) - DVec3::from(at))
-            .normalize()
-            .as_vec3()
-            .to_array(),
-        ambient,
-    };
-    floor(gl, 6.0, 24, Some(&shade([0.85, 0.85, 0.8], [0.0; 3])))?;
+/// The material (ambient and diffuse) of the next object.
+fn paint(gl: &mut Context, [r, g, b]: [f32; 3]) -> GlResult {
+    gl.material(
+        Face::FrontAndBack,
+        MaterialParam::AmbientAndDiffuse([r, g, b, 1.0]),
+    )
+}
+
+/// The scene's objects under the current lighting (materials per object;
+/// the shapes' vertex colours are ignored while GL_LIGHTING is on).
+fn objects(gl: &mut Context) -> GlResult {
+    paint(gl, [0.85, 0.85, 0.8])?;
+    floor(gl, 6.0, 24, None)?;
     gl.push_matrix()?;
     gl.translatef(-0.9, 0.6, -0.5)?;
     gl.rotatef(25.0, 0.0, 1.0, 0.0)?;
-    cube(gl, 0.6, Some(&shade([0.9, 0.55, 0.45], [-0.9, 0.6, -0.5])))?;
+    paint(gl, [0.9, 0.55, 0.45])?;
+    cube(gl, 0.6, None)?;
     gl.pop_matrix()?;
     gl.push_matrix()?;
     gl.translatef(1.1, 0.75, -1.2)?;
-    sphere(
-        gl,
-        0.75,
-        40,
-        20,
-        Some(&shade([0.6, 0.75, 0.95], [1.1, 0.75, -1.2])),
-    )?;
+    paint(gl, [0.6, 0.75, 0.95])?;
+    sphere(gl, 0.75, 40, 20, None)?;
     gl.pop_matrix()?;
     // A torus floating above the others, shadowing the cube and the floor.
     gl.push_matrix()?;
     gl.translatef(-0.3, 2.2, 0.2)?;
     gl.rotatef(-70.0, 1.0, 0.0, 0.0)?;
-    torus(
-        gl,
-        0.5,
-        0.16,
-        36,
-        16,
-        Some(&shade([0.7, 0.9, 0.6], [-0.3, 2.2, 0.2])),
-    )?;
+    paint(gl, [0.7, 0.9, 0.6])?;
+    torus(gl, 0.5, 0.16, 36, 16, None)?;
     gl.pop_matrix()
+}
+
+/// GL lighting for one eye pass: the light at LIGHT_AT (given under the
+/// camera's view, so in world coordinates) with `diffuse` and `specular`
+/// intensities, and the light model's global ambient `ambient`.
+fn lighting(gl: &mut Context, ambient: f32, diffuse: f32, specular: f32) -> GlResult {
+    let [x, y, z] = LIGHT_AT.map(|c| c as f32);
+    gl.enable(Cap::Lighting)?;
+    gl.enable(Cap::Light(0))?;
+    gl.light_model(LightModelParam::Ambient([ambient, ambient, ambient, 1.0]))?;
+    gl.light(0, LightParam::Position([x, y, z, 1.0]))?;
+    gl.light(0, LightParam::Ambient([0.0, 0.0, 0.0, 1.0]))?;
+    gl.light(0, LightParam::Diffuse([diffuse, diffuse, diffuse, 1.0]))?;
+    gl.light(0, LightParam::Specular([specular, specular, specular, 1.0]))?;
+    gl.material(
+        Face::FrontAndBack,
+        MaterialParam::Specular([0.6, 0.6, 0.6, 1.0]),
+    )?;
+    gl.material(Face::FrontAndBack, MaterialParam::Shininess(40.0))
 }
 
 /// The light's projection and view on the current matrix.
@@ -112,7 +131,7 @@ fn shadow_map(gl: &mut Context) -> GlResult<u32> {
     gl.depth_func(CompareFunc::Less)?;
     gl.enable(Cap::PolygonOffsetFill)?;
     gl.polygon_offset(3.0, 8.0)?;
-    objects(gl, 1.0, 1.0)?;
+    objects(gl)?;
     gl.disable(Cap::PolygonOffsetFill)?;
     gl.color_mask(true, true, true, true)?;
     let tex = gl.gen_textures(1)?[0];
@@ -142,7 +161,8 @@ fn eye_pass(gl: &mut Context, aspect: f64, linear: bool) -> GlResult {
     glu::look_at(gl, ex, ey, ez, cx, cy, cz, 0.0, 1.0, 0.0)?;
     gl.enable(Cap::DepthTest)?;
     gl.depth_func(CompareFunc::Less)?;
-    objects(gl, 0.6, 0.3)?;
+    lighting(gl, AMBIENT, DIM, 0.0)?;
+    objects(gl)?;
 
     let (min, mag) = if linear {
         (MinFilter::Linear, MagFilter::Linear)
@@ -173,8 +193,10 @@ fn eye_pass(gl: &mut Context, aspect: f64, linear: bool) -> GlResult {
     gl.enable(Cap::Blend)?;
     gl.blend_func(BlendFactor::One, BlendFactor::One)?;
     gl.depth_func(CompareFunc::LessEqual)?;
-    objects(gl, 0.0, 0.7)?;
+    lighting(gl, 0.0, 1.0 - DIM, 0.5)?;
+    objects(gl)?;
 
+    gl.disable(Cap::Lighting)?;
     gl.disable(Cap::Blend)?;
     gl.disable(Cap::Texture2D)?;
     for coord in TexGenCoord::ALL {

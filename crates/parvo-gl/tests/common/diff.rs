@@ -29,6 +29,15 @@ pub const TOLERANCE: Tolerance = Tolerance {
     max_percent: 0.05,
 };
 
+/// [`TOLERANCE`] with room for llvmpipe's mip-level blend weight
+/// ('brilinear': the weight between two levels approximated), for the
+/// images held against llvmpipe alone where mipmaps decide the colour (see
+/// the rules beside each use).
+pub const LLVMPIPE_BLEND_WEIGHT: Tolerance = Tolerance {
+    level: 12,
+    max_percent: TOLERANCE.max_percent,
+};
+
 /// Which Mesa image(s) an image of parvo's is held against.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub enum Reference {
