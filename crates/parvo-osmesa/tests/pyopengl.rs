@@ -47,7 +47,7 @@ fn python_with_pyopengl() -> Option<PathBuf> {
         return Some(python);
     }
     if !support::have("python3") {
-        support::skip("python3 not found");
+        support::skip_optional("python3 not found");
         return None;
     }
     let _ = std::fs::remove_dir_all(&venv);
@@ -57,7 +57,7 @@ fn python_with_pyopengl() -> Option<PathBuf> {
         .output()
         .unwrap_or_else(|e| panic!("cannot run python3: {e}"));
     if !made.status.success() {
-        support::skip(&format!(
+        support::skip_optional(&format!(
             "python3 cannot make a virtual environment (install python3-venv): {}",
             String::from_utf8_lossy(&made.stderr).trim()
         ));
@@ -91,7 +91,7 @@ fn python_with_pyopengl() -> Option<PathBuf> {
         .any(|m| stderr.contains(m));
         let _ = std::fs::remove_dir_all(&venv);
         if unreachable {
-            support::skip(&format!(
+            support::skip_optional(&format!(
                 "the package registry cannot be reached to install PyOpenGL: {}",
                 stderr.lines().last().unwrap_or("").trim()
             ));

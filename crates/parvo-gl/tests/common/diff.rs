@@ -125,12 +125,23 @@ pub struct Setup {
     pub cc: String,
 }
 
-/// The machine setup, or `None` after printing why the tests are skipped.
+/// The environment variable that turns a skip into a failure: `.ci/run`
+/// sets it, so CI cannot pass the Mesa differential tests by skipping
+/// them; a developer's machine without Mesa may still skip.
+pub const REQUIRE_MESA: &str = "PARVO_REQUIRE_MESA";
+
+/// The machine setup, or `None` after printing why the tests are skipped
+/// (a panic instead when [`REQUIRE_MESA`] is set).
 pub fn setup() -> Option<&'static Setup> {
     static SETUP: OnceLock<Result<Setup, String>> = OnceLock::new();
     match SETUP.get_or_init(find_setup) {
         Ok(setup) => Some(setup),
         Err(reason) => {
+            assert!(
+                std::env::var_os(REQUIRE_MESA).is_none(),
+                "{reason}: {REQUIRE_MESA} is set (as .ci/run sets it), so the Mesa \
+                 differential tests may not skip"
+            );
             // println! is captured by the test runner; a direct write to
             // stderr is not, so the skip shows in a plain `cargo test` once.
             static SHOWN: std::sync::Once = std::sync::Once::new();

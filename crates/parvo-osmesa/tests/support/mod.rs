@@ -65,9 +65,27 @@ pub fn have(tool: &str) -> bool {
     })
 }
 
-/// Prints `SKIPPED: reason` where a plain `cargo test` shows it (stderr)
-/// and where `--nocapture` does (stdout).
+/// The environment variable that turns a missing tool or a missing Mesa
+/// into a failure: `.ci/run` installs them and sets it, so CI cannot pass
+/// these tests by skipping them.
+pub const REQUIRE_MESA: &str = "PARVO_REQUIRE_MESA";
+
+/// Skips a test for want of a tool or a Mesa package that `.ci/run`
+/// installs: prints `SKIPPED: reason` where a plain `cargo test` shows it
+/// (stderr) and where `--nocapture` does (stdout); panics instead when
+/// [`REQUIRE_MESA`] is set.
 pub fn skip(reason: &str) {
+    assert!(
+        std::env::var_os(REQUIRE_MESA).is_none(),
+        "{reason}: {REQUIRE_MESA} is set (as .ci/run sets it), so this test may not skip"
+    );
+    skip_optional(reason);
+}
+
+/// Skips a test for want of something CI may lack too (python3's venv,
+/// the package registry): prints `SKIPPED: reason`, whatever the
+/// environment says.
+pub fn skip_optional(reason: &str) {
     eprintln!("SKIPPED: {reason}");
     println!("SKIPPED: {reason}");
 }
