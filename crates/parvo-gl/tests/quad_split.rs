@@ -15,7 +15,6 @@
 
 mod ffi_common;
 use ffi_common::*;
-use parvo_gl::ffi::*;
 
 const SIZE: i32 = 32;
 
