@@ -1247,3 +1247,88 @@ pub const GL_SECONDARY_COLOR_ARRAY_TYPE: GLenum = 0x845B;
 pub const GL_SECONDARY_COLOR_ARRAY_STRIDE: GLenum = 0x845C;
 /// `GL_SECONDARY_COLOR_ARRAY`: a client array (glSecondaryColorPointer).
 pub const GL_SECONDARY_COLOR_ARRAY: GLenum = 0x845E;
+
+// The colour buffers a context draws into and reads from (GL 1.5 §4.2.1,
+// §4.3.2).
+/// `GL_DRAW_BUFFER`: the colour buffer drawn into (glDrawBuffer; glGet).
+pub const GL_DRAW_BUFFER: GLenum = 0x0C01;
+/// `GL_READ_BUFFER`: the colour buffer read from (glReadBuffer; glGet).
+pub const GL_READ_BUFFER: GLenum = 0x0C02;
+/// `GL_FRONT_LEFT`: a colour buffer.
+pub const GL_FRONT_LEFT: GLenum = 0x0400;
+/// `GL_FRONT_RIGHT`: a colour buffer (stereo contexts only).
+pub const GL_FRONT_RIGHT: GLenum = 0x0401;
+/// `GL_BACK_LEFT`: a colour buffer (double-buffered contexts only).
+pub const GL_BACK_LEFT: GLenum = 0x0402;
+/// `GL_BACK_RIGHT`: a colour buffer (double-buffered stereo contexts only).
+pub const GL_BACK_RIGHT: GLenum = 0x0403;
+/// `GL_LEFT`: the left colour buffers.
+pub const GL_LEFT: GLenum = 0x0406;
+/// `GL_RIGHT`: the right colour buffers.
+pub const GL_RIGHT: GLenum = 0x0407;
+/// `GL_AUX0`: the first auxiliary colour buffer (GL_AUX0 + i).
+pub const GL_AUX0: GLenum = 0x0409;
+/// `GL_AUX3`: the last auxiliary colour buffer name GL defines.
+pub const GL_AUX3: GLenum = 0x040C;
+/// `GL_AUX_BUFFERS`: how many auxiliary colour buffers there are (glGet).
+pub const GL_AUX_BUFFERS: GLenum = 0x0C00;
+/// `GL_STEREO`: whether the context has left and right buffers (glGet).
+pub const GL_STEREO: GLenum = 0x0C33;
+
+// Colour-index state, kept (and without effect) in an RGBA context (GL 1.5
+// §2.7, §4.2.2, §4.2.3).
+/// `GL_CURRENT_INDEX`: the current colour index (glIndex; glGet).
+pub const GL_CURRENT_INDEX: GLenum = 0x0B01;
+/// `GL_INDEX_CLEAR_VALUE`: glClearIndex's value (glGet).
+pub const GL_INDEX_CLEAR_VALUE: GLenum = 0x0C20;
+/// `GL_INDEX_WRITEMASK`: glIndexMask's mask (glGet).
+pub const GL_INDEX_WRITEMASK: GLenum = 0x0C21;
+/// `GL_INDEX_MODE`: whether the context is in colour-index mode (glGet).
+pub const GL_INDEX_MODE: GLenum = 0x0C30;
+/// `GL_INDEX_BITS`: the colour-index buffer's bits (glGet).
+pub const GL_INDEX_BITS: GLenum = 0x0D51;
+/// `GL_INDEX_ARRAY_TYPE`: colour-index array state (glGet).
+pub const GL_INDEX_ARRAY_TYPE: GLenum = 0x8085;
+/// `GL_INDEX_ARRAY_STRIDE`: colour-index array state (glGet).
+pub const GL_INDEX_ARRAY_STRIDE: GLenum = 0x8086;
+/// `GL_INDEX_ARRAY_POINTER`: colour-index array state (glGetPointerv).
+pub const GL_INDEX_ARRAY_POINTER: GLenum = 0x8091;
+
+// Multisampling (GL 1.5 §3.2.1, §4.1.3): parvo's buffers have one sample,
+// so the state is kept and has no effect, as the spec says for
+// GL_SAMPLE_BUFFERS = 0.
+/// `GL_MULTISAMPLE`: a capability (on by default).
+pub const GL_MULTISAMPLE: GLenum = 0x809D;
+/// `GL_SAMPLE_ALPHA_TO_COVERAGE`: a capability.
+pub const GL_SAMPLE_ALPHA_TO_COVERAGE: GLenum = 0x809E;
+/// `GL_SAMPLE_ALPHA_TO_ONE`: a capability.
+pub const GL_SAMPLE_ALPHA_TO_ONE: GLenum = 0x809F;
+/// `GL_SAMPLE_COVERAGE`: a capability.
+pub const GL_SAMPLE_COVERAGE: GLenum = 0x80A0;
+/// `GL_SAMPLE_BUFFERS`: the number of multisample buffers (glGet: 0).
+pub const GL_SAMPLE_BUFFERS: GLenum = 0x80A8;
+/// `GL_SAMPLES`: samples per pixel of the multisample buffer (glGet: 0).
+pub const GL_SAMPLES: GLenum = 0x80A9;
+/// `GL_SAMPLE_COVERAGE_VALUE`: glSampleCoverage's value (glGet).
+pub const GL_SAMPLE_COVERAGE_VALUE: GLenum = 0x80AA;
+/// `GL_SAMPLE_COVERAGE_INVERT`: glSampleCoverage's invert flag (glGet).
+pub const GL_SAMPLE_COVERAGE_INVERT: GLenum = 0x80AB;
+
+// Compressed textures (GL 1.5 §3.8.3): the commands exist, and no specific
+// compressed format is supported (GL_NUM_COMPRESSED_TEXTURE_FORMATS is 0).
+/// `GL_TEXTURE_COMPRESSION_HINT`: a hint target.
+pub const GL_TEXTURE_COMPRESSION_HINT: GLenum = 0x84EF;
+/// `GL_TEXTURE_COMPRESSED_IMAGE_SIZE`: a texture level's compressed size (glGetTexLevelParameter).
+pub const GL_TEXTURE_COMPRESSED_IMAGE_SIZE: GLenum = 0x86A0;
+/// `GL_NUM_COMPRESSED_TEXTURE_FORMATS`: how many specific compressed formats there are (glGet: 0).
+pub const GL_NUM_COMPRESSED_TEXTURE_FORMATS: GLenum = 0x86A2;
+/// `GL_COMPRESSED_TEXTURE_FORMATS`: the specific compressed formats (glGet: none).
+pub const GL_COMPRESSED_TEXTURE_FORMATS: GLenum = 0x86A3;
+
+// The transposed matrices (GL 1.5 §2.11.2, ARB_transpose_matrix).
+/// `GL_TRANSPOSE_MODELVIEW_MATRIX`: the MODELVIEW matrix, row-major (glGet).
+pub const GL_TRANSPOSE_MODELVIEW_MATRIX: GLenum = 0x84E3;
+/// `GL_TRANSPOSE_PROJECTION_MATRIX`: the PROJECTION matrix, row-major (glGet).
+pub const GL_TRANSPOSE_PROJECTION_MATRIX: GLenum = 0x84E4;
+/// `GL_TRANSPOSE_TEXTURE_MATRIX`: the active unit's TEXTURE matrix, row-major (glGet).
+pub const GL_TRANSPOSE_TEXTURE_MATRIX: GLenum = 0x84E5;

@@ -33,6 +33,7 @@ pub use context::{
     RasterGlState, TexEnvParam, TexGenCoord, TexGenFunction, TexGenParam, TexGenState, TexParam,
     TextureTarget, VertexArrays,
 };
+pub use context::{ColorBuffer, ColorBuffers, ColorIndexState, SampleCoverage};
 pub use context::{
     CopyPixelsType, PixelDataType, PixelGlState, PixelMap, PixelTransfer, PixelTransferParam,
     StoreModes,

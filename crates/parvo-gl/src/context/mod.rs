@@ -7,12 +7,15 @@
 //! since it was last called, as glGetError does.
 
 mod bump;
+mod color_buffers;
+mod color_index;
 mod cube;
 mod error;
 mod fragops;
 mod immediate;
 mod lighting;
 pub mod matrix;
+mod multisample;
 mod pixels;
 mod raster;
 mod readback;
@@ -22,11 +25,14 @@ mod texgen;
 mod textures;
 mod transform;
 
+pub use color_buffers::{ColorBuffer, ColorBuffers};
+pub use color_index::ColorIndexState;
 pub use error::{GlError, GlResult};
 pub use fragops::{FogGlState, FogParam, FragCap, FragOpsState};
 pub use immediate::{ClientArray, VertexArrays};
 pub use lighting::{LightModelParam, LightParam, LightingState, MaterialParam};
 pub use matrix::{MatrixMode, MatrixStack};
+pub use multisample::SampleCoverage;
 pub use pixels::{
     zoom_span, CopyPixelsType, PixelDataType, PixelGlState, PixelMap, PixelTransfer,
     PixelTransferParam, StoreModes, MAX_PIXEL_MAP,
@@ -458,7 +464,7 @@ impl Context {
         self.command(|c| {
             let s = &c.state;
             let clear = Clear {
-                color: mask.color.then_some(s.clear_color),
+                color: (mask.color && s.color_buffers.draws_color()).then_some(s.clear_color),
                 color_mask: s.color_mask,
                 depth: (mask.depth && s.depth_mask).then_some(s.clear_depth),
                 scissor: s.scissor_test.then_some(s.scissor),
@@ -527,7 +533,12 @@ impl Context {
         d.alpha_test = s.alpha_test.then_some(s.alpha_func);
         d.blend = s.blend_enabled.then_some(s.blend);
         s.fragops.resolve(&mut d);
-        d.color_mask = s.color_mask;
+        // GL 1.5 §4.2.1: with glDrawBuffer(GL_NONE) no colour is written.
+        d.color_mask = if s.color_buffers.draws_color() {
+            s.color_mask
+        } else {
+            [false; 4]
+        };
         d.raster = s.raster.resolve();
         d.scissor = s.scissor_test.then_some(s.scissor);
         d.polygon_offset = s.polygon_offset.for_fill();

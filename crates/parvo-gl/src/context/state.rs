@@ -215,6 +215,12 @@ pub struct GlState {
     pub pixels: super::PixelGlState,
     /// The per-fragment operations of `context/fragops.rs`.
     pub fragops: super::fragops::FragOpsState,
+    /// glDrawBuffer and glReadBuffer.
+    pub color_buffers: super::ColorBuffers,
+    /// The colour-index values (no effect in an RGBA context).
+    pub color_index: super::ColorIndexState,
+    /// glSampleCoverage (no effect with one sample per pixel).
+    pub sample_coverage: super::SampleCoverage,
 }
 
 impl GlState {
@@ -260,6 +266,9 @@ impl GlState {
             lighting: LightingState::default(),
             pixels: super::PixelGlState::new(),
             fragops: Default::default(),
+            color_buffers: Default::default(),
+            color_index: Default::default(),
+            sample_coverage: Default::default(),
         }
     }
 }

@@ -136,6 +136,8 @@ pub(crate) struct OsContext {
     /// The converted arrays and indices of the last vertex-array draw, kept
     /// for the next one.
     pub converted: super::draw::Converted,
+    /// glIndexPointer's colour-index array (kept, never drawn from).
+    pub index_array: super::color_index::IndexArray,
 }
 
 impl OsContext {
@@ -156,10 +158,12 @@ impl OsContext {
             destroyed: false,
             owner: None,
             arrays: ClientArrays::default(),
-            other_caps: BTreeSet::new(),
+            // GL_MULTISAMPLE starts enabled (GL 1.5 table 6.17).
+            other_caps: BTreeSet::from([GL_MULTISAMPLE]),
             internal_formats: Default::default(),
             proxy_2d: Default::default(),
             converted: Default::default(),
+            index_array: Default::default(),
         }
     }
 

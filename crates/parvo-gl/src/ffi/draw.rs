@@ -28,7 +28,7 @@ pub(crate) fn set_client_state(os: &mut OsContext, array: GLenum, on: bool) {
         GL_FOG_COORDINATE_ARRAY => a.fog_coord.enabled = on,
         GL_SECONDARY_COLOR_ARRAY => a.secondary_color.enabled = on,
         // The colour-index array does not affect RGBA rendering.
-        GL_INDEX_ARRAY => {}
+        GL_INDEX_ARRAY => os.index_array.enabled = on,
         _ => fail(os, GlError::InvalidEnum),
     }
 }
@@ -45,7 +45,7 @@ pub(crate) fn client_state(os: &mut OsContext, array: GLenum) -> Option<bool> {
         GL_TANGENT_ARRAY_PARVO => a.tangent.enabled,
         GL_FOG_COORDINATE_ARRAY => a.fog_coord.enabled,
         GL_SECONDARY_COLOR_ARRAY => a.secondary_color.enabled,
-        GL_INDEX_ARRAY => false,
+        GL_INDEX_ARRAY => os.index_array.enabled,
         _ => {
             fail(os, GlError::InvalidEnum);
             return None;

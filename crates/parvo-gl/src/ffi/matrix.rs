@@ -1,6 +1,7 @@
 //! Matrix entry points (GL 1.5 §2.11.2): glMatrixMode, glLoadIdentity,
 //! glLoadMatrix, glMultMatrix, glPushMatrix, glPopMatrix, glTranslate,
-//! glRotate, glScale, glFrustum, glOrtho.
+//! glRotate, glScale, glFrustum, glOrtho; and GL 1.3's glLoadTransposeMatrix
+//! and glMultTransposeMatrix (ARB_transpose_matrix).
 
 use super::{fail, read_vec, refuse_in_begin, with_gl};
 use crate::gl::*;
@@ -186,4 +187,116 @@ pub extern "C" fn glOrtho(
     with_gl((), |os| {
         let _ = os.gl.ortho(left, right, bottom, top, near, far);
     })
+}
+
+/// The column-major matrix of the row-major `m` (GL 1.5 §2.11.2: a
+/// transposed load or multiply is the plain one of the transpose).
+fn transposed<T: Copy>(m: [T; 16]) -> [T; 16] {
+    let mut t = m;
+    for row in 0..4 {
+        for col in 0..4 {
+            t[col * 4 + row] = m[row * 4 + col];
+        }
+    }
+    t
+}
+
+/// `glLoadTransposeMatrixf` (GL 1.3): 16 values, row-major. NULL is ignored.
+///
+/// # Safety
+/// `m` must be NULL or point to 16 floats.
+#[no_mangle]
+pub unsafe extern "C" fn glLoadTransposeMatrixf(m: *const GLfloat) {
+    // SAFETY: NULL or 16 floats, per the contract.
+    let Some(m) = (unsafe { read_vec::<f32, 16>(m) }) else {
+        return;
+    };
+    with_gl((), |os| {
+        let _ = os.gl.load_matrixf(&transposed(m));
+    })
+}
+
+/// `glLoadTransposeMatrixd` (GL 1.3): 16 values, row-major. NULL is ignored.
+///
+/// # Safety
+/// `m` must be NULL or point to 16 doubles.
+#[no_mangle]
+pub unsafe extern "C" fn glLoadTransposeMatrixd(m: *const GLdouble) {
+    // SAFETY: NULL or 16 doubles, per the contract.
+    let Some(m) = (unsafe { read_vec::<f64, 16>(m) }) else {
+        return;
+    };
+    with_gl((), |os| {
+        let _ = os.gl.load_matrixd(&transposed(m));
+    })
+}
+
+/// `glMultTransposeMatrixf` (GL 1.3): 16 values, row-major. NULL is ignored.
+///
+/// # Safety
+/// `m` must be NULL or point to 16 floats.
+#[no_mangle]
+pub unsafe extern "C" fn glMultTransposeMatrixf(m: *const GLfloat) {
+    // SAFETY: NULL or 16 floats, per the contract.
+    let Some(m) = (unsafe { read_vec::<f32, 16>(m) }) else {
+        return;
+    };
+    with_gl((), |os| {
+        let _ = os.gl.mult_matrixf(&transposed(m));
+    })
+}
+
+/// `glMultTransposeMatrixd` (GL 1.3): 16 values, row-major. NULL is ignored.
+///
+/// # Safety
+/// `m` must be NULL or point to 16 doubles.
+#[no_mangle]
+pub unsafe extern "C" fn glMultTransposeMatrixd(m: *const GLdouble) {
+    // SAFETY: NULL or 16 doubles, per the contract.
+    let Some(m) = (unsafe { read_vec::<f64, 16>(m) }) else {
+        return;
+    };
+    with_gl((), |os| {
+        let _ = os.gl.mult_matrixd(&transposed(m));
+    })
+}
+
+/// `glLoadTransposeMatrixfARB`: [`glLoadTransposeMatrixf`].
+///
+/// # Safety
+/// As [`glLoadTransposeMatrixf`].
+#[no_mangle]
+pub unsafe extern "C" fn glLoadTransposeMatrixfARB(m: *const GLfloat) {
+    // SAFETY: the same contract.
+    unsafe { glLoadTransposeMatrixf(m) }
+}
+
+/// `glLoadTransposeMatrixdARB`: [`glLoadTransposeMatrixd`].
+///
+/// # Safety
+/// As [`glLoadTransposeMatrixd`].
+#[no_mangle]
+pub unsafe extern "C" fn glLoadTransposeMatrixdARB(m: *const GLdouble) {
+    // SAFETY: the same contract.
+    unsafe { glLoadTransposeMatrixd(m) }
+}
+
+/// `glMultTransposeMatrixfARB`: [`glMultTransposeMatrixf`].
+///
+/// # Safety
+/// As [`glMultTransposeMatrixf`].
+#[no_mangle]
+pub unsafe extern "C" fn glMultTransposeMatrixfARB(m: *const GLfloat) {
+    // SAFETY: the same contract.
+    unsafe { glMultTransposeMatrixf(m) }
+}
+
+/// `glMultTransposeMatrixdARB`: [`glMultTransposeMatrixd`].
+///
+/// # Safety
+/// As [`glMultTransposeMatrixd`].
+#[no_mangle]
+pub unsafe extern "C" fn glMultTransposeMatrixdARB(m: *const GLdouble) {
+    // SAFETY: the same contract.
+    unsafe { glMultTransposeMatrixd(m) }
 }

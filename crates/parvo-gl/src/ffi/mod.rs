@@ -18,6 +18,9 @@
 mod arrays;
 mod binding;
 pub mod buffer_format;
+pub mod color_buffers;
+pub mod color_index;
+pub mod compressed;
 mod cube;
 mod current;
 mod decode;
@@ -28,6 +31,7 @@ mod guard;
 mod internal_format;
 pub mod lighting;
 pub mod matrix;
+pub mod multisample;
 pub mod osmesa;
 pub mod pixels;
 mod procs;

@@ -17,6 +17,39 @@ macro_rules! proc_table {
 }
 
 proc_table! {
+    color_buffers::{glDrawBuffer, glReadBuffer}
+    color_index::{
+        glIndexf,
+        glIndexd,
+        glIndexi,
+        glIndexs,
+        glIndexub,
+        glIndexfv,
+        glIndexdv,
+        glIndexiv,
+        glIndexsv,
+        glIndexubv,
+        glIndexMask,
+        glClearIndex,
+        glIndexPointer,
+    }
+    compressed::{
+        glCompressedTexImage1D,
+        glCompressedTexImage2D,
+        glCompressedTexImage3D,
+        glCompressedTexSubImage1D,
+        glCompressedTexSubImage2D,
+        glCompressedTexSubImage3D,
+        glGetCompressedTexImage,
+        glCompressedTexImage1DARB,
+        glCompressedTexImage2DARB,
+        glCompressedTexImage3DARB,
+        glCompressedTexSubImage1DARB,
+        glCompressedTexSubImage2DARB,
+        glCompressedTexSubImage3DARB,
+        glGetCompressedTexImageARB,
+    }
+    multisample::{glSampleCoverage, glSampleCoverageARB}
     fragops::{
         glBlendFuncSeparate,
         glBlendFuncSeparateEXT,
@@ -115,6 +148,14 @@ proc_table! {
         glScaled,
         glFrustum,
         glOrtho,
+        glLoadTransposeMatrixf,
+        glLoadTransposeMatrixd,
+        glMultTransposeMatrixf,
+        glMultTransposeMatrixd,
+        glLoadTransposeMatrixfARB,
+        glLoadTransposeMatrixdARB,
+        glMultTransposeMatrixfARB,
+        glMultTransposeMatrixdARB,
     }
     osmesa::{
         OSMesaCreateContext,

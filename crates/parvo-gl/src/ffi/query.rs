@@ -169,6 +169,13 @@ pub(crate) fn query(os: &mut OsContext, pname: GLenum) -> Option<Vec<Value>> {
     if let Some(v) = super::fragops::query(s, pname) {
         return Some(v);
     }
+    if let Some(v) = super::color_buffers::query(s, pname)
+        .or_else(|| super::color_index::query(os, s, pname))
+        .or_else(|| super::multisample::query(s, pname))
+        .or_else(|| super::compressed::query(pname))
+    {
+        return Some(v);
+    }
     let unit = &s.units[s.active_unit];
     let arrays = &os.arrays;
     let tex_array = &arrays.texcoord[arrays.client_active_unit];
@@ -197,6 +204,9 @@ pub(crate) fn query(os: &mut OsContext, pname: GLenum) -> Option<Vec<Value>> {
         GL_MODELVIEW_MATRIX => matrix(s.modelview.top()),
         GL_PROJECTION_MATRIX => matrix(s.projection.top()),
         GL_TEXTURE_MATRIX => matrix(unit.matrix.top()),
+        GL_TRANSPOSE_MODELVIEW_MATRIX => matrix(s.modelview.top().transpose()),
+        GL_TRANSPOSE_PROJECTION_MATRIX => matrix(s.projection.top().transpose()),
+        GL_TRANSPOSE_TEXTURE_MATRIX => matrix(unit.matrix.top().transpose()),
         GL_MODELVIEW_STACK_DEPTH => vec![Int(s.modelview.depth() as i64)],
         GL_PROJECTION_STACK_DEPTH => vec![Int(s.projection.depth() as i64)],
         GL_TEXTURE_STACK_DEPTH => vec![Int(unit.matrix.depth() as i64)],

@@ -61,6 +61,11 @@ fn capability(cap: GLenum) -> Option<Capability> {
         GL_TEXTURE_1D | GL_TEXTURE_3D | GL_STENCIL_TEST | GL_POLYGON_SMOOTH => {
             Capability::Other(cap)
         }
+        // One sample per pixel: kept, without effect (context/multisample.rs).
+        GL_MULTISAMPLE
+        | GL_SAMPLE_ALPHA_TO_COVERAGE
+        | GL_SAMPLE_ALPHA_TO_ONE
+        | GL_SAMPLE_COVERAGE => Capability::Other(cap),
         _ => return None,
     })
 }
