@@ -138,41 +138,6 @@ static GLuint environment_cube(int n, GLint min)
     return name;
 }
 
-/* The six faces unfolded around the view towards -z; panel point (u, v)
- * in [-1, 1]^2 carries the direction given by `panel_direction`. */
-static Vec3 panel_direction(int panel, float u, float v)
-{
-    switch (panel) {
-    case 0: return vec3(-1.0f, v, -u); /* -X */
-    case 1: return vec3(u, v, -1.0f);  /* -Z */
-    case 2: return vec3(1.0f, v, u);   /* +X */
-    case 3: return vec3(-u, v, 1.0f);  /* +Z */
-    case 4: return vec3(u, 1.0f, v);   /* +Y, above -Z */
-    default: return vec3(u, -1.0f, -v); /* -Y, below -Z */
-    }
-}
-
-static void unfolded(void)
-{
-    static const float place[6][2] = {{0, 1}, {1, 1}, {2, 1}, {3, 1}, {1, 2}, {1, 0}};
-    static const float corner[4][2] = {{-1, -1}, {1, -1}, {1, 1}, {-1, 1}};
-    int panel, k;
-    glMatrixMode(GL_PROJECTION);
-    glLoadIdentity();
-    glOrtho(0.0, 4.0, -0.5, 3.5, -1.0, 1.0);
-    glMatrixMode(GL_MODELVIEW);
-    glLoadIdentity();
-    glBegin(GL_QUADS);
-    for (panel = 0; panel < 6; panel++)
-        for (k = 0; k < 4; k++) {
-            float u = corner[k][0], v = corner[k][1];
-            Vec3 d = panel_direction(panel, u, v);
-            glTexCoord3f(d.x, d.y, d.z);
-            glVertex2f(place[panel][0] + (u + 1.0f) / 2.0f, place[panel][1] + (v + 1.0f) / 2.0f);
-        }
-    glEnd();
-}
-
 static void perspective(void)
 {
     glMatrixMode(GL_PROJECTION);
@@ -212,7 +177,7 @@ int main(int argc, char **argv)
     tex[0] = environment_cube(128, GL_LINEAR_MIPMAP_LINEAR);
 
     example_cell(&ex, 4, 1, 0, 0, 4);
-    unfolded();
+    shape_unfolded_cube_map();
 
     /* A sphere and a torus reflecting it, the eye looking slightly down. */
     example_cell(&ex, 4, 1, 1, 0, 4);

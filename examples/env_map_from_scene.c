@@ -299,37 +299,6 @@ static void texgen(GLenum mode, int count)
     }
 }
 
-/* The captured faces unfolded as seen from inside: -X, -Z, +X, +Z in a
- * row, +Y above -Z and -Y below; panel point (u, v) in [-1, 1]^2 carries
- * its direction as (s, t, r). */
-static void unfolded(void)
-{
-    static const float place[6][2] = {{0, 1}, {1, 1}, {2, 1}, {3, 1}, {1, 2}, {1, 0}};
-    static const float corner[4][2] = {{-1, -1}, {1, -1}, {1, 1}, {-1, 1}};
-    int panel, k;
-    glMatrixMode(GL_PROJECTION);
-    glLoadIdentity();
-    glOrtho(0.0, 4.0, -0.5, 3.5, -1.0, 1.0);
-    glMatrixMode(GL_MODELVIEW);
-    glLoadIdentity();
-    glBegin(GL_QUADS);
-    for (panel = 0; panel < 6; panel++)
-        for (k = 0; k < 4; k++) {
-            float u = corner[k][0], v = corner[k][1], d[3];
-            switch (panel) {
-            case 0: d[0] = -1.0f, d[1] = v, d[2] = -u; break;
-            case 1: d[0] = u, d[1] = v, d[2] = -1.0f; break;
-            case 2: d[0] = 1.0f, d[1] = v, d[2] = u; break;
-            case 3: d[0] = -u, d[1] = v, d[2] = 1.0f; break;
-            case 4: d[0] = u, d[1] = 1.0f, d[2] = v; break;
-            default: d[0] = u, d[1] = -1.0f, d[2] = -v; break;
-            }
-            glTexCoord3f(d[0], d[1], d[2]);
-            glVertex2f(place[panel][0] + (u + 1.0f) / 2.0f, place[panel][1] + (v + 1.0f) / 2.0f);
-        }
-    glEnd();
-}
-
 int main(int argc, char **argv)
 {
     Example ex;
@@ -389,7 +358,7 @@ int main(int argc, char **argv)
     example_cell(&ex, 2, 2, 0, 1, 4);
     glBindTexture(GL_TEXTURE_CUBE_MAP, cube_map);
     glEnable(GL_TEXTURE_CUBE_MAP);
-    unfolded();
+    shape_unfolded_cube_map();
     glDisable(GL_TEXTURE_CUBE_MAP);
 
     example_cell(&ex, 2, 2, 1, 1, 4);

@@ -124,4 +124,41 @@ static inline void shape_wall(float half_width, float height, int n)
     glEnd();
 }
 
+/* The six faces of a cube map unfolded as seen from inside, around the
+ * view towards -z: -X, -Z, +X, +Z in a row, +Y above -Z, -Y below, in the
+ * square (0, -0.5)-(4, 3.5) with (s, t, r) at each panel's corners the
+ * directions of its face's corners. Sets its own orthographic projection
+ * and an identity modelview. */
+static inline void shape_unfolded_cube_map(void)
+{
+    /* Per panel: its lower-left corner, and the direction at panel point
+     * (u, v) in [-1, 1]^2 as d = c + u du + v dv. */
+    static const float place[6][2] = {{0, 1}, {1, 1}, {2, 1}, {3, 1}, {1, 2}, {1, 0}};
+    static const float dir[6][3][3] = {
+        {{-1, 0, 0}, {0, 0, -1}, {0, 1, 0}}, /* -X */
+        {{0, 0, -1}, {1, 0, 0}, {0, 1, 0}},  /* -Z */
+        {{1, 0, 0}, {0, 0, 1}, {0, 1, 0}},   /* +X */
+        {{0, 0, 1}, {-1, 0, 0}, {0, 1, 0}},  /* +Z */
+        {{0, 1, 0}, {1, 0, 0}, {0, 0, 1}},   /* +Y */
+        {{0, -1, 0}, {1, 0, 0}, {0, 0, -1}}, /* -Y */
+    };
+    static const float corner[4][2] = {{-1, -1}, {1, -1}, {1, 1}, {-1, 1}};
+    int p, k, c;
+    glMatrixMode(GL_PROJECTION);
+    glLoadIdentity();
+    glOrtho(0.0, 4.0, -0.5, 3.5, -1.0, 1.0);
+    glMatrixMode(GL_MODELVIEW);
+    glLoadIdentity();
+    glBegin(GL_QUADS);
+    for (p = 0; p < 6; p++)
+        for (k = 0; k < 4; k++) {
+            float u = corner[k][0], v = corner[k][1], d[3];
+            for (c = 0; c < 3; c++)
+                d[c] = dir[p][0][c] + u * dir[p][1][c] + v * dir[p][2][c];
+            glTexCoord3f(d[0], d[1], d[2]);
+            glVertex2f(place[p][0] + (u + 1.0f) / 2.0f, place[p][1] + (v + 1.0f) / 2.0f);
+        }
+    glEnd();
+}
+
 #endif
