@@ -1332,3 +1332,15 @@ pub const GL_TRANSPOSE_MODELVIEW_MATRIX: GLenum = 0x84E3;
 pub const GL_TRANSPOSE_PROJECTION_MATRIX: GLenum = 0x84E4;
 /// `GL_TRANSPOSE_TEXTURE_MATRIX`: the active unit's TEXTURE matrix, row-major (glGet).
 pub const GL_TRANSPOSE_TEXTURE_MATRIX: GLenum = 0x84E5;
+
+// Occlusion queries (GL 1.5 §4.1.6, §6.1.12).
+/// `GL_SAMPLES_PASSED`: the occlusion query target.
+pub const GL_SAMPLES_PASSED: GLenum = 0x8914;
+/// `GL_QUERY_COUNTER_BITS`: the bits of a query target's counter (glGetQueryiv).
+pub const GL_QUERY_COUNTER_BITS: GLenum = 0x8864;
+/// `GL_CURRENT_QUERY`: the active query's name (glGetQueryiv).
+pub const GL_CURRENT_QUERY: GLenum = 0x8865;
+/// `GL_QUERY_RESULT`: a query object's result (glGetQueryObject).
+pub const GL_QUERY_RESULT: GLenum = 0x8866;
+/// `GL_QUERY_RESULT_AVAILABLE`: whether a query object's result is ready (glGetQueryObject).
+pub const GL_QUERY_RESULT_AVAILABLE: GLenum = 0x8867;

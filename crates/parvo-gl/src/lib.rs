@@ -33,7 +33,9 @@ pub use context::{
     RasterGlState, TexEnvParam, TexGenCoord, TexGenFunction, TexGenParam, TexGenState, TexParam,
     TextureTarget, VertexArrays,
 };
-pub use context::{ColorBuffer, ColorBuffers, ColorIndexState, SampleCoverage};
+pub use context::{
+    ColorBuffer, ColorBuffers, ColorIndexState, QueryState, QueryTarget, SampleCoverage,
+};
 pub use context::{
     CopyPixelsType, PixelDataType, PixelGlState, PixelMap, PixelTransfer, PixelTransferParam,
     StoreModes,

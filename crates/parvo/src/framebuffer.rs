@@ -42,6 +42,10 @@ pub struct Tile {
     /// tile is about to be in cache anyway; a tile nothing draws into is
     /// never written at all.
     pending: Option<PendingClear>,
+    /// Fragments that passed the depth test here while a draw counted them
+    /// ([`crate::pipeline::DrawState::count_samples`]; GL 1.5 §4.1.6
+    /// occlusion queries): a per-tile sum, so that threads never share it.
+    pub(crate) samples_passed: u64,
 }
 
 /// A whole-tile clear not yet written ([`Tile::flush_clear`]).
@@ -206,6 +210,7 @@ impl Framebuffer {
                     color: vec![[0; 4]; (TILE * TILE) as usize],
                     depth: vec![1.0; (TILE * TILE) as usize],
                     pending: None,
+                    samples_passed: 0,
                 });
             }
         }
@@ -216,6 +221,15 @@ impl Framebuffer {
             tiles,
             scratch: DrawScratch::default(),
         })
+    }
+
+    /// The fragments that passed the depth test in draws that counted them
+    /// ([`crate::pipeline::DrawState::count_samples`]) since the
+    /// framebuffer was made: GL's samples-passed count at one sample per
+    /// pixel (GL 1.5 §4.1.6). An occlusion query is the difference of two
+    /// readings. The same for every thread count (a sum of per-tile sums).
+    pub fn samples_passed(&self) -> u64 {
+        self.tiles.iter().map(|t| t.samples_passed).sum()
     }
 
     /// Width in pixels.

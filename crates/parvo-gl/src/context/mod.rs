@@ -17,6 +17,7 @@ mod lighting;
 pub mod matrix;
 mod multisample;
 mod pixels;
+mod queries;
 mod raster;
 mod readback;
 mod shadow;
@@ -37,6 +38,7 @@ pub use pixels::{
     zoom_span, CopyPixelsType, PixelDataType, PixelGlState, PixelMap, PixelTransfer,
     PixelTransferParam, StoreModes, MAX_PIXEL_MAP,
 };
+pub use queries::{QueryState, QueryTarget};
 pub use raster::{bitmap_layout, limits, PointParam, RasterCap, RasterGlState};
 pub use shadow::{CopyFormat, PolygonOffsetState};
 pub use state::{Cap, GlState, HintMode, HintTarget, UnitState};
@@ -552,6 +554,7 @@ impl Context {
             NormalMode::AsGiven
         };
         d.seamless_cube_map = s.seamless_cube_map;
+        d.count_samples = s.queries.counting();
         for (u, unit) in s.units.iter().enumerate() {
             d.texgen[u] = texgen::resolve(&unit.texgen);
             // GL 1.5 §3.8.15: the cube map target wins over the 2D one.

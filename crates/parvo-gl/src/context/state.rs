@@ -221,6 +221,8 @@ pub struct GlState {
     pub color_index: super::ColorIndexState,
     /// glSampleCoverage (no effect with one sample per pixel).
     pub sample_coverage: super::SampleCoverage,
+    /// The occlusion queries.
+    pub queries: super::QueryState,
 }
 
 impl GlState {
@@ -269,6 +271,7 @@ impl GlState {
             color_buffers: Default::default(),
             color_index: Default::default(),
             sample_coverage: Default::default(),
+            queries: Default::default(),
         }
     }
 }

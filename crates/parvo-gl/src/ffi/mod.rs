@@ -36,6 +36,7 @@ pub mod osmesa;
 pub mod pixels;
 mod procs;
 mod proxy;
+pub mod queries;
 pub mod query;
 pub mod raster;
 pub mod raster_pos;

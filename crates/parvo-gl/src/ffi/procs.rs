@@ -50,6 +50,24 @@ proc_table! {
         glGetCompressedTexImageARB,
     }
     multisample::{glSampleCoverage, glSampleCoverageARB}
+    queries::{
+        glGenQueries,
+        glDeleteQueries,
+        glIsQuery,
+        glBeginQuery,
+        glEndQuery,
+        glGetQueryiv,
+        glGetQueryObjectiv,
+        glGetQueryObjectuiv,
+        glGenQueriesARB,
+        glDeleteQueriesARB,
+        glIsQueryARB,
+        glBeginQueryARB,
+        glEndQueryARB,
+        glGetQueryivARB,
+        glGetQueryObjectivARB,
+        glGetQueryObjectuivARB,
+    }
     fragops::{
         glBlendFuncSeparate,
         glBlendFuncSeparateEXT,

@@ -84,7 +84,8 @@ GL_EXT_rescale_normal GL_NV_texgen_reflection GL_ARB_depth_texture GL_ARB_shadow
 GL_EXT_shadow_funcs GL_EXT_polygon_offset GL_ARB_point_parameters GL_EXT_point_parameters \
 GL_EXT_separate_specular_color GL_ARB_texture_cube_map GL_EXT_texture_cube_map \
 GL_ARB_seamless_cube_map GL_EXT_blend_color GL_EXT_blend_minmax GL_EXT_blend_subtract \
-GL_EXT_blend_func_separate GL_EXT_fog_coord GL_EXT_secondary_color\0";
+GL_EXT_blend_func_separate GL_EXT_fog_coord GL_EXT_secondary_color \
+GL_ARB_occlusion_query GL_ARB_transpose_matrix\0";
 
 /// `glGetString`: GL_VENDOR, GL_RENDERER, GL_VERSION or GL_EXTENSIONS, as a
 /// static NUL-terminated string; NULL (with GL_INVALID_ENUM) for others.

@@ -550,6 +550,15 @@ typedef double GLclampd;
 #define GL_TRANSPOSE_PROJECTION_MATRIX 0x84E4
 #define GL_TRANSPOSE_TEXTURE_MATRIX 0x84E5
 
+/* Occlusion queries (GL 1.5 §4.1.6; ARB_occlusion_query has the same values). */
+#define GL_ARB_occlusion_query 1
+#define GL_ARB_transpose_matrix 1
+#define GL_QUERY_COUNTER_BITS 0x8864
+#define GL_CURRENT_QUERY 0x8865
+#define GL_QUERY_RESULT 0x8866
+#define GL_QUERY_RESULT_AVAILABLE 0x8867
+#define GL_SAMPLES_PASSED 0x8914
+
 /* The extensions glGetString(GL_EXTENSIONS) lists, with the extension names
  * of their enums (the same values as the names above). */
 
@@ -1479,6 +1488,24 @@ GLAPI void GLAPIENTRY glLoadTransposeMatrixfARB(const GLfloat *m);
 GLAPI void GLAPIENTRY glLoadTransposeMatrixdARB(const GLdouble *m);
 GLAPI void GLAPIENTRY glMultTransposeMatrixfARB(const GLfloat *m);
 GLAPI void GLAPIENTRY glMultTransposeMatrixdARB(const GLdouble *m);
+
+/* Occlusion queries (GL 1.5 §4.1.6; ARB_occlusion_query). */
+GLAPI void GLAPIENTRY glGenQueries(GLsizei n, GLuint *ids);
+GLAPI void GLAPIENTRY glDeleteQueries(GLsizei n, const GLuint *ids);
+GLAPI GLboolean GLAPIENTRY glIsQuery(GLuint id);
+GLAPI void GLAPIENTRY glBeginQuery(GLenum target, GLuint id);
+GLAPI void GLAPIENTRY glEndQuery(GLenum target);
+GLAPI void GLAPIENTRY glGetQueryiv(GLenum target, GLenum pname, GLint *params);
+GLAPI void GLAPIENTRY glGetQueryObjectiv(GLuint id, GLenum pname, GLint *params);
+GLAPI void GLAPIENTRY glGetQueryObjectuiv(GLuint id, GLenum pname, GLuint *params);
+GLAPI void GLAPIENTRY glGenQueriesARB(GLsizei n, GLuint *ids);
+GLAPI void GLAPIENTRY glDeleteQueriesARB(GLsizei n, const GLuint *ids);
+GLAPI GLboolean GLAPIENTRY glIsQueryARB(GLuint id);
+GLAPI void GLAPIENTRY glBeginQueryARB(GLenum target, GLuint id);
+GLAPI void GLAPIENTRY glEndQueryARB(GLenum target);
+GLAPI void GLAPIENTRY glGetQueryivARB(GLenum target, GLenum pname, GLint *params);
+GLAPI void GLAPIENTRY glGetQueryObjectivARB(GLuint id, GLenum pname, GLint *params);
+GLAPI void GLAPIENTRY glGetQueryObjectuivARB(GLuint id, GLenum pname, GLuint *params);
 
 #ifdef __cplusplus
 }

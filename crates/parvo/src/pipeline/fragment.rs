@@ -558,6 +558,12 @@ impl FragmentStage<'_> {
         if let Some(d) = self.late_depth {
             mask = d.apply_block(&mut tile.depth, base, z, mask);
         }
+        // Past every test that discards (the early depth test ran in the
+        // rasterizer, which handed over only its survivors): what an
+        // occlusion query counts.
+        if self.state.count_samples {
+            tile.samples_passed += u64::from(mask.count_ones());
+        }
         let pixel = |p: usize| -> [f32; 4] { std::array::from_fn(|c| color[c][p]) };
         if self.replace_all {
             // The block is 64 consecutive pixels of the tile, in lane order.

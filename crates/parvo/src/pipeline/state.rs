@@ -344,6 +344,10 @@ pub struct DrawState {
     /// GL_TEXTURE_CUBE_MAP_SEAMLESS (ARB_seamless_cube_map): cube maps are
     /// filtered across their faces' edges ([`crate::texture::cube`]).
     pub seamless_cube_map: bool,
+    /// Whether the draw adds the fragments that pass the depth test to the
+    /// framebuffer's samples-passed count (an occlusion query is active,
+    /// GL 1.5 §4.1.6; [`crate::Framebuffer::samples_passed`]).
+    pub count_samples: bool,
 }
 
 impl DrawState {
@@ -380,6 +384,7 @@ impl DrawState {
             raster: super::lines::RasterState::default(),
             lighting: None,
             seamless_cube_map: false,
+            count_samples: false,
         }
     }
 }
