@@ -37,6 +37,9 @@ pub struct Tile {
     pub(crate) color: Vec<[u8; 4]>,
     /// Depth in [0, 1], same layout as `color`.
     pub(crate) depth: Vec<f32>,
+    /// Stencil values ([`crate::pipeline::stencil`]), same layout as
+    /// `color`.
+    pub(crate) stencil: Vec<u8>,
     /// A glClear of the whole tile not yet written into its pixels: the
     /// rasterizer writes it when it first draws into the tile, while the
     /// tile is about to be in cache anyway; a tile nothing draws into is
@@ -49,6 +52,7 @@ pub struct Tile {
 struct PendingClear {
     color: Option<[u8; 4]>,
     depth: Option<f32>,
+    stencil: Option<u8>,
 }
 
 /// Side of the blocks a tile stores its pixels in (the rasterizer's block).
@@ -82,6 +86,9 @@ impl Tile {
             if let Some(d) = p.depth {
                 self.depth.fill(d);
             }
+            if let Some(s) = p.stencil {
+                self.stencil.fill(s);
+            }
         }
     }
 
@@ -100,6 +107,17 @@ impl Tile {
         match self.pending {
             Some(PendingClear { depth: Some(d), .. }) => d,
             _ => self.depth[i],
+        }
+    }
+
+    /// The stencil value at buffer index `i` ([`Tile::index`]).
+    #[inline]
+    pub fn stencil_at(&self, i: usize) -> u8 {
+        match self.pending {
+            Some(PendingClear {
+                stencil: Some(s), ..
+            }) => s,
+            _ => self.stencil[i],
         }
     }
 
@@ -205,6 +223,7 @@ impl Framebuffer {
                     height: TILE.min(height - y0),
                     color: vec![[0; 4]; (TILE * TILE) as usize],
                     depth: vec![1.0; (TILE * TILE) as usize],
+                    stencil: vec![0; (TILE * TILE) as usize],
                     pending: None,
                 });
             }
@@ -292,10 +311,12 @@ impl Framebuffer {
                 let old = tile.pending.unwrap_or(PendingClear {
                     color: None,
                     depth: None,
+                    stencil: None,
                 });
                 tile.pending = Some(PendingClear {
                     color: color.or(old.color),
                     depth: clear.depth.map(|d| d.clamp(0.0, 1.0)).or(old.depth),
+                    stencil: old.stencil,
                 });
                 return;
             }
@@ -339,6 +360,68 @@ impl Framebuffer {
                 }
             }
         });
+    }
+
+    /// The stencil value of window pixel (x, y).
+    pub fn stencil_at(&self, x: u32, y: u32) -> u8 {
+        let t = self.tile_of(x, y);
+        t.stencil_at(t.index(x, y))
+    }
+
+    /// glClear of the stencil buffer (GL 1.5 §4.2.3): `value` written
+    /// through the write mask `mask` (glStencilMask) into the pixels of
+    /// the scissor rectangle `scissor` (x, y, width, height), or of the
+    /// whole framebuffer. A full-mask clear of the whole framebuffer is
+    /// deferred as the colour and depth clears are.
+    pub fn clear_stencil(&mut self, value: u8, mask: u8, scissor: Option<[i32; 4]>) {
+        if mask == 0 {
+            return;
+        }
+        let (width, height) = (self.width, self.height);
+        self.tiles.par_iter_mut().for_each(|tile| {
+            if scissor.is_none() && mask == u8::MAX {
+                let old = tile.pending.unwrap_or(PendingClear {
+                    color: None,
+                    depth: None,
+                    stencil: None,
+                });
+                tile.pending = Some(PendingClear {
+                    stencil: Some(value),
+                    ..old
+                });
+                return;
+            }
+            tile.flush_clear();
+            let [xa, ya, xb, yb] = scissor_span(tile, scissor, width, height);
+            for y in ya..yb {
+                for x in xa..xb {
+                    let i = tile.index(x, y);
+                    let s = &mut tile.stencil[i];
+                    *s = (*s & !mask) | (value & mask);
+                }
+            }
+        });
+    }
+
+    /// The stencil values of the rectangle (x, y, w, h), bottom row first,
+    /// as glReadPixels(GL_STENCIL_INDEX) reads them; zero outside the
+    /// framebuffer.
+    pub fn read_stencil(&self, x: i32, y: i32, w: u32, h: u32) -> Vec<u8> {
+        let mut out = vec![0u8; w as usize * h as usize];
+        for row in 0..h {
+            let wy = y as i64 + row as i64;
+            if wy < 0 || wy >= self.height as i64 {
+                continue;
+            }
+            for col in 0..w {
+                let wx = x as i64 + col as i64;
+                if wx < 0 || wx >= self.width as i64 {
+                    continue;
+                }
+                out[(row * w + col) as usize] = self.stencil_at(wx as u32, wy as u32);
+            }
+        }
+        out
     }
 
     /// The colour of the rectangle (x, y, w, h), clipped to the framebuffer,
@@ -398,6 +481,26 @@ impl Framebuffer {
             }
         }
         out
+    }
+}
+
+/// The pixels of `tile` inside the scissor rectangle (or all of its
+/// pixels inside the `width` x `height` framebuffer): [x0, y0, x1, y1],
+/// upper bounds exclusive.
+fn scissor_span(tile: &Tile, scissor: Option<[i32; 4]>, width: u32, height: u32) -> [u32; 4] {
+    let (lo_x, hi_x) = (tile.x0, (tile.x0 + tile.width).min(width));
+    let (lo_y, hi_y) = (tile.y0, (tile.y0 + tile.height).min(height));
+    match scissor {
+        None => [lo_x, lo_y, hi_x, hi_y],
+        Some([sx, sy, sw, sh]) => {
+            let cl = |v: i64, lo: u32, hi: u32| v.clamp(lo as i64, hi as i64) as u32;
+            [
+                cl(sx as i64, lo_x, hi_x),
+                cl(sy as i64, lo_y, hi_y),
+                cl(sx as i64 + sw.max(0) as i64, lo_x, hi_x),
+                cl(sy as i64 + sh.max(0) as i64, lo_y, hi_y),
+            ]
+        }
     }
 }
 

@@ -13,11 +13,13 @@
 //!   assembly, the draw, and the fragment stage (texturing, texture
 //!   environment, alpha test, depth test, blending) that joins the two
 //!   leaves.
-//! - [`framebuffer`]: colour and depth targets, stored in tiles of blocks.
+//! - [`framebuffer`]: colour, depth and stencil targets, stored in tiles of
+//!   blocks; [`accum`]: the accumulation buffer beside them.
 //! - [`cpu`]: the SIMD instruction set the block loops run in, chosen at
 //!   run time.
 //! - [`mesh`]: mesh utilities (per-vertex tangents for bump mapping).
 
+pub mod accum;
 pub mod color;
 pub mod cpu;
 pub mod error;

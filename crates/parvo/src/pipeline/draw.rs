@@ -17,8 +17,8 @@ use super::vertex::{VertexInput, VertexStage};
 use crate::cpu::Isa;
 use crate::framebuffer::Framebuffer;
 use crate::raster::{
-    clip_triangle, inside_view_volume, rasterize, ClipVertex, DepthTest, Facing, TriangleBatch,
-    Varyings, ViewportTransform, MAX_VARYINGS,
+    clip_triangle_with, inside_view_volume, rasterize, ClipVertex, DepthTest, Facing,
+    TriangleBatch, Varyings, ViewportTransform, MAX_VARYINGS,
 };
 use crate::MAX_TEXTURE_UNITS;
 use rayon::prelude::*;
@@ -80,6 +80,8 @@ pub struct DrawScratch {
 struct Chunk {
     /// The clipped polygon.
     polygon: Vec<ClipVertex>,
+    /// The user clip planes' spare polygon.
+    spare: Vec<ClipVertex>,
     /// Its window positions.
     window: Vec<[f32; 4]>,
 }
@@ -169,6 +171,7 @@ fn draw_impl(
     let vertex_stage = VertexStage::new(state);
     let layout = *vertex_stage.layout();
     let nvary = layout.len();
+    let user = super::clip_planes::user_planes(state);
     // The varyings each vertex keeps: those interpolated, then the back
     // colours of two-sided lighting.
     let stride = layout.stored_len();
@@ -200,7 +203,7 @@ fn draw_impl(
                     *p |= vary[k + 3] != 1.0;
                 }
             }
-            let inside = inside_view_volume(&o.clip);
+            let inside = inside_view_volume(&o.clip) && user.inside(&o.clip);
             o.inside = inside;
             if inside {
                 o.window = viewport.position(&o.clip);
@@ -236,14 +239,16 @@ fn draw_impl(
         bounds,
         tiles_x,
         tiles_y: fb.tiles().len() as u32 / tiles_x,
+        user,
     };
     let depth = state.depth_test.map(|func| DepthTest {
         func,
         write: state.depth_write,
     });
-    // The alpha test comes before the depth test (GL 1.5 §4.1): with it on,
-    // depth must wait for the fragment's alpha.
-    let (early, late) = if state.alpha_test.is_some() {
+    // The alpha and stencil tests come before the depth test (GL 1.5
+    // §4.1): with either on, depth must wait for them (the stencil
+    // operations need its result).
+    let (early, late) = if state.alpha_test.is_some() || state.stencil.is_some() {
         (None, depth)
     } else {
         (depth, None)
@@ -315,6 +320,8 @@ struct Geometry<'a> {
     /// The framebuffer's tile grid.
     tiles_x: u32,
     tiles_y: u32,
+    /// The user clip planes, in clip space.
+    user: crate::raster::UserPlanes,
 }
 
 impl Geometry<'_> {
@@ -471,7 +478,7 @@ impl Geometry<'_> {
             },
         ];
         let polygon = &mut chunk.polygon;
-        clip_triangle(&tri, stride, polygon);
+        clip_triangle_with(&tri, &self.user, stride, polygon, &mut chunk.spare);
         if polygon.len() < 3 {
             return;
         }

@@ -555,7 +555,18 @@ impl FragmentStage<'_> {
                 }
             }
         }
-        if let Some(d) = self.late_depth {
+        if let Some(st) = &self.state.stencil {
+            // GL 1.5 §4.1.4–4.1.5: the stencil test, then the depth test,
+            // then the stencil operation their results choose.
+            mask = st.apply_block(
+                &mut tile.stencil,
+                &mut tile.depth,
+                base,
+                z,
+                mask,
+                self.late_depth,
+            );
+        } else if let Some(d) = self.late_depth {
             mask = d.apply_block(&mut tile.depth, base, z, mask);
         }
         let pixel = |p: usize| -> [f32; 4] { std::array::from_fn(|c| color[c][p]) };

@@ -28,8 +28,8 @@ use super::vertex::{VertexInput, VertexStage};
 use crate::cpu::Isa;
 use crate::framebuffer::{Framebuffer, Tile};
 use crate::raster::line::{
-    clip_segment, point_square, rasterize_mixed, AliasedLine, Disc, LineBatch, LineStipple, Shape,
-    SmoothLine,
+    clip_segment_with, point_square, rasterize_mixed, AliasedLine, Disc, LineBatch, LineStipple,
+    Shape, SmoothLine,
 };
 use crate::raster::{
     inside_view_volume, Block, BlockShader, ClipVertex, DepthTest, Facing, Plane, TriangleBatch,
@@ -231,6 +231,8 @@ struct Prims<'a> {
     bounds: [i32; 4],
     perspective: bool,
     flat: bool,
+    /// The user clip planes, in clip space.
+    user: crate::raster::UserPlanes,
 }
 
 impl Prims<'_> {
@@ -381,7 +383,7 @@ impl Prims<'_> {
             self.clip_vertex(sc, i, colour),
             self.clip_vertex(sc, j, colour),
         );
-        let Some((a, b)) = clip_segment(&a, &b, self.nvary) else {
+        let Some((a, b)) = clip_segment_with(&a, &b, &self.user, self.nvary) else {
             return;
         };
         let (pa, pb) = (
@@ -394,7 +396,8 @@ impl Prims<'_> {
     /// Sets up a point at clip position `v` (dropped outside the view
     /// volume) whose eye distance is `distance()`.
     fn push_point(&self, sc: &mut LineScratch, v: &ClipVertex, distance: impl Fn() -> f32) {
-        if !inside_view_volume(&v.position) {
+        // GL 1.5 §2.11: a point is kept or dropped whole, by its vertex.
+        if !inside_view_volume(&v.position) || !self.user.inside(&v.position) {
             return;
         }
         let r = &self.state.raster;
@@ -472,7 +475,7 @@ impl Prims<'_> {
         poly.clear();
         let mut inside = true;
         for (k, &i) in v.iter().enumerate() {
-            inside &= inside_view_volume(&sc.clip[i]);
+            inside &= inside_view_volume(&sc.clip[i]) && self.user.inside(&sc.clip[i]);
             poly.push(PolyVertex {
                 v: self.clip_vertex(sc, i, colour),
                 flag: flags[k],
@@ -481,7 +484,7 @@ impl Prims<'_> {
         }
         if !inside {
             let mut next = std::mem::take(&mut sc.next);
-            clip_polygon(&mut poly, &mut next, self.stride);
+            clip_polygon(&mut poly, &mut next, &self.user, self.stride);
             sc.next = next;
         }
         if poly.len() >= 3 {
@@ -591,7 +594,12 @@ fn smooth_size(s: f32) -> f32 {
 /// original edge cut short keeps its flag, an edge clipping adds along the
 /// volume's boundary is a boundary edge. Non-finite polygons and any with
 /// a vertex left at w ≤ 0 become empty.
-fn clip_polygon(poly: &mut Vec<PolyVertex>, next: &mut Vec<PolyVertex>, nvary: usize) {
+fn clip_polygon(
+    poly: &mut Vec<PolyVertex>,
+    next: &mut Vec<PolyVertex>,
+    user: &crate::raster::UserPlanes,
+    nvary: usize,
+) {
     if !poly
         .iter()
         .all(|p| p.v.position.iter().all(|c| c.is_finite()))
@@ -599,6 +607,7 @@ fn clip_polygon(poly: &mut Vec<PolyVertex>, next: &mut Vec<PolyVertex>, nvary: u
         poly.clear();
         return;
     }
+    // Planes 0..6 are the view volume's, then the user clip planes.
     let dist = |p: usize, v: &[f32; 4]| -> f32 {
         let [x, y, z, w] = *v;
         match p {
@@ -607,7 +616,8 @@ fn clip_polygon(poly: &mut Vec<PolyVertex>, next: &mut Vec<PolyVertex>, nvary: u
             2 => w + y,
             3 => w - y,
             4 => w + z,
-            _ => w - z,
+            5 => w - z,
+            _ => user.distance(p - 6, v),
         }
     };
     let cut = |p: usize, a: &PolyVertex, b: &PolyVertex| -> ClipVertex {
@@ -623,7 +633,7 @@ fn clip_polygon(poly: &mut Vec<PolyVertex>, next: &mut Vec<PolyVertex>, nvary: u
         }
         out
     };
-    for p in 0..6 {
+    for p in 0..6 + user.planes().len() {
         next.clear();
         let n = poly.len();
         for k in 0..n {
@@ -735,8 +745,10 @@ pub(super) fn draw_prims(
     });
     let polygons = !(mode.is_points() || mode.is_lines());
     let stipple = state.raster.polygon_stipple.filter(|_| polygons);
-    // The alpha test, and the polygon stipple, come before the depth test.
-    let (early, late) = if state.alpha_test.is_some() || stipple.is_some() {
+    // The alpha test, the polygon stipple and the stencil test come before
+    // the depth test.
+    let late_only = state.alpha_test.is_some() || stipple.is_some() || state.stencil.is_some();
+    let (early, late) = if late_only {
         (None, depth)
     } else {
         (depth, None)
@@ -759,6 +771,7 @@ pub(super) fn draw_prims(
         bounds,
         perspective: state.perspective_correct,
         flat: state.shade_model == ShadeModel::Flat,
+        user: super::clip_planes::user_planes(state),
     };
     let flush = |fb: &mut Framebuffer, sc: &mut LineScratch| {
         match &stipple {

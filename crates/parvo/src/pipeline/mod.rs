@@ -7,6 +7,7 @@
 
 pub mod blend;
 pub mod bump;
+pub mod clip_planes;
 pub mod combine;
 mod cube;
 pub mod draw;
@@ -20,6 +21,7 @@ pub mod pixels;
 pub mod primitive;
 mod shadow;
 pub mod state;
+pub mod stencil;
 pub mod texgen;
 pub mod vertex;
 
@@ -34,5 +36,6 @@ pub use lighting::{
 pub use lines::{draw_flagged, draw_indexed_flagged, PointParams, PolygonMode, RasterState};
 pub use primitive::Primitive;
 pub use state::*;
+pub use stencil::{Stencil, StencilOp, STENCIL_BITS};
 pub use texgen::{eye_plane, TexGen, TexGenMode};
 pub use vertex::{VaryingLayout, VertexInput, VertexStage};

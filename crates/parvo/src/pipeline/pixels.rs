@@ -56,7 +56,8 @@ impl Default for RasterPos {
 /// (GL 1.5 §2.13): transformed as a vertex (lit with the front material,
 /// per vertex; texture coordinates generated and transformed for every
 /// unit whether or not its texturing is on), valid when the clip position
-/// is inside the view volume. An invalid position keeps only
+/// is inside the view volume and on the kept side of every enabled user
+/// clip plane. An invalid position keeps only
 /// `valid = false`; the other values are those of `previous`.
 pub fn raster_position(state: &DrawState, v: &VertexInput, previous: &RasterPos) -> RasterPos {
     let mut s = state.clone();
@@ -77,7 +78,9 @@ pub fn raster_position(state: &DrawState, v: &VertexInput, previous: &RasterPos)
     let stage = VertexStage::new(&s);
     let out = stage.run(v);
     let p = out.position;
-    if !crate::raster::inside_view_volume(&p) {
+    // GL 1.5 §2.13: clipped by the view volume and the user clip planes.
+    let user = super::clip_planes::user_planes(&s);
+    if !crate::raster::inside_view_volume(&p) || !user.inside(&p) {
         return RasterPos {
             valid: false,
             ..*previous
@@ -158,6 +161,8 @@ pub fn draw_fragments(
     s.cull = None;
     s.polygon_offset = None;
     s.raster = RasterState::default();
+    // Pixel fragments are past clipping (GL 1.5 §3.6.4).
+    s.clip_planes = Default::default();
     let (sx, sy) = (2.0 / w as f32, 2.0 / h as f32);
     let mut batch: Vec<VertexInput> = Vec::with_capacity(CHUNK.min(1024));
     let flush = |fb: &mut Framebuffer, batch: &mut Vec<VertexInput>| {

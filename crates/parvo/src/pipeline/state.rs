@@ -311,6 +311,9 @@ pub struct DrawState {
     pub depth_write: bool,
     /// glAlphaFunc (function, reference) when GL_ALPHA_TEST is enabled.
     pub alpha_test: Option<(CompareFunc, f32)>,
+    /// glStencilFunc, glStencilOp and glStencilMask when GL_STENCIL_TEST
+    /// is on and there is a stencil buffer (GL 1.5 §4.1.4), else `None`.
+    pub stencil: Option<super::stencil::Stencil>,
     /// glBlendFunc when GL_BLEND is enabled.
     pub blend: Option<Blend>,
     /// glLogicOp when GL_COLOR_LOGIC_OP is enabled: it replaces blending
@@ -326,6 +329,9 @@ pub struct DrawState {
     pub color_mask: [bool; 4],
     /// The scissor rectangle (x, y, width, height) when GL_SCISSOR_TEST is on.
     pub scissor: Option<[i32; 4]>,
+    /// The user clip planes in eye space, each when its GL_CLIP_PLANEi is
+    /// on (GL 1.5 §2.11; [`super::clip_planes`]).
+    pub clip_planes: super::clip_planes::EyePlanes,
     /// Texture units with texturing on, in unit order; `None` for a unit
     /// whose texturing is off (disabled, or its texture is incomplete).
     pub units: [Option<TextureUnit>; MAX_TEXTURE_UNITS],
@@ -367,12 +373,14 @@ impl DrawState {
             depth_test: None,
             depth_write: true,
             alpha_test: None,
+            stencil: None,
             blend: None,
             logic_op: None,
             fog: None,
             color_sum: false,
             color_mask: [true; 4],
             scissor: None,
+            clip_planes: [None; crate::raster::MAX_CLIP_PLANES],
             units: Default::default(),
             texgen: [TexGen::OFF; MAX_TEXTURE_UNITS],
             normal_mode: NormalMode::AsGiven,

@@ -146,6 +146,122 @@ pub fn clip_triangle(tri: &[ClipVertex; 3], nvary: usize, out: &mut Vec<ClipVert
 /// Room in the clipper's fixed buffers.
 const CLIP_BUFFER: usize = 16;
 
+/// The most user clip planes (GL_MAX_CLIP_PLANES, GL 1.5 §2.11).
+pub const MAX_CLIP_PLANES: usize = 6;
+
+/// A draw's enabled user clip planes, in clip space and in plane order:
+/// a point v is kept by plane p when p · v ≥ 0 (GL 1.5 §2.11, the eye-space
+/// plane carried to clip space by the inverse projection, so that
+/// p_clip · v_clip = p_eye · v_eye). The empty set clips nothing and costs
+/// nothing.
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+pub struct UserPlanes {
+    planes: [[f32; 4]; MAX_CLIP_PLANES],
+    len: usize,
+}
+
+impl UserPlanes {
+    /// No user clip planes.
+    pub const NONE: UserPlanes = UserPlanes {
+        planes: [[0.0; 4]; MAX_CLIP_PLANES],
+        len: 0,
+    };
+
+    /// The planes `planes` (at most [`MAX_CLIP_PLANES`]; more are ignored).
+    pub fn new(planes: &[[f32; 4]]) -> UserPlanes {
+        let mut out = UserPlanes::NONE;
+        for p in planes.iter().take(MAX_CLIP_PLANES) {
+            out.planes[out.len] = *p;
+            out.len += 1;
+        }
+        out
+    }
+
+    /// Whether there is no plane.
+    #[inline]
+    pub fn is_empty(&self) -> bool {
+        self.len == 0
+    }
+
+    /// The planes, in order.
+    #[inline]
+    pub fn planes(&self) -> &[[f32; 4]] {
+        &self.planes[..self.len]
+    }
+
+    /// p · v for plane `k`.
+    #[inline]
+    pub fn distance(&self, k: usize, v: &[f32; 4]) -> f32 {
+        let p = &self.planes[k];
+        p[0] * v[0] + p[1] * v[1] + p[2] * v[2] + p[3] * v[3]
+    }
+
+    /// Whether clip position `v` is on the kept side of every plane.
+    #[inline]
+    pub fn inside(&self, v: &[f32; 4]) -> bool {
+        (0..self.len).all(|k| self.distance(k, v) >= 0.0)
+    }
+}
+
+/// [`clip_triangle`], then the user clip planes `user`: the convex
+/// polygon left (0 or 3.. vertices) in `out` (`next` is a spare buffer,
+/// kept by the caller so that clipping allocates nothing in steady
+/// state). Each plane's cut is
+/// parametrised from the edge's inside end, as the view volume's is, so
+/// that two triangles sharing an edge cut it at the same point.
+pub fn clip_triangle_with(
+    tri: &[ClipVertex; 3],
+    user: &UserPlanes,
+    nvary: usize,
+    out: &mut Vec<ClipVertex>,
+    next: &mut Vec<ClipVertex>,
+) {
+    clip_triangle(tri, nvary, out);
+    if user.is_empty() || out.len() < 3 {
+        return;
+    }
+    for k in 0..user.len {
+        if out.iter().all(|v| user.distance(k, &v.position) >= 0.0) {
+            continue;
+        }
+        // Reuse the caller's buffer as the source, a local one as the
+        // destination; the result goes back into `out`.
+        next.clear();
+        let n = out.len();
+        for i in 0..n {
+            let (a, b) = (&out[i], &out[(i + 1) % n]);
+            let (da, db) = (user.distance(k, &a.position), user.distance(k, &b.position));
+            if da >= 0.0 {
+                next.push(*a);
+                if db < 0.0 {
+                    next.push(lerp_vertex(a, b, da / (da - db), nvary));
+                }
+            } else if db >= 0.0 {
+                next.push(lerp_vertex(b, a, db / (db - da), nvary));
+            }
+        }
+        std::mem::swap(out, next);
+        if out.len() < 3 {
+            out.clear();
+            return;
+        }
+    }
+}
+
+/// The point a fraction `t` of the way from `from` to `to`, position and
+/// the first `nvary` varyings.
+#[inline]
+fn lerp_vertex(from: &ClipVertex, to: &ClipVertex, t: f32, nvary: usize) -> ClipVertex {
+    let mut out = *from;
+    for k in 0..4 {
+        out.position[k] = from.position[k] + t * (to.position[k] - from.position[k]);
+    }
+    for k in 0..nvary.min(MAX_VARYINGS) {
+        out.varyings[k] = from.varyings[k] + t * (to.varyings[k] - from.varyings[k]);
+    }
+    out
+}
+
 /// One Sutherland–Hodgman step: `poly` clipped to plane `p`, the vertices
 /// handed in order to `put` (index, vertex); returns how many. At most
 /// twice `poly.len()`.

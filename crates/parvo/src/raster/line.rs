@@ -728,12 +728,31 @@ pub fn clip_segment(
     b: &ClipVertex,
     nvary: usize,
 ) -> Option<(ClipVertex, ClipVertex)> {
+    clip_segment_with(a, b, &super::clip::UserPlanes::NONE, nvary)
+}
+
+/// [`clip_segment`] against the view volume and the user clip planes
+/// `user` (GL 1.5 §2.11) at once: the parameter range the planes all keep.
+pub fn clip_segment_with(
+    a: &ClipVertex,
+    b: &ClipVertex,
+    user: &super::clip::UserPlanes,
+    nvary: usize,
+) -> Option<(ClipVertex, ClipVertex)> {
     if !a.position.iter().chain(&b.position).all(|c| c.is_finite()) {
         return None;
     }
     let (mut t0, mut t1) = (0.0f32, 1.0f32);
-    for p in 0..6 {
-        let (da, db) = (distance(p, &a.position), distance(p, &b.position));
+    let nuser = user.planes().len();
+    for p in 0..6 + nuser {
+        let (da, db) = if p < 6 {
+            (distance(p, &a.position), distance(p, &b.position))
+        } else {
+            (
+                user.distance(p - 6, &a.position),
+                user.distance(p - 6, &b.position),
+            )
+        };
         if da < 0.0 && db < 0.0 {
             return None;
         }

@@ -10,7 +10,9 @@ pub mod offset;
 pub mod setup;
 pub mod traverse;
 
-pub use clip::{clip_triangle, inside_view_volume, ClipVertex};
+pub use clip::{
+    clip_triangle, clip_triangle_with, inside_view_volume, ClipVertex, UserPlanes, MAX_CLIP_PLANES,
+};
 pub use depth::{CompareFunc, DepthTest};
 pub use offset::{PolygonOffset, MIN_RESOLVABLE_DEPTH};
 pub use setup::{
