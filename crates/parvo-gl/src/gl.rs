@@ -1247,3 +1247,81 @@ pub const GL_SECONDARY_COLOR_ARRAY_TYPE: GLenum = 0x845B;
 pub const GL_SECONDARY_COLOR_ARRAY_STRIDE: GLenum = 0x845C;
 /// `GL_SECONDARY_COLOR_ARRAY`: a client array (glSecondaryColorPointer).
 pub const GL_SECONDARY_COLOR_ARRAY: GLenum = 0x845E;
+
+// The stencil buffer (GL 1.5 §4.1.4, §4.2.2, §4.2.3; EXT_stencil_wrap).
+/// `GL_KEEP`: a stencil operation (the value kept).
+pub const GL_KEEP: GLenum = 0x1E00;
+/// `GL_INCR`: a stencil operation (plus one, clamped).
+pub const GL_INCR: GLenum = 0x1E02;
+/// `GL_DECR`: a stencil operation (minus one, clamped).
+pub const GL_DECR: GLenum = 0x1E03;
+/// `GL_INCR_WRAP`: a stencil operation (plus one, wrapping; GL 1.4).
+pub const GL_INCR_WRAP: GLenum = 0x8507;
+/// `GL_DECR_WRAP`: a stencil operation (minus one, wrapping; GL 1.4).
+pub const GL_DECR_WRAP: GLenum = 0x8508;
+/// `GL_INCR_WRAP_EXT`: EXT_stencil_wrap's name for GL_INCR_WRAP.
+pub const GL_INCR_WRAP_EXT: GLenum = 0x8507;
+/// `GL_DECR_WRAP_EXT`: EXT_stencil_wrap's name for GL_DECR_WRAP.
+pub const GL_DECR_WRAP_EXT: GLenum = 0x8508;
+/// `GL_STENCIL_CLEAR_VALUE`: glClearStencil's value (glGet).
+pub const GL_STENCIL_CLEAR_VALUE: GLenum = 0x0B91;
+/// `GL_STENCIL_FUNC`: glStencilFunc's comparison (glGet).
+pub const GL_STENCIL_FUNC: GLenum = 0x0B92;
+/// `GL_STENCIL_VALUE_MASK`: glStencilFunc's mask (glGet).
+pub const GL_STENCIL_VALUE_MASK: GLenum = 0x0B93;
+/// `GL_STENCIL_FAIL`: glStencilOp's stencil-fail operation (glGet).
+pub const GL_STENCIL_FAIL: GLenum = 0x0B94;
+/// `GL_STENCIL_PASS_DEPTH_FAIL`: glStencilOp's depth-fail operation (glGet).
+pub const GL_STENCIL_PASS_DEPTH_FAIL: GLenum = 0x0B95;
+/// `GL_STENCIL_PASS_DEPTH_PASS`: glStencilOp's pass operation (glGet).
+pub const GL_STENCIL_PASS_DEPTH_PASS: GLenum = 0x0B96;
+/// `GL_STENCIL_REF`: glStencilFunc's reference (glGet).
+pub const GL_STENCIL_REF: GLenum = 0x0B97;
+/// `GL_STENCIL_WRITEMASK`: glStencilMask (glGet).
+pub const GL_STENCIL_WRITEMASK: GLenum = 0x0B98;
+
+// User clip planes (GL 1.5 §2.11).
+/// `GL_CLIP_PLANE0`: the first user clip plane (GL_CLIP_PLANE0 + i, i < 6).
+pub const GL_CLIP_PLANE0: GLenum = 0x3000;
+/// `GL_CLIP_PLANE1`: a user clip plane.
+pub const GL_CLIP_PLANE1: GLenum = 0x3001;
+/// `GL_CLIP_PLANE2`: a user clip plane.
+pub const GL_CLIP_PLANE2: GLenum = 0x3002;
+/// `GL_CLIP_PLANE3`: a user clip plane.
+pub const GL_CLIP_PLANE3: GLenum = 0x3003;
+/// `GL_CLIP_PLANE4`: a user clip plane.
+pub const GL_CLIP_PLANE4: GLenum = 0x3004;
+/// `GL_CLIP_PLANE5`: a user clip plane.
+pub const GL_CLIP_PLANE5: GLenum = 0x3005;
+/// `GL_MAX_CLIP_PLANES`: how many user clip planes there are (glGet).
+pub const GL_MAX_CLIP_PLANES: GLenum = 0x0D32;
+
+// The accumulation buffer (GL 1.5 §4.2.4).
+/// `GL_ACCUM`: glAccum's A ← A + value · C.
+pub const GL_ACCUM: GLenum = 0x0100;
+/// `GL_LOAD`: glAccum's A ← value · C.
+pub const GL_LOAD: GLenum = 0x0101;
+/// `GL_RETURN`: glAccum's C ← value · A.
+pub const GL_RETURN: GLenum = 0x0102;
+/// `GL_MULT`: glAccum's A ← value · A.
+pub const GL_MULT: GLenum = 0x0103;
+/// `GL_ACCUM_CLEAR_VALUE`: glClearAccum's value (glGet).
+pub const GL_ACCUM_CLEAR_VALUE: GLenum = 0x0B80;
+/// `GL_ACCUM_RED_BITS`: the accumulation buffer's red bits (glGet).
+pub const GL_ACCUM_RED_BITS: GLenum = 0x0D58;
+/// `GL_ACCUM_GREEN_BITS`: the accumulation buffer's green bits (glGet).
+pub const GL_ACCUM_GREEN_BITS: GLenum = 0x0D59;
+/// `GL_ACCUM_BLUE_BITS`: the accumulation buffer's blue bits (glGet).
+pub const GL_ACCUM_BLUE_BITS: GLenum = 0x0D5A;
+/// `GL_ACCUM_ALPHA_BITS`: the accumulation buffer's alpha bits (glGet).
+pub const GL_ACCUM_ALPHA_BITS: GLenum = 0x0D5B;
+
+// glBlendEquationSeparate (GL 2.0, EXT_blend_equation_separate).
+/// `GL_BLEND_EQUATION_RGB`: the RGB blend equation (glGet; GL_BLEND_EQUATION's value).
+pub const GL_BLEND_EQUATION_RGB: GLenum = 0x8009;
+/// `GL_BLEND_EQUATION_ALPHA`: the alpha blend equation (glGet).
+pub const GL_BLEND_EQUATION_ALPHA: GLenum = 0x883D;
+/// `GL_BLEND_EQUATION_RGB_EXT`: EXT_blend_equation_separate's name.
+pub const GL_BLEND_EQUATION_RGB_EXT: GLenum = 0x8009;
+/// `GL_BLEND_EQUATION_ALPHA_EXT`: EXT_blend_equation_separate's name.
+pub const GL_BLEND_EQUATION_ALPHA_EXT: GLenum = 0x883D;

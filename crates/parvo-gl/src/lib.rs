@@ -27,11 +27,11 @@ pub mod gl;
 pub mod glu;
 
 pub use context::{
-    Cap, ClearMask, ClientArray, Context, CopyFormat, FogGlState, FogParam, FragCap, FragOpsState,
-    GlError, GlResult, GlState, HintMode, HintTarget, LightModelParam, LightParam, LightingState,
-    MaterialParam, MatrixMode, PixelStoreParam, PointParam, PolygonOffsetState, RasterCap,
-    RasterGlState, TexEnvParam, TexGenCoord, TexGenFunction, TexGenParam, TexGenState, TexParam,
-    TextureTarget, VertexArrays,
+    Cap, ClearMask, ClientArray, ClipPlaneState, Context, CopyFormat, FogGlState, FogParam,
+    FragCap, FragOpsState, GlError, GlResult, GlState, HintMode, HintTarget, LightModelParam,
+    LightParam, LightingState, MaterialParam, MatrixMode, PixelStoreParam, PointParam,
+    PolygonOffsetState, RasterCap, RasterGlState, StencilGlState, TexEnvParam, TexGenCoord,
+    TexGenFunction, TexGenParam, TexGenState, TexParam, TextureTarget, VertexArrays,
 };
 pub use context::{
     CopyPixelsType, PixelDataType, PixelGlState, PixelMap, PixelTransfer, PixelTransferParam,

@@ -70,12 +70,15 @@ fn equations_per_4_1_7() {
         (BlendEquation::Min, |s: f32, d| s.min(d)),
         (BlendEquation::Max, |s: f32, d| s.max(d)),
     ] {
-        b.equation = eq;
+        (b.equation, b.equation_alpha) = (eq, eq);
         assert_eq!(one(under, src, Some(b), None), want(&f), "{eq:?}");
     }
     assert_eq!(
         {
-            b.equation = BlendEquation::ReverseSubtract;
+            (b.equation, b.equation_alpha) = (
+                BlendEquation::ReverseSubtract,
+                BlendEquation::ReverseSubtract,
+            );
             one(under, src, Some(b), None)
         },
         [64, 0, 160, 204]
@@ -92,6 +95,7 @@ fn constant_colour_and_separate_factors() {
         src_alpha: BlendFactor::Zero,
         dst_alpha: BlendFactor::One,
         equation: BlendEquation::Add,
+        equation_alpha: BlendEquation::Add,
         color: [0.0, 0.0, 0.0, 0.5],
     };
     let got = one([0.0, 0.0, 1.0, 0.2], [1.0, 1.0, 0.0, 0.9], Some(b), None);
@@ -189,7 +193,7 @@ fn same_image_on_every_instruction_set() {
     ] {
         let mut b = Blend::func(BlendFactor::ConstantColor, BlendFactor::OneMinusSrcAlpha);
         b.src_alpha = BlendFactor::DstAlpha;
-        b.equation = eq;
+        (b.equation, b.equation_alpha) = (eq, eq);
         b.color = [0.2, 0.4, 0.6, 0.8];
         cases.push((Some(b), None));
     }

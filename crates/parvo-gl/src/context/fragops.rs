@@ -122,10 +122,22 @@ impl Context {
         })
     }
 
-    /// glBlendEquation (GL 1.4; EXT_blend_minmax, EXT_blend_subtract).
+    /// glBlendEquation (GL 1.4; EXT_blend_minmax, EXT_blend_subtract):
+    /// the RGB and alpha equations alike.
     pub fn blend_equation(&mut self, equation: BlendEquation) -> GlResult {
+        self.blend_equation_separate(equation, equation)
+    }
+
+    /// glBlendEquationSeparate (GL 2.0; EXT_blend_equation_separate): the
+    /// RGB and alpha equations apart.
+    pub fn blend_equation_separate(
+        &mut self,
+        rgb: BlendEquation,
+        alpha: BlendEquation,
+    ) -> GlResult {
         self.command(|c| {
-            c.state.blend.equation = equation;
+            let b = &mut c.state.blend;
+            (b.equation, b.equation_alpha) = (rgb, alpha);
             Ok(())
         })
     }

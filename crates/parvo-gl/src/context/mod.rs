@@ -6,7 +6,9 @@
 //! also recorded, and [`Context::get_error`] returns the first one recorded
 //! since it was last called, as glGetError does.
 
+mod accum;
 mod bump;
+mod clip_planes;
 mod cube;
 mod error;
 mod fragops;
@@ -18,10 +20,12 @@ mod raster;
 mod readback;
 mod shadow;
 mod state;
+mod stencil;
 mod texgen;
 mod textures;
 mod transform;
 
+pub use clip_planes::ClipPlaneState;
 pub use error::{GlError, GlResult};
 pub use fragops::{FogGlState, FogParam, FragCap, FragOpsState};
 pub use immediate::{ClientArray, VertexArrays};
@@ -34,6 +38,7 @@ pub use pixels::{
 pub use raster::{bitmap_layout, limits, PointParam, RasterCap, RasterGlState};
 pub use shadow::{CopyFormat, PolygonOffsetState};
 pub use state::{Cap, GlState, HintMode, HintTarget, UnitState};
+pub use stencil::StencilGlState;
 pub use texgen::{TexGenCoord, TexGenFunction, TexGenParam, TexGenState};
 pub use textures::{TexEnvParam, TexParam, TextureTarget};
 
@@ -52,6 +57,10 @@ use std::sync::Arc;
 pub struct ClearMask {
     /// GL_COLOR_BUFFER_BIT.
     pub color: bool,
+    /// GL_STENCIL_BUFFER_BIT.
+    pub stencil: bool,
+    /// GL_ACCUM_BUFFER_BIT.
+    pub accum: bool,
     /// GL_DEPTH_BUFFER_BIT.
     pub depth: bool,
 }
@@ -61,11 +70,29 @@ impl ClearMask {
     pub const COLOR: ClearMask = ClearMask {
         color: true,
         depth: false,
+        stencil: false,
+        accum: false,
     };
     /// GL_DEPTH_BUFFER_BIT.
     pub const DEPTH: ClearMask = ClearMask {
         color: false,
         depth: true,
+        stencil: false,
+        accum: false,
+    };
+    /// GL_STENCIL_BUFFER_BIT.
+    pub const STENCIL: ClearMask = ClearMask {
+        color: false,
+        depth: false,
+        stencil: true,
+        accum: false,
+    };
+    /// GL_ACCUM_BUFFER_BIT.
+    pub const ACCUM: ClearMask = ClearMask {
+        color: false,
+        depth: false,
+        stencil: false,
+        accum: true,
     };
 }
 
@@ -75,6 +102,8 @@ impl std::ops::BitOr for ClearMask {
         ClearMask {
             color: self.color || o.color,
             depth: self.depth || o.depth,
+            stencil: self.stencil || o.stencil,
+            accum: self.accum || o.accum,
         }
     }
 }
@@ -107,6 +136,10 @@ pub struct Context {
     spare_indices: Vec<u32>,
     /// Whether the context has a depth buffer ([`Context::set_depth_buffer`]).
     depth_buffer: bool,
+    /// Whether the context has a stencil buffer (`context/stencil.rs`).
+    stencil_buffer: bool,
+    /// The accumulation buffer, if the context has one (`context/accum.rs`).
+    accum: Option<parvo::accum::AccumBuffer>,
 }
 
 impl Context {
@@ -129,6 +162,8 @@ impl Context {
             edge_flags: Vec::new(),
             spare_indices: Vec::new(),
             depth_buffer: true,
+            stencil_buffer: true,
+            accum: None,
         })
     }
 
@@ -136,6 +171,9 @@ impl Context {
     /// (cleared), keeping all other state.
     pub fn resize(&mut self, width: u32, height: u32) -> Result<(), parvo::Error> {
         self.framebuffer = Framebuffer::new(width, height)?;
+        if self.accum.is_some() {
+            self.accum = Some(parvo::accum::AccumBuffer::new(width, height)?);
+        }
         Ok(())
     }
 
@@ -219,6 +257,8 @@ impl Context {
             Cap::PolygonOffsetPoint => s.polygon_offset.point = on,
             Cap::Raster(r) => s.raster.set(r, on),
             Cap::FragOps(f) => s.fragops.set(f, on),
+            Cap::StencilTest => s.stencil.enabled = on,
+            Cap::ClipPlane(i) => s.clip_planes.enabled[i] = on,
             Cap::Lighting | Cap::Light(_) | Cap::ColorMaterial | Cap::PerPixelLighting => {
                 s.lighting.set_cap(cap, on, s.color)
             }
@@ -263,6 +303,8 @@ impl Context {
                 Cap::PolygonOffsetPoint => s.polygon_offset.point,
                 Cap::Raster(r) => s.raster.enabled(r),
                 Cap::FragOps(f) => s.fragops.enabled(f),
+                Cap::StencilTest => s.stencil.enabled,
+                Cap::ClipPlane(i) => s.clip_planes.enabled[i],
                 Cap::Lighting | Cap::Light(_) | Cap::ColorMaterial | Cap::PerPixelLighting => {
                     s.lighting.is_enabled(cap)
                 }
@@ -464,6 +506,16 @@ impl Context {
                 scissor: s.scissor_test.then_some(s.scissor),
             };
             c.framebuffer.clear(&clear);
+            if mask.stencil && c.stencil_buffer {
+                let st = &s.stencil;
+                c.framebuffer
+                    .clear_stencil(st.clear as u8, st.write_mask as u8, clear.scissor);
+            }
+            if mask.accum {
+                if let Some(acc) = c.accum.as_mut() {
+                    acc.clear(s.clear_accum, clear.scissor);
+                }
+            }
             Ok(())
         })
     }
@@ -527,6 +579,8 @@ impl Context {
         d.alpha_test = s.alpha_test.then_some(s.alpha_func);
         d.blend = s.blend_enabled.then_some(s.blend);
         s.fragops.resolve(&mut d);
+        s.stencil.resolve_into(&mut d, self.stencil_buffer);
+        d.clip_planes = s.clip_planes.resolve();
         d.color_mask = s.color_mask;
         d.raster = s.raster.resolve();
         d.scissor = s.scissor_test.then_some(s.scissor);

@@ -61,6 +61,10 @@ pub enum Cap {
     /// GL_COLOR_LOGIC_OP and the other per-fragment operations of
     /// `context/fragops.rs`.
     FragOps(super::fragops::FragCap),
+    /// GL_STENCIL_TEST (GL 1.5 §4.1.4).
+    StencilTest,
+    /// GL_CLIP_PLANEi (GL 1.5 §2.11), i < 6.
+    ClipPlane(usize),
 }
 
 impl Cap {
@@ -69,6 +73,9 @@ impl Cap {
     pub fn check(self) -> Result<Cap, super::GlError> {
         match self {
             Cap::Light(i) if i >= parvo::pipeline::MAX_LIGHTS => Err(super::GlError::InvalidEnum),
+            Cap::ClipPlane(i) if i >= parvo::raster::MAX_CLIP_PLANES => {
+                Err(super::GlError::InvalidEnum)
+            }
             _ => Ok(self),
         }
     }
@@ -215,6 +222,13 @@ pub struct GlState {
     pub pixels: super::PixelGlState,
     /// The per-fragment operations of `context/fragops.rs`.
     pub fragops: super::fragops::FragOpsState,
+    /// glStencilFunc, glStencilOp, glStencilMask, glClearStencil and
+    /// GL_STENCIL_TEST.
+    pub stencil: super::stencil::StencilGlState,
+    /// glClipPlane and GL_CLIP_PLANE0..5, in eye space.
+    pub clip_planes: super::clip_planes::ClipPlaneState,
+    /// GL_ACCUM_CLEAR_VALUE (glClearAccum), each in [−1, 1].
+    pub clear_accum: [f32; 4],
 }
 
 impl GlState {
@@ -260,6 +274,9 @@ impl GlState {
             lighting: LightingState::default(),
             pixels: super::PixelGlState::new(),
             fragops: Default::default(),
+            stencil: Default::default(),
+            clip_planes: Default::default(),
+            clear_accum: [0.0; 4],
         }
     }
 }

@@ -85,8 +85,8 @@ impl DepthValues {
 
 /// The depth buffer a context has, chosen at creation from the depth and
 /// stencil bits asked for, as Mesa chooses: with stencil bits, a 24-bit
-/// depth buffer if depth bits are asked for too and none otherwise (parvo
-/// has no stencil buffer); without, 24 bits for 24 or more, 16 for 16 to
+/// depth buffer (beside the 8-bit stencil buffer) if depth bits are asked
+/// for too and none otherwise; without, 24 bits for 24 or more, 16 for 16 to
 /// 23, none below 16.
 pub(crate) fn depth_buffer_bits(depth_bits: i32, stencil_bits: i32) -> i32 {
     match (depth_bits, stencil_bits) {

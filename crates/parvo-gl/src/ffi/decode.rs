@@ -194,6 +194,17 @@ gl_enum!(BlendFactor {
     GL_ONE_MINUS_CONSTANT_ALPHA => BlendFactor::OneMinusConstantAlpha,
 });
 
+gl_enum!(parvo::pipeline::StencilOp {
+    GL_KEEP => parvo::pipeline::StencilOp::Keep,
+    GL_ZERO => parvo::pipeline::StencilOp::Zero,
+    GL_REPLACE => parvo::pipeline::StencilOp::Replace,
+    GL_INCR => parvo::pipeline::StencilOp::Incr,
+    GL_DECR => parvo::pipeline::StencilOp::Decr,
+    GL_INVERT => parvo::pipeline::StencilOp::Invert,
+    GL_INCR_WRAP => parvo::pipeline::StencilOp::IncrWrap,
+    GL_DECR_WRAP => parvo::pipeline::StencilOp::DecrWrap,
+});
+
 gl_enum!(parvo::pipeline::BlendEquation {
     GL_FUNC_ADD => parvo::pipeline::BlendEquation::Add,
     GL_FUNC_SUBTRACT => parvo::pipeline::BlendEquation::Subtract,

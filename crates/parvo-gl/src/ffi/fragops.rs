@@ -59,6 +59,27 @@ pub extern "C" fn glBlendEquationEXT(mode: GLenum) {
     glBlendEquation(mode)
 }
 
+/// `glBlendEquationSeparate` (GL 2.0, EXT_blend_equation_separate): the
+/// RGB and alpha equations apart; GL_INVALID_ENUM for an unknown one.
+#[no_mangle]
+pub extern "C" fn glBlendEquationSeparate(mode_rgb: GLenum, mode_alpha: GLenum) {
+    with_gl((), |os| {
+        let Some(rgb) = decode(os, mode_rgb) else {
+            return;
+        };
+        let Some(alpha) = decode(os, mode_alpha) else {
+            return;
+        };
+        let _ = os.gl.blend_equation_separate(rgb, alpha);
+    })
+}
+
+/// `glBlendEquationSeparateEXT`: [`glBlendEquationSeparate`].
+#[no_mangle]
+pub extern "C" fn glBlendEquationSeparateEXT(mode_rgb: GLenum, mode_alpha: GLenum) {
+    glBlendEquationSeparate(mode_rgb, mode_alpha)
+}
+
 /// `glBlendColor` (components clamped to [0, 1]).
 #[no_mangle]
 pub extern "C" fn glBlendColor(r: GLclampf, g: GLclampf, b: GLclampf, a: GLclampf) {
@@ -93,6 +114,7 @@ pub(crate) fn query(s: &GlState, pname: GLenum) -> Option<Vec<Value>> {
         GL_BLEND_SRC_ALPHA => enum_(b.src_alpha.to_gl()),
         GL_BLEND_DST_ALPHA => enum_(b.dst_alpha.to_gl()),
         GL_BLEND_EQUATION => enum_(b.equation.to_gl()),
+        GL_BLEND_EQUATION_ALPHA => enum_(b.equation_alpha.to_gl()),
         GL_BLEND_COLOR => b.color.iter().map(|&c| Value::Norm(c as f64)).collect(),
         GL_LOGIC_OP_MODE => enum_(s.fragops.logic_op.to_gl()),
         _ => return fog_query(s, pname),

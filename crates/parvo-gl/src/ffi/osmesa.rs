@@ -14,9 +14,10 @@
 //!   profile or a version parvo does not have makes creation fail;
 //! - a context current on another thread cannot be made current (GL_FALSE);
 //! - `sharelist` must be NULL or a live context, but nothing is shared;
-//! - parvo has no stencil or accumulation buffer: asking for one is not an
-//!   error (GL_STENCIL_BITS then reports 0), and a context asking for
-//!   stencil bits without depth bits has no depth buffer, as in Mesa;
+//! - stencil bits with depth bits give a 24-bit depth buffer and an 8-bit
+//!   stencil buffer (Mesa's Z24_S8); stencil bits without depth bits give
+//!   neither, as in Mesa; accumulation bits give a 16-bit signed
+//!   accumulation buffer (`parvo::accum`), as Mesa's;
 //! - OSMesaColorClamp has no effect: parvo's colours are always clamped.
 //!
 //! A buffer too small for the width, height, row length and type given to
@@ -65,7 +66,10 @@ fn create(
         return ptr::null_mut();
     };
     let depth = depth_buffer_bits(depth_bits, stencil_bits);
-    current::register(OsContext::new(gl, format, depth))
+    let mut os = OsContext::new(gl, format, depth);
+    os.gl.set_stencil_buffer(stencil_bits > 0 && depth > 0);
+    os.gl.set_accum_buffer(accum_bits > 0);
+    current::register(os)
 }
 
 /// `OSMesaCreateContext`: a context for buffers of `format` (an

@@ -17,11 +17,27 @@ macro_rules! proc_table {
 }
 
 proc_table! {
+    stencil::{
+        glStencilFunc,
+        glStencilOp,
+        glStencilMask,
+        glClearStencil,
+    }
+    clip_planes::{
+        glClipPlane,
+        glGetClipPlane,
+    }
+    accum::{
+        glAccum,
+        glClearAccum,
+    }
     fragops::{
         glBlendFuncSeparate,
         glBlendFuncSeparateEXT,
         glBlendEquation,
         glBlendEquationEXT,
+        glBlendEquationSeparate,
+        glBlendEquationSeparateEXT,
         glBlendColor,
         glBlendColorEXT,
         glLogicOp,

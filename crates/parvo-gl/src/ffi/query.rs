@@ -159,6 +159,15 @@ pub(crate) fn query(os: &mut OsContext, pname: GLenum) -> Option<Vec<Value>> {
     if let Some(values) = super::raster::query(os, pname) {
         return Some(values);
     }
+    if let Some(values) = super::stencil::query(os, pname) {
+        return Some(values);
+    }
+    if let Some(values) = super::accum::query(os, pname) {
+        return Some(values);
+    }
+    if let Some(values) = super::clip_planes::query(pname) {
+        return Some(values);
+    }
     if let Some(values) = super::raster_pos::query(os, pname) {
         return Some(values);
     }
@@ -228,7 +237,6 @@ pub(crate) fn query(os: &mut OsContext, pname: GLenum) -> Option<Vec<Value>> {
         GL_BLUE_BITS => vec![Int(blue_bits as i64)],
         GL_ALPHA_BITS => vec![Int(alpha_bits as i64)],
         GL_DEPTH_BITS => vec![Int(os.depth_bits as i64)],
-        GL_STENCIL_BITS => vec![Int(0)],
         GL_SUBPIXEL_BITS => vec![Int(parvo::raster::SUBPIXEL_BITS as i64)],
         GL_DOUBLEBUFFER => vec![Bool(false)],
         GL_RGBA_MODE => vec![Bool(true)],

@@ -57,10 +57,12 @@ fn capability(cap: GLenum) -> Option<Capability> {
         GL_COLOR_LOGIC_OP => Capability::Parvo(Cap::FragOps(crate::FragCap::ColorLogicOp)),
         GL_FOG => Capability::Parvo(Cap::FragOps(crate::FragCap::Fog)),
         GL_COLOR_SUM => Capability::Parvo(Cap::FragOps(crate::FragCap::ColorSum)),
-        GL_FOG_COORDINATE_ARRAY | GL_SECONDARY_COLOR_ARRAY => Capability::Client(cap),
-        GL_TEXTURE_1D | GL_TEXTURE_3D | GL_STENCIL_TEST | GL_POLYGON_SMOOTH => {
-            Capability::Other(cap)
+        GL_STENCIL_TEST => Capability::Parvo(Cap::StencilTest),
+        GL_CLIP_PLANE0..=GL_CLIP_PLANE5 => {
+            Capability::Parvo(Cap::ClipPlane((cap - GL_CLIP_PLANE0) as usize))
         }
+        GL_FOG_COORDINATE_ARRAY | GL_SECONDARY_COLOR_ARRAY => Capability::Client(cap),
+        GL_TEXTURE_1D | GL_TEXTURE_3D | GL_POLYGON_SMOOTH => Capability::Other(cap),
         _ => return None,
     })
 }
@@ -206,8 +208,8 @@ pub extern "C" fn glScissor(x: GLint, y: GLint, width: GLsizei, height: GLsizei)
 }
 
 /// `glClear`: GL_INVALID_VALUE for bits other than the colour, depth,
-/// stencil and accumulation bits. parvo has no stencil or accumulation
-/// buffer, so those bits clear nothing.
+/// stencil and accumulation bits. A bit for a buffer the context does not
+/// have clears nothing.
 #[no_mangle]
 pub extern "C" fn glClear(mask: GLbitfield) {
     with_gl((), |os| {
@@ -222,6 +224,8 @@ pub extern "C" fn glClear(mask: GLbitfield) {
         let m = ClearMask {
             color: mask & GL_COLOR_BUFFER_BIT != 0,
             depth: mask & GL_DEPTH_BUFFER_BIT != 0 && os.depth_bits > 0,
+            stencil: mask & GL_STENCIL_BUFFER_BIT != 0,
+            accum: mask & GL_ACCUM_BUFFER_BIT != 0,
         };
         if os.gl.clear(m).is_ok() && m.color {
             os.dirty = true;

@@ -30,37 +30,28 @@ fn factor(f: BlendFactor, s: [f32; 4], d: [f32; 4], c: [f32; 4]) -> [f32; 4] {
     }
 }
 
-/// Blends source `s` with destination `d` under `b`'s equation, with
-/// `b.src`/`b.dst` weighting R, G, B and `b.src_alpha`/`b.dst_alpha`
+/// Blends source `s` with destination `d` under `b`'s equations (R, G, B
+/// by `b.equation`, A by `b.equation_alpha`: glBlendEquationSeparate),
+/// with `b.src`/`b.dst` weighting R, G, B and `b.src_alpha`/`b.dst_alpha`
 /// weighting A; clamped to [0, 1].
 #[inline]
 pub fn apply(b: &Blend, s: [f32; 4], d: [f32; 4]) -> [f32; 4] {
     let mut out = [0.0; 4];
-    match b.equation {
-        BlendEquation::Min => {
-            for k in 0..4 {
-                out[k] = s[k].min(d[k]);
-            }
-        }
-        BlendEquation::Max => {
-            for k in 0..4 {
-                out[k] = s[k].max(d[k]);
-            }
-        }
-        eq => {
-            let mut fs = factor(b.src, s, d, b.color);
-            let mut fd = factor(b.dst, s, d, b.color);
-            fs[3] = factor(b.src_alpha, s, d, b.color)[3];
-            fd[3] = factor(b.dst_alpha, s, d, b.color)[3];
-            for k in 0..4 {
-                let (a, c) = (s[k] * fs[k], d[k] * fd[k]);
-                out[k] = match eq {
-                    BlendEquation::Subtract => a - c,
-                    BlendEquation::ReverseSubtract => c - a,
-                    _ => a + c,
-                };
-            }
-        }
+    let mut fs = factor(b.src, s, d, b.color);
+    let mut fd = factor(b.dst, s, d, b.color);
+    fs[3] = factor(b.src_alpha, s, d, b.color)[3];
+    fd[3] = factor(b.dst_alpha, s, d, b.color)[3];
+    for k in 0..4 {
+        let eq = if k < 3 { b.equation } else { b.equation_alpha };
+        let (a, c) = (s[k] * fs[k], d[k] * fd[k]);
+        out[k] = match eq {
+            // GL_MIN and GL_MAX ignore the factors.
+            BlendEquation::Min => s[k].min(d[k]),
+            BlendEquation::Max => s[k].max(d[k]),
+            BlendEquation::Subtract => a - c,
+            BlendEquation::ReverseSubtract => c - a,
+            BlendEquation::Add => a + c,
+        };
     }
     for v in &mut out {
         *v = v.clamp(0.0, 1.0);
@@ -130,15 +121,33 @@ mod tests {
         let d = [0.5, 0.5, 0.25, 0.5];
         let mut b = func(BlendFactor::One, BlendFactor::One);
         assert_eq!(apply(&b, s, d), [1.0, 0.75, 0.75, 1.0]);
-        b.equation = BlendEquation::Subtract;
+        (b.equation, b.equation_alpha) = (BlendEquation::Subtract, BlendEquation::Subtract);
         assert_eq!(apply(&b, s, d), [0.25, 0.0, 0.25, 0.5]);
-        b.equation = BlendEquation::ReverseSubtract;
+        (b.equation, b.equation_alpha) = (
+            BlendEquation::ReverseSubtract,
+            BlendEquation::ReverseSubtract,
+        );
         assert_eq!(apply(&b, s, d), [0.0, 0.25, 0.0, 0.0]);
         b.src = BlendFactor::Zero; // ignored by MIN and MAX
-        b.equation = BlendEquation::Min;
+        (b.equation, b.equation_alpha) = (BlendEquation::Min, BlendEquation::Min);
         assert_eq!(apply(&b, s, d), [0.5, 0.25, 0.25, 0.5]);
-        b.equation = BlendEquation::Max;
+        (b.equation, b.equation_alpha) = (BlendEquation::Max, BlendEquation::Max);
         assert_eq!(apply(&b, s, d), [0.75, 0.5, 0.5, 1.0]);
+    }
+
+    /// glBlendEquationSeparate (GL 2.0 §4.1.8, EXT_blend_equation_separate):
+    /// the alpha equation apart from the RGB one, both ways round.
+    #[test]
+    fn separate_equations_for_alpha() {
+        let s = [0.75, 0.25, 0.5, 0.25];
+        let d = [0.5, 0.5, 0.25, 0.75];
+        let mut b = func(BlendFactor::One, BlendFactor::One);
+        (b.equation, b.equation_alpha) = (BlendEquation::Add, BlendEquation::ReverseSubtract);
+        assert_eq!(apply(&b, s, d), [1.0, 0.75, 0.75, 0.5]);
+        (b.equation, b.equation_alpha) = (BlendEquation::Min, BlendEquation::Max);
+        assert_eq!(apply(&b, s, d), [0.5, 0.25, 0.25, 0.75]);
+        (b.equation, b.equation_alpha) = (BlendEquation::Subtract, BlendEquation::Min);
+        assert_eq!(apply(&b, s, d), [0.25, 0.0, 0.25, 0.25]);
     }
 
     /// GL 1.4 glBlendColor's four factors and glBlendFuncSeparate's alpha

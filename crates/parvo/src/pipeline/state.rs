@@ -107,8 +107,11 @@ pub struct Blend {
     pub src_alpha: BlendFactor,
     /// Destination factor for A.
     pub dst_alpha: BlendFactor,
-    /// The equation (one for RGB and alpha in GL 1.5).
+    /// The equation of R, G, B (glBlendEquation sets both; GL 2.0's
+    /// glBlendEquationSeparate, EXT_blend_equation_separate, each).
     pub equation: BlendEquation,
+    /// The equation of A.
+    pub equation_alpha: BlendEquation,
     /// GL_BLEND_COLOR, components in [0, 1].
     pub color: [f32; 4],
 }
@@ -123,6 +126,7 @@ impl Blend {
             src_alpha: src,
             dst_alpha: dst,
             equation: BlendEquation::Add,
+            equation_alpha: BlendEquation::Add,
             color: [0.0; 4],
         }
     }

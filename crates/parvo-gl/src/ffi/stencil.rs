@@ -1,0 +1,73 @@
+//! The stencil buffer's entry points (GL 1.5 §4.1.4, §4.2.2, §4.2.3):
+//! glStencilFunc, glStencilOp (with EXT_stencil_wrap's GL_INCR_WRAP and
+//! GL_DECR_WRAP), glStencilMask, glClearStencil, and the glGet values of
+//! their state (table 6.17) and GL_STENCIL_BITS.
+
+use super::binding::OsContext;
+use super::decode::GlEnum;
+use super::query::Value;
+use super::{decode, with_gl};
+use crate::gl::*;
+use parvo::pipeline::{CompareFunc, StencilOp};
+
+/// `glStencilFunc`: GL_INVALID_ENUM for an unknown comparison.
+#[no_mangle]
+pub extern "C" fn glStencilFunc(func: GLenum, reference: GLint, mask: GLuint) {
+    with_gl((), |os| {
+        if let Some(f) = decode::<CompareFunc>(os, func) {
+            let _ = os.gl.stencil_func(f, reference, mask);
+        }
+    })
+}
+
+/// `glStencilOp`: GL_INVALID_ENUM for an unknown operation.
+#[no_mangle]
+pub extern "C" fn glStencilOp(fail: GLenum, zfail: GLenum, zpass: GLenum) {
+    with_gl((), |os| {
+        let Some(f) = decode::<StencilOp>(os, fail) else {
+            return;
+        };
+        let Some(zf) = decode::<StencilOp>(os, zfail) else {
+            return;
+        };
+        let Some(zp) = decode::<StencilOp>(os, zpass) else {
+            return;
+        };
+        let _ = os.gl.stencil_op(f, zf, zp);
+    })
+}
+
+/// `glStencilMask`: the bits draws and glClear may write.
+#[no_mangle]
+pub extern "C" fn glStencilMask(mask: GLuint) {
+    with_gl((), |os| {
+        let _ = os.gl.stencil_mask(mask);
+    })
+}
+
+/// `glClearStencil`.
+#[no_mangle]
+pub extern "C" fn glClearStencil(s: GLint) {
+    with_gl((), |os| {
+        let _ = os.gl.clear_stencil(s);
+    })
+}
+
+/// The glGet values of the stencil state, `None` for another `pname`.
+/// Masks read back as the signed integers of their 32 bits, as Mesa's do.
+pub(crate) fn query(os: &OsContext, pname: GLenum) -> Option<Vec<Value>> {
+    let s = &os.gl.state().stencil;
+    let int = |v: i64| Some(vec![Value::Int(v)]);
+    match pname {
+        GL_STENCIL_BITS => int(os.gl.stencil_bits() as i64),
+        GL_STENCIL_FUNC => int(s.func.to_gl() as i64),
+        GL_STENCIL_REF => int(s.reference as i64),
+        GL_STENCIL_VALUE_MASK => int(s.value_mask as i32 as i64),
+        GL_STENCIL_WRITEMASK => int(s.write_mask as i32 as i64),
+        GL_STENCIL_FAIL => int(s.fail.to_gl() as i64),
+        GL_STENCIL_PASS_DEPTH_FAIL => int(s.zfail.to_gl() as i64),
+        GL_STENCIL_PASS_DEPTH_PASS => int(s.zpass.to_gl() as i64),
+        GL_STENCIL_CLEAR_VALUE => int(s.clear as i64),
+        _ => None,
+    }
+}
