@@ -412,6 +412,22 @@ mesa_diff_tests! {
     /// pack modes (GL_PACK_SWAP_BYTES too), the pixel transfer on reads, glGetTexImage and
     /// GL_PROXY_TEXTURE_2D (GL 1.5 §4.3.2, tables 4.5-4.7, §6.1.4, table 6.1, §3.8.1).
     read_formats,
+    /// The stencil buffer: every function through the value mask, every operation as fail,
+    /// zfail and zpass on 0 and 255 (INCR/DECR clamp, the _WRAP ones wrap), write masks, a
+    /// scissored masked glClear, overdraw counting under the depth test, and the glGet state
+    /// (GL 1.5 §4.1.4-4.1.5, §4.2.2-4.2.3, table 6.17; EXT_stencil_wrap).
+    stencil,
+    /// User clip planes: one, two and six oblique planes on a smooth triangle, a perspective
+    /// sphere cut by a plane stored in eye space, lines, points and GL_LINE polygons clipped,
+    /// the raster position invalidated by a plane, glGetClipPlane's p · M⁻¹ (GL 1.5 §2.11,
+    /// §2.13). softpipe's line ends differ from llvmpipe's; parvo equals llvmpipe.
+    clip_planes,
+    /// The accumulation buffer: GL_LOAD, GL_ACCUM, GL_MULT, GL_ADD, GL_RETURN with clamped
+    /// results, motion blur over eight frames, GL_RETURN through the colour mask and scissor,
+    /// a scissored accumulation clear, GL_ACCUM_*_BITS and GL_ACCUM_CLEAR_VALUE (GL 1.5 §4.2.3,
+    /// §4.2.4). Mesa's 16-bit values wrap past ±1 (GL leaves them undefined there; parvo
+    /// clamps), so the program stays inside.
+    accum,
 }
 
 /// The list above names every `tests/c/*.c` file, so no program goes untested.

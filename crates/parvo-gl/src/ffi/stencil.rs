@@ -54,16 +54,20 @@ pub extern "C" fn glClearStencil(s: GLint) {
 }
 
 /// The glGet values of the stencil state, `None` for another `pname`.
-/// Masks read back as the signed integers of their 32 bits, as Mesa's do.
+/// Masks read back clamped to the largest GLint, as Mesa's do.
 pub(crate) fn query(os: &OsContext, pname: GLenum) -> Option<Vec<Value>> {
     let s = &os.gl.state().stencil;
     let int = |v: i64| Some(vec![Value::Int(v)]);
     match pname {
         GL_STENCIL_BITS => int(os.gl.stencil_bits() as i64),
         GL_STENCIL_FUNC => int(s.func.to_gl() as i64),
-        GL_STENCIL_REF => int(s.reference as i64),
-        GL_STENCIL_VALUE_MASK => int(s.value_mask as i32 as i64),
-        GL_STENCIL_WRITEMASK => int(s.write_mask as i32 as i64),
+        // GL 1.5 §4.1.4 clamps the reference to the buffer's range.
+        GL_STENCIL_REF => {
+            let max = (1i64 << os.gl.stencil_bits()) - 1;
+            int((s.reference as i64).clamp(0, max))
+        }
+        GL_STENCIL_VALUE_MASK => int(s.value_mask as i64),
+        GL_STENCIL_WRITEMASK => int(s.write_mask as i64),
         GL_STENCIL_FAIL => int(s.fail.to_gl() as i64),
         GL_STENCIL_PASS_DEPTH_FAIL => int(s.zfail.to_gl() as i64),
         GL_STENCIL_PASS_DEPTH_PASS => int(s.zpass.to_gl() as i64),

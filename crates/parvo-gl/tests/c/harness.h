@@ -93,11 +93,12 @@ static inline void harness_write_framebuffer(Harness *h, unsigned flags)
 }
 
 /**
- * Creates an RGBA context with a 24-bit depth buffer and no stencil/accum,
- * binds a zeroed width x height buffer, sets the full viewport and opens
- * argv[1] for writing.
+ * Creates an RGBA context with `depth`, `stencil` and `accum` bits asked of
+ * OSMesaCreateContextExt, binds a zeroed width x height buffer, sets the
+ * full viewport and opens argv[1] for writing.
  */
-static inline void harness_begin(Harness *h, int argc, char **argv, int width, int height)
+static inline void harness_begin_bits(Harness *h, int argc, char **argv, int width, int height,
+                                      int depth, int stencil, int accum)
 {
     if (argc != 2)
         harness_die(1, "usage: prog OUTPUT_FILE");
@@ -106,7 +107,7 @@ static inline void harness_begin(Harness *h, int argc, char **argv, int width, i
     h->out = fopen(argv[1], "wb");
     if (!h->out)
         harness_die(2, "cannot open output file");
-    h->ctx = OSMesaCreateContextExt(OSMESA_RGBA, 24, 0, 0, NULL);
+    h->ctx = OSMesaCreateContextExt(OSMESA_RGBA, depth, stencil, accum, NULL);
     if (!h->ctx)
         harness_die(2, "OSMesaCreateContextExt failed");
     h->pixels = (GLubyte *)calloc((size_t)width * height, 4);
@@ -116,6 +117,38 @@ static inline void harness_begin(Harness *h, int argc, char **argv, int width, i
         harness_die(2, "OSMesaMakeCurrent failed");
     glViewport(0, 0, width, height);
     harness_check("context setup");
+}
+
+/**
+ * Creates an RGBA context with a 24-bit depth buffer and no stencil/accum,
+ * binds a zeroed width x height buffer, sets the full viewport and opens
+ * argv[1] for writing.
+ */
+static inline void harness_begin(Harness *h, int argc, char **argv, int width, int height)
+{
+    harness_begin_bits(h, argc, argv, width, height, 24, 0, 0);
+}
+
+/**
+ * Appends `count` glGet integers as one compared image (count x 1, four
+ * channels: each value's four bytes, little-endian), so that state queries
+ * are held against Mesa's answers exactly.
+ */
+static inline void harness_write_ints(Harness *h, const GLint *values, unsigned count)
+{
+    unsigned char *row = (unsigned char *)malloc(4 * (size_t)count);
+    unsigned k;
+    if (!row)
+        harness_die(2, "out of memory");
+    for (k = 0; k < count; k++) {
+        unsigned v = (unsigned)values[k];
+        row[4 * k] = (unsigned char)(v & 0xff);
+        row[4 * k + 1] = (unsigned char)((v >> 8) & 0xff);
+        row[4 * k + 2] = (unsigned char)((v >> 16) & 0xff);
+        row[4 * k + 3] = (unsigned char)((v >> 24) & 0xff);
+    }
+    harness_write_image(h, count, 1, 4, 4 * count, IMAGE_COMPARED, row);
+    free(row);
 }
 
 /** Checks the error flag one last time, closes the file, frees everything. */
