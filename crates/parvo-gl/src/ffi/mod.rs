@@ -15,11 +15,11 @@
 //!   argument is ignored), and OSMesa handles are validated against the
 //!   registry of live contexts before use.
 
-mod accum;
+pub mod accum;
 mod arrays;
 mod binding;
 pub mod buffer_format;
-mod clip_planes;
+pub mod clip_planes;
 mod cube;
 mod current;
 mod decode;
@@ -39,7 +39,7 @@ pub mod raster;
 pub mod raster_pos;
 pub mod shadow;
 pub mod state;
-mod stencil;
+pub mod stencil;
 pub mod texgen;
 pub mod texture;
 pub mod vertex;
