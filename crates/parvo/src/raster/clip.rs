@@ -404,4 +404,92 @@ mod tests {
             assert!(p.position.iter().all(|c| c.is_finite()));
         }
     }
+
+    /// GL 1.5 §2.11: a triangle cut by the oblique plane x + 2y − 0.5 ≥ 0
+    /// (in clip space, w = 1): the polygon left is the triangle's part on
+    /// the plane's side, its new vertices on the plane where the edges
+    /// cross it (the exact points (0.5, 0) on the bottom edge and (0, 0.25)
+    /// on the left one), with the varyings interpolated there; every kept
+    /// vertex has p · v ≥ 0.
+    #[test]
+    fn oblique_user_plane_cuts_at_the_exact_points() {
+        let mut tri = [
+            v(0.0, 0.0, 0.0, 1.0),
+            v(1.0, 0.0, 0.0, 1.0),
+            v(0.0, 1.0, 0.0, 1.0),
+        ];
+        // Varying 0 = x, varying 1 = y: the cut points carry their position.
+        for t in tri.iter_mut() {
+            t.varyings[0] = t.position[0];
+            t.varyings[1] = t.position[1];
+        }
+        let user = UserPlanes::new(&[[1.0, 2.0, 0.0, -0.5]]);
+        let (mut out, mut spare) = (Vec::new(), Vec::new());
+        clip_triangle_with(&tri, &user, 2, &mut out, &mut spare);
+        // Kept: (1, 0) and (0, 1); cut: (0.5, 0) on the bottom edge and
+        // (0, 0.25) on the left edge. Four vertices, in the winding.
+        let got: Vec<[f32; 2]> = out.iter().map(|v| [v.position[0], v.position[1]]).collect();
+        let want = [[0.5, 0.0], [1.0, 0.0], [0.0, 1.0], [0.0, 0.25]];
+        assert_eq!(got.len(), 4, "{got:?}");
+        // The cycle may start anywhere: rotate to the first wanted point.
+        let start = got
+            .iter()
+            .position(|p| (p[0] - 0.5).abs() < 1e-6 && p[1].abs() < 1e-6)
+            .expect("the bottom cut");
+        for (k, w) in want.iter().enumerate() {
+            let p = got[(start + k) % 4];
+            assert!(
+                (p[0] - w[0]).abs() < 1e-6 && (p[1] - w[1]).abs() < 1e-6,
+                "{got:?}"
+            );
+        }
+        for v in &out {
+            assert!(user.distance(0, &v.position) >= -1e-6);
+            assert_eq!(v.varyings[0], v.position[0]);
+            assert_eq!(v.varyings[1], v.position[1]);
+        }
+        // All outside: nothing; all inside: unchanged; no planes: unchanged.
+        let away = UserPlanes::new(&[[-1.0, -1.0, 0.0, -2.0]]);
+        clip_triangle_with(&tri, &away, 2, &mut out, &mut spare);
+        assert!(out.is_empty());
+        clip_triangle_with(
+            &tri,
+            &UserPlanes::new(&[[1.0, 1.0, 0.0, 1.0]]),
+            2,
+            &mut out,
+            &mut spare,
+        );
+        assert_eq!(out.len(), 3);
+        clip_triangle_with(&tri, &UserPlanes::NONE, 2, &mut out, &mut spare);
+        assert_eq!(out.as_slice(), &tri);
+    }
+
+    /// Six user planes together cut a triangle that covers the view volume
+    /// (clipped to its square first) to the regular hexagon of apothem 1/2
+    /// they bound: six vertices, each on two planes.
+    #[test]
+    fn six_user_planes_make_a_hexagon() {
+        let tri = [
+            v(-40.0, -40.0, 0.0, 5.0),
+            v(40.0, -40.0, 0.0, 5.0),
+            v(0.0, 40.0, 0.0, 5.0),
+        ];
+        let planes: Vec<[f32; 4]> = (0..6)
+            .map(|k| {
+                let a = std::f32::consts::TAU * k as f32 / 6.0;
+                [-a.cos(), -a.sin(), 0.0, 0.5]
+            })
+            .collect();
+        let user = UserPlanes::new(&planes);
+        let (mut out, mut spare) = (Vec::new(), Vec::new());
+        clip_triangle_with(&tri, &user, 0, &mut out, &mut spare);
+        assert_eq!(out.len(), 6);
+        for v in &out {
+            let on = (0..6)
+                .filter(|&k| user.distance(k, &v.position).abs() < 1e-4)
+                .count();
+            assert_eq!(on, 2, "{:?}", v.position);
+            assert!((0..6).all(|k| user.distance(k, &v.position) > -1e-4));
+        }
+    }
 }
