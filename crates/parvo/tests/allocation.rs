@@ -194,4 +194,19 @@ fn a_repeated_draw_allocates_nothing_for_its_geometry() {
     draw(&mut fb, &state);
     let bumped = allocated(|| draw(&mut fb, &state));
     assert_eq!(bumped, 0, "bytes allocated by repeated bump-mapped draws");
+
+    // The stencil test and two user clip planes that cut the grid (each
+    // chunk's spare polygon is kept like its clipper polygon).
+    state.stencil = Some(pipeline::Stencil {
+        zpass: pipeline::StencilOp::IncrWrap,
+        ..pipeline::Stencil::default()
+    });
+    state.clip_planes[0] = Some([1.0, 0.3, 0.0, 0.2]);
+    state.clip_planes[4] = Some([-0.2, 1.0, 0.1, 0.5]);
+    draw(&mut fb, &state);
+    let stencilled = allocated(|| draw(&mut fb, &state));
+    assert_eq!(
+        stencilled, 0,
+        "bytes allocated by repeated stencilled, clipped draws"
+    );
 }
