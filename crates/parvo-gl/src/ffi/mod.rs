@@ -15,9 +15,11 @@
 //!   argument is ignored), and OSMesa handles are validated against the
 //!   registry of live contexts before use.
 
+pub mod accum;
 mod arrays;
 mod binding;
 pub mod buffer_format;
+pub mod clip_planes;
 pub mod color_buffers;
 pub mod color_index;
 pub mod compressed;
@@ -42,6 +44,7 @@ pub mod raster;
 pub mod raster_pos;
 pub mod shadow;
 pub mod state;
+pub mod stencil;
 pub mod texgen;
 pub mod texture;
 pub mod vertex;

@@ -68,11 +68,27 @@ proc_table! {
         glGetQueryObjectivARB,
         glGetQueryObjectuivARB,
     }
+    stencil::{
+        glStencilFunc,
+        glStencilOp,
+        glStencilMask,
+        glClearStencil,
+    }
+    clip_planes::{
+        glClipPlane,
+        glGetClipPlane,
+    }
+    accum::{
+        glAccum,
+        glClearAccum,
+    }
     fragops::{
         glBlendFuncSeparate,
         glBlendFuncSeparateEXT,
         glBlendEquation,
         glBlendEquationEXT,
+        glBlendEquationSeparate,
+        glBlendEquationSeparateEXT,
         glBlendColor,
         glBlendColorEXT,
         glLogicOp,
