@@ -1316,6 +1316,18 @@ pub const GL_SAMPLE_COVERAGE_INVERT: GLenum = 0x80AB;
 
 // Compressed textures (GL 1.5 §3.8.3): the commands exist, and no specific
 // compressed format is supported (GL_NUM_COMPRESSED_TEXTURE_FORMATS is 0).
+/// `GL_COMPRESSED_ALPHA`: a generic compressed internal format (stored uncompressed).
+pub const GL_COMPRESSED_ALPHA: GLenum = 0x84E9;
+/// `GL_COMPRESSED_LUMINANCE`: a generic compressed internal format (stored uncompressed).
+pub const GL_COMPRESSED_LUMINANCE: GLenum = 0x84EA;
+/// `GL_COMPRESSED_LUMINANCE_ALPHA`: a generic compressed internal format (stored uncompressed).
+pub const GL_COMPRESSED_LUMINANCE_ALPHA: GLenum = 0x84EB;
+/// `GL_COMPRESSED_INTENSITY`: a generic compressed internal format (stored uncompressed).
+pub const GL_COMPRESSED_INTENSITY: GLenum = 0x84EC;
+/// `GL_COMPRESSED_RGB`: a generic compressed internal format (stored uncompressed).
+pub const GL_COMPRESSED_RGB: GLenum = 0x84ED;
+/// `GL_COMPRESSED_RGBA`: a generic compressed internal format (stored uncompressed).
+pub const GL_COMPRESSED_RGBA: GLenum = 0x84EE;
 /// `GL_TEXTURE_COMPRESSION_HINT`: a hint target.
 pub const GL_TEXTURE_COMPRESSION_HINT: GLenum = 0x84EF;
 /// `GL_TEXTURE_COMPRESSED_IMAGE_SIZE`: a texture level's compressed size (glGetTexLevelParameter).

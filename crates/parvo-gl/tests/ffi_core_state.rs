@@ -247,6 +247,29 @@ fn compressed_textures_name_no_supported_format() {
         )
     };
     expect_error(GL_NO_ERROR);
+    // §3.8.1: a generic compressed internal format is taken, and stored
+    // uncompressed (GL_TEXTURE_COMPRESSED stays false).
+    // SAFETY: one RGBA texel.
+    unsafe {
+        glTexImage2D(
+            GL_TEXTURE_2D,
+            1,
+            GL_COMPRESSED_RGBA as GLint,
+            1,
+            1,
+            0,
+            GL_RGBA,
+            GL_UNSIGNED_BYTE,
+            texel.as_ptr().cast(),
+        )
+    };
+    expect_error(GL_NO_ERROR);
+    let mut compressed = -7;
+    // SAFETY: one value.
+    unsafe { glGetTexLevelParameteriv(GL_TEXTURE_2D, 1, GL_TEXTURE_COMPRESSED, &mut compressed) };
+    assert_eq!(compressed, 0);
+    glHint(GL_TEXTURE_COMPRESSION_HINT, GL_NICEST);
+    expect_error(GL_NO_ERROR);
     let mut out = [9u8; 16];
     glGetCompressedTexImage(GL_TEXTURE_2D, 0, out.as_mut_ptr().cast());
     expect_error(GL_INVALID_OPERATION);

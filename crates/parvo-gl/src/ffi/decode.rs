@@ -293,10 +293,18 @@ gl_enum!(PixelType {
 /// counts 1 to 4. `None` for anything else (GL_INVALID_VALUE there).
 pub(crate) fn base_internal_format(internal: GLint) -> Option<BaseFormat> {
     Some(match internal as GLenum {
-        GL_ALPHA | GL_ALPHA4 | GL_ALPHA8 | GL_ALPHA12 | GL_ALPHA16 => BaseFormat::Alpha,
-        1 | GL_LUMINANCE | GL_LUMINANCE4 | GL_LUMINANCE8 | GL_LUMINANCE12 | GL_LUMINANCE16 => {
-            BaseFormat::Luminance
+        // GL 1.5 §3.8.1: a generic compressed format may be stored
+        // uncompressed (parvo compresses nothing).
+        GL_ALPHA | GL_ALPHA4 | GL_ALPHA8 | GL_ALPHA12 | GL_ALPHA16 | GL_COMPRESSED_ALPHA => {
+            BaseFormat::Alpha
         }
+        1
+        | GL_LUMINANCE
+        | GL_LUMINANCE4
+        | GL_LUMINANCE8
+        | GL_LUMINANCE12
+        | GL_LUMINANCE16
+        | GL_COMPRESSED_LUMINANCE => BaseFormat::Luminance,
         2
         | GL_LUMINANCE_ALPHA
         | GL_LUMINANCE4_ALPHA4
@@ -304,15 +312,18 @@ pub(crate) fn base_internal_format(internal: GLint) -> Option<BaseFormat> {
         | GL_LUMINANCE8_ALPHA8
         | GL_LUMINANCE12_ALPHA4
         | GL_LUMINANCE12_ALPHA12
-        | GL_LUMINANCE16_ALPHA16 => BaseFormat::LuminanceAlpha,
-        GL_INTENSITY | GL_INTENSITY4 | GL_INTENSITY8 | GL_INTENSITY12 | GL_INTENSITY16 => {
-            BaseFormat::Intensity
-        }
-        3 | GL_RGB | GL_R3_G3_B2 | GL_RGB4 | GL_RGB5 | GL_RGB8 | GL_RGB10 | GL_RGB12 | GL_RGB16 => {
-            BaseFormat::Rgb
-        }
+        | GL_LUMINANCE16_ALPHA16
+        | GL_COMPRESSED_LUMINANCE_ALPHA => BaseFormat::LuminanceAlpha,
+        GL_INTENSITY
+        | GL_INTENSITY4
+        | GL_INTENSITY8
+        | GL_INTENSITY12
+        | GL_INTENSITY16
+        | GL_COMPRESSED_INTENSITY => BaseFormat::Intensity,
+        3 | GL_RGB | GL_R3_G3_B2 | GL_RGB4 | GL_RGB5 | GL_RGB8 | GL_RGB10 | GL_RGB12 | GL_RGB16
+        | GL_COMPRESSED_RGB => BaseFormat::Rgb,
         4 | GL_RGBA | GL_RGBA2 | GL_RGBA4 | GL_RGB5_A1 | GL_RGBA8 | GL_RGB10_A2 | GL_RGBA12
-        | GL_RGBA16 => BaseFormat::Rgba,
+        | GL_RGBA16 | GL_COMPRESSED_RGBA => BaseFormat::Rgba,
         GL_DEPTH_COMPONENT | GL_DEPTH_COMPONENT16 | GL_DEPTH_COMPONENT24 | GL_DEPTH_COMPONENT32 => {
             BaseFormat::DepthComponent
         }

@@ -149,7 +149,8 @@ pub extern "C" fn glHint(target: GLenum, mode: GLenum) {
             | GL_LINE_SMOOTH_HINT
             | GL_POLYGON_SMOOTH_HINT
             | GL_FOG_HINT
-            | GL_GENERATE_MIPMAP_HINT => HintTarget::Other(target),
+            | GL_GENERATE_MIPMAP_HINT
+            | GL_TEXTURE_COMPRESSION_HINT => HintTarget::Other(target),
             _ => return fail(os, GlError::InvalidEnum),
         };
         let m = match mode {
