@@ -1247,3 +1247,119 @@ pub const GL_SECONDARY_COLOR_ARRAY_TYPE: GLenum = 0x845B;
 pub const GL_SECONDARY_COLOR_ARRAY_STRIDE: GLenum = 0x845C;
 /// `GL_SECONDARY_COLOR_ARRAY`: a client array (glSecondaryColorPointer).
 pub const GL_SECONDARY_COLOR_ARRAY: GLenum = 0x845E;
+
+// Display lists (GL 1.5 §5.4).
+/// `GL_COMPILE`: glNewList's mode that only records.
+pub const GL_COMPILE: GLenum = 0x1300;
+/// `GL_COMPILE_AND_EXECUTE`: glNewList's mode that records and executes.
+pub const GL_COMPILE_AND_EXECUTE: GLenum = 0x1301;
+/// `GL_LIST_BASE`: glGet of glListBase's value.
+pub const GL_LIST_BASE: GLenum = 0x0B32;
+/// `GL_LIST_INDEX`: glGet of the list being compiled.
+pub const GL_LIST_INDEX: GLenum = 0x0B33;
+/// `GL_LIST_MODE`: glGet of the mode of the list being compiled.
+pub const GL_LIST_MODE: GLenum = 0x0B30;
+/// `GL_MAX_LIST_NESTING`: glGet of the deepest glCallList nesting.
+pub const GL_MAX_LIST_NESTING: GLenum = 0x0B31;
+/// `GL_2_BYTES`: a glCallLists type.
+pub const GL_2_BYTES: GLenum = 0x1407;
+/// `GL_3_BYTES`: a glCallLists type.
+pub const GL_3_BYTES: GLenum = 0x1408;
+/// `GL_4_BYTES`: a glCallLists type.
+pub const GL_4_BYTES: GLenum = 0x1409;
+
+// glInterleavedArrays formats (GL 1.5 §2.8, table 2.5).
+/// `GL_V2F`: an interleaved-array format.
+pub const GL_V2F: GLenum = 0x2A20;
+/// `GL_V3F`: an interleaved-array format.
+pub const GL_V3F: GLenum = 0x2A21;
+/// `GL_C4UB_V2F`: an interleaved-array format.
+pub const GL_C4UB_V2F: GLenum = 0x2A22;
+/// `GL_C4UB_V3F`: an interleaved-array format.
+pub const GL_C4UB_V3F: GLenum = 0x2A23;
+/// `GL_C3F_V3F`: an interleaved-array format.
+pub const GL_C3F_V3F: GLenum = 0x2A24;
+/// `GL_N3F_V3F`: an interleaved-array format.
+pub const GL_N3F_V3F: GLenum = 0x2A25;
+/// `GL_C4F_N3F_V3F`: an interleaved-array format.
+pub const GL_C4F_N3F_V3F: GLenum = 0x2A26;
+/// `GL_T2F_V3F`: an interleaved-array format.
+pub const GL_T2F_V3F: GLenum = 0x2A27;
+/// `GL_T4F_V4F`: an interleaved-array format.
+pub const GL_T4F_V4F: GLenum = 0x2A28;
+/// `GL_T2F_C4UB_V3F`: an interleaved-array format.
+pub const GL_T2F_C4UB_V3F: GLenum = 0x2A29;
+/// `GL_T2F_C3F_V3F`: an interleaved-array format.
+pub const GL_T2F_C3F_V3F: GLenum = 0x2A2A;
+/// `GL_T2F_N3F_V3F`: an interleaved-array format.
+pub const GL_T2F_N3F_V3F: GLenum = 0x2A2B;
+/// `GL_T2F_C4F_N3F_V3F`: an interleaved-array format.
+pub const GL_T2F_C4F_N3F_V3F: GLenum = 0x2A2C;
+/// `GL_T4F_C4F_N3F_V4F`: an interleaved-array format.
+pub const GL_T4F_C4F_N3F_V4F: GLenum = 0x2A2D;
+
+// glGetPointerv (GL 1.5 §6.1.11).
+/// `GL_EDGE_FLAG_ARRAY_POINTER`: glGetPointerv of the edge-flag array.
+pub const GL_EDGE_FLAG_ARRAY_POINTER: GLenum = 0x8093;
+/// `GL_FOG_COORD_ARRAY_POINTER`: glGetPointerv of the fog-coordinate array.
+pub const GL_FOG_COORD_ARRAY_POINTER: GLenum = 0x8456;
+/// `GL_SECONDARY_COLOR_ARRAY_POINTER`: glGetPointerv of the secondary-colour array.
+pub const GL_SECONDARY_COLOR_ARRAY_POINTER: GLenum = 0x845D;
+/// `GL_INDEX_ARRAY_POINTER`: glGetPointerv of the colour-index array.
+pub const GL_INDEX_ARRAY_POINTER: GLenum = 0x8091;
+
+// Buffer objects (GL 1.5 §2.9).
+/// `GLsizeiptr`: a size in bytes of buffer data (C `ptrdiff_t`).
+pub type GLsizeiptr = isize;
+/// `GLintptr`: an offset in bytes into buffer data (C `ptrdiff_t`).
+pub type GLintptr = isize;
+/// `GL_ARRAY_BUFFER`: the buffer target of vertex arrays.
+pub const GL_ARRAY_BUFFER: GLenum = 0x8892;
+/// `GL_ELEMENT_ARRAY_BUFFER`: the buffer target of glDrawElements' indices.
+pub const GL_ELEMENT_ARRAY_BUFFER: GLenum = 0x8893;
+/// `GL_ARRAY_BUFFER_BINDING`: glGet of the buffer bound to GL_ARRAY_BUFFER.
+pub const GL_ARRAY_BUFFER_BINDING: GLenum = 0x8894;
+/// `GL_ELEMENT_ARRAY_BUFFER_BINDING`: glGet of the buffer bound to GL_ELEMENT_ARRAY_BUFFER.
+pub const GL_ELEMENT_ARRAY_BUFFER_BINDING: GLenum = 0x8895;
+/// `GL_VERTEX_ARRAY_BUFFER_BINDING`: glGet of the vertex array's buffer.
+pub const GL_VERTEX_ARRAY_BUFFER_BINDING: GLenum = 0x8896;
+/// `GL_NORMAL_ARRAY_BUFFER_BINDING`: glGet of the normal array's buffer.
+pub const GL_NORMAL_ARRAY_BUFFER_BINDING: GLenum = 0x8897;
+/// `GL_COLOR_ARRAY_BUFFER_BINDING`: glGet of the colour array's buffer.
+pub const GL_COLOR_ARRAY_BUFFER_BINDING: GLenum = 0x8898;
+/// `GL_TEXTURE_COORD_ARRAY_BUFFER_BINDING`: glGet of the client-active unit's coordinate array's buffer.
+pub const GL_TEXTURE_COORD_ARRAY_BUFFER_BINDING: GLenum = 0x889A;
+/// `GL_STREAM_DRAW`: a buffer usage.
+pub const GL_STREAM_DRAW: GLenum = 0x88E0;
+/// `GL_STREAM_READ`: a buffer usage.
+pub const GL_STREAM_READ: GLenum = 0x88E1;
+/// `GL_STREAM_COPY`: a buffer usage.
+pub const GL_STREAM_COPY: GLenum = 0x88E2;
+/// `GL_STATIC_DRAW`: a buffer usage.
+pub const GL_STATIC_DRAW: GLenum = 0x88E4;
+/// `GL_STATIC_READ`: a buffer usage.
+pub const GL_STATIC_READ: GLenum = 0x88E5;
+/// `GL_STATIC_COPY`: a buffer usage.
+pub const GL_STATIC_COPY: GLenum = 0x88E6;
+/// `GL_DYNAMIC_DRAW`: a buffer usage.
+pub const GL_DYNAMIC_DRAW: GLenum = 0x88E8;
+/// `GL_DYNAMIC_READ`: a buffer usage.
+pub const GL_DYNAMIC_READ: GLenum = 0x88E9;
+/// `GL_DYNAMIC_COPY`: a buffer usage.
+pub const GL_DYNAMIC_COPY: GLenum = 0x88EA;
+/// `GL_READ_ONLY`: a glMapBuffer access.
+pub const GL_READ_ONLY: GLenum = 0x88B8;
+/// `GL_WRITE_ONLY`: a glMapBuffer access.
+pub const GL_WRITE_ONLY: GLenum = 0x88B9;
+/// `GL_READ_WRITE`: a glMapBuffer access.
+pub const GL_READ_WRITE: GLenum = 0x88BA;
+/// `GL_BUFFER_SIZE`: glGetBufferParameteriv of the data's size.
+pub const GL_BUFFER_SIZE: GLenum = 0x8764;
+/// `GL_BUFFER_USAGE`: glGetBufferParameteriv of the usage.
+pub const GL_BUFFER_USAGE: GLenum = 0x8765;
+/// `GL_BUFFER_ACCESS`: glGetBufferParameteriv of the map access.
+pub const GL_BUFFER_ACCESS: GLenum = 0x88BB;
+/// `GL_BUFFER_MAPPED`: glGetBufferParameteriv of whether it is mapped.
+pub const GL_BUFFER_MAPPED: GLenum = 0x88BC;
+/// `GL_BUFFER_MAP_POINTER`: glGetBufferPointerv of the mapping.
+pub const GL_BUFFER_MAP_POINTER: GLenum = 0x88BD;

@@ -25,6 +25,7 @@ pub mod context;
 pub mod ffi;
 pub mod gl;
 pub mod glu;
+pub mod lists;
 
 pub use context::{
     Cap, ClearMask, ClientArray, Context, CopyFormat, FogGlState, FogParam, FragCap, FragOpsState,
@@ -37,4 +38,5 @@ pub use context::{
     CopyPixelsType, PixelDataType, PixelGlState, PixelMap, PixelTransfer, PixelTransferParam,
     StoreModes,
 };
+pub use lists::{ListMode, ListNameType, MAX_LIST_NESTING};
 pub use parvo::texture::CubeFace;

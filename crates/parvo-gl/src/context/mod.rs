@@ -12,6 +12,7 @@ mod error;
 mod fragops;
 mod immediate;
 mod lighting;
+mod lists;
 pub mod matrix;
 mod pixels;
 mod raster;
@@ -26,6 +27,7 @@ pub use error::{GlError, GlResult};
 pub use fragops::{FogGlState, FogParam, FragCap, FragOpsState};
 pub use immediate::{ClientArray, VertexArrays};
 pub use lighting::{LightModelParam, LightParam, LightingState, MaterialParam};
+pub use lists::UnpackState;
 pub use matrix::{MatrixMode, MatrixStack};
 pub use pixels::{
     zoom_span, CopyPixelsType, PixelDataType, PixelGlState, PixelMap, PixelTransfer,
@@ -107,6 +109,8 @@ pub struct Context {
     spare_indices: Vec<u32>,
     /// Whether the context has a depth buffer ([`Context::set_depth_buffer`]).
     depth_buffer: bool,
+    /// The display lists of the Rust API (`context/lists.rs`).
+    lists: crate::lists::DisplayLists<Context>,
 }
 
 impl Context {
@@ -129,6 +133,7 @@ impl Context {
             edge_flags: Vec::new(),
             spare_indices: Vec::new(),
             depth_buffer: true,
+            lists: Default::default(),
         })
     }
 

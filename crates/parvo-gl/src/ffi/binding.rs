@@ -136,6 +136,15 @@ pub(crate) struct OsContext {
     /// The converted arrays and indices of the last vertex-array draw, kept
     /// for the next one.
     pub converted: super::draw::Converted,
+    /// The display lists of the C ABI, commands over this context
+    /// (`ffi/lists.rs`).
+    pub lists: crate::lists::DisplayLists<OsContext>,
+}
+
+impl crate::lists::HasLists for OsContext {
+    fn lists(&mut self) -> &mut crate::lists::DisplayLists<OsContext> {
+        &mut self.lists
+    }
 }
 
 impl OsContext {
@@ -160,6 +169,7 @@ impl OsContext {
             internal_formats: Default::default(),
             proxy_2d: Default::default(),
             converted: Default::default(),
+            lists: Default::default(),
         }
     }
 

@@ -348,33 +348,72 @@ fn draw_mode(mode: GLenum) -> Result<Option<Primitive>, GlError> {
 /// The enabled arrays must hold those elements.
 #[no_mangle]
 pub unsafe extern "C" fn glDrawArrays(mode: GLenum, first: GLint, count: GLsizei) {
-    with_gl((), |os| {
-        if refuse_in_begin(os) {
-            return;
-        }
-        let prim = match draw_mode(mode) {
-            Ok(p) => p,
-            Err(e) => return fail(os, e),
-        };
-        if first < 0 || count < 0 {
-            return fail(os, GlError::InvalidValue);
-        }
-        let Some(prim) = prim else { return };
-        if count == 0 || !os.arrays.vertex.active() {
-            return;
-        }
-        let mut conv = std::mem::take(&mut os.converted);
+    super::lists::client_cmd(
         // SAFETY: the caller guarantees the enabled arrays hold elements
         // first .. first + count.
-        if !unsafe { conv.fill(os, first as usize, count as usize) } {
-            os.converted = conv;
-            return fail(os, GlError::OutOfMemory);
+        |os| unsafe { draw_arrays(os, mode, first, count) },
+        |os| {
+            // The elements are read now, when the command is compiled.
+            let mut snap = Converted::default();
+            let valid = draw_mode(mode).is_ok() && first >= 0 && count > 0;
+            // SAFETY: as above.
+            let ok = valid
+                && os.arrays.vertex.active()
+                && unsafe { snap.fill(os, first as usize, count as usize) };
+            move |os: &mut OsContext| {
+                if let Some(prim) = draw_checks(os, mode, first.min(count)) {
+                    if ok && os.gl.draw_arrays(prim, 0, count, &snap.arrays()).is_ok() {
+                        os.dirty = true;
+                    }
+                }
+            }
+        },
+    )
+}
+
+/// The checks every array draw makes when executed: GL_INVALID_OPERATION
+/// inside glBegin, GL_INVALID_ENUM for an unknown mode, GL_INVALID_VALUE
+/// for a negative `n`; the primitive to draw, if any.
+fn draw_checks(os: &mut OsContext, mode: GLenum, n: GLsizei) -> Option<Primitive> {
+    if refuse_in_begin(os) {
+        return None;
+    }
+    let prim = match draw_mode(mode) {
+        Ok(p) => p,
+        Err(e) => {
+            fail(os, e);
+            return None;
         }
-        if os.gl.draw_arrays(prim, 0, count, &conv.arrays()).is_ok() {
-            os.dirty = true;
-        }
+    };
+    if n < 0 {
+        fail(os, GlError::InvalidValue);
+        return None;
+    }
+    prim
+}
+
+/// glDrawArrays executed on the caller's arrays.
+///
+/// # Safety
+/// The enabled arrays must hold elements `first .. first + count`.
+unsafe fn draw_arrays(os: &mut OsContext, mode: GLenum, first: GLint, count: GLsizei) {
+    let Some(prim) = draw_checks(os, mode, first.min(count)) else {
+        return;
+    };
+    if count == 0 || !os.arrays.vertex.active() {
+        return;
+    }
+    let mut conv = std::mem::take(&mut os.converted);
+    // SAFETY: the caller guarantees the enabled arrays hold elements
+    // first .. first + count.
+    if !unsafe { conv.fill(os, first as usize, count as usize) } {
         os.converted = conv;
-    })
+        return fail(os, GlError::OutOfMemory);
+    }
+    if os.gl.draw_arrays(prim, 0, count, &conv.arrays()).is_ok() {
+        os.dirty = true;
+    }
+    os.converted = conv;
 }
 
 /// Reads `count` indices of type `ty` from `indices` into `out`; `false`
@@ -422,48 +461,129 @@ pub unsafe extern "C" fn glDrawElements(
     ty: GLenum,
     indices: *const c_void,
 ) {
-    with_gl((), |os| {
-        if refuse_in_begin(os) {
-            return;
-        }
-        let prim = match draw_mode(mode) {
-            Ok(p) => p,
-            Err(e) => return fail(os, e),
-        };
-        if !matches!(ty, GL_UNSIGNED_BYTE | GL_UNSIGNED_SHORT | GL_UNSIGNED_INT) {
-            return fail(os, GlError::InvalidEnum);
-        }
-        if count < 0 {
-            return fail(os, GlError::InvalidValue);
-        }
-        let Some(prim) = prim else { return };
-        if count == 0 || indices.is_null() || !os.arrays.vertex.active() {
-            return;
-        }
-        let mut conv = std::mem::take(&mut os.converted);
-        let mut idx = std::mem::take(&mut conv.indices);
+    let indices = SendPtr(indices);
+    super::lists::client_cmd(
+        // SAFETY: forwarded contract.
+        |os| unsafe { draw_elements(os, mode, count, ty, indices.0) },
+        |os| {
+            // The indices and the elements they name are read now.
+            let mut snap = Converted::default();
+            let valid = draw_mode(mode).is_ok() && count > 0 && index_type(ty);
+            // SAFETY: forwarded contract.
+            let ok = valid
+                && !indices.0.is_null()
+                && os.arrays.vertex.active()
+                && unsafe { snap.fill_indexed(os, ty, count as usize, indices.0) };
+            move |os: &mut OsContext| {
+                let Some(prim) = element_checks(os, mode, count, ty) else {
+                    return;
+                };
+                if ok
+                    && os
+                        .gl
+                        .draw_elements(prim, &snap.indices, &snap.arrays())
+                        .is_ok()
+                {
+                    os.dirty = true;
+                }
+            }
+        },
+    )
+}
+
+/// A pointer carried into a closure that runs at once, on this thread.
+#[derive(Clone, Copy)]
+struct SendPtr(*const c_void);
+
+/// Whether `ty` is an index type of glDrawElements.
+fn index_type(ty: GLenum) -> bool {
+    matches!(ty, GL_UNSIGNED_BYTE | GL_UNSIGNED_SHORT | GL_UNSIGNED_INT)
+}
+
+/// glDrawElements' checks when executed (those of [`draw_checks`] and
+/// GL_INVALID_ENUM for an index type).
+fn element_checks(
+    os: &mut OsContext,
+    mode: GLenum,
+    count: GLsizei,
+    ty: GLenum,
+) -> Option<Primitive> {
+    if refuse_in_begin(os) {
+        return None;
+    }
+    if let Err(e) = draw_mode(mode) {
+        fail(os, e);
+        return None;
+    }
+    if !index_type(ty) {
+        fail(os, GlError::InvalidEnum);
+        return None;
+    }
+    draw_checks(os, mode, count)
+}
+
+impl Converted {
+    /// Reads `count` indices of `ty` and converts the elements they span,
+    /// the indices rebased to the first; `false` when memory cannot be had.
+    ///
+    /// # Safety
+    /// `indices` must hold `count` indices, and the enabled arrays every
+    /// element they name.
+    unsafe fn fill_indexed(
+        &mut self,
+        os: &OsContext,
+        ty: GLenum,
+        count: usize,
+        indices: *const c_void,
+    ) -> bool {
+        let mut idx = std::mem::take(&mut self.indices);
         // SAFETY: `indices` holds `count` indices of `ty`, per the contract.
-        let ok = unsafe { read_indices(ty, count as usize, indices, &mut idx) } && {
+        let ok = unsafe { read_indices(ty, count, indices, &mut idx) } && {
             let lo = idx.iter().copied().min().unwrap_or(0);
             let hi = idx.iter().copied().max().unwrap_or(0);
             for i in &mut idx {
                 *i -= lo;
             }
-            // SAFETY: the caller guarantees every indexed element is
-            // readable; lo ..= hi spans exactly the indexed range.
-            unsafe { conv.fill(os, lo as usize, (hi - lo) as usize + 1) }
+            // SAFETY: every indexed element is readable, per the contract;
+            // lo ..= hi spans exactly the indexed range.
+            unsafe { self.fill(os, lo as usize, (hi - lo) as usize + 1) }
         };
-        if !ok {
-            conv.indices = idx;
-            os.converted = conv;
-            return fail(os, GlError::OutOfMemory);
-        }
-        if os.gl.draw_elements(prim, &idx, &conv.arrays()).is_ok() {
-            os.dirty = true;
-        }
-        conv.indices = idx;
+        self.indices = idx;
+        ok
+    }
+}
+
+/// glDrawElements executed on the caller's indices and arrays.
+///
+/// # Safety
+/// As [`glDrawElements`].
+unsafe fn draw_elements(
+    os: &mut OsContext,
+    mode: GLenum,
+    count: GLsizei,
+    ty: GLenum,
+    indices: *const c_void,
+) {
+    let Some(prim) = element_checks(os, mode, count, ty) else {
+        return;
+    };
+    if count == 0 || indices.is_null() || !os.arrays.vertex.active() {
+        return;
+    }
+    let mut conv = std::mem::take(&mut os.converted);
+    // SAFETY: forwarded contract.
+    if !unsafe { conv.fill_indexed(os, ty, count as usize, indices) } {
         os.converted = conv;
-    })
+        return fail(os, GlError::OutOfMemory);
+    }
+    if os
+        .gl
+        .draw_elements(prim, &conv.indices, &conv.arrays())
+        .is_ok()
+    {
+        os.dirty = true;
+    }
+    os.converted = conv;
 }
 
 /// `glArrayElement`: element `i` of each enabled array becomes the current
@@ -473,50 +593,90 @@ pub unsafe extern "C" fn glDrawElements(
 /// The enabled arrays must hold element `i`.
 #[no_mangle]
 pub unsafe extern "C" fn glArrayElement(i: GLint) {
-    with_gl((), |os| {
-        if i < 0 {
-            return fail(os, GlError::InvalidValue);
+    super::lists::client_cmd(
+        |os| {
+            if i < 0 {
+                return fail(os, GlError::InvalidValue);
+            }
+            // SAFETY: the caller guarantees the enabled arrays hold element i.
+            unsafe { read_element(os, i as usize) }.apply(os)
+        },
+        |os| {
+            // The element is read now, when the command is compiled.
+            // SAFETY: as above.
+            let e = (i >= 0).then(|| unsafe { read_element(os, i as usize) });
+            move |os: &mut OsContext| match &e {
+                Some(e) => e.apply(os),
+                None => fail(os, GlError::InvalidValue),
+            }
+        },
+    )
+}
+
+/// Element `i` of each enabled array, read and converted.
+#[derive(Clone, Copy, Default)]
+struct Element {
+    normal: Option<[f32; 4]>,
+    color: Option<[f32; 4]>,
+    texcoord: [Option<[f32; 4]>; parvo::MAX_TEXTURE_UNITS],
+    tangent: Option<[f32; 4]>,
+    edge_flag: Option<[f32; 4]>,
+    fog_coord: Option<[f32; 4]>,
+    secondary_color: Option<[f32; 4]>,
+    vertex: Option<[f32; 4]>,
+}
+
+/// Reads element `i` of the enabled arrays.
+///
+/// # Safety
+/// The enabled arrays must hold element `i`.
+unsafe fn read_element(os: &OsContext, i: usize) -> Element {
+    let a = &os.arrays;
+    let fill = [0.0, 0.0, 0.0, 1.0];
+    // SAFETY: each array read is active, and the caller guarantees it
+    // holds element i.
+    let read = |arr: &ArrayPointer, conv| arr.active().then(|| unsafe { arr.read(i, conv, fill) });
+    Element {
+        normal: read(&a.normal, Conversion::Normalized),
+        color: read(&a.color, Conversion::Normalized),
+        texcoord: std::array::from_fn(|u| read(&a.texcoord[u], Conversion::Direct)),
+        tangent: read(&a.tangent, Conversion::Normalized),
+        edge_flag: read(&a.edge_flag, Conversion::Direct),
+        fog_coord: read(&a.fog_coord, Conversion::Direct),
+        secondary_color: read(&a.secondary_color, Conversion::Normalized),
+        vertex: read(&a.vertex, Conversion::Direct),
+    }
+}
+
+impl Element {
+    /// Makes the element's attributes current, then its vertex a vertex
+    /// (GL 1.5 §2.8).
+    fn apply(&self, os: &mut OsContext) {
+        if let Some(n) = self.normal {
+            os.gl.normal3f(n[0], n[1], n[2]);
         }
-        let i = i as usize;
-        let a = os.arrays.clone();
-        let fill = [0.0, 0.0, 0.0, 1.0];
-        // SAFETY (all reads below): each array read is active, and the
-        // caller guarantees it holds element i.
-        unsafe {
-            if a.normal.active() {
-                let n = a.normal.read(i, Conversion::Normalized, fill);
-                os.gl.normal3f(n[0], n[1], n[2]);
-            }
-            if a.color.active() {
-                let c = a.color.read(i, Conversion::Normalized, fill);
-                os.gl.color4f(c[0], c[1], c[2], c[3]);
-            }
-            for (u, arr) in a.texcoord.iter().enumerate() {
-                if arr.active() {
-                    let t = arr.read(i, Conversion::Direct, fill);
-                    let _ = os.gl.multi_tex_coord4f(u, t[0], t[1], t[2], t[3]);
-                }
-            }
-            if a.tangent.active() {
-                let t = a.tangent.read(i, Conversion::Normalized, fill);
-                os.gl.tangent4f(t[0], t[1], t[2], t[3]);
-            }
-            if a.edge_flag.active() {
-                let f = a.edge_flag.read(i, Conversion::Direct, fill);
-                os.gl.edge_flag(f[0] != 0.0);
-            }
-            if a.fog_coord.active() {
-                let f = a.fog_coord.read(i, Conversion::Direct, fill);
-                os.gl.fog_coord(f[0]);
-            }
-            if a.secondary_color.active() {
-                let c = a.secondary_color.read(i, Conversion::Normalized, fill);
-                os.gl.secondary_color3f(c[0], c[1], c[2]);
-            }
-            if a.vertex.active() {
-                let v = a.vertex.read(i, Conversion::Direct, fill);
-                os.gl.vertex4f(v[0], v[1], v[2], v[3]);
+        if let Some(c) = self.color {
+            os.gl.color4f(c[0], c[1], c[2], c[3]);
+        }
+        for (u, t) in self.texcoord.iter().enumerate() {
+            if let Some(t) = t {
+                let _ = os.gl.multi_tex_coord4f(u, t[0], t[1], t[2], t[3]);
             }
         }
-    })
+        if let Some(t) = self.tangent {
+            os.gl.tangent4f(t[0], t[1], t[2], t[3]);
+        }
+        if let Some(f) = self.edge_flag {
+            os.gl.edge_flag(f[0] != 0.0);
+        }
+        if let Some(f) = self.fog_coord {
+            os.gl.fog_coord(f[0]);
+        }
+        if let Some(c) = self.secondary_color {
+            os.gl.secondary_color3f(c[0], c[1], c[2]);
+        }
+        if let Some(v) = self.vertex {
+            os.gl.vertex4f(v[0], v[1], v[2], v[3]);
+        }
+    }
 }

@@ -6,7 +6,7 @@
 //! their glGet state.
 
 use super::query::Value;
-use super::{decode, with_gl, GlEnum};
+use super::{decode, gl_cmd, GlEnum};
 use crate::gl::*;
 use crate::{FogParam, GlError, GlState, HintMode};
 use parvo::pipeline::{FogMode, FogSource};
@@ -20,7 +20,7 @@ pub extern "C" fn glBlendFuncSeparate(
     src_alpha: GLenum,
     dst_alpha: GLenum,
 ) {
-    with_gl((), |os| {
+    gl_cmd(move |os| {
         let Some(sr) = decode(os, src_rgb) else {
             return;
         };
@@ -46,7 +46,7 @@ pub extern "C" fn glBlendFuncSeparateEXT(sr: GLenum, dr: GLenum, sa: GLenum, da:
 /// `glBlendEquation`: GL_INVALID_ENUM for an unknown equation.
 #[no_mangle]
 pub extern "C" fn glBlendEquation(mode: GLenum) {
-    with_gl((), |os| {
+    gl_cmd(move |os| {
         if let Some(e) = decode(os, mode) {
             let _ = os.gl.blend_equation(e);
         }
@@ -62,7 +62,7 @@ pub extern "C" fn glBlendEquationEXT(mode: GLenum) {
 /// `glBlendColor` (components clamped to [0, 1]).
 #[no_mangle]
 pub extern "C" fn glBlendColor(r: GLclampf, g: GLclampf, b: GLclampf, a: GLclampf) {
-    with_gl((), |os| {
+    gl_cmd(move |os| {
         let _ = os.gl.blend_color(r, g, b, a);
     })
 }
@@ -76,7 +76,7 @@ pub extern "C" fn glBlendColorEXT(r: GLclampf, g: GLclampf, b: GLclampf, a: GLcl
 /// `glLogicOp`: GL_INVALID_ENUM for an unknown operation.
 #[no_mangle]
 pub extern "C" fn glLogicOp(opcode: GLenum) {
-    with_gl((), |os| {
+    gl_cmd(move |os| {
         if let Some(op) = decode(os, opcode) {
             let _ = os.gl.logic_op(op);
         }
@@ -154,7 +154,7 @@ fn set_fog(os: &mut super::binding::OsContext, pname: GLenum, v: [f32; 4], e: GL
 /// (GL_FOG_COLOR) or a bad mode, GL_INVALID_VALUE for a negative density.
 #[no_mangle]
 pub extern "C" fn glFogf(pname: GLenum, param: GLfloat) {
-    with_gl((), |os| {
+    gl_cmd(move |os| {
         if super::refuse_in_begin(os) {
             return;
         }
@@ -168,7 +168,7 @@ pub extern "C" fn glFogf(pname: GLenum, param: GLfloat) {
 /// `glFogi`: as [`glFogf`].
 #[no_mangle]
 pub extern "C" fn glFogi(pname: GLenum, param: GLint) {
-    with_gl((), |os| {
+    gl_cmd(move |os| {
         if super::refuse_in_begin(os) {
             return;
         }
@@ -195,7 +195,7 @@ pub unsafe extern "C" fn glFogfv(pname: GLenum, params: *const GLfloat) {
         // SAFETY: `params` holds `n` values, per the contract.
         *out = unsafe { *params.add(k) };
     }
-    with_gl((), |os| set_fog(os, pname, v, v[0] as GLenum))
+    gl_cmd(move |os| set_fog(os, pname, v, v[0] as GLenum))
 }
 
 /// `glFogiv`: GL_FOG_COLOR's integers map to [−1, 1] (GL 1.5 §2.14,
@@ -219,14 +219,14 @@ pub unsafe extern "C" fn glFogiv(pname: GLenum, params: *const GLint) {
     } else {
         raw.map(|i| i as f32)
     };
-    with_gl((), |os| set_fog(os, pname, v, raw[0] as GLenum))
+    gl_cmd(move |os| set_fog(os, pname, v, raw[0] as GLenum))
 }
 
 /// `glFogCoordf` (GL 1.4; EXT_fog_coord's glFogCoordfEXT): the current
 /// fog coordinate.
 #[no_mangle]
 pub extern "C" fn glFogCoordf(coord: GLfloat) {
-    with_gl((), |os| os.gl.fog_coord(coord))
+    gl_cmd(move |os| os.gl.fog_coord(coord))
 }
 
 /// `glFogCoordd`.
@@ -316,7 +316,7 @@ macro_rules! secondary_color {
         #[no_mangle]
         pub extern "C" fn $name(r: $ty, g: $ty, b: $ty) {
             let conv = $conv;
-            with_gl((), |os| os.gl.secondary_color3f(conv(r), conv(g), conv(b)))
+            gl_cmd(move |os| os.gl.secondary_color3f(conv(r), conv(g), conv(b)))
         }
 
         #[doc = concat!("`", stringify!($vname), "`.")]

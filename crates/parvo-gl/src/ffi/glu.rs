@@ -9,7 +9,7 @@
 use super::binding::OsContext;
 use super::decode::{base_internal_format, GlEnum};
 use super::pixels::client_image_bytes;
-use super::{refuse_in_begin, with_gl};
+use super::{gl_cmd, refuse_in_begin, with_gl};
 use crate::gl::*;
 use crate::glu::GluError;
 use crate::GlError;
@@ -25,7 +25,7 @@ pub extern "C" fn gluPerspective(
     z_near: GLdouble,
     z_far: GLdouble,
 ) {
-    with_gl((), |os| {
+    gl_cmd(move |os| {
         let _ = crate::glu::perspective(&mut os.gl, fovy, aspect, z_near, z_far);
     })
 }
@@ -45,7 +45,7 @@ pub extern "C" fn gluLookAt(
     up_y: GLdouble,
     up_z: GLdouble,
 ) {
-    with_gl((), |os| {
+    gl_cmd(move |os| {
         let _ = crate::glu::look_at(
             &mut os.gl, eye_x, eye_y, eye_z, center_x, center_y, center_z, up_x, up_y, up_z,
         );
@@ -55,7 +55,7 @@ pub extern "C" fn gluLookAt(
 /// `gluOrtho2D`: glOrtho with near −1 and far 1.
 #[no_mangle]
 pub extern "C" fn gluOrtho2D(left: GLdouble, right: GLdouble, bottom: GLdouble, top: GLdouble) {
-    with_gl((), |os| {
+    gl_cmd(move |os| {
         let _ = crate::glu::ortho_2d(&mut os.gl, left, right, bottom, top);
     })
 }

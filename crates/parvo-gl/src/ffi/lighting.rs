@@ -22,7 +22,7 @@ use super::binding::OsContext;
 use super::decode::GlEnum;
 use super::query::Value;
 use super::texture::color_to_int;
-use super::{decode, fail, refuse_in_begin, with_gl, write_out};
+use super::{decode, fail, gl_cmd, refuse_in_begin, with_gl, write_out};
 use crate::gl::*;
 use crate::{GlError, GlState, LightModelParam, LightParam, MaterialParam};
 use parvo::pipeline::{ColorControl, ColorMaterialMode, Face, MAX_LIGHTS};
@@ -85,6 +85,28 @@ unsafe fn ints(p: *const GLint) -> impl Fn(Shape) -> Option<[f32; 4]> {
             };
         }
         Some(out)
+    }
+}
+
+/// A reader over values read now, when the command is issued (display
+/// lists keep values, not pointers): `read` at `shape`, or nothing for a
+/// parameter without one (the command then fails when executed).
+fn eager(
+    read: impl Fn(Shape) -> Option<[f32; 4]>,
+    shape: Option<Shape>,
+) -> impl Fn(Shape) -> Option<[f32; 4]> + Send + Sync {
+    let v = shape.and_then(read);
+    move |_| v
+}
+
+/// The shape of glLightModel's `pname`.
+fn light_model_shape(pname: GLenum) -> Option<Shape> {
+    match pname {
+        GL_LIGHT_MODEL_AMBIENT => Some(COLOR),
+        GL_LIGHT_MODEL_LOCAL_VIEWER | GL_LIGHT_MODEL_TWO_SIDE | GL_LIGHT_MODEL_COLOR_CONTROL => {
+            Some(SCALAR)
+        }
+        _ => None,
     }
 }
 
@@ -152,13 +174,13 @@ fn light(os: &mut OsContext, light: GLenum, pname: GLenum, read: Read) {
 /// GL_SPOT_CUTOFF, GL_*_ATTENUATION).
 #[no_mangle]
 pub extern "C" fn glLightf(l: GLenum, pname: GLenum, param: GLfloat) {
-    with_gl((), |os| light(os, l, pname, &scalar(param)))
+    gl_cmd(move |os| light(os, l, pname, &scalar(param)))
 }
 
 /// `glLighti`: glLightf with an integer.
 #[no_mangle]
 pub extern "C" fn glLighti(l: GLenum, pname: GLenum, param: GLint) {
-    with_gl((), |os| light(os, l, pname, &scalar(param as f32)))
+    gl_cmd(move |os| light(os, l, pname, &scalar(param as f32)))
 }
 
 /// `glLightfv`: any parameter of `light`; GL_POSITION and
@@ -174,8 +196,8 @@ pub unsafe extern "C" fn glLightfv(l: GLenum, pname: GLenum, params: *const GLfl
         return;
     }
     // SAFETY: non-NULL, holding the values, per the contract.
-    let read = unsafe { floats(params) };
-    with_gl((), |os| light(os, l, pname, &read))
+    let read = eager(unsafe { floats(params) }, light_shape(pname));
+    gl_cmd(move |os| light(os, l, pname, &read))
 }
 
 /// `glLightiv`: glLightfv with integers (colours normalized).
@@ -188,8 +210,8 @@ pub unsafe extern "C" fn glLightiv(l: GLenum, pname: GLenum, params: *const GLin
         return;
     }
     // SAFETY: non-NULL, holding the values, per the contract.
-    let read = unsafe { ints(params) };
-    with_gl((), |os| light(os, l, pname, &read))
+    let read = eager(unsafe { ints(params) }, light_shape(pname));
+    gl_cmd(move |os| light(os, l, pname, &read))
 }
 
 /// A queried parameter's values and shape.
@@ -303,13 +325,13 @@ fn material(os: &mut OsContext, face: GLenum, pname: GLenum, read: Read) {
 /// glEnd).
 #[no_mangle]
 pub extern "C" fn glMaterialf(face: GLenum, pname: GLenum, param: GLfloat) {
-    with_gl((), |os| material(os, face, pname, &scalar(param)))
+    gl_cmd(move |os| material(os, face, pname, &scalar(param)))
 }
 
 /// `glMateriali`: glMaterialf with an integer.
 #[no_mangle]
 pub extern "C" fn glMateriali(face: GLenum, pname: GLenum, param: GLint) {
-    with_gl((), |os| material(os, face, pname, &scalar(param as f32)))
+    gl_cmd(move |os| material(os, face, pname, &scalar(param as f32)))
 }
 
 /// `glMaterialfv`: any material parameter of `face`. NULL is ignored.
@@ -322,8 +344,8 @@ pub unsafe extern "C" fn glMaterialfv(face: GLenum, pname: GLenum, params: *cons
         return;
     }
     // SAFETY: non-NULL, holding the values, per the contract.
-    let read = unsafe { floats(params) };
-    with_gl((), |os| material(os, face, pname, &read))
+    let read = eager(unsafe { floats(params) }, material_shape(pname));
+    gl_cmd(move |os| material(os, face, pname, &read))
 }
 
 /// `glMaterialiv`: glMaterialfv with integers (colours normalized).
@@ -336,8 +358,8 @@ pub unsafe extern "C" fn glMaterialiv(face: GLenum, pname: GLenum, params: *cons
         return;
     }
     // SAFETY: non-NULL, holding the values, per the contract.
-    let read = unsafe { ints(params) };
-    with_gl((), |os| material(os, face, pname, &read))
+    let read = eager(unsafe { ints(params) }, material_shape(pname));
+    gl_cmd(move |os| material(os, face, pname, &read))
 }
 
 fn get_material(os: &mut OsContext, face: GLenum, pname: GLenum) -> Option<(Shape, [f32; 4])> {
@@ -394,12 +416,8 @@ fn light_model(os: &mut OsContext, pname: GLenum, read: Read) {
     if refuse_in_begin(os) {
         return;
     }
-    let shape = match pname {
-        GL_LIGHT_MODEL_AMBIENT => COLOR,
-        GL_LIGHT_MODEL_LOCAL_VIEWER | GL_LIGHT_MODEL_TWO_SIDE | GL_LIGHT_MODEL_COLOR_CONTROL => {
-            SCALAR
-        }
-        _ => return fail(os, GlError::InvalidEnum),
+    let Some(shape) = light_model_shape(pname) else {
+        return fail(os, GlError::InvalidEnum);
     };
     let Some(v) = read(shape) else {
         return fail(os, GlError::InvalidEnum);
@@ -423,13 +441,13 @@ fn light_model(os: &mut OsContext, pname: GLenum, read: Read) {
 /// true) or _COLOR_CONTROL.
 #[no_mangle]
 pub extern "C" fn glLightModelf(pname: GLenum, param: GLfloat) {
-    with_gl((), |os| light_model(os, pname, &scalar(param)))
+    gl_cmd(move |os| light_model(os, pname, &scalar(param)))
 }
 
 /// `glLightModeli`: glLightModelf with an integer.
 #[no_mangle]
 pub extern "C" fn glLightModeli(pname: GLenum, param: GLint) {
-    with_gl((), |os| light_model(os, pname, &scalar(param as f32)))
+    gl_cmd(move |os| light_model(os, pname, &scalar(param as f32)))
 }
 
 /// `glLightModelfv`: any light model parameter (GL_LIGHT_MODEL_AMBIENT
@@ -443,8 +461,8 @@ pub unsafe extern "C" fn glLightModelfv(pname: GLenum, params: *const GLfloat) {
         return;
     }
     // SAFETY: non-NULL, holding the values, per the contract.
-    let read = unsafe { floats(params) };
-    with_gl((), |os| light_model(os, pname, &read))
+    let read = eager(unsafe { floats(params) }, light_model_shape(pname));
+    gl_cmd(move |os| light_model(os, pname, &read))
 }
 
 /// `glLightModeliv`: glLightModelfv with integers (the ambient colour
@@ -458,15 +476,15 @@ pub unsafe extern "C" fn glLightModeliv(pname: GLenum, params: *const GLint) {
         return;
     }
     // SAFETY: non-NULL, holding the values, per the contract.
-    let read = unsafe { ints(params) };
-    with_gl((), |os| light_model(os, pname, &read))
+    let read = eager(unsafe { ints(params) }, light_model_shape(pname));
+    gl_cmd(move |os| light_model(os, pname, &read))
 }
 
 /// `glColorMaterial`: which material components of which faces track the
 /// current colour while GL_COLOR_MATERIAL is enabled.
 #[no_mangle]
 pub extern "C" fn glColorMaterial(face: GLenum, mode: GLenum) {
-    with_gl((), |os| {
+    gl_cmd(move |os| {
         let Some(f) = decode::<Face>(os, face) else {
             return;
         };

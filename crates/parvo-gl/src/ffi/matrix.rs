@@ -2,7 +2,7 @@
 //! glLoadMatrix, glMultMatrix, glPushMatrix, glPopMatrix, glTranslate,
 //! glRotate, glScale, glFrustum, glOrtho.
 
-use super::{fail, read_vec, refuse_in_begin, with_gl};
+use super::{fail, gl_cmd, read_vec, refuse_in_begin};
 use crate::gl::*;
 use crate::{GlError, MatrixMode};
 
@@ -10,7 +10,7 @@ use crate::{GlError, MatrixMode};
 /// are GL_INVALID_ENUM.
 #[no_mangle]
 pub extern "C" fn glMatrixMode(mode: GLenum) {
-    with_gl((), |os| {
+    gl_cmd(move |os| {
         if refuse_in_begin(os) {
             return;
         }
@@ -27,7 +27,7 @@ pub extern "C" fn glMatrixMode(mode: GLenum) {
 /// `glLoadIdentity`.
 #[no_mangle]
 pub extern "C" fn glLoadIdentity() {
-    with_gl((), |os| {
+    gl_cmd(move |os| {
         let _ = os.gl.load_identity();
     })
 }
@@ -42,7 +42,7 @@ pub unsafe extern "C" fn glLoadMatrixf(m: *const GLfloat) {
     let Some(m) = (unsafe { read_vec::<f32, 16>(m) }) else {
         return;
     };
-    with_gl((), |os| {
+    gl_cmd(move |os| {
         let _ = os.gl.load_matrixf(&m);
     })
 }
@@ -57,7 +57,7 @@ pub unsafe extern "C" fn glLoadMatrixd(m: *const GLdouble) {
     let Some(m) = (unsafe { read_vec::<f64, 16>(m) }) else {
         return;
     };
-    with_gl((), |os| {
+    gl_cmd(move |os| {
         let _ = os.gl.load_matrixd(&m);
     })
 }
@@ -73,7 +73,7 @@ pub unsafe extern "C" fn glMultMatrixf(m: *const GLfloat) {
     let Some(m) = (unsafe { read_vec::<f32, 16>(m) }) else {
         return;
     };
-    with_gl((), |os| {
+    gl_cmd(move |os| {
         let _ = os.gl.mult_matrixf(&m);
     })
 }
@@ -88,7 +88,7 @@ pub unsafe extern "C" fn glMultMatrixd(m: *const GLdouble) {
     let Some(m) = (unsafe { read_vec::<f64, 16>(m) }) else {
         return;
     };
-    with_gl((), |os| {
+    gl_cmd(move |os| {
         let _ = os.gl.mult_matrixd(&m);
     })
 }
@@ -96,7 +96,7 @@ pub unsafe extern "C" fn glMultMatrixd(m: *const GLdouble) {
 /// `glPushMatrix`: GL_STACK_OVERFLOW when the stack is full.
 #[no_mangle]
 pub extern "C" fn glPushMatrix() {
-    with_gl((), |os| {
+    gl_cmd(move |os| {
         let _ = os.gl.push_matrix();
     })
 }
@@ -104,7 +104,7 @@ pub extern "C" fn glPushMatrix() {
 /// `glPopMatrix`: GL_STACK_UNDERFLOW when one matrix is left.
 #[no_mangle]
 pub extern "C" fn glPopMatrix() {
-    with_gl((), |os| {
+    gl_cmd(move |os| {
         let _ = os.gl.pop_matrix();
     })
 }
@@ -112,7 +112,7 @@ pub extern "C" fn glPopMatrix() {
 /// `glTranslatef`.
 #[no_mangle]
 pub extern "C" fn glTranslatef(x: GLfloat, y: GLfloat, z: GLfloat) {
-    with_gl((), |os| {
+    gl_cmd(move |os| {
         let _ = os.gl.translatef(x, y, z);
     })
 }
@@ -120,7 +120,7 @@ pub extern "C" fn glTranslatef(x: GLfloat, y: GLfloat, z: GLfloat) {
 /// `glTranslated`.
 #[no_mangle]
 pub extern "C" fn glTranslated(x: GLdouble, y: GLdouble, z: GLdouble) {
-    with_gl((), |os| {
+    gl_cmd(move |os| {
         let _ = os.gl.translated(x, y, z);
     })
 }
@@ -128,7 +128,7 @@ pub extern "C" fn glTranslated(x: GLdouble, y: GLdouble, z: GLdouble) {
 /// `glRotatef`: `angle` degrees about (x, y, z).
 #[no_mangle]
 pub extern "C" fn glRotatef(angle: GLfloat, x: GLfloat, y: GLfloat, z: GLfloat) {
-    with_gl((), |os| {
+    gl_cmd(move |os| {
         let _ = os.gl.rotatef(angle, x, y, z);
     })
 }
@@ -136,7 +136,7 @@ pub extern "C" fn glRotatef(angle: GLfloat, x: GLfloat, y: GLfloat, z: GLfloat) 
 /// `glRotated`.
 #[no_mangle]
 pub extern "C" fn glRotated(angle: GLdouble, x: GLdouble, y: GLdouble, z: GLdouble) {
-    with_gl((), |os| {
+    gl_cmd(move |os| {
         let _ = os.gl.rotated(angle, x, y, z);
     })
 }
@@ -144,7 +144,7 @@ pub extern "C" fn glRotated(angle: GLdouble, x: GLdouble, y: GLdouble, z: GLdoub
 /// `glScalef`.
 #[no_mangle]
 pub extern "C" fn glScalef(x: GLfloat, y: GLfloat, z: GLfloat) {
-    with_gl((), |os| {
+    gl_cmd(move |os| {
         let _ = os.gl.scalef(x, y, z);
     })
 }
@@ -152,7 +152,7 @@ pub extern "C" fn glScalef(x: GLfloat, y: GLfloat, z: GLfloat) {
 /// `glScaled`.
 #[no_mangle]
 pub extern "C" fn glScaled(x: GLdouble, y: GLdouble, z: GLdouble) {
-    with_gl((), |os| {
+    gl_cmd(move |os| {
         let _ = os.gl.scaled(x, y, z);
     })
 }
@@ -168,7 +168,7 @@ pub extern "C" fn glFrustum(
     near: GLdouble,
     far: GLdouble,
 ) {
-    with_gl((), |os| {
+    gl_cmd(move |os| {
         let _ = os.gl.frustum(left, right, bottom, top, near, far);
     })
 }
@@ -183,7 +183,7 @@ pub extern "C" fn glOrtho(
     near: GLdouble,
     far: GLdouble,
 ) {
-    with_gl((), |os| {
+    gl_cmd(move |os| {
         let _ = os.gl.ortho(left, right, bottom, top, near, far);
     })
 }

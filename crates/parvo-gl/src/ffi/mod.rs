@@ -27,6 +27,7 @@ pub mod glu;
 mod guard;
 mod internal_format;
 pub mod lighting;
+pub mod lists;
 pub mod matrix;
 pub mod osmesa;
 pub mod pixels;
@@ -58,6 +59,24 @@ use decode::GlEnum;
 /// guard; with no current context returns `default`.
 pub(crate) fn with_gl<R: Copy>(default: R, f: impl FnOnce(&mut OsContext) -> R) -> R {
     guard::guard(default, || current::with_current(default, f))
+}
+
+/// As [`with_gl`], for a result that is not `Copy`.
+pub(crate) fn with_gl_any<R>(default: R, f: impl FnOnce(&mut OsContext) -> R) -> R {
+    guard::guard(None, || current::with_current(None, |os| Some(f(os)))).unwrap_or(default)
+}
+
+/// Runs a command that display lists compile (GL 1.5 §5.4): `f` runs on
+/// the current context now, or is recorded into the list being compiled
+/// (and run too under GL_COMPILE_AND_EXECUTE). Every argument `f` needs
+/// must be captured by value: pointer arguments are read before `f` is
+/// made, when the command is issued. A call from C is at the top of any
+/// list nesting, so the nesting depth starts at 0.
+pub(crate) fn gl_cmd(f: impl Fn(&mut OsContext) + Send + Sync + 'static) {
+    with_gl((), |os| {
+        crate::lists::reset_depth(os);
+        crate::lists::submit(os, f)
+    })
 }
 
 /// The Rust error for a GL error code (GL_INVALID_OPERATION for an unknown

@@ -17,6 +17,16 @@ macro_rules! proc_table {
 }
 
 proc_table! {
+    lists::{
+        glNewList,
+        glEndList,
+        glCallList,
+        glCallLists,
+        glListBase,
+        glGenLists,
+        glDeleteLists,
+        glIsList,
+    }
     fragops::{
         glBlendFuncSeparate,
         glBlendFuncSeparateEXT,

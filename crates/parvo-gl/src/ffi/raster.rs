@@ -6,7 +6,7 @@
 use super::binding::OsContext;
 use super::decode::GlEnum;
 use super::query::Value;
-use super::{decode, fail, read_vec, refuse_in_begin, with_gl};
+use super::{decode, fail, gl_cmd, read_vec, refuse_in_begin, with_gl};
 use crate::context::{bitmap_layout, limits};
 use crate::gl::*;
 use crate::{GlError, PointParam};
@@ -15,7 +15,7 @@ use parvo::pipeline::{CullFace, PolygonMode};
 /// `glPointSize`: GL_INVALID_VALUE for a size ≤ 0.
 #[no_mangle]
 pub extern "C" fn glPointSize(size: GLfloat) {
-    with_gl((), |os| {
+    gl_cmd(move |os| {
         let _ = os.gl.point_size(size);
     })
 }
@@ -23,7 +23,7 @@ pub extern "C" fn glPointSize(size: GLfloat) {
 /// `glLineWidth`: GL_INVALID_VALUE for a width ≤ 0.
 #[no_mangle]
 pub extern "C" fn glLineWidth(width: GLfloat) {
-    with_gl((), |os| {
+    gl_cmd(move |os| {
         let _ = os.gl.line_width(width);
     })
 }
@@ -31,7 +31,7 @@ pub extern "C" fn glLineWidth(width: GLfloat) {
 /// `glLineStipple`: the factor is clamped to [1, 256].
 #[no_mangle]
 pub extern "C" fn glLineStipple(factor: GLint, pattern: GLushort) {
-    with_gl((), |os| {
+    gl_cmd(move |os| {
         let _ = os.gl.line_stipple(factor, pattern);
     })
 }
@@ -41,7 +41,7 @@ pub extern "C" fn glLineStipple(factor: GLint, pattern: GLushort) {
 /// GL_FILL.
 #[no_mangle]
 pub extern "C" fn glPolygonMode(face: GLenum, mode: GLenum) {
-    with_gl((), |os| {
+    gl_cmd(move |os| {
         let Some(face) = decode::<CullFace>(os, face) else {
             return;
         };
@@ -59,15 +59,21 @@ pub extern "C" fn glPolygonMode(face: GLenum, mode: GLenum) {
 /// `mask` must be NULL or hold the pattern as the unpack state lays it out.
 #[no_mangle]
 pub unsafe extern "C" fn glPolygonStipple(mask: *const GLubyte) {
-    with_gl((), |os| {
-        if refuse_in_begin(os) || mask.is_null() {
-            return;
-        }
-        let (_, needed) = bitmap_layout(&os.gl.state().unpack, 32, 32);
-        // SAFETY: the caller guarantees the pattern's bytes are readable.
-        let data = unsafe { std::slice::from_raw_parts(mask, needed) };
-        let _ = os.gl.polygon_stipple(data);
-    })
+    // SAFETY: NULL or the pattern's bytes under the unpack modes.
+    unsafe {
+        super::lists::pixel_cmd(
+            mask,
+            |os| Some(bitmap_layout(&os.gl.state().unpack, 32, 32).1),
+            |os, data| {
+                if refuse_in_begin(os) {
+                    return;
+                }
+                if let Some(d) = data {
+                    let _ = os.gl.polygon_stipple(d);
+                }
+            },
+        )
+    }
 }
 
 /// `glGetPolygonStipple`: the pattern, packed with the pack pixel-store
@@ -136,7 +142,7 @@ macro_rules! point_parameter_fns {
         #[doc = concat!("`", stringify!($f), "`: GL_POINT_SIZE_MIN, GL_POINT_SIZE_MAX or GL_POINT_FADE_THRESHOLD_SIZE (GL_INVALID_VALUE if negative).")]
         #[no_mangle]
         pub extern "C" fn $f(pname: GLenum, param: $t) {
-            with_gl((), |os| point_parameter(os, pname, &[param as f32], false))
+            gl_cmd(move |os| point_parameter(os, pname, &[param as f32], false))
         }
 
         #[doc = concat!("`", stringify!($fv), "`: as the scalar form, or GL_POINT_DISTANCE_ATTENUATION's (a, b, c). NULL is ignored.")]
@@ -145,13 +151,11 @@ macro_rules! point_parameter_fns {
         /// `params` must be NULL or hold the parameter's values.
         #[no_mangle]
         pub unsafe extern "C" fn $fv(pname: GLenum, params: *const $t) {
-            with_gl((), |os| {
-                // SAFETY: NULL or the parameter's values, per the contract.
-                let Some(v) = (unsafe { point_values(pname, params) }) else {
-                    return;
-                };
-                point_parameter(os, pname, &v, true)
-            })
+            // SAFETY: NULL or the parameter's values, per the contract.
+            let Some(v) = (unsafe { point_values(pname, params) }) else {
+                return;
+            };
+            gl_cmd(move |os| point_parameter(os, pname, &v, true))
         }
     )*};
 }
@@ -166,7 +170,7 @@ point_parameter_fns! {
 /// `glEdgeFlag`: the current edge flag (allowed between glBegin and glEnd).
 #[no_mangle]
 pub extern "C" fn glEdgeFlag(flag: GLboolean) {
-    with_gl((), |os| os.gl.edge_flag(flag != GL_FALSE))
+    gl_cmd(move |os| os.gl.edge_flag(flag != GL_FALSE))
 }
 
 /// `glEdgeFlagv`: NULL is ignored.
@@ -179,7 +183,7 @@ pub unsafe extern "C" fn glEdgeFlagv(flag: *const GLboolean) {
     let Some([f]) = (unsafe { read_vec::<GLboolean, 1>(flag) }) else {
         return;
     };
-    with_gl((), |os| os.gl.edge_flag(f != GL_FALSE))
+    gl_cmd(move |os| os.gl.edge_flag(f != GL_FALSE))
 }
 
 /// `glEdgeFlagPointer`: one GLboolean per element; GL_INVALID_VALUE for a

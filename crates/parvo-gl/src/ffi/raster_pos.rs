@@ -8,8 +8,9 @@
 #![allow(clippy::unnecessary_cast)]
 
 use super::binding::OsContext;
+use super::decode::GlEnum;
 use super::query::Value;
-use super::{decode, fail, refuse_in_begin, with_gl};
+use super::{decode, fail, gl_cmd, refuse_in_begin, with_gl};
 use crate::context::{
     bitmap_layout, CopyPixelsType, PixelDataType, PixelMap, PixelTransferParam, MAX_PIXEL_MAP,
 };
@@ -25,13 +26,13 @@ const GL_MAX_PIXEL_MAP_TABLE: GLenum = 0x0D34;
 const GL_COLOR_INDEX: GLenum = 0x1900;
 
 fn raster_pos(x: f64, y: f64, z: f64, w: f64) {
-    with_gl((), |os| {
+    gl_cmd(move |os| {
         let _ = os.gl.raster_pos(x as f32, y as f32, z as f32, w as f32);
     })
 }
 
 fn window_pos(x: f64, y: f64, z: f64) {
-    with_gl((), |os| {
+    gl_cmd(move |os| {
         let _ = os.gl.window_pos(x as f32, y as f32, z as f32);
     })
 }
@@ -412,25 +413,26 @@ pub unsafe extern "C" fn glBitmap(
     ymove: GLfloat,
     bitmap: *const GLubyte,
 ) {
-    with_gl((), |os| {
-        let data = if bitmap.is_null() || width <= 0 || height <= 0 {
-            None
-        } else {
-            let (_, needed) = bitmap_layout(&os.gl.state().unpack, width as u32, height as u32);
-            // SAFETY: the caller guarantees the bitmap's bytes are readable.
-            Some(unsafe { std::slice::from_raw_parts(bitmap, needed) })
-        };
-        let _ = os
-            .gl
-            .bitmap(width, height, xorig, yorig, xmove, ymove, data);
-        os.dirty = true;
-    })
+    let size = (width > 0 && height > 0).then_some((width as u32, height as u32));
+    // SAFETY: NULL or the bitmap's bytes under the unpack modes.
+    unsafe {
+        super::lists::pixel_cmd(
+            bitmap,
+            move |os| size.map(|(w, h)| bitmap_layout(&os.gl.state().unpack, w, h).1),
+            move |os, data| {
+                let _ = os
+                    .gl
+                    .bitmap(width, height, xorig, yorig, xmove, ymove, data);
+                os.dirty = true;
+            },
+        )
+    }
 }
 
 /// `glPixelZoom`.
 #[no_mangle]
 pub extern "C" fn glPixelZoom(xfactor: GLfloat, yfactor: GLfloat) {
-    with_gl((), |os| {
+    gl_cmd(move |os| {
         let _ = os.gl.pixel_zoom(xfactor, yfactor);
     })
 }
@@ -471,13 +473,13 @@ fn pixel_transfer(os: &mut OsContext, pname: GLenum, value: f32) {
 /// `glPixelTransferf`: GL_INVALID_ENUM for an unknown parameter.
 #[no_mangle]
 pub extern "C" fn glPixelTransferf(pname: GLenum, param: GLfloat) {
-    with_gl((), |os| pixel_transfer(os, pname, param))
+    gl_cmd(move |os| pixel_transfer(os, pname, param))
 }
 
 /// `glPixelTransferi`.
 #[no_mangle]
 pub extern "C" fn glPixelTransferi(pname: GLenum, param: GLint) {
-    with_gl((), |os| pixel_transfer(os, pname, param as f32))
+    gl_cmd(move |os| pixel_transfer(os, pname, param as f32))
 }
 
 fn pixel_map_of(map: GLenum) -> Option<PixelMap> {
@@ -500,7 +502,14 @@ unsafe fn pixel_map<T: Copy>(
     values: *const T,
     conv: impl Fn(T) -> f32,
 ) {
-    with_gl((), |os| {
+    // The values are read when the command is issued.
+    let f: Option<Vec<f32>> = (!values.is_null() && size >= 1 && size as usize <= MAX_PIXEL_MAP)
+        .then(|| {
+            // SAFETY: `size` readable values, per the contract.
+            let v = unsafe { std::slice::from_raw_parts(values, size as usize) };
+            v.iter().map(|&x| conv(x)).collect()
+        });
+    gl_cmd(move |os| {
         if refuse_in_begin(os) {
             return;
         }
@@ -510,13 +519,9 @@ unsafe fn pixel_map<T: Copy>(
         if size < 1 || size as usize > MAX_PIXEL_MAP {
             return fail(os, GlError::InvalidValue);
         }
-        if values.is_null() {
-            return;
+        if let Some(f) = &f {
+            let _ = os.gl.pixel_map(m, f);
         }
-        // SAFETY: `size` readable values, per the contract.
-        let v = unsafe { std::slice::from_raw_parts(values, size as usize) };
-        let f: Vec<f32> = v.iter().map(|&x| conv(x)).collect();
-        let _ = os.gl.pixel_map(m, &f);
     })
 }
 
@@ -670,53 +675,98 @@ pub unsafe extern "C" fn glDrawPixels(
     ty: GLenum,
     pixels: *const c_void,
 ) {
-    with_gl((), |os| {
-        if refuse_in_begin(os) {
-            return;
-        }
-        if format == GL_STENCIL_INDEX || format == GL_COLOR_INDEX {
-            if data_type(ty).is_none() && ty != GL_BITMAP {
-                return fail(os, GlError::InvalidEnum);
-            }
-            return fail(os, GlError::InvalidOperation);
-        }
-        let Some(f) = decode::<PixelFormat>(os, format) else {
-            return;
-        };
-        let Some(t) = data_type(ty) else {
+    // SAFETY: NULL or the rectangle's bytes under the unpack modes.
+    unsafe {
+        super::lists::pixel_cmd(
+            pixels.cast(),
+            move |os| draw_pixels_len(os, width, height, format, ty),
+            move |os, data| draw_pixels(os, width, height, format, ty, data),
+        )
+    }
+}
+
+/// The unpack size type of glDrawPixels' `t`.
+fn unpack_type(t: PixelDataType) -> parvo::texture::PixelType {
+    match t.size() {
+        1 => parvo::texture::PixelType::UnsignedByte,
+        2 => parvo::texture::PixelType::UnsignedShort,
+        _ => parvo::texture::PixelType::Float,
+    }
+}
+
+/// The bytes glDrawPixels reads, if its arguments give a size.
+fn draw_pixels_len(
+    os: &OsContext,
+    width: GLsizei,
+    height: GLsizei,
+    format: GLenum,
+    ty: GLenum,
+) -> Option<usize> {
+    let f = PixelFormat::from_gl(format)?;
+    let t = data_type(ty)?;
+    if width <= 0 || height <= 0 {
+        return None;
+    }
+    let layout = os
+        .gl
+        .state()
+        .unpack
+        .layout(width as u32, height as u32, f, unpack_type(t))
+        .ok()?;
+    Some(layout.needed)
+}
+
+/// glDrawPixels executed, with the caller's bytes (`None` for NULL).
+fn draw_pixels(
+    os: &mut OsContext,
+    width: GLsizei,
+    height: GLsizei,
+    format: GLenum,
+    ty: GLenum,
+    pixels: Option<&[u8]>,
+) {
+    if refuse_in_begin(os) {
+        return;
+    }
+    if format == GL_STENCIL_INDEX || format == GL_COLOR_INDEX {
+        if data_type(ty).is_none() && ty != GL_BITMAP {
             return fail(os, GlError::InvalidEnum);
-        };
-        if width < 0 || height < 0 {
-            return fail(os, GlError::InvalidValue);
         }
-        let data = if pixels.is_null() || width == 0 || height == 0 {
-            None
-        } else {
-            let Ok(layout) = os.gl.state().unpack.layout(
-                width as u32,
-                height as u32,
-                f,
-                match t.size() {
-                    1 => parvo::texture::PixelType::UnsignedByte,
-                    2 => parvo::texture::PixelType::UnsignedShort,
-                    _ => parvo::texture::PixelType::Float,
-                },
-            ) else {
+        return fail(os, GlError::InvalidOperation);
+    }
+    let Some(f) = decode::<PixelFormat>(os, format) else {
+        return;
+    };
+    let Some(t) = data_type(ty) else {
+        return fail(os, GlError::InvalidEnum);
+    };
+    if width < 0 || height < 0 {
+        return fail(os, GlError::InvalidValue);
+    }
+    let data = match pixels {
+        Some(p) if width > 0 && height > 0 => {
+            if os
+                .gl
+                .state()
+                .unpack
+                .layout(width as u32, height as u32, f, unpack_type(t))
+                .is_err()
+            {
                 return fail(os, GlError::InvalidValue);
-            };
-            // SAFETY: the caller guarantees the rectangle's bytes.
-            Some(unsafe { std::slice::from_raw_parts(pixels.cast::<u8>(), layout.needed) })
-        };
-        let _ = os.gl.draw_pixels(width, height, f, t, data);
-        os.dirty = true;
-    })
+            }
+            Some(p)
+        }
+        _ => None,
+    };
+    let _ = os.gl.draw_pixels(width, height, f, t, data);
+    os.dirty = true;
 }
 
 /// `glCopyPixels` (GL 1.5 §4.3.3): GL_COLOR or GL_DEPTH; GL_STENCIL is
 /// GL_INVALID_OPERATION (no stencil buffer), other types GL_INVALID_ENUM.
 #[no_mangle]
 pub extern "C" fn glCopyPixels(x: GLint, y: GLint, width: GLsizei, height: GLsizei, ty: GLenum) {
-    with_gl((), |os| {
+    gl_cmd(move |os| {
         if refuse_in_begin(os) {
             return;
         }

@@ -6,7 +6,7 @@
 //! glTexParameter and glGetTexParameter (in `texture.rs`) decode with them.
 
 use super::decode::{base_internal_format, GlEnum};
-use super::{fail, refuse_in_begin, with_gl};
+use super::{fail, gl_cmd, refuse_in_begin};
 use crate::gl::*;
 use crate::{CopyFormat, GlError, TextureTarget};
 use parvo::raster::MIN_RESOLVABLE_DEPTH;
@@ -81,7 +81,7 @@ pub extern "C" fn glCopyTexImage2D(
     height: GLsizei,
     border: GLint,
 ) {
-    with_gl((), |os| {
+    gl_cmd(move |os| {
         let Some(t) = super::cube::image_target(os, target) else {
             return;
         };
@@ -125,7 +125,7 @@ pub extern "C" fn glCopyTexSubImage2D(
     width: GLsizei,
     height: GLsizei,
 ) {
-    with_gl((), |os| {
+    gl_cmd(move |os| {
         let Some(t) = super::cube::image_target(os, target) else {
             return;
         };
@@ -153,7 +153,7 @@ pub extern "C" fn glCopyTexSubImage2D(
 /// GL_INVALID_OPERATION inside glBegin/glEnd.
 #[no_mangle]
 pub extern "C" fn glPolygonOffset(factor: GLfloat, units: GLfloat) {
-    with_gl((), |os| {
+    gl_cmd(move |os| {
         if refuse_in_begin(os) {
             return;
         }

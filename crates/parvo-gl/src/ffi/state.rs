@@ -4,7 +4,7 @@
 //! glFinish / glFlush.
 
 use super::binding::OsContext;
-use super::{decode, fail, refuse_in_begin, texture_unit, with_gl};
+use super::{decode, fail, gl_cmd, refuse_in_begin, texture_unit, with_gl};
 use crate::gl::*;
 use crate::{Cap, ClearMask, GlError, HintMode, HintTarget, RasterCap, TexGenCoord};
 
@@ -111,13 +111,13 @@ pub(crate) fn capability_enabled(os: &mut OsContext, cap: GLenum) -> Option<bool
 /// and have no effect.
 #[no_mangle]
 pub extern "C" fn glEnable(cap: GLenum) {
-    with_gl((), |os| set_capability(os, cap, true))
+    gl_cmd(move |os| set_capability(os, cap, true))
 }
 
 /// `glDisable`.
 #[no_mangle]
 pub extern "C" fn glDisable(cap: GLenum) {
-    with_gl((), |os| set_capability(os, cap, false))
+    gl_cmd(move |os| set_capability(os, cap, false))
 }
 
 /// `glIsEnabled`: GL_FALSE (with GL_INVALID_ENUM) for an unknown capability.
@@ -132,7 +132,7 @@ pub extern "C" fn glIsEnabled(cap: GLenum) -> GLboolean {
 /// GL_PERSPECTIVE_CORRECTION_HINT changes rendering (GL_FASTEST: affine).
 #[no_mangle]
 pub extern "C" fn glHint(target: GLenum, mode: GLenum) {
-    with_gl((), |os| {
+    gl_cmd(move |os| {
         if refuse_in_begin(os) {
             return;
         }
@@ -158,7 +158,7 @@ pub extern "C" fn glHint(target: GLenum, mode: GLenum) {
 /// `glDepthFunc`.
 #[no_mangle]
 pub extern "C" fn glDepthFunc(func: GLenum) {
-    with_gl((), |os| {
+    gl_cmd(move |os| {
         if let Some(f) = decode(os, func) {
             let _ = os.gl.depth_func(f);
         }
@@ -168,7 +168,7 @@ pub extern "C" fn glDepthFunc(func: GLenum) {
 /// `glDepthMask`.
 #[no_mangle]
 pub extern "C" fn glDepthMask(flag: GLboolean) {
-    with_gl((), |os| {
+    gl_cmd(move |os| {
         let _ = os.gl.depth_mask(flag != GL_FALSE);
     })
 }
@@ -176,7 +176,7 @@ pub extern "C" fn glDepthMask(flag: GLboolean) {
 /// `glClearDepth` (clamped to [0, 1]).
 #[no_mangle]
 pub extern "C" fn glClearDepth(depth: GLclampd) {
-    with_gl((), |os| {
+    gl_cmd(move |os| {
         let _ = os.gl.clear_depth(depth);
     })
 }
@@ -184,7 +184,7 @@ pub extern "C" fn glClearDepth(depth: GLclampd) {
 /// `glDepthRange` (each clamped to [0, 1]).
 #[no_mangle]
 pub extern "C" fn glDepthRange(near: GLclampd, far: GLclampd) {
-    with_gl((), |os| {
+    gl_cmd(move |os| {
         let _ = os.gl.depth_range(near, far);
     })
 }
@@ -192,7 +192,7 @@ pub extern "C" fn glDepthRange(near: GLclampd, far: GLclampd) {
 /// `glViewport`: GL_INVALID_VALUE for a negative width or height.
 #[no_mangle]
 pub extern "C" fn glViewport(x: GLint, y: GLint, width: GLsizei, height: GLsizei) {
-    with_gl((), |os| {
+    gl_cmd(move |os| {
         let _ = os.gl.viewport(x, y, width, height);
     })
 }
@@ -200,7 +200,7 @@ pub extern "C" fn glViewport(x: GLint, y: GLint, width: GLsizei, height: GLsizei
 /// `glScissor`: GL_INVALID_VALUE for a negative width or height.
 #[no_mangle]
 pub extern "C" fn glScissor(x: GLint, y: GLint, width: GLsizei, height: GLsizei) {
-    with_gl((), |os| {
+    gl_cmd(move |os| {
         let _ = os.gl.scissor(x, y, width, height);
     })
 }
@@ -210,7 +210,7 @@ pub extern "C" fn glScissor(x: GLint, y: GLint, width: GLsizei, height: GLsizei)
 /// buffer, so those bits clear nothing.
 #[no_mangle]
 pub extern "C" fn glClear(mask: GLbitfield) {
-    with_gl((), |os| {
+    gl_cmd(move |os| {
         let known =
             GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT | GL_STENCIL_BUFFER_BIT | GL_ACCUM_BUFFER_BIT;
         if refuse_in_begin(os) {
@@ -232,7 +232,7 @@ pub extern "C" fn glClear(mask: GLbitfield) {
 /// `glClearColor` (each component clamped to [0, 1]).
 #[no_mangle]
 pub extern "C" fn glClearColor(red: GLclampf, green: GLclampf, blue: GLclampf, alpha: GLclampf) {
-    with_gl((), |os| {
+    gl_cmd(move |os| {
         let _ = os.gl.clear_color(red, green, blue, alpha);
     })
 }
@@ -240,7 +240,7 @@ pub extern "C" fn glClearColor(red: GLclampf, green: GLclampf, blue: GLclampf, a
 /// `glColorMask`.
 #[no_mangle]
 pub extern "C" fn glColorMask(red: GLboolean, green: GLboolean, blue: GLboolean, alpha: GLboolean) {
-    with_gl((), |os| {
+    gl_cmd(move |os| {
         let b = |v: GLboolean| v != GL_FALSE;
         let _ = os.gl.color_mask(b(red), b(green), b(blue), b(alpha));
     })
@@ -249,7 +249,7 @@ pub extern "C" fn glColorMask(red: GLboolean, green: GLboolean, blue: GLboolean,
 /// `glCullFace`.
 #[no_mangle]
 pub extern "C" fn glCullFace(mode: GLenum) {
-    with_gl((), |os| {
+    gl_cmd(move |os| {
         if let Some(m) = decode(os, mode) {
             let _ = os.gl.cull_face(m);
         }
@@ -259,7 +259,7 @@ pub extern "C" fn glCullFace(mode: GLenum) {
 /// `glFrontFace`.
 #[no_mangle]
 pub extern "C" fn glFrontFace(mode: GLenum) {
-    with_gl((), |os| {
+    gl_cmd(move |os| {
         if let Some(m) = decode(os, mode) {
             let _ = os.gl.front_face(m);
         }
@@ -269,7 +269,7 @@ pub extern "C" fn glFrontFace(mode: GLenum) {
 /// `glShadeModel`.
 #[no_mangle]
 pub extern "C" fn glShadeModel(mode: GLenum) {
-    with_gl((), |os| {
+    gl_cmd(move |os| {
         if let Some(m) = decode(os, mode) {
             let _ = os.gl.shade_model(m);
         }
@@ -279,7 +279,7 @@ pub extern "C" fn glShadeModel(mode: GLenum) {
 /// `glAlphaFunc` (the reference is clamped to [0, 1]).
 #[no_mangle]
 pub extern "C" fn glAlphaFunc(func: GLenum, reference: GLclampf) {
-    with_gl((), |os| {
+    gl_cmd(move |os| {
         if let Some(f) = decode(os, func) {
             let _ = os.gl.alpha_func(f, reference);
         }
@@ -290,7 +290,7 @@ pub extern "C" fn glAlphaFunc(func: GLenum, reference: GLclampf) {
 /// GL_SRC_ALPHA_SATURATE as the destination factor.
 #[no_mangle]
 pub extern "C" fn glBlendFunc(sfactor: GLenum, dfactor: GLenum) {
-    with_gl((), |os| {
+    gl_cmd(move |os| {
         let Some(s) = decode(os, sfactor) else { return };
         let Some(d) = decode(os, dfactor) else { return };
         let _ = os.gl.blend_func(s, d);
@@ -300,7 +300,7 @@ pub extern "C" fn glBlendFunc(sfactor: GLenum, dfactor: GLenum) {
 /// `glActiveTexture`: GL_INVALID_ENUM past GL_MAX_TEXTURE_UNITS.
 #[no_mangle]
 pub extern "C" fn glActiveTexture(texture: GLenum) {
-    with_gl((), |os| match texture_unit(texture) {
+    gl_cmd(move |os| match texture_unit(texture) {
         _ if refuse_in_begin(os) => {}
         Some(unit) => {
             let _ = os.gl.active_texture(unit);

@@ -10,7 +10,7 @@
 
 use super::binding::OsContext;
 use super::decode::GlEnum;
-use super::{decode, fail, with_gl, write_out};
+use super::{decode, fail, gl_cmd, with_gl, write_out};
 use crate::gl::*;
 use crate::{GlError, TexGenCoord, TexGenFunction, TexGenParam};
 
@@ -93,22 +93,32 @@ unsafe fn vector<T: Copy + Into<f64>>(params: *const T) -> impl FnOnce(usize) ->
     }
 }
 
+/// A reader over the values of `pname` read now, when the command is
+/// issued (display lists keep values, not pointers).
+fn eager(
+    read: impl FnOnce(usize) -> Option<[f64; 4]>,
+    pname: GLenum,
+) -> impl Fn(usize) -> Option<[f64; 4]> + Copy + Send + Sync {
+    let v = Pname::from_gl(pname).and_then(|p| read(p.len()));
+    move |_| v
+}
+
 /// `glTexGeni`: sets GL_TEXTURE_GEN_MODE of `coord` on the active unit.
 #[no_mangle]
 pub extern "C" fn glTexGeni(coord: GLenum, pname: GLenum, param: GLint) {
-    with_gl((), |os| tex_gen(os, coord, pname, scalar(param as f64)))
+    gl_cmd(move |os| tex_gen(os, coord, pname, scalar(param as f64)))
 }
 
 /// `glTexGenf`: glTexGeni with the mode as a float.
 #[no_mangle]
 pub extern "C" fn glTexGenf(coord: GLenum, pname: GLenum, param: GLfloat) {
-    with_gl((), |os| tex_gen(os, coord, pname, scalar(param as f64)))
+    gl_cmd(move |os| tex_gen(os, coord, pname, scalar(param as f64)))
 }
 
 /// `glTexGend`: glTexGeni with the mode as a double.
 #[no_mangle]
 pub extern "C" fn glTexGend(coord: GLenum, pname: GLenum, param: GLdouble) {
-    with_gl((), |os| tex_gen(os, coord, pname, scalar(param)))
+    gl_cmd(move |os| tex_gen(os, coord, pname, scalar(param)))
 }
 
 /// `glTexGeniv`: the mode, or a plane's four coefficients (taken as they
@@ -122,8 +132,8 @@ pub unsafe extern "C" fn glTexGeniv(coord: GLenum, pname: GLenum, params: *const
         return;
     }
     // SAFETY: non-NULL, holding the parameter's values, per the contract.
-    let read = unsafe { vector(params) };
-    with_gl((), |os| tex_gen(os, coord, pname, read))
+    let read = eager(unsafe { vector(params) }, pname);
+    gl_cmd(move |os| tex_gen(os, coord, pname, read))
 }
 
 /// `glTexGenfv`: the mode, or a plane's four coefficients. NULL is ignored.
@@ -136,8 +146,8 @@ pub unsafe extern "C" fn glTexGenfv(coord: GLenum, pname: GLenum, params: *const
         return;
     }
     // SAFETY: non-NULL, holding the parameter's values, per the contract.
-    let read = unsafe { vector(params) };
-    with_gl((), |os| tex_gen(os, coord, pname, read))
+    let read = eager(unsafe { vector(params) }, pname);
+    gl_cmd(move |os| tex_gen(os, coord, pname, read))
 }
 
 /// `glTexGendv`: the mode, or a plane's four coefficients (kept as floats).
@@ -151,8 +161,8 @@ pub unsafe extern "C" fn glTexGendv(coord: GLenum, pname: GLenum, params: *const
         return;
     }
     // SAFETY: non-NULL, holding the parameter's values, per the contract.
-    let read = unsafe { vector(params) };
-    with_gl((), |os| tex_gen(os, coord, pname, read))
+    let read = eager(unsafe { vector(params) }, pname);
+    gl_cmd(move |os| tex_gen(os, coord, pname, read))
 }
 
 /// A glGetTexGen result.

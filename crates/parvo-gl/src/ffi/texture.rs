@@ -4,7 +4,7 @@
 use super::binding::OsContext;
 use super::decode::{base_internal_format, GlEnum};
 use super::pixels::client_image_bytes;
-use super::{decode, fail, refuse_in_begin, with_gl, write_out};
+use super::{decode, fail, gl_cmd, refuse_in_begin, with_gl, write_out};
 use crate::gl::*;
 use crate::{GlError, TexEnvParam, TexParam, TextureTarget};
 use parvo::texture::{
@@ -37,7 +37,7 @@ pub unsafe extern "C" fn glGenTextures(n: GLsizei, textures: *mut GLuint) {
 /// other target.
 #[no_mangle]
 pub extern "C" fn glBindTexture(target: GLenum, texture: GLuint) {
-    with_gl((), |os| {
+    gl_cmd(move |os| {
         if let Some(t) = object_target(os, target) {
             let _ = os.gl.bind_texture(t, texture);
         }
@@ -111,49 +111,101 @@ pub unsafe extern "C" fn glTexImage2D(
     ty: GLenum,
     pixels: *const c_void,
 ) {
-    with_gl((), |os| {
-        if target == GL_PROXY_TEXTURE_2D {
+    if target == GL_PROXY_TEXTURE_2D {
+        // Proxy queries execute immediately (GL 1.5 §5.4).
+        return with_gl((), |os| {
             if !refuse_in_begin(os) {
                 let (w, h) = (width, height);
                 super::proxy::tex_image(os, level, internalformat, w, h, border, format, ty);
             }
-            return;
+        });
+    }
+    // SAFETY: NULL or the image's bytes under the unpack modes.
+    unsafe {
+        super::lists::pixel_cmd(
+            pixels.cast(),
+            move |os| image_len(os, width, height, format, ty),
+            move |os, data| {
+                tex_image_2d(
+                    os,
+                    target,
+                    level,
+                    internalformat,
+                    width,
+                    height,
+                    border,
+                    format,
+                    ty,
+                    data,
+                )
+            },
+        )
+    }
+}
+
+/// The bytes an image of `width` x `height` in `format` and `ty` occupies
+/// under the unpack modes, if the arguments are valid.
+fn image_len(
+    os: &OsContext,
+    width: GLsizei,
+    height: GLsizei,
+    format: GLenum,
+    ty: GLenum,
+) -> Option<usize> {
+    let f = PixelFormat::from_gl(format)?;
+    let t = PixelType::from_gl(ty)?;
+    if width < 0 || height < 0 {
+        return None;
+    }
+    Some(client_image_bytes(
+        &os.gl.state().unpack,
+        width,
+        height,
+        f,
+        t,
+    ))
+}
+
+/// glTexImage2D executed, with the caller's bytes (`None` for NULL).
+#[allow(clippy::too_many_arguments)]
+fn tex_image_2d(
+    os: &mut OsContext,
+    target: GLenum,
+    level: GLint,
+    internalformat: GLint,
+    width: GLsizei,
+    height: GLsizei,
+    border: GLint,
+    format: GLenum,
+    ty: GLenum,
+    data: Option<&[u8]>,
+) {
+    let Some(t) = image_target(os, target) else {
+        return;
+    };
+    let Some((f, ty)) = format_and_type(os, format, ty) else {
+        return;
+    };
+    let Some(internal) = base_internal_format(internalformat) else {
+        return fail(os, GlError::InvalidValue);
+    };
+    if width < 0 || height < 0 {
+        return fail(os, GlError::InvalidValue);
+    }
+    let done = match super::shadow::depth_precision(internalformat) {
+        Some(p) if f == PixelFormat::DepthComponent => os
+            .gl
+            .tex_image_2d_depth(t, level, p, width, height, border, ty, data),
+        _ => os
+            .gl
+            .tex_image_2d(t, level, internal, width, height, border, f, ty, data),
+    };
+    if done.is_ok() {
+        os.note_image(t, level as usize, internalformat);
+        if t == TextureTarget::Texture2D {
+            note_generated_levels(os, level);
         }
-        let Some(t) = image_target(os, target) else {
-            return;
-        };
-        let Some((f, ty)) = format_and_type(os, format, ty) else {
-            return;
-        };
-        let Some(internal) = base_internal_format(internalformat) else {
-            return fail(os, GlError::InvalidValue);
-        };
-        if width < 0 || height < 0 {
-            return fail(os, GlError::InvalidValue);
-        }
-        let data = if pixels.is_null() {
-            None
-        } else {
-            let len = client_image_bytes(&os.gl.state().unpack, width, height, f, ty);
-            // SAFETY: the caller's image occupies `len` bytes under the
-            // unpack modes (GL 1.5 §3.6.4), per the contract.
-            Some(unsafe { std::slice::from_raw_parts(pixels.cast::<u8>(), len) })
-        };
-        let done = match super::shadow::depth_precision(internalformat) {
-            Some(p) if f == PixelFormat::DepthComponent => os
-                .gl
-                .tex_image_2d_depth(t, level, p, width, height, border, ty, data),
-            _ => os
-                .gl
-                .tex_image_2d(t, level, internal, width, height, border, f, ty, data),
-        };
-        if done.is_ok() {
-            os.note_image(t, level as usize, internalformat);
-            if t == TextureTarget::Texture2D {
-                note_generated_levels(os, level);
-            }
-        }
-    })
+    }
 }
 
 /// After a change to `level`: if GL_GENERATE_MIPMAP regenerated the levels
@@ -193,36 +245,56 @@ pub unsafe extern "C" fn glTexSubImage2D(
     ty: GLenum,
     pixels: *const c_void,
 ) {
-    with_gl((), |os| {
-        let Some(t) = image_target(os, target) else {
-            return;
-        };
-        let Some((f, ty)) = format_and_type(os, format, ty) else {
-            return;
-        };
-        if width < 0 || height < 0 {
-            return fail(os, GlError::InvalidValue);
+    // SAFETY: NULL or the rectangle's bytes under the unpack modes.
+    unsafe {
+        super::lists::pixel_cmd(
+            pixels.cast(),
+            move |os| image_len(os, width, height, format, ty),
+            move |os, data| {
+                tex_sub_image_2d(
+                    os, target, level, xoffset, yoffset, width, height, format, ty, data,
+                )
+            },
+        )
+    }
+}
+
+/// glTexSubImage2D executed, with the caller's bytes (`None` for NULL).
+#[allow(clippy::too_many_arguments)]
+fn tex_sub_image_2d(
+    os: &mut OsContext,
+    target: GLenum,
+    level: GLint,
+    xoffset: GLint,
+    yoffset: GLint,
+    width: GLsizei,
+    height: GLsizei,
+    format: GLenum,
+    ty: GLenum,
+    data: Option<&[u8]>,
+) {
+    let Some(t) = image_target(os, target) else {
+        return;
+    };
+    let Some((f, ty)) = format_and_type(os, format, ty) else {
+        return;
+    };
+    if width < 0 || height < 0 {
+        return fail(os, GlError::InvalidValue);
+    }
+    let Some(data) = data else {
+        return;
+    };
+    if os
+        .gl
+        .tex_sub_image_2d(t, level, xoffset, yoffset, width, height, f, ty, data)
+        .is_ok()
+    {
+        match t {
+            TextureTarget::CubeMapFace(face) => os.note_generated_face_levels(face, level as usize),
+            _ => note_generated_levels(os, level),
         }
-        if pixels.is_null() {
-            return;
-        }
-        let len = client_image_bytes(&os.gl.state().unpack, width, height, f, ty);
-        // SAFETY: the caller's rectangle occupies `len` bytes under the
-        // unpack modes, per the contract.
-        let data = unsafe { std::slice::from_raw_parts(pixels.cast::<u8>(), len) };
-        if os
-            .gl
-            .tex_sub_image_2d(t, level, xoffset, yoffset, width, height, f, ty, data)
-            .is_ok()
-        {
-            match t {
-                TextureTarget::CubeMapFace(face) => {
-                    os.note_generated_face_levels(face, level as usize)
-                }
-                _ => note_generated_levels(os, level),
-            }
-        }
-    })
+    }
 }
 
 /// A glTexParameter / glTexEnv value as C passed it.
@@ -328,7 +400,7 @@ fn tex_parameter(os: &mut OsContext, target: GLenum, pname: GLenum, arg: Arg) {
 /// cube complete) or inside glBegin/glEnd.
 #[no_mangle]
 pub extern "C" fn glGenerateMipmap(target: GLenum) {
-    with_gl((), |os| {
+    gl_cmd(move |os| {
         let Some(t) = object_target(os, target) else {
             return;
         };
@@ -358,13 +430,13 @@ macro_rules! param_fns {
         #[doc = concat!("`", stringify!($i), "`: ", $what, " with an integer.")]
         #[no_mangle]
         pub extern "C" fn $i(target: GLenum, pname: GLenum, param: GLint) {
-            with_gl((), |os| $apply(os, target, pname, Arg::Int(&[param])))
+            gl_cmd(move |os| $apply(os, target, pname, Arg::Int(&[param])))
         }
 
         #[doc = concat!("`", stringify!($f), "`: ", $what, " with a float.")]
         #[no_mangle]
         pub extern "C" fn $f(target: GLenum, pname: GLenum, param: GLfloat) {
-            with_gl((), |os| $apply(os, target, pname, Arg::Float(&[param])))
+            gl_cmd(move |os| $apply(os, target, pname, Arg::Float(&[param])))
         }
 
         #[doc = concat!("`", stringify!($iv), "`: ", $what, " with integers (4 for a colour). NULL is ignored.")]
@@ -379,7 +451,7 @@ macro_rules! param_fns {
             let n = vector_len(pname);
             // SAFETY: `params` holds the parameter's `n` values, per the contract.
             let v = unsafe { std::slice::from_raw_parts(params, n) };
-            with_gl((), |os| $apply(os, target, pname, Arg::Int(v)))
+            gl_cmd(move |os| $apply(os, target, pname, Arg::Int(v)))
         }
 
         #[doc = concat!("`", stringify!($fv), "`: ", $what, " with floats (4 for a colour). NULL is ignored.")]
@@ -394,7 +466,7 @@ macro_rules! param_fns {
             let n = vector_len(pname);
             // SAFETY: `params` holds the parameter's `n` values, per the contract.
             let v = unsafe { std::slice::from_raw_parts(params, n) };
-            with_gl((), |os| $apply(os, target, pname, Arg::Float(v)))
+            gl_cmd(move |os| $apply(os, target, pname, Arg::Float(v)))
         }
     };
 }

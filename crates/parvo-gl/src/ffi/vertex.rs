@@ -8,7 +8,7 @@
 //! and texture coordinates are taken as they are.
 
 use super::decode::GlEnum;
-use super::{fail, read_vec, texture_unit, with_gl, Component};
+use super::{fail, gl_cmd, read_vec, texture_unit, Component};
 use crate::gl::*;
 use crate::GlError;
 use parvo::pipeline::Primitive;
@@ -30,7 +30,7 @@ const FILL: [f32; 4] = [0.0, 0.0, 0.0, 1.0];
 /// for an unknown mode.
 #[no_mangle]
 pub extern "C" fn glBegin(mode: GLenum) {
-    with_gl((), |os| {
+    gl_cmd(move |os| {
         if os.in_begin() {
             return fail(os, GlError::InvalidOperation);
         }
@@ -46,7 +46,7 @@ pub extern "C" fn glBegin(mode: GLenum) {
 /// `glEnd`: draws the primitive; GL_INVALID_OPERATION without glBegin.
 #[no_mangle]
 pub extern "C" fn glEnd() {
-    with_gl((), |os| {
+    gl_cmd(move |os| {
         if os.gl.end().is_ok() {
             os.dirty = true;
         }
@@ -61,7 +61,7 @@ macro_rules! attrib {
         #[no_mangle]
         pub extern "C" fn $name($($a: $t),+) {
             let $v = [$($a),+];
-            with_gl((), |$os| $body)
+            gl_cmd(move |$os| $body)
         }
 
         #[doc = concat!("`", stringify!($vname), "`: the vector form of `", stringify!($name), "`; NULL is ignored.")]
@@ -75,7 +75,7 @@ macro_rules! attrib {
             let Some($v) = (unsafe { read_vec::<$t, N>(v) }) else {
                 return;
             };
-            with_gl((), |$os| $body)
+            gl_cmd(move |$os| $body)
         }
     };
 }
@@ -107,7 +107,7 @@ macro_rules! multi_attrib {
 
 /// Sets unit `target`'s current texture coordinates.
 fn multi_tex_coord(target: GLenum, c: [f32; 4]) {
-    with_gl((), |os| match texture_unit(target) {
+    gl_cmd(move |os| match texture_unit(target) {
         Some(unit) => {
             let _ = os.gl.multi_tex_coord4f(unit, c[0], c[1], c[2], c[3]);
         }
