@@ -94,7 +94,11 @@ fn list_command_errors() {
     glNewList(1, GL_COMPILE);
     glNewList(2, GL_COMPILE);
     expect_error(GL_INVALID_OPERATION);
-    assert_eq!(get_int(GL_LIST_INDEX), 1, "the nested glNewList changed the list");
+    assert_eq!(
+        get_int(GL_LIST_INDEX),
+        1,
+        "the nested glNewList changed the list"
+    );
     glEndList();
     expect_error(GL_NO_ERROR);
     glEndList();
@@ -181,7 +185,11 @@ fn immediate_commands_are_not_compiled() {
     glPixelStorei(GL_UNPACK_ALIGNMENT, 4);
     glDisableClientState(GL_VERTEX_ARRAY);
     glCallList(1);
-    assert_eq!(get_int(GL_UNPACK_ALIGNMENT), 4, "glPixelStorei was compiled");
+    assert_eq!(
+        get_int(GL_UNPACK_ALIGNMENT),
+        4,
+        "glPixelStorei was compiled"
+    );
     assert_eq!(glIsEnabled(GL_VERTEX_ARRAY), GL_FALSE);
     expect_error(GL_NO_ERROR);
 }
@@ -352,11 +360,23 @@ fn tex_image_is_unpacked_at_compile_time() {
     glPixelStorei(GL_UNPACK_SKIP_PIXELS, 0);
     glCallList(1);
     expect_error(GL_NO_ERROR);
-    assert_eq!(get_int(GL_UNPACK_ALIGNMENT), 4, "the list left its unpack modes");
+    assert_eq!(
+        get_int(GL_UNPACK_ALIGNMENT),
+        4,
+        "the list left its unpack modes"
+    );
     let mut out = [0u8; 12];
     glPixelStorei(GL_PACK_ALIGNMENT, 1);
     // SAFETY: room for 2x2 RGB.
-    unsafe { glGetTexImage(GL_TEXTURE_2D, 0, GL_RGB, GL_UNSIGNED_BYTE, out.as_mut_ptr().cast()) };
+    unsafe {
+        glGetTexImage(
+            GL_TEXTURE_2D,
+            0,
+            GL_RGB,
+            GL_UNSIGNED_BYTE,
+            out.as_mut_ptr().cast(),
+        )
+    };
     assert_eq!(out, [3, 4, 5, 6, 7, 8, 12, 13, 14, 15, 16, 17]);
 }
 

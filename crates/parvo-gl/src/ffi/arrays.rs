@@ -33,6 +33,15 @@ pub(crate) struct ArrayPointer {
     pub ptr: *const c_void,
     /// Whether glEnableClientState turned the array on.
     pub enabled: bool,
+    /// The buffer object bound to GL_ARRAY_BUFFER when the pointer was
+    /// given (GL 1.5 §2.9.1; then `ptr` is an offset into it), 0 for
+    /// client memory.
+    pub buffer: GLuint,
+    /// The bytes readable from `ptr` (a buffer-sourced array, once
+    /// resolved for a draw: the rest of the buffer), `usize::MAX` for
+    /// client memory, whose extent only the caller knows. Reads past it
+    /// yield the fill values.
+    pub bytes: usize,
 }
 
 impl ArrayPointer {
@@ -44,6 +53,8 @@ impl ArrayPointer {
             stride: 0,
             ptr: std::ptr::null(),
             enabled: false,
+            buffer: 0,
+            bytes: usize::MAX,
         }
     }
 
@@ -58,7 +69,7 @@ impl ArrayPointer {
 
     /// Whether the array is on and has memory to read.
     pub(crate) fn active(&self) -> bool {
-        self.enabled && !self.ptr.is_null()
+        self.enabled && (self.buffer != 0 || !self.ptr.is_null())
     }
 
     /// Reads element `index` as (x, y, z, w), filling missing components
@@ -75,6 +86,15 @@ impl ArrayPointer {
         };
         let base = self.ptr as *const u8;
         let offset = index.wrapping_mul(self.effective_stride());
+        let size = self.size.clamp(0, 4) as usize;
+        if self.bytes != usize::MAX
+            && index
+                .checked_mul(self.effective_stride())
+                .and_then(|o| o.checked_add(size * elem))
+                .is_none_or(|end| end > self.bytes)
+        {
+            return out;
+        }
         for (k, slot) in out
             .iter_mut()
             .enumerate()
@@ -118,6 +138,23 @@ pub(crate) struct ClientArrays {
     /// glClientActiveTexture: the unit glTexCoordPointer and the
     /// GL_TEXTURE_COORD_ARRAY client state refer to.
     pub client_active_unit: usize,
+}
+
+impl ClientArrays {
+    /// Every array, mutable.
+    pub(crate) fn all_mut(&mut self) -> impl Iterator<Item = &mut ArrayPointer> {
+        [
+            &mut self.vertex,
+            &mut self.normal,
+            &mut self.color,
+            &mut self.edge_flag,
+            &mut self.tangent,
+            &mut self.fog_coord,
+            &mut self.secondary_color,
+        ]
+        .into_iter()
+        .chain(self.texcoord.iter_mut())
+    }
 }
 
 impl Default for ClientArrays {

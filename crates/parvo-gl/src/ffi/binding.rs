@@ -139,6 +139,8 @@ pub(crate) struct OsContext {
     /// The display lists of the C ABI, commands over this context
     /// (`ffi/lists.rs`).
     pub lists: crate::lists::DisplayLists<OsContext>,
+    /// The buffer objects and their bindings (`ffi/buffers.rs`).
+    pub buffers: super::buffers::BufferObjects,
 }
 
 impl crate::lists::HasLists for OsContext {
@@ -170,6 +172,7 @@ impl OsContext {
             proxy_2d: Default::default(),
             converted: Default::default(),
             lists: Default::default(),
+            buffers: Default::default(),
         }
     }
 

@@ -6,7 +6,7 @@
 //! Context as plain slices, rebased so that only the elements the draw uses
 //! are converted.
 
-use super::arrays::{ArrayPointer, Conversion};
+use super::arrays::{ArrayPointer, ClientArrays, Conversion};
 use super::binding::OsContext;
 use super::decode::GlEnum;
 use super::{fail, refuse_in_begin, with_gl};
@@ -67,7 +67,7 @@ pub extern "C" fn glDisableClientState(array: GLenum) {
 
 /// Which array a pointer command sets.
 #[derive(Clone, Copy)]
-enum Which {
+pub(crate) enum Which {
     Vertex,
     Normal,
     Color,
@@ -79,7 +79,7 @@ enum Which {
 }
 
 /// Validates and stores a pointer command's arguments.
-fn set_pointer(
+pub(crate) fn set_pointer(
     os: &mut OsContext,
     which: Which,
     size: GLint,
@@ -117,6 +117,7 @@ fn set_pointer(
     if !types.contains(&ty) {
         return fail(os, GlError::InvalidEnum);
     }
+    let buffer = os.buffers.array_binding;
     let a = &mut os.arrays;
     let slot = match which {
         Which::Vertex => &mut a.vertex,
@@ -131,6 +132,7 @@ fn set_pointer(
     slot.ty = ty;
     slot.stride = stride;
     slot.ptr = ptr;
+    slot.buffer = buffer;
 }
 
 /// `glVertexPointer`: size 2–4; GL_SHORT, GL_INT, GL_FLOAT or GL_DOUBLE.
@@ -266,8 +268,8 @@ impl Converted {
     ///
     /// # Safety
     /// The enabled arrays' elements `first .. first + count` must be readable.
-    unsafe fn fill(&mut self, os: &OsContext, first: usize, count: usize) -> bool {
-        for (k, (arr, conv)) in arrays_in_order(&os.arrays).into_iter().enumerate() {
+    unsafe fn fill(&mut self, arrays: &ClientArrays, first: usize, count: usize) -> bool {
+        for (k, (arr, conv)) in arrays_in_order(arrays).into_iter().enumerate() {
             self.size[k] = None;
             if !arr.active() {
                 continue;
@@ -356,12 +358,18 @@ pub unsafe extern "C" fn glDrawArrays(mode: GLenum, first: GLint, count: GLsizei
             // The elements are read now, when the command is compiled.
             let mut snap = Converted::default();
             let valid = draw_mode(mode).is_ok() && first >= 0 && count > 0;
+            let arrays = super::buffers::resolve(os);
             // SAFETY: as above.
             let ok = valid
-                && os.arrays.vertex.active()
-                && unsafe { snap.fill(os, first as usize, count as usize) };
+                && arrays.as_ref().is_ok_and(|a| {
+                    a.vertex.active() && unsafe { snap.fill(a, first as usize, count as usize) }
+                });
+            let refused = arrays.err();
             move |os: &mut OsContext| {
                 if let Some(prim) = draw_checks(os, mode, first.min(count)) {
+                    if let Some(e) = refused {
+                        return fail(os, e);
+                    }
                     if ok && os.gl.draw_arrays(prim, 0, count, &snap.arrays()).is_ok() {
                         os.dirty = true;
                     }
@@ -400,13 +408,17 @@ unsafe fn draw_arrays(os: &mut OsContext, mode: GLenum, first: GLint, count: GLs
     let Some(prim) = draw_checks(os, mode, first.min(count)) else {
         return;
     };
-    if count == 0 || !os.arrays.vertex.active() {
+    let arrays = match super::buffers::resolve(os) {
+        Ok(a) => a,
+        Err(e) => return fail(os, e),
+    };
+    if count == 0 || !arrays.vertex.active() {
         return;
     }
     let mut conv = std::mem::take(&mut os.converted);
     // SAFETY: the caller guarantees the enabled arrays hold elements
     // first .. first + count.
-    if !unsafe { conv.fill(os, first as usize, count as usize) } {
+    if !unsafe { conv.fill(&arrays, first as usize, count as usize) } {
         os.converted = conv;
         return fail(os, GlError::OutOfMemory);
     }
@@ -469,15 +481,22 @@ pub unsafe extern "C" fn glDrawElements(
             // The indices and the elements they name are read now.
             let mut snap = Converted::default();
             let valid = draw_mode(mode).is_ok() && count > 0 && index_type(ty);
+            let sources = element_sources(os, ty, count, indices.0);
             // SAFETY: forwarded contract.
             let ok = valid
-                && !indices.0.is_null()
-                && os.arrays.vertex.active()
-                && unsafe { snap.fill_indexed(os, ty, count as usize, indices.0) };
+                && sources.as_ref().is_ok_and(|(a, idx)| {
+                    !idx.is_null()
+                        && a.vertex.active()
+                        && unsafe { snap.fill_indexed(a, ty, count as usize, *idx) }
+                });
+            let refused = sources.err().filter(|_| valid);
             move |os: &mut OsContext| {
                 let Some(prim) = element_checks(os, mode, count, ty) else {
                     return;
                 };
+                if let Some(e) = refused {
+                    return fail(os, e);
+                }
                 if ok
                     && os
                         .gl
@@ -531,7 +550,7 @@ impl Converted {
     /// element they name.
     unsafe fn fill_indexed(
         &mut self,
-        os: &OsContext,
+        arrays: &ClientArrays,
         ty: GLenum,
         count: usize,
         indices: *const c_void,
@@ -546,11 +565,24 @@ impl Converted {
             }
             // SAFETY: every indexed element is readable, per the contract;
             // lo ..= hi spans exactly the indexed range.
-            unsafe { self.fill(os, lo as usize, (hi - lo) as usize + 1) }
+            unsafe { self.fill(arrays, lo as usize, (hi - lo) as usize + 1) }
         };
         self.indices = idx;
         ok
     }
+}
+
+/// The arrays and the indices' memory of an element draw, resolved
+/// through the bound buffer objects.
+fn element_sources(
+    os: &OsContext,
+    ty: GLenum,
+    count: GLsizei,
+    indices: *const c_void,
+) -> Result<(ClientArrays, *const c_void), GlError> {
+    let arrays = super::buffers::resolve(os)?;
+    let indices = super::buffers::resolve_indices(os, ty, count.max(0) as usize, indices)?;
+    Ok((arrays, indices))
 }
 
 /// glDrawElements executed on the caller's indices and arrays.
@@ -567,12 +599,19 @@ unsafe fn draw_elements(
     let Some(prim) = element_checks(os, mode, count, ty) else {
         return;
     };
-    if count == 0 || indices.is_null() || !os.arrays.vertex.active() {
+    if count == 0 {
+        return;
+    }
+    let (arrays, indices) = match element_sources(os, ty, count, indices) {
+        Ok(s) => s,
+        Err(e) => return fail(os, e),
+    };
+    if indices.is_null() || !arrays.vertex.active() {
         return;
     }
     let mut conv = std::mem::take(&mut os.converted);
     // SAFETY: forwarded contract.
-    if !unsafe { conv.fill_indexed(os, ty, count as usize, indices) } {
+    if !unsafe { conv.fill_indexed(&arrays, ty, count as usize, indices) } {
         os.converted = conv;
         return fail(os, GlError::OutOfMemory);
     }
@@ -598,16 +637,24 @@ pub unsafe extern "C" fn glArrayElement(i: GLint) {
             if i < 0 {
                 return fail(os, GlError::InvalidValue);
             }
+            let arrays = match super::buffers::resolve(os) {
+                Ok(a) => a,
+                Err(e) => return fail(os, e),
+            };
             // SAFETY: the caller guarantees the enabled arrays hold element i.
-            unsafe { read_element(os, i as usize) }.apply(os)
+            unsafe { read_element(&arrays, i as usize) }.apply(os)
         },
         |os| {
             // The element is read now, when the command is compiled.
             // SAFETY: as above.
-            let e = (i >= 0).then(|| unsafe { read_element(os, i as usize) });
+            let e = match super::buffers::resolve(os) {
+                Ok(a) if i >= 0 => Ok(unsafe { read_element(&a, i as usize) }),
+                Ok(_) => Err(GlError::InvalidValue),
+                Err(e) => Err(e),
+            };
             move |os: &mut OsContext| match &e {
-                Some(e) => e.apply(os),
-                None => fail(os, GlError::InvalidValue),
+                Ok(e) => e.apply(os),
+                Err(err) => fail(os, *err),
             }
         },
     )
@@ -630,8 +677,7 @@ struct Element {
 ///
 /// # Safety
 /// The enabled arrays must hold element `i`.
-unsafe fn read_element(os: &OsContext, i: usize) -> Element {
-    let a = &os.arrays;
+unsafe fn read_element(a: &ClientArrays, i: usize) -> Element {
     let fill = [0.0, 0.0, 0.0, 1.0];
     // SAFETY: each array read is active, and the caller guarantees it
     // holds element i.

@@ -18,11 +18,13 @@
 mod arrays;
 mod binding;
 pub mod buffer_format;
+pub mod buffers;
 mod cube;
 mod current;
 mod decode;
 pub mod draw;
 pub mod fragops;
+pub mod geometry;
 pub mod glu;
 mod guard;
 mod internal_format;

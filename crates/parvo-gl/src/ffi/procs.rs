@@ -17,6 +17,46 @@ macro_rules! proc_table {
 }
 
 proc_table! {
+    geometry::{
+        glRectd,
+        glRectdv,
+        glRectf,
+        glRectfv,
+        glRecti,
+        glRectiv,
+        glRects,
+        glRectsv,
+        glInterleavedArrays,
+        glDrawRangeElements,
+        glMultiDrawArrays,
+        glMultiDrawElements,
+        glGetPointerv,
+        glGetPointervEXT,
+    }
+    buffers::{
+        glGenBuffers,
+        glDeleteBuffers,
+        glBindBuffer,
+        glIsBuffer,
+        glBufferData,
+        glBufferSubData,
+        glGetBufferSubData,
+        glMapBuffer,
+        glUnmapBuffer,
+        glGetBufferParameteriv,
+        glGetBufferPointerv,
+        glGenBuffersARB,
+        glDeleteBuffersARB,
+        glBindBufferARB,
+        glIsBufferARB,
+        glBufferDataARB,
+        glBufferSubDataARB,
+        glGetBufferSubDataARB,
+        glMapBufferARB,
+        glUnmapBufferARB,
+        glGetBufferParameterivARB,
+        glGetBufferPointervARB,
+    }
     lists::{
         glNewList,
         glEndList,

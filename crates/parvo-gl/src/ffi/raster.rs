@@ -194,9 +194,11 @@ pub extern "C" fn glEdgeFlagPointer(stride: GLsizei, ptr: *const GLvoid) {
         if stride < 0 {
             return fail(os, GlError::InvalidValue);
         }
+        let buffer = os.buffers.array_binding;
         let a = &mut os.arrays.edge_flag;
         a.stride = stride;
         a.ptr = ptr;
+        a.buffer = buffer;
     })
 }
 
