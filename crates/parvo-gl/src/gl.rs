@@ -1363,3 +1363,51 @@ pub const GL_BUFFER_ACCESS: GLenum = 0x88BB;
 pub const GL_BUFFER_MAPPED: GLenum = 0x88BC;
 /// `GL_BUFFER_MAP_POINTER`: glGetBufferPointerv of the mapping.
 pub const GL_BUFFER_MAP_POINTER: GLenum = 0x88BD;
+
+// The attribute stacks (GL 1.5 §6.1.14, table 6.5).
+/// `GL_CURRENT_BIT`: a glPushAttrib group.
+pub const GL_CURRENT_BIT: GLbitfield = 0x00000001;
+/// `GL_POINT_BIT`: a glPushAttrib group.
+pub const GL_POINT_BIT: GLbitfield = 0x00000002;
+/// `GL_LINE_BIT`: a glPushAttrib group.
+pub const GL_LINE_BIT: GLbitfield = 0x00000004;
+/// `GL_POLYGON_BIT`: a glPushAttrib group.
+pub const GL_POLYGON_BIT: GLbitfield = 0x00000008;
+/// `GL_POLYGON_STIPPLE_BIT`: a glPushAttrib group.
+pub const GL_POLYGON_STIPPLE_BIT: GLbitfield = 0x00000010;
+/// `GL_PIXEL_MODE_BIT`: a glPushAttrib group.
+pub const GL_PIXEL_MODE_BIT: GLbitfield = 0x00000020;
+/// `GL_LIGHTING_BIT`: a glPushAttrib group.
+pub const GL_LIGHTING_BIT: GLbitfield = 0x00000040;
+/// `GL_FOG_BIT`: a glPushAttrib group.
+pub const GL_FOG_BIT: GLbitfield = 0x00000080;
+/// `GL_VIEWPORT_BIT`: a glPushAttrib group.
+pub const GL_VIEWPORT_BIT: GLbitfield = 0x00000800;
+/// `GL_TRANSFORM_BIT`: a glPushAttrib group.
+pub const GL_TRANSFORM_BIT: GLbitfield = 0x00001000;
+/// `GL_ENABLE_BIT`: a glPushAttrib group.
+pub const GL_ENABLE_BIT: GLbitfield = 0x00002000;
+/// `GL_HINT_BIT`: a glPushAttrib group.
+pub const GL_HINT_BIT: GLbitfield = 0x00008000;
+/// `GL_LIST_BIT`: a glPushAttrib group.
+pub const GL_LIST_BIT: GLbitfield = 0x00020000;
+/// `GL_TEXTURE_BIT`: a glPushAttrib group.
+pub const GL_TEXTURE_BIT: GLbitfield = 0x00040000;
+/// `GL_SCISSOR_BIT`: a glPushAttrib group.
+pub const GL_SCISSOR_BIT: GLbitfield = 0x00080000;
+/// `GL_ALL_ATTRIB_BITS`: a glPushAttrib group.
+pub const GL_ALL_ATTRIB_BITS: GLbitfield = 0xFFFFFFFF;
+/// `GL_CLIENT_PIXEL_STORE_BIT`: a glPushClientAttrib group.
+pub const GL_CLIENT_PIXEL_STORE_BIT: GLbitfield = 0x00000001;
+/// `GL_CLIENT_VERTEX_ARRAY_BIT`: a glPushClientAttrib group.
+pub const GL_CLIENT_VERTEX_ARRAY_BIT: GLbitfield = 0x00000002;
+/// `GL_CLIENT_ALL_ATTRIB_BITS`: every glPushClientAttrib group.
+pub const GL_CLIENT_ALL_ATTRIB_BITS: GLbitfield = 0xFFFFFFFF;
+/// `GL_ATTRIB_STACK_DEPTH`: glGet of the attribute stack's depth.
+pub const GL_ATTRIB_STACK_DEPTH: GLenum = 0x0BB0;
+/// `GL_CLIENT_ATTRIB_STACK_DEPTH`: glGet of the client attribute stack's depth.
+pub const GL_CLIENT_ATTRIB_STACK_DEPTH: GLenum = 0x0BB1;
+/// `GL_MAX_ATTRIB_STACK_DEPTH`: glGet of the attribute stack's limit.
+pub const GL_MAX_ATTRIB_STACK_DEPTH: GLenum = 0x0D35;
+/// `GL_MAX_CLIENT_ATTRIB_STACK_DEPTH`: glGet of the client attribute stack's limit.
+pub const GL_MAX_CLIENT_ATTRIB_STACK_DEPTH: GLenum = 0x0D3B;

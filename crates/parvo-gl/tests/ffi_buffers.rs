@@ -200,7 +200,15 @@ fn range_and_multi_draws() {
     let counts = [4, 4];
     glColor3f(0.0, 0.0, 1.0);
     // SAFETY: as above; GL_UNSIGNED_BYTE reads the first bytes of `i2`.
-    unsafe { glMultiDrawElements(GL_QUADS, counts.as_ptr(), GL_UNSIGNED_BYTE, ptrs.as_ptr(), 1) };
+    unsafe {
+        glMultiDrawElements(
+            GL_QUADS,
+            counts.as_ptr(),
+            GL_UNSIGNED_BYTE,
+            ptrs.as_ptr(),
+            1,
+        )
+    };
     glFinish();
     assert_eq!(s.pixel(1, 1), [0, 0, 255, 255]);
     assert_eq!(s.pixel(5, 1), [255, 0, 0, 255]);
@@ -214,20 +222,33 @@ fn buffer_object_state() {
     // SAFETY: room for two names.
     unsafe { glGenBuffers(2, names.as_mut_ptr()) };
     assert!(names[0] != 0 && names[1] != 0 && names[0] != names[1]);
-    assert_eq!(glIsBuffer(names[0]), GL_FALSE, "a generated name is no object yet");
+    assert_eq!(
+        glIsBuffer(names[0]),
+        GL_FALSE,
+        "a generated name is no object yet"
+    );
     glBindBuffer(GL_ARRAY_BUFFER, names[0]);
     assert_eq!(glIsBuffer(names[0]), GL_TRUE);
     assert_eq!(get_int(GL_ARRAY_BUFFER_BINDING), names[0] as i32);
     assert_eq!(buffer_param(GL_ARRAY_BUFFER, GL_BUFFER_SIZE), 0);
-    assert_eq!(buffer_param(GL_ARRAY_BUFFER, GL_BUFFER_USAGE), GL_STATIC_DRAW as i32);
-    assert_eq!(buffer_param(GL_ARRAY_BUFFER, GL_BUFFER_ACCESS), GL_READ_WRITE as i32);
+    assert_eq!(
+        buffer_param(GL_ARRAY_BUFFER, GL_BUFFER_USAGE),
+        GL_STATIC_DRAW as i32
+    );
+    assert_eq!(
+        buffer_param(GL_ARRAY_BUFFER, GL_BUFFER_ACCESS),
+        GL_READ_WRITE as i32
+    );
     assert_eq!(buffer_param(GL_ARRAY_BUFFER, GL_BUFFER_MAPPED), 0);
     let data: Vec<u8> = (0..16).collect();
     // SAFETY: 16 bytes; then 4; then room for 16.
     unsafe {
         glBufferData(GL_ARRAY_BUFFER, 16, data.as_ptr().cast(), GL_DYNAMIC_DRAW);
         assert_eq!(buffer_param(GL_ARRAY_BUFFER, GL_BUFFER_SIZE), 16);
-        assert_eq!(buffer_param(GL_ARRAY_BUFFER, GL_BUFFER_USAGE), GL_DYNAMIC_DRAW as i32);
+        assert_eq!(
+            buffer_param(GL_ARRAY_BUFFER, GL_BUFFER_USAGE),
+            GL_DYNAMIC_DRAW as i32
+        );
         glBufferSubData(GL_ARRAY_BUFFER, 12, 4, [99u8; 4].as_ptr().cast());
         let mut out = [0u8; 16];
         glGetBufferSubData(GL_ARRAY_BUFFER, 0, 16, out.as_mut_ptr().cast());
@@ -283,7 +304,10 @@ fn map_buffer_and_its_misuse() {
         let p = glMapBuffer(GL_ARRAY_BUFFER, GL_WRITE_ONLY).cast::<u8>();
         assert!(!p.is_null());
         assert_eq!(buffer_param(GL_ARRAY_BUFFER, GL_BUFFER_MAPPED), 1);
-        assert_eq!(buffer_param(GL_ARRAY_BUFFER, GL_BUFFER_ACCESS), GL_WRITE_ONLY as i32);
+        assert_eq!(
+            buffer_param(GL_ARRAY_BUFFER, GL_BUFFER_ACCESS),
+            GL_WRITE_ONLY as i32
+        );
         let mut q: *mut c_void = std::ptr::null_mut();
         glGetBufferPointerv(GL_ARRAY_BUFFER, GL_BUFFER_MAP_POINTER, &mut q);
         assert_eq!(q.cast::<u8>(), p);
@@ -324,7 +348,9 @@ fn arrays_and_indices_from_buffers() {
     pixel_projection(8, 4);
     // 16 bytes of padding, then four vertices (x, y) and four RGBA colours.
     let pos: [f32; 8] = [0.0, 0.0, 4.0, 0.0, 4.0, 4.0, 0.0, 4.0];
-    let col: [u8; 16] = [0, 128, 255, 255, 0, 128, 255, 255, 0, 128, 255, 255, 0, 128, 255, 255];
+    let col: [u8; 16] = [
+        0, 128, 255, 255, 0, 128, 255, 255, 0, 128, 255, 255, 0, 128, 255, 255,
+    ];
     let mut store = vec![0u8; 16];
     store.extend(bytes_of(&pos));
     store.extend_from_slice(&col);
@@ -333,9 +359,19 @@ fn arrays_and_indices_from_buffers() {
     glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, 2);
     // SAFETY: the stores are given their sizes; offsets stay inside.
     unsafe {
-        glBufferData(GL_ARRAY_BUFFER, store.len() as isize, store.as_ptr().cast(), GL_STATIC_DRAW);
+        glBufferData(
+            GL_ARRAY_BUFFER,
+            store.len() as isize,
+            store.as_ptr().cast(),
+            GL_STATIC_DRAW,
+        );
         let ib = bytes_of(&idx);
-        glBufferData(GL_ELEMENT_ARRAY_BUFFER, ib.len() as isize, ib.as_ptr().cast(), GL_STATIC_DRAW);
+        glBufferData(
+            GL_ELEMENT_ARRAY_BUFFER,
+            ib.len() as isize,
+            ib.as_ptr().cast(),
+            GL_STATIC_DRAW,
+        );
         glVertexPointer(2, GL_FLOAT, 0, 16 as *const c_void);
         glColorPointer(4, GL_UNSIGNED_BYTE, 0, 48 as *const c_void);
     }

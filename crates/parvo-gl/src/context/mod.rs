@@ -6,6 +6,7 @@
 //! also recorded, and [`Context::get_error`] returns the first one recorded
 //! since it was last called, as glGetError does.
 
+mod attrib;
 mod bump;
 mod cube;
 mod error;
@@ -23,6 +24,7 @@ mod texgen;
 mod textures;
 mod transform;
 
+pub use attrib::{AttribMask, MAX_ATTRIB_STACK_DEPTH};
 pub use error::{GlError, GlResult};
 pub use fragops::{FogGlState, FogParam, FragCap, FragOpsState};
 pub use immediate::{ClientArray, VertexArrays};
@@ -111,6 +113,8 @@ pub struct Context {
     depth_buffer: bool,
     /// The display lists of the Rust API (`context/lists.rs`).
     lists: crate::lists::DisplayLists<Context>,
+    /// glPushAttrib's stack (`context/attrib.rs`).
+    attrib_stack: Vec<attrib::Pushed>,
 }
 
 impl Context {
@@ -134,6 +138,7 @@ impl Context {
             spare_indices: Vec::new(),
             depth_buffer: true,
             lists: Default::default(),
+            attrib_stack: Vec::new(),
         })
     }
 

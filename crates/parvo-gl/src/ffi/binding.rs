@@ -141,6 +141,8 @@ pub(crate) struct OsContext {
     pub lists: crate::lists::DisplayLists<OsContext>,
     /// The buffer objects and their bindings (`ffi/buffers.rs`).
     pub buffers: super::buffers::BufferObjects,
+    /// What the C layer keeps on the attribute stacks (`ffi/attrib.rs`).
+    pub attribs: super::attrib::AttribStacks,
 }
 
 impl crate::lists::HasLists for OsContext {
@@ -173,6 +175,7 @@ impl OsContext {
             converted: Default::default(),
             lists: Default::default(),
             buffers: Default::default(),
+            attribs: Default::default(),
         }
     }
 

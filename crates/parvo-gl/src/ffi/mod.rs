@@ -16,6 +16,7 @@
 //!   registry of live contexts before use.
 
 mod arrays;
+pub mod attrib;
 mod binding;
 pub mod buffer_format;
 pub mod buffers;

@@ -17,6 +17,12 @@ macro_rules! proc_table {
 }
 
 proc_table! {
+    attrib::{
+        glPushAttrib,
+        glPopAttrib,
+        glPushClientAttrib,
+        glPopClientAttrib,
+    }
     geometry::{
         glRectd,
         glRectdv,
