@@ -304,6 +304,11 @@ macro_rules! mesa_diff_tests {
 }
 
 mesa_diff_tests! {
+    /// Display lists (nesting, GL_COMPILE_AND_EXECUTE, glCallLists of every type with
+    /// glListBase, glTexImage2D and vertex arrays read at compile time), glRect,
+    /// glInterleavedArrays, glPushAttrib round trips, buffer-object arrays and indices,
+    /// glDrawRangeElements and glMultiDraw* (GL 1.5 §5.4, §2.8-2.10, §6.1.14).
+    display_lists,
     /// (a) The lecture's textured cube, GL_NEAREST and GL_LINEAR (GL 2.1 §2.11, §3.8.8-3.8.9, §4.1.5).
     textured_cube,
     /// (b) Receding plane, perspective-correct (NICEST; FASTEST not compared) and
