@@ -102,6 +102,16 @@ const CASES: &[Case] = &[
         args: &[],
         rule: DEFAULT_RULE,
     },
+    // A lit scene from display lists: nested lists, glCallLists over a
+    // glListBase, glPushAttrib(GL_LIGHTING_BIT) in a list, per-vertex
+    // lighting with a positional and a directional light (§5.4, §2.14,
+    // §6.1.14).
+    Case {
+        name: "lit_lists",
+        program: "lit_lists",
+        args: &[],
+        rule: DEFAULT_RULE,
+    },
     // The GL-only fallbacks of the programs with parvo extensions
     // ([`PARVO_ONLY`]): the lecture's orange lit per vertex (§2.14) with
     // the peel on one unit (§3.13), the brick wall lit per vertex beside
@@ -232,6 +242,11 @@ fn light_map() {
 #[test]
 fn dot3() {
     check("dot3");
+}
+
+#[test]
+fn lit_lists() {
+    check("lit_lists");
 }
 
 #[test]
@@ -371,6 +386,7 @@ fn every_example_has_a_case() {
         "sphere_map",
         "light_map",
         "dot3",
+        "lit_lists",
         "lecture_orange_gl_only",
         "bump_vs_plain_gl_only",
         "per_pixel_lighting_gl_only",
