@@ -6,7 +6,6 @@
 //! Throughput is in vertices.
 
 use criterion::{criterion_group, criterion_main, Criterion, Throughput};
-use parvo_gl::ffi::lighting::*;
 use parvo_gl::ffi::lists::*;
 use parvo_gl::ffi::matrix::*;
 use parvo_gl::ffi::osmesa::*;

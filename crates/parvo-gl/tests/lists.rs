@@ -39,16 +39,28 @@ fn compile_then_call() {
 #[test]
 fn errors() {
     let mut gl = Context::new(4, 4).unwrap();
-    assert_eq!(gl.new_list(0, ListMode::Compile), Err(GlError::InvalidValue));
+    assert_eq!(
+        gl.new_list(0, ListMode::Compile),
+        Err(GlError::InvalidValue)
+    );
     assert_eq!(gl.end_list(), Err(GlError::InvalidOperation));
     gl.new_list(1, ListMode::Compile).unwrap();
-    assert_eq!(gl.new_list(2, ListMode::Compile), Err(GlError::InvalidOperation));
+    assert_eq!(
+        gl.new_list(2, ListMode::Compile),
+        Err(GlError::InvalidOperation)
+    );
     gl.end_list().unwrap();
     assert_eq!(gl.gen_lists(-1), Err(GlError::InvalidValue));
     assert_eq!(gl.delete_lists(1, -1), Err(GlError::InvalidValue));
-    assert_eq!(gl.call_lists(-1, ListNameType::Byte, &[]), Err(GlError::InvalidValue));
+    assert_eq!(
+        gl.call_lists(-1, ListNameType::Byte, &[]),
+        Err(GlError::InvalidValue)
+    );
     gl.begin(Primitive::Points).unwrap();
-    assert_eq!(gl.new_list(3, ListMode::Compile), Err(GlError::InvalidOperation));
+    assert_eq!(
+        gl.new_list(3, ListMode::Compile),
+        Err(GlError::InvalidOperation)
+    );
     gl.end().unwrap();
     // A compiled command's error is recorded when the list runs.
     let _ = gl.get_error();
@@ -77,7 +89,8 @@ fn names_base_and_nesting() {
         gl.end_list().unwrap();
     }
     gl.list_base(2);
-    gl.call_lists(3, ListNameType::UnsignedByte, &[0, 1, 2, 3]).unwrap();
+    gl.call_lists(3, ListNameType::UnsignedByte, &[0, 1, 2, 3])
+        .unwrap();
     assert_eq!(gl.state().modelview.top().w_axis.x, 2.0 + 3.0 + 4.0);
     assert_eq!(gl.display_lists().base(), 2);
     gl.delete_lists(1, 4).unwrap();
@@ -90,8 +103,5 @@ fn names_base_and_nesting() {
     gl.list_command(|gl| gl.call_list(9));
     gl.end_list().unwrap();
     gl.call_list(9);
-    assert_eq!(
-        gl.state().modelview.top().w_axis.x,
-        MAX_LIST_NESTING as f32
-    );
+    assert_eq!(gl.state().modelview.top().w_axis.x, MAX_LIST_NESTING as f32);
 }

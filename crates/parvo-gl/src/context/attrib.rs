@@ -127,7 +127,7 @@ fn restore(s: &mut GlState, saved: &GlState, mask: AttribMask) {
             u.texcoord = ou.texcoord;
         }
         s.raster.edge_flag = o.raster.edge_flag;
-        s.pixels.raster_pos = o.pixels.raster_pos.clone();
+        s.pixels.raster_pos = o.pixels.raster_pos;
         s.fragops.secondary_color = o.fragops.secondary_color;
         s.fragops.fog.coord = o.fragops.fog.coord;
     }
@@ -238,8 +238,8 @@ fn restore(s: &mut GlState, saved: &GlState, mask: AttribMask) {
             u.texture_cube_map = ou.texture_cube_map;
             u.binding = ou.binding;
             u.cube_binding = ou.cube_binding;
-            u.env = ou.env.clone();
-            u.texgen = ou.texgen.clone();
+            u.env = ou.env;
+            u.texgen = ou.texgen;
         }
     }
     if mask.has(AttribMask::SCISSOR) {

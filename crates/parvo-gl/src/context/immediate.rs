@@ -409,3 +409,18 @@ pub struct VertexArrays<'a> {
     /// GL_SECONDARY_COLOR_ARRAY: three components per element.
     pub secondary_color: Option<ClientArray<'a>>,
 }
+
+impl Context {
+    /// glRect (GL 1.5 §2.10): the rectangle from corner (x1, y1) to
+    /// (x2, y2) in the z = 0 plane, drawn exactly as glBegin(GL_POLYGON)
+    /// with the vertices (x1, y1), (x2, y1), (x2, y2), (x1, y2) and glEnd.
+    /// GL_INVALID_OPERATION inside glBegin/glEnd.
+    pub fn rect(&mut self, x1: f32, y1: f32, x2: f32, y2: f32) -> GlResult {
+        self.begin(parvo::pipeline::Primitive::Polygon)?;
+        self.vertex2f(x1, y1);
+        self.vertex2f(x2, y1);
+        self.vertex2f(x2, y2);
+        self.vertex2f(x1, y2);
+        self.end()
+    }
+}

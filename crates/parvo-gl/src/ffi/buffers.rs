@@ -65,7 +65,7 @@ impl BufferObjects {
 
 /// The buffer bound to `target`: GL_INVALID_ENUM for an unknown target,
 /// GL_INVALID_OPERATION when 0 is bound.
-fn bound<'a>(os: &'a mut OsContext, target: GLenum) -> Result<&'a mut Buffer, GlError> {
+fn bound(os: &mut OsContext, target: GLenum) -> Result<&mut Buffer, GlError> {
     let name = *os.buffers.binding(target).ok_or(GlError::InvalidEnum)?;
     if name == 0 {
         return Err(GlError::InvalidOperation);
