@@ -25,6 +25,10 @@ use std::sync::Arc;
 /// calls deeper than this are ignored, as GL 1.5 §5.4 allows.
 pub const MAX_LIST_NESTING: u32 = 64;
 
+/// The most names one glGenLists makes (each is an empty list in
+/// memory); more is GL_OUT_OF_MEMORY.
+pub const MAX_GEN_RANGE: u64 = 1 << 20;
+
 /// One recorded command: a closure over the state it acts on.
 pub type Command<T> = Arc<dyn Fn(&mut T) + Send + Sync>;
 
@@ -119,13 +123,18 @@ impl<T> DisplayLists<T> {
 
     /// glGenLists: the first of `range` consecutive unused names, each
     /// made an empty list; 0 when `range` is 0 or no such run of names
-    /// exists. GL_INVALID_VALUE for a negative range.
+    /// exists. GL_INVALID_VALUE for a negative range, GL_OUT_OF_MEMORY
+    /// past [`MAX_GEN_RANGE`] names at once.
     pub fn gen(&mut self, range: i32) -> Result<u32, GlError> {
         if range < 0 {
             return Err(GlError::InvalidValue);
         }
         if range == 0 {
             return Ok(0);
+        }
+        if range as u64 > MAX_GEN_RANGE {
+            // Each generated name is an empty list kept in memory.
+            return Err(GlError::OutOfMemory);
         }
         let range = range as u64;
         // Candidate starts: 1 and just past each used name, in order.

@@ -6,6 +6,7 @@
 mod ffi_common;
 use ffi_common::*;
 use parvo_gl::ffi::lists::*;
+use parvo_gl::ffi::raster_pos::{glBitmap, glDrawPixels};
 
 /// The x translation of the modelview matrix.
 fn modelview_x() -> f32 {
@@ -456,4 +457,98 @@ fn vector_arguments_are_copied_at_compile_time() {
     assert_eq!(modelview_x(), 3.0);
     assert_eq!(s.pixel(0, 0), [0, 0, 255, 255]);
     expect_error(GL_NO_ERROR);
+}
+
+// Bad input while compiling: NULL pointers are ignored (or define storage
+// without data, for glTexImage2D) and absurd sizes are refused when the
+// list executes, never read at compile time.
+#[test]
+fn bad_input_while_compiling() {
+    let s = Session::new(4, 4);
+    pixel_projection(4, 4);
+    glNewList(1, GL_COMPILE);
+    // SAFETY: NULL pointers, negative and absurd sizes: nothing is read.
+    unsafe {
+        glTexImage2D(
+            GL_TEXTURE_2D,
+            0,
+            GL_RGBA as i32,
+            2,
+            2,
+            0,
+            GL_RGBA,
+            GL_UNSIGNED_BYTE,
+            std::ptr::null(),
+        );
+        glBitmap(8, 8, 0.0, 0.0, 1.0, 0.0, std::ptr::null());
+        glDrawPixels(4, 4, GL_RGBA, GL_UNSIGNED_BYTE, std::ptr::null());
+        glPolygonStipple(std::ptr::null());
+        glLightfv(GL_LIGHT0, GL_DIFFUSE, std::ptr::null());
+        glCallLists(4, GL_INT, std::ptr::null());
+        glDrawElements(GL_TRIANGLES, 3, GL_UNSIGNED_INT, std::ptr::null());
+    }
+    glEndList();
+    expect_error(GL_NO_ERROR);
+    glCallList(1);
+    glFinish();
+    expect_error(GL_NO_ERROR);
+    assert_eq!(s.pixel(1, 1), [0, 0, 0, 0]);
+    let mut w = 0;
+    // SAFETY: room for one value.
+    unsafe { glGetTexLevelParameteriv(GL_TEXTURE_2D, 0, GL_TEXTURE_WIDTH, &mut w) };
+    assert_eq!(w, 2, "glTexImage2D(NULL) defined the level when executed");
+    let pixel = [255u8; 4];
+    glNewList(2, GL_COMPILE);
+    // SAFETY: a negative size reads nothing; a huge one with a 1x1 image
+    // only is refused before any read (its bytes are not requested at
+    // compile time because the size is invalid).
+    unsafe {
+        glDrawPixels(-1, 1, GL_RGBA, GL_UNSIGNED_BYTE, pixel.as_ptr().cast());
+        glTexImage2D(
+            GL_TEXTURE_2D,
+            0,
+            GL_RGBA as i32,
+            -5,
+            1,
+            0,
+            GL_RGBA,
+            GL_UNSIGNED_BYTE,
+            pixel.as_ptr().cast(),
+        );
+    }
+    glEndList();
+    expect_error(GL_NO_ERROR);
+    glCallList(2);
+    expect_error(GL_INVALID_VALUE);
+    // Huge name ranges.
+    assert_eq!(glGenLists(i32::MAX), 0);
+    expect_error(GL_OUT_OF_MEMORY);
+    glDeleteLists(0, i32::MAX);
+    expect_error(GL_NO_ERROR);
+    glCallList(u32::MAX);
+    expect_error(GL_NO_ERROR);
+}
+
+// §5.4: glEndList inside an executed glBegin is refused and the list stays
+// open; glNewList with no context is harmless.
+#[test]
+fn end_list_inside_begin() {
+    let _s = Session::new(4, 4);
+    glNewList(1, GL_COMPILE_AND_EXECUTE);
+    glBegin(GL_POINTS);
+    glEndList();
+    expect_error(GL_INVALID_OPERATION);
+    assert_eq!(get_int_in_begin_safe(), 1);
+    glEnd();
+    glEndList();
+    expect_error(GL_NO_ERROR);
+    assert_eq!(glIsList(1), GL_TRUE);
+}
+
+/// GL_LIST_INDEX, read after the open glBegin has ended.
+fn get_int_in_begin_safe() -> i32 {
+    glEnd();
+    let v = get_int(GL_LIST_INDEX);
+    glBegin(GL_POINTS);
+    v
 }

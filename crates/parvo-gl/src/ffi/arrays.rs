@@ -263,6 +263,7 @@ mod tests {
             stride: 6,
             ptr: data.as_ptr().cast(),
             enabled: true,
+            ..ArrayPointer::initial(2)
         };
         // SAFETY: element 1 is at byte 6, two shorts: within `data`.
         let v = unsafe { arr.read(1, Conversion::Direct, [0.0, 0.0, 0.0, 1.0]) };
@@ -274,7 +275,17 @@ mod tests {
             stride: 0,
             ptr: colors.as_ptr().cast(),
             enabled: true,
+            ..ArrayPointer::initial(4)
         };
+        assert_eq!(c.effective_stride(), 4);
+        // A buffer-sourced array is bounded by its store: element 1 would
+        // end past 6 bytes, so it reads as the fill values.
+        let bounded = ArrayPointer { bytes: 6, ..c };
+        // SAFETY: element 0 lies within the 6 bytes; element 1 is refused.
+        unsafe {
+            assert_eq!(bounded.read(0, Conversion::Direct, [0.0; 4])[0], 255.0);
+            assert_eq!(bounded.read(1, Conversion::Direct, [9.0; 4]), [9.0; 4]);
+        }
         assert_eq!(c.effective_stride(), 4);
         // SAFETY: element 0 is the first four bytes of `colors`.
         let v = unsafe { c.read(0, Conversion::Normalized, [0.0, 0.0, 0.0, 1.0]) };

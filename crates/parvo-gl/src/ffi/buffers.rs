@@ -43,6 +43,8 @@ pub(crate) struct BufferObjects {
     pub array_binding: GLuint,
     /// GL_ELEMENT_ARRAY_BUFFER_BINDING.
     pub element_binding: GLuint,
+    /// Where glGenBuffers looks for its next name.
+    next_name: GLuint,
 }
 
 impl BufferObjects {
@@ -55,11 +57,17 @@ impl BufferObjects {
         }
     }
 
-    /// The lowest unused name.
-    fn unused_name(&self) -> GLuint {
-        (1..=GLuint::MAX)
-            .find(|n| !self.objects.contains_key(n) && !self.reserved.contains(n))
-            .unwrap_or(0)
+    /// An unused name: the next after the last one handed out, skipping
+    /// names in use (0 when every name is used).
+    fn unused_name(&mut self) -> GLuint {
+        let start = self.next_name.max(1);
+        let used = |n: &GLuint| self.objects.contains_key(n) || self.reserved.contains(n);
+        let found = (start..=GLuint::MAX)
+            .chain(1..start)
+            .find(|n| !used(n))
+            .unwrap_or(0);
+        self.next_name = found.wrapping_add(1);
+        found
     }
 }
 
