@@ -4,7 +4,7 @@
 //! the list being compiled, the list base and the nesting depth; a command
 //! is a closure over the state it acts on (`T`): [`crate::Context`] for the
 //! Rust API, the C ABI's OSMesa context for the C one. A command joins
-//! lists by being handed to [`DisplayLists::submit`]-style dispatch instead
+//! lists by being handed to [`submit`] instead
 //! of being run directly: while a list is being compiled the closure is
 //! stored (and, under [`ListMode::CompileAndExecute`], also run); otherwise
 //! it runs at once. Because the closure runs the command's own validation

@@ -206,8 +206,8 @@ pub unsafe extern "C" fn glDrawRangeElements(
     unsafe { glDrawElements(mode, count, ty, indices) }
 }
 
-/// `glMultiDrawArrays` (GL 1.4 §2.8): glDrawArrays(mode, first[i],
-/// count[i]) for each of `primcount` draws. GL_INVALID_VALUE for a
+/// `glMultiDrawArrays` (GL 1.4 §2.8): glDrawArrays(mode, `first[i]`,
+/// `count[i]`) for each of `primcount` draws. GL_INVALID_VALUE for a
 /// negative `primcount`; NULL arrays draw nothing.
 ///
 /// # Safety
@@ -234,8 +234,8 @@ pub unsafe extern "C" fn glMultiDrawArrays(
     }
 }
 
-/// `glMultiDrawElements` (GL 1.4 §2.8): glDrawElements(mode, count[i],
-/// type, indices[i]) for each of `primcount` draws. GL_INVALID_VALUE for
+/// `glMultiDrawElements` (GL 1.4 §2.8): glDrawElements(mode, `count[i]`,
+/// type, `indices[i]`) for each of `primcount` draws. GL_INVALID_VALUE for
 /// a negative `primcount`; NULL arrays draw nothing.
 ///
 /// # Safety

@@ -4,7 +4,7 @@
 //!
 //! Commands are closures over the OSMesa context ([`crate::lists`]); an
 //! entry point that display lists compile runs its body through
-//! [`super::gl_cmd`] instead of [`with_gl`]. glCallList and glCallLists are
+//! `gl_cmd` instead of `with_gl`. glCallList and glCallLists are
 //! compiled as calls: the lists they name are looked up when executed.
 
 use super::binding::OsContext;
