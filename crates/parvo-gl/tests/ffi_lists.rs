@@ -6,7 +6,7 @@
 mod ffi_common;
 use ffi_common::*;
 use parvo_gl::ffi::lists::*;
-use parvo_gl::ffi::raster_pos::{glBitmap, glDrawPixels};
+use parvo_gl::ffi::raster_pos::{glBitmap, glDrawPixels, glRasterPos2i};
 
 /// The x translation of the modelview matrix.
 fn modelview_x() -> f32 {
@@ -551,4 +551,50 @@ fn get_int_in_begin_safe() -> i32 {
     let v = get_int(GL_LIST_INDEX);
     glBegin(GL_POINTS);
     v
+}
+
+// §5.4: glRasterPos and glBitmap are compiled, the bitmap's bits unpacked
+// (GL_UNPACK_LSB_FIRST included) when compiled; glLightfv, glFogfv and
+// glTexEnvfv keep the values given then.
+#[test]
+fn pixels_and_parameters_are_kept_at_compile_time() {
+    let s = Session::new(8, 8);
+    pixel_projection(8, 8);
+    let mut bits = [0b0000_0001u8, 0, 0, 0];
+    glPixelStorei(GL_UNPACK_LSB_FIRST, 1);
+    glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
+    let light = [0.5f32, 0.25, 0.125, 1.0];
+    let fog = [0.0f32, 1.0, 0.0, 1.0];
+    let env = [0.0f32, 0.0, 1.0, 1.0];
+    glNewList(1, GL_COMPILE);
+    glColor3f(1.0, 1.0, 0.0);
+    glRasterPos2i(2, 3);
+    // SAFETY: one byte per row, one row; four floats each.
+    unsafe {
+        glBitmap(8, 1, 0.0, 0.0, 0.0, 0.0, bits.as_ptr());
+        glLightfv(GL_LIGHT1, GL_DIFFUSE, light.as_ptr());
+        glFogfv(GL_FOG_COLOR, fog.as_ptr());
+        glTexEnvfv(GL_TEXTURE_ENV, GL_TEXTURE_ENV_COLOR, env.as_ptr());
+    }
+    glEndList();
+    bits[0] = 0xFF;
+    let _ = bits;
+    glPixelStorei(GL_UNPACK_LSB_FIRST, 0);
+    glCallList(1);
+    glFinish();
+    expect_error(GL_NO_ERROR);
+    // LSB first: bit 0 is the leftmost pixel, at x = 2.
+    assert_eq!(s.pixel(2, 3), [255, 255, 0, 255]);
+    assert_eq!(s.pixel(3, 3), [0, 0, 0, 0]);
+    assert_eq!(s.pixel(2, 2), [0, 0, 0, 0]);
+    let mut got = [0.0f32; 4];
+    // SAFETY: room for four floats each.
+    unsafe {
+        glGetLightfv(GL_LIGHT1, GL_DIFFUSE, got.as_mut_ptr());
+        assert_eq!(got, light);
+        glGetFloatv(GL_FOG_COLOR, got.as_mut_ptr());
+        assert_eq!(got, fog);
+        glGetTexEnvfv(GL_TEXTURE_ENV, GL_TEXTURE_ENV_COLOR, got.as_mut_ptr());
+        assert_eq!(got, env);
+    }
 }
