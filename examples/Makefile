@@ -13,6 +13,7 @@
 EXAMPLES  := projector texgen_stripes sphere_map light_map dot3 \
              lecture_orange bump_vs_plain per_pixel_lighting \
              shadow_map cube_map_reflection env_map_from_scene
+             lit_lists
 CC        ?= cc
 CFLAGS    ?= -std=c99 -O2 -Wall -Wextra
 PARVO_LIB ?= $(abspath ../target/release)

@@ -1313,6 +1313,8 @@ pub const GL_SAMPLES: GLenum = 0x80A9;
 pub const GL_SAMPLE_COVERAGE_VALUE: GLenum = 0x80AA;
 /// `GL_SAMPLE_COVERAGE_INVERT`: glSampleCoverage's invert flag (glGet).
 pub const GL_SAMPLE_COVERAGE_INVERT: GLenum = 0x80AB;
+/// `GL_MULTISAMPLE_BIT`: the multisample attribute group (glPushAttrib).
+pub const GL_MULTISAMPLE_BIT: GLbitfield = 0x2000_0000;
 
 // Compressed textures (GL 1.5 §3.8.3): the commands exist, and no specific
 // compressed format is supported (GL_NUM_COMPRESSED_TEXTURE_FORMATS is 0).
@@ -1433,3 +1435,164 @@ pub const GL_BLEND_EQUATION_ALPHA: GLenum = 0x883D;
 pub const GL_BLEND_EQUATION_RGB_EXT: GLenum = 0x8009;
 /// `GL_BLEND_EQUATION_ALPHA_EXT`: EXT_blend_equation_separate's name.
 pub const GL_BLEND_EQUATION_ALPHA_EXT: GLenum = 0x883D;
+// Display lists (GL 1.5 §5.4).
+/// `GL_COMPILE`: glNewList's mode that only records.
+pub const GL_COMPILE: GLenum = 0x1300;
+/// `GL_COMPILE_AND_EXECUTE`: glNewList's mode that records and executes.
+pub const GL_COMPILE_AND_EXECUTE: GLenum = 0x1301;
+/// `GL_LIST_BASE`: glGet of glListBase's value.
+pub const GL_LIST_BASE: GLenum = 0x0B32;
+/// `GL_LIST_INDEX`: glGet of the list being compiled.
+pub const GL_LIST_INDEX: GLenum = 0x0B33;
+/// `GL_LIST_MODE`: glGet of the mode of the list being compiled.
+pub const GL_LIST_MODE: GLenum = 0x0B30;
+/// `GL_MAX_LIST_NESTING`: glGet of the deepest glCallList nesting.
+pub const GL_MAX_LIST_NESTING: GLenum = 0x0B31;
+/// `GL_2_BYTES`: a glCallLists type.
+pub const GL_2_BYTES: GLenum = 0x1407;
+/// `GL_3_BYTES`: a glCallLists type.
+pub const GL_3_BYTES: GLenum = 0x1408;
+/// `GL_4_BYTES`: a glCallLists type.
+pub const GL_4_BYTES: GLenum = 0x1409;
+
+// glInterleavedArrays formats (GL 1.5 §2.8, table 2.5).
+/// `GL_V2F`: an interleaved-array format.
+pub const GL_V2F: GLenum = 0x2A20;
+/// `GL_V3F`: an interleaved-array format.
+pub const GL_V3F: GLenum = 0x2A21;
+/// `GL_C4UB_V2F`: an interleaved-array format.
+pub const GL_C4UB_V2F: GLenum = 0x2A22;
+/// `GL_C4UB_V3F`: an interleaved-array format.
+pub const GL_C4UB_V3F: GLenum = 0x2A23;
+/// `GL_C3F_V3F`: an interleaved-array format.
+pub const GL_C3F_V3F: GLenum = 0x2A24;
+/// `GL_N3F_V3F`: an interleaved-array format.
+pub const GL_N3F_V3F: GLenum = 0x2A25;
+/// `GL_C4F_N3F_V3F`: an interleaved-array format.
+pub const GL_C4F_N3F_V3F: GLenum = 0x2A26;
+/// `GL_T2F_V3F`: an interleaved-array format.
+pub const GL_T2F_V3F: GLenum = 0x2A27;
+/// `GL_T4F_V4F`: an interleaved-array format.
+pub const GL_T4F_V4F: GLenum = 0x2A28;
+/// `GL_T2F_C4UB_V3F`: an interleaved-array format.
+pub const GL_T2F_C4UB_V3F: GLenum = 0x2A29;
+/// `GL_T2F_C3F_V3F`: an interleaved-array format.
+pub const GL_T2F_C3F_V3F: GLenum = 0x2A2A;
+/// `GL_T2F_N3F_V3F`: an interleaved-array format.
+pub const GL_T2F_N3F_V3F: GLenum = 0x2A2B;
+/// `GL_T2F_C4F_N3F_V3F`: an interleaved-array format.
+pub const GL_T2F_C4F_N3F_V3F: GLenum = 0x2A2C;
+/// `GL_T4F_C4F_N3F_V4F`: an interleaved-array format.
+pub const GL_T4F_C4F_N3F_V4F: GLenum = 0x2A2D;
+
+// glGetPointerv (GL 1.5 §6.1.11).
+/// `GL_EDGE_FLAG_ARRAY_POINTER`: glGetPointerv of the edge-flag array.
+pub const GL_EDGE_FLAG_ARRAY_POINTER: GLenum = 0x8093;
+/// `GL_FOG_COORD_ARRAY_POINTER`: glGetPointerv of the fog-coordinate array.
+pub const GL_FOG_COORD_ARRAY_POINTER: GLenum = 0x8456;
+/// `GL_SECONDARY_COLOR_ARRAY_POINTER`: glGetPointerv of the secondary-colour array.
+pub const GL_SECONDARY_COLOR_ARRAY_POINTER: GLenum = 0x845D;
+
+// Buffer objects (GL 1.5 §2.9).
+/// `GLsizeiptr`: a size in bytes of buffer data (C `ptrdiff_t`).
+pub type GLsizeiptr = isize;
+/// `GLintptr`: an offset in bytes into buffer data (C `ptrdiff_t`).
+pub type GLintptr = isize;
+/// `GL_ARRAY_BUFFER`: the buffer target of vertex arrays.
+pub const GL_ARRAY_BUFFER: GLenum = 0x8892;
+/// `GL_ELEMENT_ARRAY_BUFFER`: the buffer target of glDrawElements' indices.
+pub const GL_ELEMENT_ARRAY_BUFFER: GLenum = 0x8893;
+/// `GL_ARRAY_BUFFER_BINDING`: glGet of the buffer bound to GL_ARRAY_BUFFER.
+pub const GL_ARRAY_BUFFER_BINDING: GLenum = 0x8894;
+/// `GL_ELEMENT_ARRAY_BUFFER_BINDING`: glGet of the buffer bound to GL_ELEMENT_ARRAY_BUFFER.
+pub const GL_ELEMENT_ARRAY_BUFFER_BINDING: GLenum = 0x8895;
+/// `GL_VERTEX_ARRAY_BUFFER_BINDING`: glGet of the vertex array's buffer.
+pub const GL_VERTEX_ARRAY_BUFFER_BINDING: GLenum = 0x8896;
+/// `GL_NORMAL_ARRAY_BUFFER_BINDING`: glGet of the normal array's buffer.
+pub const GL_NORMAL_ARRAY_BUFFER_BINDING: GLenum = 0x8897;
+/// `GL_COLOR_ARRAY_BUFFER_BINDING`: glGet of the colour array's buffer.
+pub const GL_COLOR_ARRAY_BUFFER_BINDING: GLenum = 0x8898;
+/// `GL_TEXTURE_COORD_ARRAY_BUFFER_BINDING`: glGet of the client-active unit's coordinate array's buffer.
+pub const GL_TEXTURE_COORD_ARRAY_BUFFER_BINDING: GLenum = 0x889A;
+/// `GL_STREAM_DRAW`: a buffer usage.
+pub const GL_STREAM_DRAW: GLenum = 0x88E0;
+/// `GL_STREAM_READ`: a buffer usage.
+pub const GL_STREAM_READ: GLenum = 0x88E1;
+/// `GL_STREAM_COPY`: a buffer usage.
+pub const GL_STREAM_COPY: GLenum = 0x88E2;
+/// `GL_STATIC_DRAW`: a buffer usage.
+pub const GL_STATIC_DRAW: GLenum = 0x88E4;
+/// `GL_STATIC_READ`: a buffer usage.
+pub const GL_STATIC_READ: GLenum = 0x88E5;
+/// `GL_STATIC_COPY`: a buffer usage.
+pub const GL_STATIC_COPY: GLenum = 0x88E6;
+/// `GL_DYNAMIC_DRAW`: a buffer usage.
+pub const GL_DYNAMIC_DRAW: GLenum = 0x88E8;
+/// `GL_DYNAMIC_READ`: a buffer usage.
+pub const GL_DYNAMIC_READ: GLenum = 0x88E9;
+/// `GL_DYNAMIC_COPY`: a buffer usage.
+pub const GL_DYNAMIC_COPY: GLenum = 0x88EA;
+/// `GL_READ_ONLY`: a glMapBuffer access.
+pub const GL_READ_ONLY: GLenum = 0x88B8;
+/// `GL_WRITE_ONLY`: a glMapBuffer access.
+pub const GL_WRITE_ONLY: GLenum = 0x88B9;
+/// `GL_READ_WRITE`: a glMapBuffer access.
+pub const GL_READ_WRITE: GLenum = 0x88BA;
+/// `GL_BUFFER_SIZE`: glGetBufferParameteriv of the data's size.
+pub const GL_BUFFER_SIZE: GLenum = 0x8764;
+/// `GL_BUFFER_USAGE`: glGetBufferParameteriv of the usage.
+pub const GL_BUFFER_USAGE: GLenum = 0x8765;
+/// `GL_BUFFER_ACCESS`: glGetBufferParameteriv of the map access.
+pub const GL_BUFFER_ACCESS: GLenum = 0x88BB;
+/// `GL_BUFFER_MAPPED`: glGetBufferParameteriv of whether it is mapped.
+pub const GL_BUFFER_MAPPED: GLenum = 0x88BC;
+/// `GL_BUFFER_MAP_POINTER`: glGetBufferPointerv of the mapping.
+pub const GL_BUFFER_MAP_POINTER: GLenum = 0x88BD;
+
+// The attribute stacks (GL 1.5 §6.1.14, table 6.5).
+/// `GL_CURRENT_BIT`: a glPushAttrib group.
+pub const GL_CURRENT_BIT: GLbitfield = 0x00000001;
+/// `GL_POINT_BIT`: a glPushAttrib group.
+pub const GL_POINT_BIT: GLbitfield = 0x00000002;
+/// `GL_LINE_BIT`: a glPushAttrib group.
+pub const GL_LINE_BIT: GLbitfield = 0x00000004;
+/// `GL_POLYGON_BIT`: a glPushAttrib group.
+pub const GL_POLYGON_BIT: GLbitfield = 0x00000008;
+/// `GL_POLYGON_STIPPLE_BIT`: a glPushAttrib group.
+pub const GL_POLYGON_STIPPLE_BIT: GLbitfield = 0x00000010;
+/// `GL_PIXEL_MODE_BIT`: a glPushAttrib group.
+pub const GL_PIXEL_MODE_BIT: GLbitfield = 0x00000020;
+/// `GL_LIGHTING_BIT`: a glPushAttrib group.
+pub const GL_LIGHTING_BIT: GLbitfield = 0x00000040;
+/// `GL_FOG_BIT`: a glPushAttrib group.
+pub const GL_FOG_BIT: GLbitfield = 0x00000080;
+/// `GL_VIEWPORT_BIT`: a glPushAttrib group.
+pub const GL_VIEWPORT_BIT: GLbitfield = 0x00000800;
+/// `GL_TRANSFORM_BIT`: a glPushAttrib group.
+pub const GL_TRANSFORM_BIT: GLbitfield = 0x00001000;
+/// `GL_ENABLE_BIT`: a glPushAttrib group.
+pub const GL_ENABLE_BIT: GLbitfield = 0x00002000;
+/// `GL_HINT_BIT`: a glPushAttrib group.
+pub const GL_HINT_BIT: GLbitfield = 0x00008000;
+/// `GL_LIST_BIT`: a glPushAttrib group.
+pub const GL_LIST_BIT: GLbitfield = 0x00020000;
+/// `GL_TEXTURE_BIT`: a glPushAttrib group.
+pub const GL_TEXTURE_BIT: GLbitfield = 0x00040000;
+/// `GL_SCISSOR_BIT`: a glPushAttrib group.
+pub const GL_SCISSOR_BIT: GLbitfield = 0x00080000;
+/// `GL_ALL_ATTRIB_BITS`: a glPushAttrib group.
+pub const GL_ALL_ATTRIB_BITS: GLbitfield = 0xFFFFFFFF;
+/// `GL_CLIENT_PIXEL_STORE_BIT`: a glPushClientAttrib group.
+pub const GL_CLIENT_PIXEL_STORE_BIT: GLbitfield = 0x00000001;
+/// `GL_CLIENT_VERTEX_ARRAY_BIT`: a glPushClientAttrib group.
+pub const GL_CLIENT_VERTEX_ARRAY_BIT: GLbitfield = 0x00000002;
+/// `GL_CLIENT_ALL_ATTRIB_BITS`: every glPushClientAttrib group.
+pub const GL_CLIENT_ALL_ATTRIB_BITS: GLbitfield = 0xFFFFFFFF;
+/// `GL_ATTRIB_STACK_DEPTH`: glGet of the attribute stack's depth.
+pub const GL_ATTRIB_STACK_DEPTH: GLenum = 0x0BB0;
+/// `GL_CLIENT_ATTRIB_STACK_DEPTH`: glGet of the client attribute stack's depth.
+pub const GL_CLIENT_ATTRIB_STACK_DEPTH: GLenum = 0x0BB1;
+/// `GL_MAX_ATTRIB_STACK_DEPTH`: glGet of the attribute stack's limit.
+pub const GL_MAX_ATTRIB_STACK_DEPTH: GLenum = 0x0D35;
+/// `GL_MAX_CLIENT_ATTRIB_STACK_DEPTH`: glGet of the client attribute stack's limit.
+pub const GL_MAX_CLIENT_ATTRIB_STACK_DEPTH: GLenum = 0x0D3B;

@@ -317,3 +317,43 @@ fn transposed_matrices() {
     assert_eq!(get_f(GL_TRANSPOSE_TEXTURE_MATRIX)[0], 1.0);
     expect_error(GL_NO_ERROR);
 }
+
+// GL 1.5 §5.4 and table 6.5: these commands are compiled into display
+// lists, and their state is in the attribute groups the tables name.
+#[test]
+fn compiled_into_lists_and_kept_by_the_attribute_stack() {
+    use parvo_gl::ffi::attrib::{glPopAttrib, glPushAttrib};
+    use parvo_gl::ffi::lists::{glCallList, glEndList, glGenLists, glNewList};
+    use parvo_gl::ffi::queries::{glBeginQuery, glEndQuery, glGetQueryObjectuiv};
+    let _s = Session::new(8, 8);
+    pixel_projection(8, 8);
+    let list = glGenLists(1);
+    glNewList(list, GL_COMPILE);
+    glDrawBuffer(GL_NONE);
+    glIndexi(9);
+    glSampleCoverage(0.5, 1);
+    glBeginQuery(GL_SAMPLES_PASSED, 3);
+    rect(0.0, 0.0, 4.0, 2.0);
+    glEndQuery(GL_SAMPLES_PASSED);
+    glEndList();
+    expect_error(GL_NO_ERROR);
+    // Only recorded.
+    assert_eq!(get_i(GL_DRAW_BUFFER)[0], GL_FRONT as GLint);
+    assert_eq!(get_f(GL_CURRENT_INDEX)[0], 1.0);
+    assert_eq!(get_f(GL_SAMPLE_COVERAGE_VALUE)[0], 1.0);
+    glPushAttrib(GL_COLOR_BUFFER_BIT | GL_CURRENT_BIT | GL_MULTISAMPLE_BIT);
+    glCallList(list);
+    expect_error(GL_NO_ERROR);
+    assert_eq!(get_i(GL_DRAW_BUFFER)[0], GL_NONE as GLint);
+    assert_eq!(get_f(GL_CURRENT_INDEX)[0], 9.0);
+    assert_eq!(get_f(GL_SAMPLE_COVERAGE_VALUE)[0], 0.5);
+    let mut passed = 0;
+    // SAFETY: one value.
+    unsafe { glGetQueryObjectuiv(3, GL_QUERY_RESULT, &mut passed) };
+    assert_eq!(passed, 8);
+    glPopAttrib();
+    assert_eq!(get_i(GL_DRAW_BUFFER)[0], GL_FRONT as GLint);
+    assert_eq!(get_f(GL_CURRENT_INDEX)[0], 1.0);
+    assert_eq!(get_f(GL_SAMPLE_COVERAGE_VALUE)[0], 1.0);
+    expect_error(GL_NO_ERROR);
+}

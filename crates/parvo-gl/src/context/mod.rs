@@ -7,6 +7,7 @@
 //! since it was last called, as glGetError does.
 
 mod accum;
+mod attrib;
 mod bump;
 mod clip_planes;
 mod color_buffers;
@@ -16,6 +17,7 @@ mod error;
 mod fragops;
 mod immediate;
 mod lighting;
+mod lists;
 pub mod matrix;
 mod multisample;
 mod pixels;
@@ -29,6 +31,7 @@ mod texgen;
 mod textures;
 mod transform;
 
+pub use attrib::{AttribMask, MAX_ATTRIB_STACK_DEPTH};
 pub use clip_planes::ClipPlaneState;
 pub use color_buffers::{ColorBuffer, ColorBuffers};
 pub use color_index::ColorIndexState;
@@ -36,6 +39,7 @@ pub use error::{GlError, GlResult};
 pub use fragops::{FogGlState, FogParam, FragCap, FragOpsState};
 pub use immediate::{ClientArray, VertexArrays};
 pub use lighting::{LightModelParam, LightParam, LightingState, MaterialParam};
+pub use lists::UnpackState;
 pub use matrix::{MatrixMode, MatrixStack};
 pub use multisample::SampleCoverage;
 pub use pixels::{
@@ -148,6 +152,10 @@ pub struct Context {
     stencil_buffer: bool,
     /// The accumulation buffer, if the context has one (`context/accum.rs`).
     accum: Option<parvo::accum::AccumBuffer>,
+    /// The display lists of the Rust API (`context/lists.rs`).
+    lists: crate::lists::DisplayLists<Context>,
+    /// glPushAttrib's stack (`context/attrib.rs`).
+    attrib_stack: Vec<attrib::Pushed>,
 }
 
 impl Context {
@@ -172,6 +180,8 @@ impl Context {
             depth_buffer: true,
             stencil_buffer: true,
             accum: None,
+            lists: Default::default(),
+            attrib_stack: Vec::new(),
         })
     }
 

@@ -4,7 +4,7 @@
 
 use super::binding::OsContext;
 use super::query::Value;
-use super::{fail, refuse_in_begin, with_gl};
+use super::{fail, gl_cmd, refuse_in_begin};
 use crate::gl::*;
 use crate::GlError;
 use parvo::accum::AccumOp;
@@ -13,7 +13,7 @@ use parvo::accum::AccumOp;
 /// GL_INVALID_OPERATION without an accumulation buffer.
 #[no_mangle]
 pub extern "C" fn glAccum(op: GLenum, value: GLfloat) {
-    with_gl((), |os| {
+    gl_cmd(move |os| {
         if refuse_in_begin(os) {
             return;
         }
@@ -34,7 +34,7 @@ pub extern "C" fn glAccum(op: GLenum, value: GLfloat) {
 /// `glClearAccum` (each component clamped to [−1, 1]).
 #[no_mangle]
 pub extern "C" fn glClearAccum(red: GLfloat, green: GLfloat, blue: GLfloat, alpha: GLfloat) {
-    with_gl((), |os| {
+    gl_cmd(move |os| {
         let _ = os.gl.clear_accum(red, green, blue, alpha);
     })
 }

@@ -33,6 +33,15 @@ pub(crate) struct ArrayPointer {
     pub ptr: *const c_void,
     /// Whether glEnableClientState turned the array on.
     pub enabled: bool,
+    /// The buffer object bound to GL_ARRAY_BUFFER when the pointer was
+    /// given (GL 1.5 §2.9.1; then `ptr` is an offset into it), 0 for
+    /// client memory.
+    pub buffer: GLuint,
+    /// The bytes readable from `ptr` (a buffer-sourced array, once
+    /// resolved for a draw: the rest of the buffer), `usize::MAX` for
+    /// client memory, whose extent only the caller knows. Reads past it
+    /// yield the fill values.
+    pub bytes: usize,
 }
 
 impl ArrayPointer {
@@ -44,6 +53,8 @@ impl ArrayPointer {
             stride: 0,
             ptr: std::ptr::null(),
             enabled: false,
+            buffer: 0,
+            bytes: usize::MAX,
         }
     }
 
@@ -58,7 +69,7 @@ impl ArrayPointer {
 
     /// Whether the array is on and has memory to read.
     pub(crate) fn active(&self) -> bool {
-        self.enabled && !self.ptr.is_null()
+        self.enabled && (self.buffer != 0 || !self.ptr.is_null())
     }
 
     /// Reads element `index` as (x, y, z, w), filling missing components
@@ -75,6 +86,15 @@ impl ArrayPointer {
         };
         let base = self.ptr as *const u8;
         let offset = index.wrapping_mul(self.effective_stride());
+        let size = self.size.clamp(0, 4) as usize;
+        if self.bytes != usize::MAX
+            && index
+                .checked_mul(self.effective_stride())
+                .and_then(|o| o.checked_add(size * elem))
+                .is_none_or(|end| end > self.bytes)
+        {
+            return out;
+        }
         for (k, slot) in out
             .iter_mut()
             .enumerate()
@@ -118,6 +138,23 @@ pub(crate) struct ClientArrays {
     /// glClientActiveTexture: the unit glTexCoordPointer and the
     /// GL_TEXTURE_COORD_ARRAY client state refer to.
     pub client_active_unit: usize,
+}
+
+impl ClientArrays {
+    /// Every array, mutable.
+    pub(crate) fn all_mut(&mut self) -> impl Iterator<Item = &mut ArrayPointer> {
+        [
+            &mut self.vertex,
+            &mut self.normal,
+            &mut self.color,
+            &mut self.edge_flag,
+            &mut self.tangent,
+            &mut self.fog_coord,
+            &mut self.secondary_color,
+        ]
+        .into_iter()
+        .chain(self.texcoord.iter_mut())
+    }
 }
 
 impl Default for ClientArrays {
@@ -226,6 +263,7 @@ mod tests {
             stride: 6,
             ptr: data.as_ptr().cast(),
             enabled: true,
+            ..ArrayPointer::initial(2)
         };
         // SAFETY: element 1 is at byte 6, two shorts: within `data`.
         let v = unsafe { arr.read(1, Conversion::Direct, [0.0, 0.0, 0.0, 1.0]) };
@@ -237,7 +275,17 @@ mod tests {
             stride: 0,
             ptr: colors.as_ptr().cast(),
             enabled: true,
+            ..ArrayPointer::initial(4)
         };
+        assert_eq!(c.effective_stride(), 4);
+        // A buffer-sourced array is bounded by its store: element 1 would
+        // end past 6 bytes, so it reads as the fill values.
+        let bounded = ArrayPointer { bytes: 6, ..c };
+        // SAFETY: element 0 lies within the 6 bytes; element 1 is refused.
+        unsafe {
+            assert_eq!(bounded.read(0, Conversion::Direct, [0.0; 4])[0], 255.0);
+            assert_eq!(bounded.read(1, Conversion::Direct, [9.0; 4]), [9.0; 4]);
+        }
         assert_eq!(c.effective_stride(), 4);
         // SAFETY: element 0 is the first four bytes of `colors`.
         let v = unsafe { c.read(0, Conversion::Normalized, [0.0, 0.0, 0.0, 1.0]) };

@@ -138,6 +138,19 @@ pub(crate) struct OsContext {
     pub converted: super::draw::Converted,
     /// glIndexPointer's colour-index array (kept, never drawn from).
     pub index_array: super::color_index::IndexArray,
+    /// The display lists of the C ABI, commands over this context
+    /// (`ffi/lists.rs`).
+    pub lists: crate::lists::DisplayLists<OsContext>,
+    /// The buffer objects and their bindings (`ffi/buffers.rs`).
+    pub buffers: super::buffers::BufferObjects,
+    /// What the C layer keeps on the attribute stacks (`ffi/attrib.rs`).
+    pub attribs: super::attrib::AttribStacks,
+}
+
+impl crate::lists::HasLists for OsContext {
+    fn lists(&mut self) -> &mut crate::lists::DisplayLists<OsContext> {
+        &mut self.lists
+    }
 }
 
 impl OsContext {
@@ -164,6 +177,9 @@ impl OsContext {
             proxy_2d: Default::default(),
             converted: Default::default(),
             index_array: Default::default(),
+            lists: Default::default(),
+            buffers: Default::default(),
+            attribs: Default::default(),
         }
     }
 

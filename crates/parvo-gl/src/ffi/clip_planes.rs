@@ -3,7 +3,7 @@
 //! capabilities (`ffi/state.rs`).
 
 use super::query::Value;
-use super::{fail, read_vec, refuse_in_begin, with_gl, write_out};
+use super::{fail, gl_cmd, read_vec, refuse_in_begin, with_gl, write_out};
 use crate::gl::*;
 use crate::GlError;
 use parvo::raster::MAX_CLIP_PLANES;
@@ -22,15 +22,17 @@ pub(crate) fn plane_index(plane: GLenum) -> Option<usize> {
 /// `equation` must be NULL or point to four doubles.
 #[no_mangle]
 pub unsafe extern "C" fn glClipPlane(plane: GLenum, equation: *const GLdouble) {
-    with_gl((), |os| {
+    // SAFETY: NULL or four doubles, per the contract; read when the command
+    // is issued (it may be compiled into a display list).
+    let equation = unsafe { read_vec::<GLdouble, 4>(equation) };
+    gl_cmd(move |os| {
         if refuse_in_begin(os) {
             return;
         }
         let Some(i) = plane_index(plane) else {
             return fail(os, GlError::InvalidEnum);
         };
-        // SAFETY: NULL or four doubles, per the contract.
-        if let Some(eq) = unsafe { read_vec::<GLdouble, 4>(equation) } {
+        if let Some(eq) = equation {
             let _ = os.gl.clip_plane(i, eq);
         }
     })

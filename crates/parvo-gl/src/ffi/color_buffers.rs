@@ -3,7 +3,7 @@
 
 use super::decode::GlEnum;
 use super::query::Value;
-use super::{decode, with_gl};
+use super::{decode, gl_cmd};
 use crate::gl::*;
 use crate::{ColorBuffer, GlState};
 
@@ -46,7 +46,7 @@ impl GlEnum for ColorBuffer {
 /// GL_INVALID_OPERATION for one the context does not have.
 #[no_mangle]
 pub extern "C" fn glDrawBuffer(mode: GLenum) {
-    with_gl((), |os| {
+    gl_cmd(move |os| {
         if let Some(buffer) = decode(os, mode) {
             let _ = os.gl.draw_buffer(buffer);
         }
@@ -57,7 +57,7 @@ pub extern "C" fn glDrawBuffer(mode: GLenum) {
 /// and GL_FRONT_AND_BACK.
 #[no_mangle]
 pub extern "C" fn glReadBuffer(mode: GLenum) {
-    with_gl((), |os| {
+    gl_cmd(move |os| {
         if let Some(buffer) = decode(os, mode) {
             let _ = os.gl.read_buffer(buffer);
         }

@@ -4,7 +4,7 @@
 
 use super::binding::OsContext;
 use super::query::Value;
-use super::{fail, read_vec, refuse_in_begin, with_gl};
+use super::{fail, gl_cmd, read_vec, refuse_in_begin, with_gl};
 use crate::gl::*;
 use crate::{GlError, GlState};
 
@@ -35,7 +35,7 @@ impl Default for IndexArray {
 
 /// Sets the current index (allowed between glBegin and glEnd).
 fn index(value: f32) {
-    with_gl((), |os| os.gl.index(value))
+    gl_cmd(move |os| os.gl.index(value))
 }
 
 /// `glIndexf`.
@@ -131,7 +131,7 @@ pub unsafe extern "C" fn glIndexubv(c: *const GLubyte) {
 /// `glIndexMask`.
 #[no_mangle]
 pub extern "C" fn glIndexMask(mask: GLuint) {
-    with_gl((), |os| {
+    gl_cmd(move |os| {
         let _ = os.gl.index_mask(mask);
     })
 }
@@ -139,7 +139,7 @@ pub extern "C" fn glIndexMask(mask: GLuint) {
 /// `glClearIndex`.
 #[no_mangle]
 pub extern "C" fn glClearIndex(c: GLfloat) {
-    with_gl((), |os| {
+    gl_cmd(move |os| {
         let _ = os.gl.clear_index(c);
     })
 }

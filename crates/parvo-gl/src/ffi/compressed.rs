@@ -13,7 +13,7 @@
 //! glGetCompressedTexImage of an existing level is GL_INVALID_OPERATION.
 
 use super::query::Value;
-use super::{fail, refuse_in_begin, with_gl};
+use super::{fail, gl_cmd, refuse_in_begin, with_gl};
 use crate::gl::*;
 use crate::GlError;
 use parvo::texture::object::MAX_LEVELS;
@@ -49,8 +49,11 @@ fn takes(dims: Dims, target: GLenum, proxy_ok: bool) -> bool {
 
 /// A glCompressedTex(Sub)Image call: every format is one parvo does not
 /// support, so it records its error and does nothing.
+///
+/// GL 1.5 §5.4: the image commands are compiled into display lists (their
+/// errors come when the list executes), except on a proxy target.
 fn refuse(dims: Dims, target: GLenum, proxy_ok: bool) {
-    with_gl((), |os| {
+    let command = move |os: &mut super::binding::OsContext| {
         if refuse_in_begin(os) {
             return;
         }
@@ -59,7 +62,15 @@ fn refuse(dims: Dims, target: GLenum, proxy_ok: bool) {
         }
         // No specific compressed format is supported (§3.8.3).
         fail(os, GlError::InvalidEnum)
-    })
+    };
+    if matches!(
+        target,
+        PROXY_TEXTURE_1D | GL_PROXY_TEXTURE_2D | PROXY_TEXTURE_3D | GL_PROXY_TEXTURE_CUBE_MAP
+    ) {
+        with_gl((), command)
+    } else {
+        gl_cmd(command)
+    }
 }
 
 /// `glCompressedTexImage1D`: GL_INVALID_ENUM (no compressed format).

@@ -3,7 +3,7 @@
 //! glRotate, glScale, glFrustum, glOrtho; and GL 1.3's glLoadTransposeMatrix
 //! and glMultTransposeMatrix (ARB_transpose_matrix).
 
-use super::{fail, read_vec, refuse_in_begin, with_gl};
+use super::{fail, gl_cmd, read_vec, refuse_in_begin};
 use crate::gl::*;
 use crate::{GlError, MatrixMode};
 
@@ -11,7 +11,7 @@ use crate::{GlError, MatrixMode};
 /// are GL_INVALID_ENUM.
 #[no_mangle]
 pub extern "C" fn glMatrixMode(mode: GLenum) {
-    with_gl((), |os| {
+    gl_cmd(move |os| {
         if refuse_in_begin(os) {
             return;
         }
@@ -28,7 +28,7 @@ pub extern "C" fn glMatrixMode(mode: GLenum) {
 /// `glLoadIdentity`.
 #[no_mangle]
 pub extern "C" fn glLoadIdentity() {
-    with_gl((), |os| {
+    gl_cmd(move |os| {
         let _ = os.gl.load_identity();
     })
 }
@@ -43,7 +43,7 @@ pub unsafe extern "C" fn glLoadMatrixf(m: *const GLfloat) {
     let Some(m) = (unsafe { read_vec::<f32, 16>(m) }) else {
         return;
     };
-    with_gl((), |os| {
+    gl_cmd(move |os| {
         let _ = os.gl.load_matrixf(&m);
     })
 }
@@ -58,7 +58,7 @@ pub unsafe extern "C" fn glLoadMatrixd(m: *const GLdouble) {
     let Some(m) = (unsafe { read_vec::<f64, 16>(m) }) else {
         return;
     };
-    with_gl((), |os| {
+    gl_cmd(move |os| {
         let _ = os.gl.load_matrixd(&m);
     })
 }
@@ -74,7 +74,7 @@ pub unsafe extern "C" fn glMultMatrixf(m: *const GLfloat) {
     let Some(m) = (unsafe { read_vec::<f32, 16>(m) }) else {
         return;
     };
-    with_gl((), |os| {
+    gl_cmd(move |os| {
         let _ = os.gl.mult_matrixf(&m);
     })
 }
@@ -89,7 +89,7 @@ pub unsafe extern "C" fn glMultMatrixd(m: *const GLdouble) {
     let Some(m) = (unsafe { read_vec::<f64, 16>(m) }) else {
         return;
     };
-    with_gl((), |os| {
+    gl_cmd(move |os| {
         let _ = os.gl.mult_matrixd(&m);
     })
 }
@@ -97,7 +97,7 @@ pub unsafe extern "C" fn glMultMatrixd(m: *const GLdouble) {
 /// `glPushMatrix`: GL_STACK_OVERFLOW when the stack is full.
 #[no_mangle]
 pub extern "C" fn glPushMatrix() {
-    with_gl((), |os| {
+    gl_cmd(move |os| {
         let _ = os.gl.push_matrix();
     })
 }
@@ -105,7 +105,7 @@ pub extern "C" fn glPushMatrix() {
 /// `glPopMatrix`: GL_STACK_UNDERFLOW when one matrix is left.
 #[no_mangle]
 pub extern "C" fn glPopMatrix() {
-    with_gl((), |os| {
+    gl_cmd(move |os| {
         let _ = os.gl.pop_matrix();
     })
 }
@@ -113,7 +113,7 @@ pub extern "C" fn glPopMatrix() {
 /// `glTranslatef`.
 #[no_mangle]
 pub extern "C" fn glTranslatef(x: GLfloat, y: GLfloat, z: GLfloat) {
-    with_gl((), |os| {
+    gl_cmd(move |os| {
         let _ = os.gl.translatef(x, y, z);
     })
 }
@@ -121,7 +121,7 @@ pub extern "C" fn glTranslatef(x: GLfloat, y: GLfloat, z: GLfloat) {
 /// `glTranslated`.
 #[no_mangle]
 pub extern "C" fn glTranslated(x: GLdouble, y: GLdouble, z: GLdouble) {
-    with_gl((), |os| {
+    gl_cmd(move |os| {
         let _ = os.gl.translated(x, y, z);
     })
 }
@@ -129,7 +129,7 @@ pub extern "C" fn glTranslated(x: GLdouble, y: GLdouble, z: GLdouble) {
 /// `glRotatef`: `angle` degrees about (x, y, z).
 #[no_mangle]
 pub extern "C" fn glRotatef(angle: GLfloat, x: GLfloat, y: GLfloat, z: GLfloat) {
-    with_gl((), |os| {
+    gl_cmd(move |os| {
         let _ = os.gl.rotatef(angle, x, y, z);
     })
 }
@@ -137,7 +137,7 @@ pub extern "C" fn glRotatef(angle: GLfloat, x: GLfloat, y: GLfloat, z: GLfloat) 
 /// `glRotated`.
 #[no_mangle]
 pub extern "C" fn glRotated(angle: GLdouble, x: GLdouble, y: GLdouble, z: GLdouble) {
-    with_gl((), |os| {
+    gl_cmd(move |os| {
         let _ = os.gl.rotated(angle, x, y, z);
     })
 }
@@ -145,7 +145,7 @@ pub extern "C" fn glRotated(angle: GLdouble, x: GLdouble, y: GLdouble, z: GLdoub
 /// `glScalef`.
 #[no_mangle]
 pub extern "C" fn glScalef(x: GLfloat, y: GLfloat, z: GLfloat) {
-    with_gl((), |os| {
+    gl_cmd(move |os| {
         let _ = os.gl.scalef(x, y, z);
     })
 }
@@ -153,7 +153,7 @@ pub extern "C" fn glScalef(x: GLfloat, y: GLfloat, z: GLfloat) {
 /// `glScaled`.
 #[no_mangle]
 pub extern "C" fn glScaled(x: GLdouble, y: GLdouble, z: GLdouble) {
-    with_gl((), |os| {
+    gl_cmd(move |os| {
         let _ = os.gl.scaled(x, y, z);
     })
 }
@@ -169,7 +169,7 @@ pub extern "C" fn glFrustum(
     near: GLdouble,
     far: GLdouble,
 ) {
-    with_gl((), |os| {
+    gl_cmd(move |os| {
         let _ = os.gl.frustum(left, right, bottom, top, near, far);
     })
 }
@@ -184,7 +184,7 @@ pub extern "C" fn glOrtho(
     near: GLdouble,
     far: GLdouble,
 ) {
-    with_gl((), |os| {
+    gl_cmd(move |os| {
         let _ = os.gl.ortho(left, right, bottom, top, near, far);
     })
 }
@@ -211,8 +211,9 @@ pub unsafe extern "C" fn glLoadTransposeMatrixf(m: *const GLfloat) {
     let Some(m) = (unsafe { read_vec::<f32, 16>(m) }) else {
         return;
     };
-    with_gl((), |os| {
-        let _ = os.gl.load_matrixf(&transposed(m));
+    let m = transposed(m);
+    gl_cmd(move |os| {
+        let _ = os.gl.load_matrixf(&m);
     })
 }
 
@@ -226,8 +227,9 @@ pub unsafe extern "C" fn glLoadTransposeMatrixd(m: *const GLdouble) {
     let Some(m) = (unsafe { read_vec::<f64, 16>(m) }) else {
         return;
     };
-    with_gl((), |os| {
-        let _ = os.gl.load_matrixd(&transposed(m));
+    let m = transposed(m);
+    gl_cmd(move |os| {
+        let _ = os.gl.load_matrixd(&m);
     })
 }
 
@@ -241,8 +243,9 @@ pub unsafe extern "C" fn glMultTransposeMatrixf(m: *const GLfloat) {
     let Some(m) = (unsafe { read_vec::<f32, 16>(m) }) else {
         return;
     };
-    with_gl((), |os| {
-        let _ = os.gl.mult_matrixf(&transposed(m));
+    let m = transposed(m);
+    gl_cmd(move |os| {
+        let _ = os.gl.mult_matrixf(&m);
     })
 }
 
@@ -256,8 +259,9 @@ pub unsafe extern "C" fn glMultTransposeMatrixd(m: *const GLdouble) {
     let Some(m) = (unsafe { read_vec::<f64, 16>(m) }) else {
         return;
     };
-    with_gl((), |os| {
-        let _ = os.gl.mult_matrixd(&transposed(m));
+    let m = transposed(m);
+    gl_cmd(move |os| {
+        let _ = os.gl.mult_matrixd(&m);
     })
 }
 

@@ -1,8 +1,8 @@
 //! glSampleCoverage (GL 1.5 §4.1.3, ARB_multisample; the semantics are in
 //! `context/multisample.rs`) and the multisample glGet state.
 
+use super::gl_cmd;
 use super::query::Value;
-use super::with_gl;
 use crate::gl::*;
 use crate::GlState;
 
@@ -10,7 +10,7 @@ use crate::GlState;
 /// drawing (one sample per pixel).
 #[no_mangle]
 pub extern "C" fn glSampleCoverage(value: GLclampf, invert: GLboolean) {
-    with_gl((), |os| {
+    gl_cmd(move |os| {
         let _ = os.gl.sample_coverage(value, invert != 0);
     })
 }

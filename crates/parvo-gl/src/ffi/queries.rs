@@ -3,7 +3,7 @@
 //! `context/queries.rs`.
 
 use super::decode::GlEnum;
-use super::{decode, fail, refuse_in_begin, with_gl, write_out};
+use super::{decode, fail, gl_cmd, refuse_in_begin, with_gl, write_out};
 use crate::gl::*;
 use crate::{GlError, QueryTarget};
 
@@ -70,7 +70,7 @@ pub extern "C" fn glIsQuery(id: GLuint) -> GLboolean {
 /// active.
 #[no_mangle]
 pub extern "C" fn glBeginQuery(target: GLenum, id: GLuint) {
-    with_gl((), |os| {
+    gl_cmd(move |os| {
         if let Some(t) = decode(os, target) {
             let _ = os.gl.begin_query(t, id);
         }
@@ -80,7 +80,7 @@ pub extern "C" fn glBeginQuery(target: GLenum, id: GLuint) {
 /// `glEndQuery`: GL_INVALID_OPERATION when no query is active.
 #[no_mangle]
 pub extern "C" fn glEndQuery(target: GLenum) {
-    with_gl((), |os| {
+    gl_cmd(move |os| {
         if let Some(t) = decode(os, target) {
             let _ = os.gl.end_query(t);
         }

@@ -6,14 +6,14 @@
 use super::binding::OsContext;
 use super::decode::GlEnum;
 use super::query::Value;
-use super::{decode, with_gl};
+use super::{decode, gl_cmd};
 use crate::gl::*;
 use parvo::pipeline::{CompareFunc, StencilOp};
 
 /// `glStencilFunc`: GL_INVALID_ENUM for an unknown comparison.
 #[no_mangle]
 pub extern "C" fn glStencilFunc(func: GLenum, reference: GLint, mask: GLuint) {
-    with_gl((), |os| {
+    gl_cmd(move |os| {
         if let Some(f) = decode::<CompareFunc>(os, func) {
             let _ = os.gl.stencil_func(f, reference, mask);
         }
@@ -23,7 +23,7 @@ pub extern "C" fn glStencilFunc(func: GLenum, reference: GLint, mask: GLuint) {
 /// `glStencilOp`: GL_INVALID_ENUM for an unknown operation.
 #[no_mangle]
 pub extern "C" fn glStencilOp(fail: GLenum, zfail: GLenum, zpass: GLenum) {
-    with_gl((), |os| {
+    gl_cmd(move |os| {
         let Some(f) = decode::<StencilOp>(os, fail) else {
             return;
         };
@@ -40,7 +40,7 @@ pub extern "C" fn glStencilOp(fail: GLenum, zfail: GLenum, zpass: GLenum) {
 /// `glStencilMask`: the bits draws and glClear may write.
 #[no_mangle]
 pub extern "C" fn glStencilMask(mask: GLuint) {
-    with_gl((), |os| {
+    gl_cmd(move |os| {
         let _ = os.gl.stencil_mask(mask);
     })
 }
@@ -48,7 +48,7 @@ pub extern "C" fn glStencilMask(mask: GLuint) {
 /// `glClearStencil`.
 #[no_mangle]
 pub extern "C" fn glClearStencil(s: GLint) {
-    with_gl((), |os| {
+    gl_cmd(move |os| {
         let _ = os.gl.clear_stencil(s);
     })
 }
