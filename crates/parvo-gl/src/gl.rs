@@ -1247,3 +1247,109 @@ pub const GL_SECONDARY_COLOR_ARRAY_TYPE: GLenum = 0x845B;
 pub const GL_SECONDARY_COLOR_ARRAY_STRIDE: GLenum = 0x845C;
 /// `GL_SECONDARY_COLOR_ARRAY`: a client array (glSecondaryColorPointer).
 pub const GL_SECONDARY_COLOR_ARRAY: GLenum = 0x845E;
+
+// Evaluators (GL 1.5 §5.1).
+/// `GL_AUTO_NORMAL`: a capability (glMap2 vertices get analytic normals).
+pub const GL_AUTO_NORMAL: GLenum = 0x0D80;
+/// `GL_MAP1_COLOR_4`: a glMap1 target and capability.
+pub const GL_MAP1_COLOR_4: GLenum = 0x0D90;
+/// `GL_MAP1_INDEX`: a glMap1 target and capability.
+pub const GL_MAP1_INDEX: GLenum = 0x0D91;
+/// `GL_MAP1_NORMAL`: a glMap1 target and capability.
+pub const GL_MAP1_NORMAL: GLenum = 0x0D92;
+/// `GL_MAP1_TEXTURE_COORD_1`: a glMap1 target and capability.
+pub const GL_MAP1_TEXTURE_COORD_1: GLenum = 0x0D93;
+/// `GL_MAP1_TEXTURE_COORD_2`: a glMap1 target and capability.
+pub const GL_MAP1_TEXTURE_COORD_2: GLenum = 0x0D94;
+/// `GL_MAP1_TEXTURE_COORD_3`: a glMap1 target and capability.
+pub const GL_MAP1_TEXTURE_COORD_3: GLenum = 0x0D95;
+/// `GL_MAP1_TEXTURE_COORD_4`: a glMap1 target and capability.
+pub const GL_MAP1_TEXTURE_COORD_4: GLenum = 0x0D96;
+/// `GL_MAP1_VERTEX_3`: a glMap1 target and capability.
+pub const GL_MAP1_VERTEX_3: GLenum = 0x0D97;
+/// `GL_MAP1_VERTEX_4`: a glMap1 target and capability.
+pub const GL_MAP1_VERTEX_4: GLenum = 0x0D98;
+/// `GL_MAP2_COLOR_4`: a glMap2 target and capability.
+pub const GL_MAP2_COLOR_4: GLenum = 0x0DB0;
+/// `GL_MAP2_INDEX`: a glMap2 target and capability.
+pub const GL_MAP2_INDEX: GLenum = 0x0DB1;
+/// `GL_MAP2_NORMAL`: a glMap2 target and capability.
+pub const GL_MAP2_NORMAL: GLenum = 0x0DB2;
+/// `GL_MAP2_TEXTURE_COORD_1`: a glMap2 target and capability.
+pub const GL_MAP2_TEXTURE_COORD_1: GLenum = 0x0DB3;
+/// `GL_MAP2_TEXTURE_COORD_2`: a glMap2 target and capability.
+pub const GL_MAP2_TEXTURE_COORD_2: GLenum = 0x0DB4;
+/// `GL_MAP2_TEXTURE_COORD_3`: a glMap2 target and capability.
+pub const GL_MAP2_TEXTURE_COORD_3: GLenum = 0x0DB5;
+/// `GL_MAP2_TEXTURE_COORD_4`: a glMap2 target and capability.
+pub const GL_MAP2_TEXTURE_COORD_4: GLenum = 0x0DB6;
+/// `GL_MAP2_VERTEX_3`: a glMap2 target and capability.
+pub const GL_MAP2_VERTEX_3: GLenum = 0x0DB7;
+/// `GL_MAP2_VERTEX_4`: a glMap2 target and capability.
+pub const GL_MAP2_VERTEX_4: GLenum = 0x0DB8;
+/// `GL_MAP1_GRID_DOMAIN`: glMapGrid1's u1, u2 (glGet).
+pub const GL_MAP1_GRID_DOMAIN: GLenum = 0x0DD0;
+/// `GL_MAP1_GRID_SEGMENTS`: glMapGrid1's n (glGet).
+pub const GL_MAP1_GRID_SEGMENTS: GLenum = 0x0DD1;
+/// `GL_MAP2_GRID_DOMAIN`: glMapGrid2's u1, u2, v1, v2 (glGet).
+pub const GL_MAP2_GRID_DOMAIN: GLenum = 0x0DD2;
+/// `GL_MAP2_GRID_SEGMENTS`: glMapGrid2's nu, nv (glGet).
+pub const GL_MAP2_GRID_SEGMENTS: GLenum = 0x0DD3;
+/// `GL_COEFF`: glGetMap's control points.
+pub const GL_COEFF: GLenum = 0x0A00;
+/// `GL_ORDER`: glGetMap's orders.
+pub const GL_ORDER: GLenum = 0x0A01;
+/// `GL_DOMAIN`: glGetMap's domain.
+pub const GL_DOMAIN: GLenum = 0x0A02;
+/// `GL_MAX_EVAL_ORDER`: the largest map order (glGet).
+pub const GL_MAX_EVAL_ORDER: GLenum = 0x0D30;
+
+// Selection and feedback (GL 1.5 §5.2, §5.3).
+/// `GL_RENDER`: a render mode (glRenderMode).
+pub const GL_RENDER: GLenum = 0x1C00;
+/// `GL_FEEDBACK`: a render mode (glRenderMode).
+pub const GL_FEEDBACK: GLenum = 0x1C01;
+/// `GL_SELECT`: a render mode (glRenderMode).
+pub const GL_SELECT: GLenum = 0x1C02;
+/// `GL_RENDER_MODE`: the render mode (glGet).
+pub const GL_RENDER_MODE: GLenum = 0x0C40;
+/// `GL_2D`: a feedback type (x, y).
+pub const GL_2D: GLenum = 0x0600;
+/// `GL_3D`: a feedback type (x, y, z).
+pub const GL_3D: GLenum = 0x0601;
+/// `GL_3D_COLOR`: a feedback type (x, y, z, colour).
+pub const GL_3D_COLOR: GLenum = 0x0602;
+/// `GL_3D_COLOR_TEXTURE`: a feedback type (x, y, z, colour, s, t, r, q).
+pub const GL_3D_COLOR_TEXTURE: GLenum = 0x0603;
+/// `GL_4D_COLOR_TEXTURE`: a feedback type (x, y, z, w, colour, s, t, r, q).
+pub const GL_4D_COLOR_TEXTURE: GLenum = 0x0604;
+/// `GL_PASS_THROUGH_TOKEN`: a feedback token (glPassThrough).
+pub const GL_PASS_THROUGH_TOKEN: GLenum = 0x0700;
+/// `GL_POINT_TOKEN`: a feedback token.
+pub const GL_POINT_TOKEN: GLenum = 0x0701;
+/// `GL_LINE_TOKEN`: a feedback token.
+pub const GL_LINE_TOKEN: GLenum = 0x0702;
+/// `GL_POLYGON_TOKEN`: a feedback token.
+pub const GL_POLYGON_TOKEN: GLenum = 0x0703;
+/// `GL_BITMAP_TOKEN`: a feedback token (glBitmap).
+pub const GL_BITMAP_TOKEN: GLenum = 0x0704;
+/// `GL_DRAW_PIXEL_TOKEN`: a feedback token (glDrawPixels).
+pub const GL_DRAW_PIXEL_TOKEN: GLenum = 0x0705;
+/// `GL_COPY_PIXEL_TOKEN`: a feedback token (glCopyPixels).
+pub const GL_COPY_PIXEL_TOKEN: GLenum = 0x0706;
+/// `GL_LINE_RESET_TOKEN`: a feedback token (a segment that resets the stipple).
+pub const GL_LINE_RESET_TOKEN: GLenum = 0x0707;
+/// `GL_FEEDBACK_BUFFER_POINTER`: glFeedbackBuffer's buffer (glGetPointerv).
+pub const GL_FEEDBACK_BUFFER_POINTER: GLenum = 0x0DF0;
+/// `GL_FEEDBACK_BUFFER_SIZE`: glFeedbackBuffer's size (glGet).
+pub const GL_FEEDBACK_BUFFER_SIZE: GLenum = 0x0DF1;
+/// `GL_FEEDBACK_BUFFER_TYPE`: glFeedbackBuffer's type (glGet).
+pub const GL_FEEDBACK_BUFFER_TYPE: GLenum = 0x0DF2;
+/// `GL_SELECTION_BUFFER_POINTER`: glSelectBuffer's buffer (glGetPointerv).
+pub const GL_SELECTION_BUFFER_POINTER: GLenum = 0x0DF3;
+/// `GL_SELECTION_BUFFER_SIZE`: glSelectBuffer's size (glGet).
+pub const GL_SELECTION_BUFFER_SIZE: GLenum = 0x0DF4;
+/// `GL_NAME_STACK_DEPTH`: the name stack's depth (glGet).
+pub const GL_NAME_STACK_DEPTH: GLenum = 0x0D70;
+/// `GL_MAX_NAME_STACK_DEPTH`: the name stack's capacity (glGet).
+pub const GL_MAX_NAME_STACK_DEPTH: GLenum = 0x0D37;

@@ -37,4 +37,5 @@ pub use context::{
     CopyPixelsType, PixelDataType, PixelGlState, PixelMap, PixelTransfer, PixelTransferParam,
     StoreModes,
 };
+pub use context::{EvalCap, EvalState, Map1, Map2, MapQuery, MapTarget, MeshMode, MAX_EVAL_ORDER};
 pub use parvo::texture::CubeFace;

@@ -9,6 +9,7 @@
 mod bump;
 mod cube;
 mod error;
+mod eval;
 mod fragops;
 mod immediate;
 mod lighting;
@@ -23,6 +24,7 @@ mod textures;
 mod transform;
 
 pub use error::{GlError, GlResult};
+pub use eval::{EvalCap, EvalState, Map1, Map2, MapQuery, MapTarget, MeshMode, MAX_EVAL_ORDER};
 pub use fragops::{FogGlState, FogParam, FragCap, FragOpsState};
 pub use immediate::{ClientArray, VertexArrays};
 pub use lighting::{LightModelParam, LightParam, LightingState, MaterialParam};
@@ -219,6 +221,7 @@ impl Context {
             Cap::PolygonOffsetPoint => s.polygon_offset.point = on,
             Cap::Raster(r) => s.raster.set(r, on),
             Cap::FragOps(f) => s.fragops.set(f, on),
+            Cap::Eval(e) => s.eval.set(e, on),
             Cap::Lighting | Cap::Light(_) | Cap::ColorMaterial | Cap::PerPixelLighting => {
                 s.lighting.set_cap(cap, on, s.color)
             }
@@ -263,6 +266,7 @@ impl Context {
                 Cap::PolygonOffsetPoint => s.polygon_offset.point,
                 Cap::Raster(r) => s.raster.enabled(r),
                 Cap::FragOps(f) => s.fragops.enabled(f),
+                Cap::Eval(e) => s.eval.enabled(e),
                 Cap::Lighting | Cap::Light(_) | Cap::ColorMaterial | Cap::PerPixelLighting => {
                     s.lighting.is_enabled(cap)
                 }

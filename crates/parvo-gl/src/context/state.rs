@@ -50,6 +50,8 @@ pub enum Cap {
     PolygonOffsetPoint,
     /// GL_POINT_SMOOTH, GL_LINE_SMOOTH, GL_LINE_STIPPLE, GL_POLYGON_STIPPLE.
     Raster(super::raster::RasterCap),
+    /// GL_MAP1_*, GL_MAP2_*, GL_AUTO_NORMAL.
+    Eval(super::eval::EvalCap),
     /// GL_LIGHTING.
     Lighting,
     /// GL_LIGHT0 + i (GL_INVALID_ENUM for i ≥ GL_MAX_LIGHTS).
@@ -215,6 +217,8 @@ pub struct GlState {
     pub pixels: super::PixelGlState,
     /// The per-fragment operations of `context/fragops.rs`.
     pub fragops: super::fragops::FragOpsState,
+    /// The evaluators' maps, enables and grids (`context/eval.rs`).
+    pub eval: super::eval::EvalState,
 }
 
 impl GlState {
@@ -260,6 +264,7 @@ impl GlState {
             lighting: LightingState::default(),
             pixels: super::PixelGlState::new(),
             fragops: Default::default(),
+            eval: Default::default(),
         }
     }
 }

@@ -22,6 +22,7 @@ mod cube;
 mod current;
 mod decode;
 pub mod draw;
+pub mod eval;
 pub mod fragops;
 pub mod glu;
 mod guard;

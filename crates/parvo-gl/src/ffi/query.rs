@@ -123,7 +123,7 @@ pub(crate) enum Value {
 }
 
 impl Value {
-    fn to_int(self) -> i32 {
+    pub(crate) fn to_int(self) -> i32 {
         match self {
             Value::Int(v) => v.clamp(i32::MIN as i64, i32::MAX as i64) as i32,
             Value::Bool(b) => b as i32,
@@ -160,6 +160,9 @@ pub(crate) fn query(os: &mut OsContext, pname: GLenum) -> Option<Vec<Value>> {
         return Some(values);
     }
     if let Some(values) = super::raster_pos::query(os, pname) {
+        return Some(values);
+    }
+    if let Some(values) = super::eval::query(os, pname) {
         return Some(values);
     }
     let s = os.gl.state();

@@ -58,6 +58,11 @@ fn capability(cap: GLenum) -> Option<Capability> {
         GL_FOG => Capability::Parvo(Cap::FragOps(crate::FragCap::Fog)),
         GL_COLOR_SUM => Capability::Parvo(Cap::FragOps(crate::FragCap::ColorSum)),
         GL_FOG_COORDINATE_ARRAY | GL_SECONDARY_COLOR_ARRAY => Capability::Client(cap),
+        GL_AUTO_NORMAL
+        | GL_MAP1_COLOR_4..=GL_MAP1_VERTEX_4
+        | GL_MAP2_COLOR_4..=GL_MAP2_VERTEX_4 => {
+            Capability::Parvo(Cap::Eval(super::eval::eval_cap(cap)?))
+        }
         GL_TEXTURE_1D | GL_TEXTURE_3D | GL_STENCIL_TEST | GL_POLYGON_SMOOTH => {
             Capability::Other(cap)
         }
