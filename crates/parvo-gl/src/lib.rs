@@ -38,4 +38,5 @@ pub use context::{
     StoreModes,
 };
 pub use context::{EvalCap, EvalState, Map1, Map2, MapQuery, MapTarget, MeshMode, MAX_EVAL_ORDER};
+pub use context::{FeedbackToken, FeedbackType, RenderMode, SelectState, MAX_NAME_STACK_DEPTH};
 pub use parvo::texture::CubeFace;

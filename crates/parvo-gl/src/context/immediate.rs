@@ -263,6 +263,9 @@ impl Context {
                     })
                     .map(|indices| {
                         let d = c.draw_state();
+                        if !c.rendering() {
+                            return c.sink_draw(&d, mode, &vertices, Some(indices));
+                        }
                         parvo::pipeline::draw_indexed_flagged(
                             &mut c.framebuffer,
                             &d,

@@ -17,6 +17,8 @@ pub mod matrix;
 mod pixels;
 mod raster;
 mod readback;
+mod residency;
+mod select;
 mod shadow;
 mod state;
 mod texgen;
@@ -34,6 +36,7 @@ pub use pixels::{
     PixelTransferParam, StoreModes, MAX_PIXEL_MAP,
 };
 pub use raster::{bitmap_layout, limits, PointParam, RasterCap, RasterGlState};
+pub use select::{FeedbackToken, FeedbackType, RenderMode, SelectState, MAX_NAME_STACK_DEPTH};
 pub use shadow::{CopyFormat, PolygonOffsetState};
 pub use state::{Cap, GlState, HintMode, HintTarget, UnitState};
 pub use texgen::{TexGenCoord, TexGenFunction, TexGenParam, TexGenState};
@@ -109,6 +112,10 @@ pub struct Context {
     spare_indices: Vec<u32>,
     /// Whether the context has a depth buffer ([`Context::set_depth_buffer`]).
     depth_buffer: bool,
+    /// glRenderMode, the name stack and the selection and feedback buffers.
+    select: SelectState,
+    /// GL_TEXTURE_PRIORITY of the textures given one (glPrioritizeTextures).
+    priorities: HashMap<u32, f32>,
 }
 
 impl Context {
@@ -131,6 +138,8 @@ impl Context {
             edge_flags: Vec::new(),
             spare_indices: Vec::new(),
             depth_buffer: true,
+            select: SelectState::default(),
+            priorities: HashMap::new(),
         })
     }
 
@@ -460,6 +469,11 @@ impl Context {
     /// glClear, honouring the colour mask and the scissor test.
     pub fn clear(&mut self, mask: ClearMask) -> GlResult {
         self.command(|c| {
+            if !c.rendering() {
+                // GL_SELECT and GL_FEEDBACK modes write no pixels (Mesa's
+                // behaviour too).
+                return Ok(());
+            }
             let s = &c.state;
             let clear = Clear {
                 color: mask.color.then_some(s.clear_color),
@@ -573,6 +587,9 @@ impl Context {
     /// flags in `self.edge_flags`.
     fn draw(&mut self, mode: Primitive, vertices: &[VertexInput]) {
         let d = self.draw_state();
+        if !self.rendering() {
+            return self.sink_draw(&d, mode, vertices, None);
+        }
         parvo::pipeline::draw_flagged(&mut self.framebuffer, &d, mode, vertices, &self.edge_flags);
     }
 }

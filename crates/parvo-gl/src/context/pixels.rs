@@ -217,6 +217,7 @@ impl Context {
             };
             let d = c.draw_state();
             c.state.pixels.raster_pos = raster_position(&d, &v, &s.pixels.raster_pos);
+            c.raster_pos_hit();
             Ok(())
         })
     }
@@ -237,6 +238,7 @@ impl Context {
                 texcoords: std::array::from_fn(|u| s.units[u].texcoord),
                 distance: 0.0,
             };
+            c.raster_pos_hit();
             Ok(())
         })
     }
@@ -327,7 +329,9 @@ impl Context {
             if !rp.valid {
                 return Ok(());
             }
-            if let (Some(data), true) = (data, width > 0 && height > 0) {
+            if !c.rendering() {
+                c.pixels_feedback(super::FeedbackToken::Bitmap);
+            } else if let (Some(data), true) = (data, width > 0 && height > 0) {
                 c.draw_bitmap(width as u32, height as u32, xorig, yorig, data);
             }
             let p = &mut c.state.pixels.raster_pos;
@@ -615,6 +619,10 @@ impl Context {
             if width < 0 || height < 0 {
                 return Err(GlError::InvalidValue);
             }
+            if !c.rendering() {
+                c.pixels_feedback(super::FeedbackToken::DrawPixel);
+                return Ok(());
+            }
             let Some(data) = data else { return Ok(()) };
             if !c.state.pixels.raster_pos.valid || width == 0 || height == 0 {
                 return Ok(());
@@ -664,6 +672,10 @@ impl Context {
         self.command(|c| {
             if width < 0 || height < 0 {
                 return Err(GlError::InvalidValue);
+            }
+            if !c.rendering() {
+                c.pixels_feedback(super::FeedbackToken::CopyPixel);
+                return Ok(());
             }
             if !c.state.pixels.raster_pos.valid || width == 0 || height == 0 {
                 return Ok(());

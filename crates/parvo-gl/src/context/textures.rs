@@ -185,6 +185,7 @@ impl Context {
         self.command(|c| {
             for &name in names {
                 c.reserved_names.remove(&name);
+                c.priorities.remove(&name);
                 if name == 0 {
                     continue;
                 }

@@ -136,6 +136,8 @@ pub(crate) struct OsContext {
     /// The converted arrays and indices of the last vertex-array draw, kept
     /// for the next one.
     pub converted: super::draw::Converted,
+    /// The caller's glSelectBuffer and glFeedbackBuffer buffers.
+    pub select_buffers: super::select::ClientBuffers,
 }
 
 impl OsContext {
@@ -160,6 +162,7 @@ impl OsContext {
             internal_formats: Default::default(),
             proxy_2d: Default::default(),
             converted: Default::default(),
+            select_buffers: Default::default(),
         }
     }
 

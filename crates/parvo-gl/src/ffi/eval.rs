@@ -60,9 +60,9 @@ fn decode_target(os: &mut OsContext, target: GLenum, two_d: bool) -> Option<MapT
     }
 }
 
-/// The values a map direction's control points span, `(order − 1) · stride
-/// + k`, when the order and stride are valid (else 0: the Context reports
-/// the error before reading anything).
+/// The values a map direction's control points span past the first
+/// point, (order − 1) times the stride, when the order and stride are
+/// valid (else `None`: the Context reports the error before reading).
 fn span(order: GLint, stride: GLint, k: usize) -> Option<usize> {
     let valid = (1..=MAX_EVAL_ORDER as GLint).contains(&order) && stride >= k as GLint;
     valid.then(|| (order as usize - 1) * stride as usize)

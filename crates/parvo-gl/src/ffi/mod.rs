@@ -36,6 +36,8 @@ mod proxy;
 pub mod query;
 pub mod raster;
 pub mod raster_pos;
+pub mod residency;
+pub mod select;
 pub mod shadow;
 pub mod state;
 pub mod texgen;

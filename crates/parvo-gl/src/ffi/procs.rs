@@ -17,6 +17,22 @@ macro_rules! proc_table {
 }
 
 proc_table! {
+    select::{
+        glRenderMode,
+        glSelectBuffer,
+        glFeedbackBuffer,
+        glInitNames,
+        glPushName,
+        glPopName,
+        glLoadName,
+        glPassThrough,
+    }
+    residency::{
+        glPrioritizeTextures,
+        glAreTexturesResident,
+        glPrioritizeTexturesEXT,
+        glAreTexturesResidentEXT,
+    }
     eval::{
         glMap1f,
         glMap1d,

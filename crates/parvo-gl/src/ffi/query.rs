@@ -165,6 +165,9 @@ pub(crate) fn query(os: &mut OsContext, pname: GLenum) -> Option<Vec<Value>> {
     if let Some(values) = super::eval::query(os, pname) {
         return Some(values);
     }
+    if let Some(values) = super::select::query(os, pname) {
+        return Some(values);
+    }
     let s = os.gl.state();
     if let Some(v) = super::lighting::query(s, pname) {
         return Some(v);

@@ -307,7 +307,15 @@ fn tex_parameter(os: &mut OsContext, target: GLenum, pname: GLenum, arg: Arg) {
         GL_GENERATE_MIPMAP_LINEAR_LIGHT_PARVO => {
             Some(TexParam::GenerateMipmapLinearLight(arg.as_int() != 0))
         }
-        GL_TEXTURE_PRIORITY => None,
+        GL_TEXTURE_PRIORITY => {
+            let unit = &os.gl.state().units[os.gl.state().active_unit];
+            let name = match t {
+                TextureTarget::CubeMap => unit.cube_binding,
+                _ => unit.binding,
+            };
+            let _ = os.gl.prioritize_textures(&[name], &[arg.as_float()]);
+            None
+        }
         // ARB_shadow, EXT_shadow_funcs (all eight functions), ARB_depth_texture.
         GL_TEXTURE_COMPARE_MODE => value(os, arg).map(TexParam::CompareMode),
         GL_TEXTURE_COMPARE_FUNC => value(os, arg).map(TexParam::CompareFunc),
@@ -562,7 +570,14 @@ fn get_tex_parameter(os: &mut OsContext, target: GLenum, pname: GLenum) -> Optio
         GL_TEXTURE_COMPARE_MODE => e(s.compare_mode.to_gl()),
         GL_TEXTURE_COMPARE_FUNC => e(s.compare_func.to_gl()),
         GL_DEPTH_TEXTURE_MODE => e(s.depth_mode.to_gl()),
-        GL_TEXTURE_PRIORITY => Got::Float(1.0),
+        GL_TEXTURE_PRIORITY => {
+            let unit = &os.gl.state().units[os.gl.state().active_unit];
+            let name = match t {
+                TextureTarget::CubeMap => unit.cube_binding,
+                _ => unit.binding,
+            };
+            Got::Float(os.gl.texture_priority(name))
+        }
         GL_TEXTURE_RESIDENT => Got::Int(1),
         _ => {
             fail(os, GlError::InvalidEnum);

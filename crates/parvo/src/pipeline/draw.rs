@@ -126,15 +126,7 @@ pub fn draw_indexed(
 /// (x0, y0, x1, y1; the framebuffer cut by the scissor box when
 /// GL_SCISSOR_TEST is on), or `None` when that rectangle is empty.
 pub(super) fn window(fb: &Framebuffer, state: &DrawState) -> Option<(ViewportTransform, [i32; 4])> {
-    let vp = &state.viewport;
-    let viewport = ViewportTransform {
-        x: vp.x as f32,
-        y: vp.y as f32,
-        width: vp.width as f32,
-        height: vp.height as f32,
-        near: vp.near,
-        far: vp.far,
-    };
+    let viewport = viewport_transform(state);
     let mut bounds = [0, 0, fb.width() as i32, fb.height() as i32];
     if let Some([sx, sy, sw, sh]) = state.scissor {
         bounds = [
@@ -148,6 +140,19 @@ pub(super) fn window(fb: &Framebuffer, state: &DrawState) -> Option<(ViewportTra
         }
     }
     Some((viewport, bounds))
+}
+
+/// The draw's viewport transform (glViewport, glDepthRange).
+pub(super) fn viewport_transform(state: &DrawState) -> ViewportTransform {
+    let vp = &state.viewport;
+    ViewportTransform {
+        x: vp.x as f32,
+        y: vp.y as f32,
+        width: vp.width as f32,
+        height: vp.height as f32,
+        near: vp.near,
+        far: vp.far,
+    }
 }
 
 /// The chunk length that splits `n` items into a few chunks per thread,

@@ -23,8 +23,9 @@ use super::draw::{culled, polygon_facing};
 use super::fragment::FragmentStage;
 use super::lighting::ColorSlots;
 use super::primitive::Primitive;
+use super::sink::{PrimitiveSink, SinkVertex};
 use super::state::{DrawState, ShadeModel};
-use super::vertex::{VertexInput, VertexStage};
+use super::vertex::{slot, VertexInput, VertexStage};
 use crate::cpu::Isa;
 use crate::framebuffer::{Framebuffer, Tile};
 use crate::raster::line::{
@@ -37,6 +38,7 @@ use crate::raster::{
 };
 use crate::MAX_TEXTURE_UNITS;
 use glam::Vec4;
+use std::cell::RefCell;
 
 /// The largest aliased point size and line width (GL_ALIASED_POINT_SIZE_RANGE
 /// and GL_ALIASED_LINE_WIDTH_RANGE are [1, this]); wider requests are
@@ -215,8 +217,11 @@ struct PolyVertex {
 const FLUSH: usize = 1 << 14;
 
 /// Everything the assembly and set-up of one draw reads.
-struct Prims<'a> {
+struct Prims<'a, 's> {
     state: &'a DrawState,
+    /// Where the primitives go instead of rasterization (selection and
+    /// feedback), with unit 0's coordinates' varyings.
+    sink: Option<(&'a RefCell<&'s mut dyn PrimitiveSink>, Option<usize>)>,
     vertices: &'a [VertexInput],
     indices: Option<&'a [u32]>,
     edge_flags: Option<&'a [bool]>,
@@ -233,7 +238,17 @@ struct Prims<'a> {
     flat: bool,
 }
 
-impl Prims<'_> {
+impl Prims<'_, '_> {
+    /// The sink's vertex at window position `p` with varyings `v`.
+    fn sink_vertex(&self, p: &[f32; 4], v: &[f32], tex: Option<usize>) -> SinkVertex {
+        let four = |at: usize| [v[at], v[at + 1], v[at + 2], v[at + 3]];
+        SinkVertex {
+            window: [p[0], p[1], p[2], 1.0 / p[3]],
+            color: four(slot::COLOR),
+            texcoord: tex.map_or([0.0, 0.0, 0.0, 1.0], four),
+        }
+    }
+
     /// The draw's vertex at position `k` of its sequence.
     fn index(&self, k: usize) -> Option<usize> {
         let i = match self.indices {
@@ -320,6 +335,12 @@ impl Prims<'_> {
         (pb, vb): (&[f32; 4], &[f32]),
         counter: &mut u64,
     ) {
+        if let Some((sink, tex)) = self.sink {
+            let (a, b) = (self.sink_vertex(pa, va, tex), self.sink_vertex(pb, vb, tex));
+            sink.borrow_mut().line(&a, &b, *counter == 0);
+            *counter = 1;
+            return;
+        }
         let r = &self.state.raster;
         let (a, b) = ([pa[0], pa[1]], [pb[0], pb[1]]);
         let (dx, dy) = (pb[0] as f64 - pa[0] as f64, pb[1] as f64 - pa[1] as f64);
@@ -395,6 +416,12 @@ impl Prims<'_> {
     /// volume) whose eye distance is `distance()`.
     fn push_point(&self, sc: &mut LineScratch, v: &ClipVertex, distance: impl Fn() -> f32) {
         if !inside_view_volume(&v.position) {
+            return;
+        }
+        if let Some((sink, tex)) = self.sink {
+            let w = self.viewport.position(&v.position);
+            sink.borrow_mut()
+                .point(&self.sink_vertex(&w, &v.varyings, tex));
             return;
         }
         let r = &self.state.raster;
@@ -525,6 +552,30 @@ impl Prims<'_> {
         let mode = self.state.raster.polygon_mode[if front { 0 } else { 1 }];
         let n = poly.len();
         match mode {
+            PolygonMode::Fill if self.sink.is_some() => {
+                if let Some((sink, tex)) = self.sink {
+                    let mut out = [SinkVertex {
+                        window: [0.0; 4],
+                        color: [0.0; 4],
+                        texcoord: [0.0; 4],
+                    }; 16];
+                    let mut all = Vec::new();
+                    let verts: &[SinkVertex] = if n <= out.len() {
+                        for (o, (p, w)) in out.iter_mut().zip(poly.iter().zip(window)) {
+                            *o = self.sink_vertex(w, &p.v.varyings, tex);
+                        }
+                        &out[..n]
+                    } else {
+                        all.extend(
+                            poly.iter()
+                                .zip(window)
+                                .map(|(p, w)| self.sink_vertex(w, &p.v.varyings, tex)),
+                        );
+                        &all
+                    };
+                    sink.borrow_mut().polygon(verts);
+                }
+            }
             PolygonMode::Fill => {
                 for k in 1..n - 1 {
                     sc.tris.push_parts(
@@ -681,28 +732,15 @@ impl<S: BlockShader> BlockShader for Stippled<'_, S> {
     }
 }
 
-/// Draws `vertices` (through `indices` when given) as `mode` with the
-/// points, lines and polygon modes of `state`.
-pub(super) fn draw_prims(
-    fb: &mut Framebuffer,
-    state: &DrawState,
-    mode: Primitive,
+/// Runs the vertex stage over `vertices` into `sc`'s clip positions and
+/// varyings (`stride` per vertex); returns per unit whether some vertex
+/// has q ≠ 1.
+fn transform(
+    vertex_stage: &VertexStage,
     vertices: &[VertexInput],
-    indices: Option<&[u32]>,
-    edge_flags: Option<&[bool]>,
-) {
-    let vertex_stage = VertexStage::new(state);
+    sc: &mut LineScratch,
+) -> [bool; MAX_TEXTURE_UNITS] {
     let layout = *vertex_stage.layout();
-    let nvary = layout.len();
-    let Some((viewport, bounds)) = super::draw::window(fb, state) else {
-        return;
-    };
-    let n = indices.map_or(vertices.len(), <[u32]>::len);
-    if n == 0 {
-        return;
-    }
-    let mut scratch = fb.take_scratch();
-    let sc = &mut scratch.lines;
     sc.clip.clear();
     sc.clip.resize(vertices.len(), [0.0; 4]);
     let stride = layout.stored_len();
@@ -729,75 +767,19 @@ pub(super) fn draw_prims(
             vertex_stage.run_into(i, v, clip, &mut []);
         }
     }
-    let depth = state.depth_test.map(|func| DepthTest {
-        func,
-        write: state.depth_write,
-    });
-    let polygons = !(mode.is_points() || mode.is_lines());
-    let stipple = state.raster.polygon_stipple.filter(|_| polygons);
-    // The alpha test, and the polygon stipple, come before the depth test.
-    let (early, late) = if state.alpha_test.is_some() || stipple.is_some() {
-        (None, depth)
-    } else {
-        (depth, None)
-    };
-    let stage = FragmentStage::new(state, &layout, late, projective);
-    let isa = if state.isa.is_supported() {
-        state.isa
-    } else {
-        Isa::Baseline
-    };
-    let prims = Prims {
-        state,
-        vertices,
-        indices,
-        edge_flags,
-        nvary,
-        stride,
-        colors: ColorSlots::new(&layout),
-        viewport,
-        bounds,
-        perspective: state.perspective_correct,
-        flat: state.shade_model == ShadeModel::Flat,
-    };
-    let flush = |fb: &mut Framebuffer, sc: &mut LineScratch| {
-        match &stipple {
-            Some(rows) => {
-                let stippled = Stippled {
-                    inner: &stage,
-                    rows,
-                };
-                rasterize_mixed(
-                    fb,
-                    &mut sc.tris,
-                    &mut sc.lines,
-                    bounds,
-                    early,
-                    &stippled,
-                    &stage,
-                    isa,
-                )
-            }
-            None => rasterize_mixed(
-                fb,
-                &mut sc.tris,
-                &mut sc.lines,
-                bounds,
-                early,
-                &stage,
-                &stage,
-                isa,
-            ),
-        }
-        sc.tris.clear();
-        sc.lines.clear();
-    };
-    sc.tris.clear();
-    sc.lines.clear();
-    // GL_POLYGON_OFFSET_FILL for the filled faces of a polygon-mode draw
-    // (GL 1.5 §3.5.5; the offsets of GL_LINE and GL_POINT faces are not
-    // applied yet).
-    sc.tris.polygon_offset = state.polygon_offset;
+    projective
+}
+
+/// Assembles the `n` vertices of the draw's sequence as `mode` and sets
+/// up (or sinks) each primitive in order, calling `flush` whenever the
+/// batches are full.
+fn assemble(
+    prims: &Prims,
+    sc: &mut LineScratch,
+    mode: Primitive,
+    n: usize,
+    flush: &mut dyn FnMut(&mut LineScratch),
+) {
     let full = |sc: &LineScratch| sc.tris.len() + sc.lines.len() >= FLUSH;
     let mut counter = 0u64;
     let seq = |k: usize| prims.index(k);
@@ -809,7 +791,7 @@ pub(super) fn draw_prims(
                     prims.push_point(sc, &v, || prims.vertex_eye_distance(i));
                 }
                 if full(sc) {
-                    flush(fb, sc);
+                    flush(sc);
                 }
             }
         }
@@ -834,7 +816,7 @@ pub(super) fn draw_prims(
                     prims.segment(sc, i, j, &mut counter);
                 }
                 if full(sc) {
-                    flush(fb, sc);
+                    flush(sc);
                 }
             }
         }
@@ -903,11 +885,161 @@ pub(super) fn draw_prims(
                     prims.polygon(sc, &verts, &flags, pv);
                 }
                 if full(sc) {
-                    flush(fb, sc);
+                    flush(sc);
                 }
             }
         }
     }
+}
+
+/// Draws `vertices` (through `indices` when given) as `mode` with the
+/// points, lines and polygon modes of `state`.
+pub(super) fn draw_prims(
+    fb: &mut Framebuffer,
+    state: &DrawState,
+    mode: Primitive,
+    vertices: &[VertexInput],
+    indices: Option<&[u32]>,
+    edge_flags: Option<&[bool]>,
+) {
+    let vertex_stage = VertexStage::new(state);
+    let layout = *vertex_stage.layout();
+    let nvary = layout.len();
+    let Some((viewport, bounds)) = super::draw::window(fb, state) else {
+        return;
+    };
+    let n = indices.map_or(vertices.len(), <[u32]>::len);
+    if n == 0 {
+        return;
+    }
+    let mut scratch = fb.take_scratch();
+    let sc = &mut scratch.lines;
+    let projective = transform(&vertex_stage, vertices, sc);
+    let stride = layout.stored_len();
+    let depth = state.depth_test.map(|func| DepthTest {
+        func,
+        write: state.depth_write,
+    });
+    let polygons = !(mode.is_points() || mode.is_lines());
+    let stipple = state.raster.polygon_stipple.filter(|_| polygons);
+    // The alpha test, and the polygon stipple, come before the depth test.
+    let (early, late) = if state.alpha_test.is_some() || stipple.is_some() {
+        (None, depth)
+    } else {
+        (depth, None)
+    };
+    let stage = FragmentStage::new(state, &layout, late, projective);
+    let isa = if state.isa.is_supported() {
+        state.isa
+    } else {
+        Isa::Baseline
+    };
+    let prims = Prims {
+        state,
+        sink: None,
+        vertices,
+        indices,
+        edge_flags,
+        nvary,
+        stride,
+        colors: ColorSlots::new(&layout),
+        viewport,
+        bounds,
+        perspective: state.perspective_correct,
+        flat: state.shade_model == ShadeModel::Flat,
+    };
+    let flush = |fb: &mut Framebuffer, sc: &mut LineScratch| {
+        match &stipple {
+            Some(rows) => {
+                let stippled = Stippled {
+                    inner: &stage,
+                    rows,
+                };
+                rasterize_mixed(
+                    fb,
+                    &mut sc.tris,
+                    &mut sc.lines,
+                    bounds,
+                    early,
+                    &stippled,
+                    &stage,
+                    isa,
+                )
+            }
+            None => rasterize_mixed(
+                fb,
+                &mut sc.tris,
+                &mut sc.lines,
+                bounds,
+                early,
+                &stage,
+                &stage,
+                isa,
+            ),
+        }
+        sc.tris.clear();
+        sc.lines.clear();
+    };
+    sc.tris.clear();
+    sc.lines.clear();
+    // GL_POLYGON_OFFSET_FILL for the filled faces of a polygon-mode draw
+    // (GL 1.5 §3.5.5; the offsets of GL_LINE and GL_POINT faces are not
+    // applied yet).
+    sc.tris.polygon_offset = state.polygon_offset;
+    assemble(&prims, sc, mode, n, &mut |sc| flush(fb, sc));
     flush(fb, sc);
+    fb.put_scratch(scratch);
+}
+
+/// [`super::sink::draw_to_sink`]: the draw's primitives to `sink`, unit
+/// 0's coordinates computed whether or not its texturing is on.
+pub(super) fn draw_prims_to_sink(
+    fb: &mut Framebuffer,
+    state: &DrawState,
+    mode: Primitive,
+    vertices: &[VertexInput],
+    indices: Option<&[u32]>,
+    edge_flags: Option<&[bool]>,
+    sink: &mut dyn PrimitiveSink,
+) {
+    let n = indices.map_or(vertices.len(), <[u32]>::len);
+    if n == 0 {
+        return;
+    }
+    let mut s = state.clone();
+    if s.units[0].is_none() {
+        // A placeholder texture makes unit 0's coordinates computed (it is
+        // never sampled).
+        s.units[0] = Some(super::state::TextureUnit {
+            texture: std::sync::Arc::new(crate::texture::Texture::new()),
+            env: Default::default(),
+        });
+    }
+    if let Some(l) = s.lighting.as_mut() {
+        l.per_pixel = false;
+    }
+    let vertex_stage = VertexStage::new(&s);
+    let layout = *vertex_stage.layout();
+    let mut scratch = fb.take_scratch();
+    let sc = &mut scratch.lines;
+    transform(&vertex_stage, vertices, sc);
+    sc.tris.clear();
+    sc.lines.clear();
+    let cell = RefCell::new(sink);
+    let prims = Prims {
+        state: &s,
+        sink: Some((&cell, layout.texcoord(0))),
+        vertices,
+        indices,
+        edge_flags,
+        nvary: layout.len(),
+        stride: layout.stored_len(),
+        colors: ColorSlots::new(&layout),
+        viewport: super::draw::viewport_transform(&s),
+        bounds: [i32::MIN, i32::MIN, i32::MAX, i32::MAX],
+        perspective: s.perspective_correct,
+        flat: s.shade_model == ShadeModel::Flat,
+    };
+    assemble(&prims, sc, mode, n, &mut |_| {});
     fb.put_scratch(scratch);
 }

@@ -19,6 +19,7 @@ pub mod pack;
 pub mod pixels;
 pub mod primitive;
 mod shadow;
+pub mod sink;
 pub mod state;
 pub mod texgen;
 pub mod vertex;
@@ -33,6 +34,7 @@ pub use lighting::{
 };
 pub use lines::{draw_flagged, draw_indexed_flagged, PointParams, PolygonMode, RasterState};
 pub use primitive::Primitive;
+pub use sink::{draw_to_sink, PrimitiveSink, SinkVertex};
 pub use state::*;
 pub use texgen::{eye_plane, TexGen, TexGenMode};
 pub use vertex::{VaryingLayout, VertexInput, VertexStage};
