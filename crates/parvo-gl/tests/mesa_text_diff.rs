@@ -4,6 +4,8 @@
 //! the same. For selection and feedback (GL 1.5 §5.2, §5.3) the buffers'
 //! contents are the ground truth, and they are text.
 
+// The image helpers of `common` are not used by a text comparison.
+#[allow(dead_code)]
 mod common;
 
 use common::{diff, toolchain};
