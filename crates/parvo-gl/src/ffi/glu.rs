@@ -1,4 +1,5 @@
 //! GLU entry points (`<GL/glu.h>`): gluPerspective, gluLookAt, gluOrtho2D,
+//! gluPickMatrix,
 //! gluScaleImage, gluBuild2DMipmaps and gluErrorString.
 //!
 //! The GLU functions that return an error return it as GLU does: 0 for
@@ -57,6 +58,28 @@ pub extern "C" fn gluLookAt(
 pub extern "C" fn gluOrtho2D(left: GLdouble, right: GLdouble, bottom: GLdouble, top: GLdouble) {
     with_gl((), |os| {
         let _ = crate::glu::ortho_2d(&mut os.gl, left, right, bottom, top);
+    })
+}
+
+/// `gluPickMatrix`: the picking region (`x`, `y`) ± (`dx`, `dy`) / 2 of
+/// `viewport` made the whole view volume; NULL `viewport` is ignored.
+///
+/// # Safety
+/// `viewport` must be NULL or point to four integers.
+#[no_mangle]
+pub unsafe extern "C" fn gluPickMatrix(
+    x: GLdouble,
+    y: GLdouble,
+    dx: GLdouble,
+    dy: GLdouble,
+    viewport: *mut GLint,
+) {
+    // SAFETY: NULL or four readable integers, per the contract.
+    let Some(vp) = (unsafe { super::read_vec::<GLint, 4>(viewport) }) else {
+        return;
+    };
+    with_gl((), |os| {
+        let _ = crate::glu::pick_matrix(&mut os.gl, x, y, dx, dy, vp);
     })
 }
 

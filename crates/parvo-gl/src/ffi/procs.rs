@@ -116,6 +116,7 @@ proc_table! {
         gluPerspective,
         gluLookAt,
         gluOrtho2D,
+        gluPickMatrix,
         gluScaleImage,
         gluBuild2DMipmaps,
         gluErrorString,

@@ -74,6 +74,27 @@ pub fn look_at(
     ctx.translated(-eye_x, -eye_y, -eye_z)
 }
 
+/// gluPickMatrix (GLU 1.3 §4.2): restricts drawing to the `dx` x `dy`
+/// region of `viewport` (x, y, width, height) centred on window (`x`, `y`)
+/// by multiplying the current matrix by a translation and a scale that
+/// take that region to the whole view volume. A non-positive region does
+/// nothing, as GLU does.
+pub fn pick_matrix(
+    ctx: &mut Context,
+    x: f64,
+    y: f64,
+    dx: f64,
+    dy: f64,
+    viewport: [i32; 4],
+) -> GlResult {
+    if dx <= 0.0 || dy <= 0.0 {
+        return Ok(());
+    }
+    let [vx, vy, vw, vh] = viewport.map(f64::from);
+    ctx.translated((vw - 2.0 * (x - vx)) / dx, (vh - 2.0 * (y - vy)) / dy, 0.0)?;
+    ctx.scaled(vw / dx, vh / dy, 1.0)
+}
+
 /// gluOrtho2D: glOrtho with near −1 and far 1.
 pub fn ortho_2d(ctx: &mut Context, left: f64, right: f64, bottom: f64, top: f64) -> GlResult {
     ctx.ortho(left, right, bottom, top, -1.0, 1.0)

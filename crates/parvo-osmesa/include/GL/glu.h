@@ -42,6 +42,8 @@ GLAPI void GLAPIENTRY gluLookAt(
     GLdouble eye_x, GLdouble eye_y, GLdouble eye_z, GLdouble center_x,
     GLdouble center_y, GLdouble center_z, GLdouble up_x, GLdouble up_y,
     GLdouble up_z);
+GLAPI void GLAPIENTRY gluPickMatrix(
+    GLdouble x, GLdouble y, GLdouble del_x, GLdouble del_y, GLint *viewport);
 
 /* Images and mipmaps (GLU 1.3 §3.1-3.2) */
 GLAPI GLint GLAPIENTRY gluScaleImage(
