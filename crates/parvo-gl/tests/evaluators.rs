@@ -212,8 +212,8 @@ fn mesh_against_coords() {
     });
     let coords = feedback(&mut gl, |gl| {
         gl.begin(Primitive::Points).unwrap();
-        for i in 1..=5 {
-            for j in 0..=4 {
+        for j in 0..=4 {
+            for i in 1..=5 {
                 let (u, v) = grid(i, j);
                 gl.eval_coord2(u, v);
             }
@@ -222,14 +222,14 @@ fn mesh_against_coords() {
     });
     assert_eq!(mesh, coords);
     assert_eq!(points(&mesh).len(), 25);
-    // GL_FILL: per i, a quad strip of (i, j), (i + 1, j).
+    // GL_FILL: per j, a quad strip of (i, j), (i, j + 1).
     let fill = feedback(&mut gl, |gl| {
         gl.eval_mesh2(MeshMode::Fill, 0, 1, 0, 1).unwrap()
     });
     let strip = feedback(&mut gl, |gl| {
         gl.begin(Primitive::QuadStrip).unwrap();
-        for j in 0..=1 {
-            for i in 0..=1 {
+        for i in 0..=1 {
+            for j in 0..=1 {
                 let (u, v) = grid(i, j);
                 gl.eval_coord2(u, v);
             }
@@ -238,7 +238,7 @@ fn mesh_against_coords() {
     });
     assert_eq!(fill, strip);
     assert!(!fill.is_empty());
-    // GL_LINE: strips of constant u, then of constant v: 2 + 2 strips of
+    // GL_LINE: strips of constant v, then of constant u: 2 + 2 strips of
     // one segment each for a 1 x 1 mesh.
     let lines = feedback(&mut gl, |gl| {
         gl.eval_mesh2(MeshMode::Line, 0, 1, 0, 1).unwrap()

@@ -399,6 +399,9 @@ mesa_diff_tests! {
     /// unpack modes (LSB_FIRST, skips, row length), invalid raster positions, the depth and
     /// alpha tests, blending and texturing of bitmap fragments (GL 1.5 §2.13, §3.6.1, §3.7).
     bitmap_text,
+    /// Evaluators: a lit, textured bicubic patch with GL_AUTO_NORMAL, a rational patch with a
+    /// colour map, meshes as lines and points, a coloured curve (GL 1.5 §5.1).
+    evaluators,
     /// glDrawPixels in every colour format and component type, unpack skips, glPixelZoom
     /// (the zoomed rectangle rule), scale/bias and MAP_COLOR; glCopyPixels of colour and depth,
     /// GL_DEPTH_COMPONENT fragments, textured pixel rectangles (GL 1.5 §3.6.4-3.6.5, §4.3.1,

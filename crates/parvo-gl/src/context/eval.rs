@@ -527,31 +527,26 @@ impl Context {
 
     /// glEvalMesh2 over steps `i1 ..= i2` by `j1 ..= j2` of the grid, as
     /// the spec's equivalent code (GL 1.5 §5.1): GL_FILL one GL_QUAD_STRIP
-    /// per step of i, GL_LINE the strips of constant u then of constant v,
-    /// GL_POINT one GL_POINTS. GL_INVALID_OPERATION inside glBegin.
+    /// per step of j, of the vertices (i, j), (i, j + 1) for each i;
+    /// GL_LINE the strips of constant v, then those of constant u;
+    /// GL_POINT one GL_POINTS, j in the outer loop. GL_INVALID_OPERATION
+    /// inside glBegin.
     pub fn eval_mesh2(&mut self, mode: MeshMode, i1: i32, i2: i32, j1: i32, j2: i32) -> GlResult {
         if self.in_begin() {
             return self.record(Err(GlError::InvalidOperation));
         }
         match mode {
             MeshMode::Fill => {
-                for i in i1..i2 {
+                for j in j1..j2 {
                     self.begin(Primitive::QuadStrip)?;
-                    for j in j1..=j2 {
+                    for i in i1..=i2 {
                         self.eval_point2(i, j);
-                        self.eval_point2(i + 1, j);
+                        self.eval_point2(i, j + 1);
                     }
                     self.end()?;
                 }
             }
             MeshMode::Line => {
-                for i in i1..=i2 {
-                    self.begin(Primitive::LineStrip)?;
-                    for j in j1..=j2 {
-                        self.eval_point2(i, j);
-                    }
-                    self.end()?;
-                }
                 for j in j1..=j2 {
                     self.begin(Primitive::LineStrip)?;
                     for i in i1..=i2 {
@@ -559,11 +554,18 @@ impl Context {
                     }
                     self.end()?;
                 }
+                for i in i1..=i2 {
+                    self.begin(Primitive::LineStrip)?;
+                    for j in j1..=j2 {
+                        self.eval_point2(i, j);
+                    }
+                    self.end()?;
+                }
             }
             MeshMode::Point => {
                 self.begin(Primitive::Points)?;
-                for i in i1..=i2 {
-                    for j in j1..=j2 {
+                for j in j1..=j2 {
+                    for i in i1..=i2 {
                         self.eval_point2(i, j);
                     }
                 }
