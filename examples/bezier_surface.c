@@ -19,7 +19,7 @@
  *                              those back faces with -n);
  *     GL_MAP2_TEXTURE_COORD_2  the texture coordinates: a bilinear map per
  *                              patch so that a tartan texture (made here,
- *                              GL_REPEAT, mipmapped) runs across the whole
+ *                              GL_REPEAT, GL_LINEAR) runs across the whole
  *                              cloth, modulating the lit colour.
  *
  *   Above the cloth, the control net of the middle patch is drawn as lines
@@ -29,8 +29,8 @@
  *
  * GL sections used (GL 1.5 numbering)
  *   §5.1 evaluators (glMap1, glMap2, glMapGrid, glEvalMesh, GL_AUTO_NORMAL),
- *   §2.14 lighting, §3.8.8-3.8.9 mipmapping, §3.13 GL_MODULATE; GLU 1.3
- *   gluBuild2DMipmaps, gluPerspective, gluLookAt.
+ *   §2.14 lighting, §3.8.8 GL_LINEAR, §3.13 GL_MODULATE; GLU 1.3
+ *   gluPerspective, gluLookAt.
  *
  * Build
  *   cc bezier_surface.c -o bezier_surface -lOSMesa -lGLU -lm          (Mesa)
@@ -69,16 +69,25 @@ static void make_net(void)
         }
 }
 
-/* A tartan: crossing bands of two colours over green, 64x64. */
+/* How much of a band of 10 texels in every 32 covers texel t, with soft
+ * edges (a ramp of 4 texels), so that the texture has no one-texel detail
+ * that filtering at a fraction of a texel would turn into noise. */
+static float band(int t)
+{
+    float d = (float)((t + 16) % 32) - 16.0f; /* -16 .. 15, the band at 0 */
+    float e = (d < 0 ? -d : d) - 3.0f;
+    return e <= 0 ? 1.0f : e >= 4.0f ? 0.0f : 1.0f - e / 4.0f;
+}
+
+/* A tartan: crossing soft bands of two colours over green, 64x64. */
 static void make_tartan(GLubyte *t)
 {
     for (int y = 0; y < 64; y++)
         for (int x = 0; x < 64; x++) {
             GLubyte *p = t + 4 * (y * 64 + x);
-            int bx = (x % 32) < 8, by = (y % 32) < 8;
-            int tx = (x % 16) == 12, ty = (y % 16) == 12;
-            p[0] = (GLubyte)(40 + 120 * bx + 60 * by + 80 * (tx || ty));
-            p[1] = (GLubyte)(110 + 40 * (bx && by) + 80 * (tx || ty));
+            float bx = band(x), by = band(y), cx = band(x + 16), cy = band(y + 16);
+            p[0] = (GLubyte)(40 + 120 * bx + 60 * by + 30 * (cx * cy));
+            p[1] = (GLubyte)(110 + 40 * bx * by + 50 * (cx * cy));
             p[2] = (GLubyte)(60 + 90 * by + 30 * bx);
             p[3] = 255;
         }
@@ -117,8 +126,8 @@ static void cloth(void)
             GLfloat st[2][2][2];
             for (int b = 0; b < 2; b++)
                 for (int a = 0; a < 2; a++) {
-                    st[b][a][0] = 1.5f * (p + a);
-                    st[b][a][1] = 1.5f * (q + b);
+                    st[b][a][0] = 0.4f * (p + a);
+                    st[b][a][1] = 0.4f * (q + b);
                 }
             glMap2f(GL_MAP2_TEXTURE_COORD_2, 0, 1, 2, 2, 0, 1, 4, 2, &st[0][0][0]);
             glEvalMesh2(GL_FILL, 0, 12, 0, 12);
@@ -184,8 +193,11 @@ int main(int argc, char **argv)
     make_net();
     static GLubyte tartan[64 * 64 * 4];
     make_tartan(tartan);
-    gluBuild2DMipmaps(GL_TEXTURE_2D, GL_RGBA, 64, 64, GL_RGBA, GL_UNSIGNED_BYTE, tartan);
-    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_LINEAR_MIPMAP_LINEAR);
+    /* GL_LINEAR both ways: the tartan is seen at about its own size, and
+     * a mipmap's level of detail would be where implementations differ
+     * (parvo's exact one, Mesa's approximation) rather than evaluators. */
+    glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA, 64, 64, 0, GL_RGBA, GL_UNSIGNED_BYTE, tartan);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_LINEAR);
     glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
     glTexEnvi(GL_TEXTURE_ENV, GL_TEXTURE_ENV_MODE, GL_MODULATE);
 

@@ -205,15 +205,17 @@ static void mark_shape(int x, int y, int dots, float width)
         glVertex2f(x + 0.5f + 9.0f * cosf(a), y + 0.5f + 9.0f * sinf(a));
     }
     glEnd();
+    /* (Off the diagonal: a 45-degree segment through pixel centres is a
+     * tie of the diamond-exit rule, where implementations may differ.) */
     glBegin(GL_LINES);
-    glVertex2f(x + 9.5f, y + 9.5f);
-    glVertex2f(x + 18.5f, y + 18.5f);
+    glVertex2f(x + 9.3f, y + 8.1f);
+    glVertex2f(x + 18.6f, y + 16.7f);
     glEnd();
     glLineWidth(1.0f);
     glPointSize(width + 3.0f);
     glBegin(GL_POINTS);
     for (int d = 0; d < dots; d++)
-        glVertex2f(x + 23.5f + 8.0f * d, y + 19.5f);
+        glVertex2f(x + 23.5f + 8.0f * d, y + 17.5f);
     glEnd();
     glPointSize(1.0f);
 }

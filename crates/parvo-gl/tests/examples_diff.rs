@@ -106,6 +106,30 @@ const CASES: &[Case] = &[
     // ([`PARVO_ONLY`]): the lecture's orange lit per vertex (§2.14) with
     // the peel on one unit (§3.13), the brick wall lit per vertex beside
     // DOT3 (§3.13.2), the coarse sphere lit per vertex twice.
+    // An evaluated Bezier surface: glMap2 positions and texture
+    // coordinates, GL_AUTO_NORMAL under GL lighting, a glMap1 curve with a
+    // colour map (§5.1).
+    Case {
+        name: "bezier_surface",
+        program: "bezier_surface",
+        args: &[],
+        rule: DEFAULT_RULE,
+    },
+    // Picking with gluPickMatrix and GL_SELECT, the hits marked (§5.2).
+    Case {
+        name: "picking",
+        program: "picking",
+        args: &[],
+        rule: DEFAULT_RULE,
+    },
+    // Text from a 5x7 glBitmap font at three sizes, labels at projected
+    // raster positions, depth tested, glWindowPos (§2.13, §3.7).
+    Case {
+        name: "bitmapped_text",
+        program: "bitmapped_text",
+        args: &[],
+        rule: DEFAULT_RULE,
+    },
     Case {
         name: "lecture_orange_gl_only",
         program: "lecture_orange",
@@ -232,6 +256,21 @@ fn light_map() {
 #[test]
 fn dot3() {
     check("dot3");
+}
+
+#[test]
+fn bezier_surface() {
+    check("bezier_surface");
+}
+
+#[test]
+fn picking() {
+    check("picking");
+}
+
+#[test]
+fn bitmapped_text() {
+    check("bitmapped_text");
 }
 
 #[test]
@@ -374,6 +413,9 @@ fn every_example_has_a_case() {
         "lecture_orange_gl_only",
         "bump_vs_plain_gl_only",
         "per_pixel_lighting_gl_only",
+        "bezier_surface",
+        "picking",
+        "bitmapped_text",
     ];
     let mut names: Vec<&str> = CASES.iter().map(|c| c.name).collect();
     names.sort();
