@@ -144,6 +144,39 @@ fn maps_through_the_c_abi() {
     // SAFETY: room for 2 values.
     unsafe { glGetMapiv(GL_MAP2_COLOR_4, GL_ORDER, i.as_mut_ptr()) };
     assert_eq!(&i[..2], &[1, 1]);
+    // glMap2f with u along the inner index (ustride 3) and v along the
+    // outer (vstride 6): glGetMap returns them with v fastest.
+    let grid: Vec<f32> = (0..12).map(|k| k as f32).collect();
+    // SAFETY: 2 x 2 points of 3 at strides 3 and 6: 12 floats.
+    unsafe {
+        glMap2f(
+            GL_MAP2_NORMAL,
+            0.0,
+            1.0,
+            3,
+            2,
+            0.0,
+            1.0,
+            6,
+            2,
+            grid.as_ptr(),
+        )
+    };
+    let mut c = [0.0f32; 12];
+    // SAFETY: room for 12 values.
+    unsafe { glGetMapfv(GL_MAP2_NORMAL, GL_COEFF, c.as_mut_ptr()) };
+    assert_eq!(
+        c,
+        [0.0, 1.0, 2.0, 6.0, 7.0, 8.0, 3.0, 4.0, 5.0, 9.0, 10.0, 11.0]
+    );
+    // A huge stride is valid: only the points themselves are read (here
+    // the one point of an order-1 map).
+    // SAFETY: the single point is 3 readable floats.
+    unsafe { glMap1f(GL_MAP1_NORMAL, 0.0, 1.0, 1 << 30, 1, grid.as_ptr().add(3)) };
+    expect_error(GL_NO_ERROR);
+    // SAFETY: room for 3 values.
+    unsafe { glGetMapfv(GL_MAP1_NORMAL, GL_COEFF, c.as_mut_ptr()) };
+    assert_eq!(&c[..3], &[3.0, 4.0, 5.0]);
     // SAFETY: NULL points are refused before any read.
     unsafe { glMap1f(GL_MAP1_VERTEX_3, 0.0, 1.0, 3, 2, ptr::null()) };
     expect_error(GL_INVALID_VALUE);

@@ -60,23 +60,32 @@ fn decode_target(os: &mut OsContext, target: GLenum, two_d: bool) -> Option<MapT
     }
 }
 
-/// The values a map direction's control points span past the first
-/// point, (order − 1) times the stride, when the order and stride are
-/// valid (else `None`: the Context reports the error before reading).
-fn span(order: GLint, stride: GLint, k: usize) -> Option<usize> {
-    let valid = (1..=MAX_EVAL_ORDER as GLint).contains(&order) && stride >= k as GLint;
-    valid.then(|| (order as usize - 1) * stride as usize)
+/// Whether a map direction's order and stride are valid for points of
+/// `k` values (else the Context reports the error, before anything is
+/// read).
+fn valid(order: GLint, stride: GLint, k: usize) -> bool {
+    (1..=MAX_EVAL_ORDER as GLint).contains(&order) && stride >= k as GLint
 }
 
-/// Reads `n` values of `T` from `p` as f32.
+/// The `k` values at each of `offsets` (in values of `T` from `p`), packed,
+/// as f32: only the control points themselves are read, however large the
+/// strides between them.
 ///
 /// # Safety
-/// `p` must point to `n` readable values.
-unsafe fn read_points<T: Copy + Into<f64>>(p: *const T, n: usize) -> Vec<f32> {
-    (0..n)
-        // SAFETY: `k < n` readable values, per the contract.
-        .map(|k| unsafe { p.add(k).read_unaligned() }.into() as f32)
-        .collect()
+/// `p` must hold `offset + k` readable values for each offset.
+unsafe fn gather<T: Copy + Into<f64>>(
+    p: *const T,
+    offsets: impl Iterator<Item = usize>,
+    k: usize,
+) -> Vec<f32> {
+    let mut out = Vec::new();
+    for at in offsets {
+        for c in 0..k {
+            // SAFETY: within the point at `at`, per the contract.
+            out.push(unsafe { p.add(at + c).read_unaligned() }.into() as f32);
+        }
+    }
+    out
 }
 
 /// glMap1 for either type.
@@ -96,20 +105,20 @@ unsafe fn map1<T: Copy + Into<f64>>(
             return;
         };
         let k = t.components();
-        let data = match span(order, stride, k) {
-            Some(_) if points.is_null() => return fail(os, GlError::InvalidValue),
-            // SAFETY: the caller's buffer holds the span, per the contract.
-            Some(n) => unsafe { read_points(points, n + k) },
-            None => Vec::new(),
-        };
-        let _ = os.gl.map1(
-            t,
-            u1 as f32,
-            u2 as f32,
-            stride.max(0) as usize,
-            order,
-            &data,
-        );
+        if !valid(order, stride, k) {
+            // The Context names the error (GL_INVALID_VALUE).
+            let _ = os
+                .gl
+                .map1(t, u1 as f32, u2 as f32, stride.max(0) as usize, order, &[]);
+            return;
+        }
+        if points.is_null() {
+            return fail(os, GlError::InvalidValue);
+        }
+        let s = stride as usize;
+        // SAFETY: the caller's buffer holds the points at the stride.
+        let packed = unsafe { gather(points, (0..order as usize).map(|i| i * s), k) };
+        let _ = os.gl.map1(t, u1 as f32, u2 as f32, k, order, &packed);
     })
 }
 
@@ -117,7 +126,6 @@ unsafe fn map1<T: Copy + Into<f64>>(
 ///
 /// # Safety
 /// `points` must be NULL or hold the control points glMap2 names.
-#[allow(clippy::too_many_arguments)]
 unsafe fn map2<T: Copy + Into<f64>>(
     target: GLenum,
     u: (f64, f64, GLint, GLint),
@@ -129,18 +137,28 @@ unsafe fn map2<T: Copy + Into<f64>>(
             return;
         };
         let k = t.components();
-        let data = match (span(u.3, u.2, k), span(v.3, v.2, k)) {
-            (Some(_), Some(_)) if points.is_null() => return fail(os, GlError::InvalidValue),
-            // SAFETY: the caller's buffer holds the span, per the contract.
-            (Some(a), Some(b)) => unsafe { read_points(points, a + b + k) },
-            _ => Vec::new(),
-        };
-        let _ = os.gl.map2(
-            t,
-            (u.0 as f32, u.1 as f32, u.2.max(0) as usize, u.3),
-            (v.0 as f32, v.1 as f32, v.2.max(0) as usize, v.3),
-            &data,
-        );
+        let (uf, vf) = ((u.0 as f32, u.1 as f32), (v.0 as f32, v.1 as f32));
+        if !valid(u.3, u.2, k) || !valid(v.3, v.2, k) {
+            // The Context names the error (GL_INVALID_VALUE).
+            let _ = os.gl.map2(
+                t,
+                (uf.0, uf.1, u.2.max(0) as usize, u.3),
+                (vf.0, vf.1, v.2.max(0) as usize, v.3),
+                &[],
+            );
+            return;
+        }
+        if points.is_null() {
+            return fail(os, GlError::InvalidValue);
+        }
+        let (us, vs, vo) = (u.2 as usize, v.2 as usize, v.3 as usize);
+        let offsets = (0..u.3 as usize).flat_map(|i| (0..vo).map(move |j| i * us + j * vs));
+        // SAFETY: the caller's buffer holds the points at the strides.
+        let packed = unsafe { gather(points, offsets, k) };
+        // Packed with v fastest: u stride vorder · k, v stride k.
+        let _ = os
+            .gl
+            .map2(t, (uf.0, uf.1, vo * k, u.3), (vf.0, vf.1, k, v.3), &packed);
     })
 }
 
