@@ -417,7 +417,68 @@ mesa_diff_tests! {
     read_formats,
 }
 
-/// The list above names every `tests/c/*.c` file, so no program goes untested.
+/// The programs of `tests/c` whose output is text rather than images
+/// (selection and feedback buffers, GL 1.5 §5.2–5.3: their contents are the
+/// ground truth, and they are text), each compared line for line with the
+/// text of both Mesa drivers.
+const TEXT_PROGRAMS: &[&str] = &["select_feedback"];
+
+/// Builds the text program `name` against Mesa and against parvo, runs it
+/// (under softpipe and llvmpipe for Mesa) and requires parvo's text to be
+/// each driver's.
+fn check_text_program(name: &str) {
+    let Some(setup) = diff::setup() else { return };
+    let source = toolchain::c_source_dir().join(format!("{name}.c"));
+    let dir = diff::work_dir("mesa_diff", name);
+    let mesa_exe = dir.join(format!("{name}_mesa"));
+    let libs: Vec<String> = toolchain::MESA_LIBS.iter().map(|s| s.to_string()).collect();
+    toolchain::compile(&setup.cc, &source, &mesa_exe, &libs)
+        .unwrap_or_else(|e| panic!("{name} against Mesa: {e}"));
+    let lib_dir = diff::parvo_library_dir();
+    let parvo_exe = dir.join(format!("{name}_parvo"));
+    let link = vec![
+        format!("-L{}", lib_dir.display()),
+        "-lparvo_gl".to_string(),
+        format!("-Wl,-rpath,{}", lib_dir.display()),
+        "-lm".to_string(),
+    ];
+    toolchain::compile(&setup.cc, &source, &parvo_exe, &link)
+        .unwrap_or_else(|e| panic!("{name} against parvo: {e}"));
+    let text = |exe: &std::path::Path, tag: &str, env: &[(&str, &str)]| {
+        let out = dir.join(format!("{name}.{tag}.txt"));
+        let bytes = toolchain::run(exe, &out, env).unwrap_or_else(|e| panic!("{name} {tag}: {e}"));
+        String::from_utf8(bytes).unwrap_or_else(|e| panic!("{name} {tag}: not text: {e}"))
+    };
+    let parvo = text(&parvo_exe, "parvo", &[]);
+    println!("{name} under parvo:\n{parvo}");
+    for (driver, env) in diff::MESA_DRIVERS {
+        let mesa = text(&mesa_exe, driver, env);
+        let differing: Vec<String> = parvo
+            .lines()
+            .zip(mesa.lines())
+            .filter(|(p, m)| p != m)
+            .map(|(p, m)| format!("  parvo: {p}\n  {driver}: {m}"))
+            .collect();
+        assert!(
+            differing.is_empty() && parvo.lines().count() == mesa.lines().count(),
+            "{name}: parvo's text differs from Mesa {driver}'s ({} vs {} lines):\n{}",
+            parvo.lines().count(),
+            mesa.lines().count(),
+            differing.join("\n")
+        );
+    }
+}
+
+/// Feedback tokens and values (clipped lines, polygons, GL_4D_COLOR_TEXTURE,
+/// pass-through and pixel tokens, overflow), hit records with their depths
+/// and names (a triangle through the near plane, a culled one), evaluated
+/// vertices in feedback, glGetMap, and the errors of §5.1–5.3.
+#[test]
+fn select_feedback() {
+    check_text_program("select_feedback");
+}
+
+/// The lists above name every `tests/c/*.c` file, so no program goes untested.
 #[test]
 fn every_c_program_has_a_test() {
     let mut found: Vec<String> = std::fs::read_dir(toolchain::c_source_dir())
@@ -426,7 +487,11 @@ fn every_c_program_has_a_test() {
         .filter_map(|file| file.strip_suffix(".c").map(str::to_string))
         .collect();
     found.sort();
-    let mut listed: Vec<String> = PROGRAMS.iter().map(|s| s.to_string()).collect();
+    let mut listed: Vec<String> = PROGRAMS
+        .iter()
+        .chain(TEXT_PROGRAMS)
+        .map(|s| s.to_string())
+        .collect();
     listed.sort();
     assert_eq!(found, listed);
 }

@@ -1,13 +1,14 @@
 /*
  * Selection, feedback and evaluators as text (GL 1.5 sections 5.1-5.3),
- * compared line for line with Mesa's by tests/mesa_text_diff.rs.
+ * compared line for line with Mesa's by tests/mesa_diff.rs (a text program:
+ * it writes text, not images, to its output file).
  *
  * A 100x100 viewport with identity matrices: window x = 50(x+1),
  * y = 50(y+1), z = (z+1)/2. Feedback values are printed to 2 decimals and
  * selection depths as their top 12 bits (Mesa scales in single precision),
  * so the text is exact where GL is.
  */
-#include "../c/harness.h"
+#include "harness.h"
 
 static FILE *out;
 
