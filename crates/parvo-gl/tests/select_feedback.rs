@@ -357,3 +357,16 @@ fn feedback_colours_are_lit() {
     let d = gl.feedback_data();
     assert_eq!(&d[4..], &[0.5, 0.5, 0.5, 1.0]);
 }
+
+/// GL 1.5 §2.14.7 (colour clamping before rasterization) and §5.3: the
+/// feedback colour is clamped to [0, 1].
+#[test]
+fn feedback_colours_are_clamped() {
+    let mut gl = context();
+    gl.feedback_buffer(64, FeedbackType::D3Color).unwrap();
+    gl.render_mode(RenderMode::Feedback).unwrap();
+    gl.color4f(2.0, -1.0, 0.5, 1.5);
+    draw(&mut gl, Primitive::Points, &[[0.0, 0.0, 0.0]]);
+    gl.render_mode(RenderMode::Render).unwrap();
+    assert_eq!(&gl.feedback_data()[4..], &[1.0, 0.0, 0.5, 1.0]);
+}

@@ -513,6 +513,9 @@ impl Context {
     /// GL_POINTS, GL_LINE as one GL_LINE_STRIP (GL 1.5 §5.1).
     /// GL_INVALID_ENUM for GL_FILL; GL_INVALID_OPERATION inside glBegin.
     pub fn eval_mesh1(&mut self, mode: MeshMode, i1: i32, i2: i32) -> GlResult {
+        if self.in_begin() {
+            return self.record(Err(GlError::InvalidOperation));
+        }
         let prim = match mode {
             MeshMode::Point => Primitive::Points,
             MeshMode::Line => Primitive::LineStrip,
