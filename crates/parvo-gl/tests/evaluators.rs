@@ -434,3 +434,50 @@ fn get_map_and_errors() {
     gl.eval_point2(0, 0);
     gl.end().unwrap();
 }
+
+/// GL 1.5 §5.1: of the enabled texture maps the one of most coordinates
+/// is used (GL_MAP*_TEXTURE_COORD_4 over _3 over _2 over _1), a smaller
+/// one filling the rest as glTexCoord does (t = r = 0, q = 1); the
+/// GL_MAP1_NORMAL map lights the vertex; GL_MAP1_INDEX is accepted and
+/// changes nothing in RGBA.
+#[test]
+fn texture_map_precedence_and_normal_map() {
+    let mut gl = context();
+    gl.map1(MapTarget::Vertex3, 0.0, 1.0, 3, 1, &[0.0, 0.0, 0.0])
+        .unwrap();
+    gl.map1(MapTarget::TexCoord1, 0.0, 1.0, 1, 2, &[0.0, 1.0])
+        .unwrap();
+    gl.map1(MapTarget::TexCoord3, 0.0, 1.0, 3, 1, &[0.1, 0.2, 0.3])
+        .unwrap();
+    gl.map1(MapTarget::Index, 0.0, 1.0, 1, 1, &[7.0]).unwrap();
+    for t in [MapTarget::Vertex3, MapTarget::TexCoord1, MapTarget::Index] {
+        gl.enable(Cap::Eval(EvalCap::Map1(t))).unwrap();
+    }
+    let one = |gl: &mut Context| {
+        let d = feedback(gl, |gl| {
+            gl.begin(Primitive::Points).unwrap();
+            gl.eval_coord1(0.25);
+            gl.end().unwrap();
+        });
+        points(&d)[0]
+    };
+    assert_eq!(&one(&mut gl)[7..], &[0.25, 0.0, 0.0, 1.0]);
+    gl.enable(Cap::Eval(EvalCap::Map1(MapTarget::TexCoord3)))
+        .unwrap();
+    let v = one(&mut gl);
+    assert_eq!(&v[7..], &[0.1, 0.2, 0.3, 1.0]);
+    assert_eq!(&v[3..7], &[1.0; 4]);
+    // Lit with the normal map's (0, 0, −1) facing away from the light: only
+    // the scene ambient times the material's (0.2 · 0.2).
+    gl.enable(Cap::Lighting).unwrap();
+    gl.enable(Cap::Light(0)).unwrap();
+    gl.map1(MapTarget::Normal, 0.0, 1.0, 3, 1, &[0.0, 0.0, -1.0])
+        .unwrap();
+    gl.enable(Cap::Eval(EvalCap::Map1(MapTarget::Normal)))
+        .unwrap();
+    close(one(&mut gl)[3], 0.04, "lit by the evaluated normal");
+    gl.disable(Cap::Eval(EvalCap::Map1(MapTarget::Normal)))
+        .unwrap();
+    close(one(&mut gl)[3], 0.04 + 0.8, "lit by the current normal");
+    assert_eq!(gl.state().normal, [0.0, 0.0, 1.0]);
+}
