@@ -481,3 +481,54 @@ fn texture_map_precedence_and_normal_map() {
     close(one(&mut gl)[3], 0.04 + 0.8, "lit by the current normal");
     assert_eq!(gl.state().normal, [0.0, 0.0, 1.0]);
 }
+
+/// GL 1.5 §5.1: meshes longer than parvo's batches (which keep a huge
+/// glEvalMesh from holding all its vertices at once) give the primitives
+/// of the spec's equivalent code: the same points, the same quads.
+#[test]
+fn long_meshes_are_the_spec_code() {
+    let mut gl = Context::new(100, 100).unwrap();
+    gl.feedback_buffer(1 << 21, FeedbackType::D2).unwrap();
+    let plane = [
+        -0.9, -0.9, 0.0, 0.9, -0.9, 0.0, -0.9, 0.9, 0.0, 0.9, 0.9, 0.0,
+    ];
+    gl.map2(
+        MapTarget::Vertex3,
+        (0.0, 1.0, 3, 2),
+        (0.0, 1.0, 6, 2),
+        &plane,
+    )
+    .unwrap();
+    gl.map1(MapTarget::Vertex3, 0.0, 1.0, 3, 2, &plane[..6])
+        .unwrap();
+    gl.enable(Cap::Eval(EvalCap::Map2(MapTarget::Vertex3)))
+        .unwrap();
+    gl.enable(Cap::Eval(EvalCap::Map1(MapTarget::Vertex3)))
+        .unwrap();
+    let n = 70_000;
+    gl.map_grid1(n, 0.0, 1.0).unwrap();
+    gl.map_grid2(n, 0.0, 1.0, 1, 0.0, 1.0).unwrap();
+    let mesh = feedback(&mut gl, |gl| gl.eval_mesh1(MeshMode::Point, 0, n).unwrap());
+    let spec = feedback(&mut gl, |gl| {
+        gl.begin(Primitive::Points).unwrap();
+        for i in 0..=n {
+            gl.eval_point1(i);
+        }
+        gl.end().unwrap();
+    });
+    assert_eq!(mesh.len(), 3 * (n as usize + 1));
+    assert_eq!(mesh, spec);
+    let mesh = feedback(&mut gl, |gl| {
+        gl.eval_mesh2(MeshMode::Fill, 0, n, 0, 1).unwrap()
+    });
+    let spec = feedback(&mut gl, |gl| {
+        gl.begin(Primitive::QuadStrip).unwrap();
+        for i in 0..=n {
+            gl.eval_point2(i, 0);
+            gl.eval_point2(i, 1);
+        }
+        gl.end().unwrap();
+    });
+    assert_eq!(mesh.len(), 10 * n as usize);
+    assert_eq!(mesh, spec);
+}

@@ -16,6 +16,10 @@
 use super::{Context, GlError, GlResult};
 use parvo::pipeline::Primitive;
 
+/// The most grid steps glEvalMesh puts in one primitive where splitting
+/// changes nothing (points, and quad strips between two quads).
+const MESH_BATCH: i64 = 1 << 16;
+
 /// The largest map order (GL_MAX_EVAL_ORDER), Mesa's too.
 pub const MAX_EVAL_ORDER: usize = 30;
 
@@ -521,6 +525,21 @@ impl Context {
             MeshMode::Line => Primitive::LineStrip,
             MeshMode::Fill => return self.record(Err(GlError::InvalidEnum)),
         };
+        if prim == Primitive::Points {
+            // Points are independent: in batches, so that a huge range
+            // never holds more than a batch of vertices.
+            let mut a = i1 as i64;
+            while a <= i2 as i64 {
+                let b = (a + MESH_BATCH - 1).min(i2 as i64);
+                self.begin(prim)?;
+                for i in a..=b {
+                    self.eval_point1(i as i32);
+                }
+                self.end()?;
+                a = b + 1;
+            }
+            return Ok(());
+        }
         self.begin(prim)?;
         for i in i1..=i2 {
             self.eval_point1(i);
@@ -541,12 +560,22 @@ impl Context {
         match mode {
             MeshMode::Fill => {
                 for j in j1..j2 {
-                    self.begin(Primitive::QuadStrip)?;
-                    for i in i1..=i2 {
-                        self.eval_point2(i, j);
-                        self.eval_point2(i, j + 1);
+                    // A quad strip split where two of its quads meet makes
+                    // the same quads: in batches of columns, as points.
+                    let mut a = i1 as i64;
+                    loop {
+                        let b = (a + MESH_BATCH).min(i2 as i64);
+                        self.begin(Primitive::QuadStrip)?;
+                        for i in a..=b {
+                            self.eval_point2(i as i32, j);
+                            self.eval_point2(i as i32, j + 1);
+                        }
+                        self.end()?;
+                        if b >= i2 as i64 {
+                            break;
+                        }
+                        a = b;
                     }
-                    self.end()?;
                 }
             }
             MeshMode::Line => {
@@ -567,9 +596,16 @@ impl Context {
             }
             MeshMode::Point => {
                 self.begin(Primitive::Points)?;
+                let mut held = 0;
                 for j in j1..=j2 {
                     for i in i1..=i2 {
+                        if held == MESH_BATCH {
+                            self.end()?;
+                            self.begin(Primitive::Points)?;
+                            held = 0;
+                        }
                         self.eval_point2(i, j);
+                        held += 1;
                     }
                 }
                 self.end()?;
