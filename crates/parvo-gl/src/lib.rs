@@ -41,5 +41,7 @@ pub use context::{
     CopyPixelsType, PixelDataType, PixelGlState, PixelMap, PixelTransfer, PixelTransferParam,
     StoreModes,
 };
+pub use context::{EvalCap, EvalState, Map1, Map2, MapQuery, MapTarget, MeshMode, MAX_EVAL_ORDER};
+pub use context::{FeedbackToken, FeedbackType, RenderMode, SelectState, MAX_NAME_STACK_DEPTH};
 pub use lists::{ListMode, ListNameType, MAX_LIST_NESTING};
 pub use parvo::texture::CubeFace;

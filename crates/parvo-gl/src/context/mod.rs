@@ -14,6 +14,7 @@ mod color_buffers;
 mod color_index;
 mod cube;
 mod error;
+mod eval;
 mod fragops;
 mod immediate;
 mod lighting;
@@ -24,6 +25,8 @@ mod pixels;
 mod queries;
 mod raster;
 mod readback;
+mod residency;
+mod select;
 mod shadow;
 mod state;
 mod stencil;
@@ -36,6 +39,7 @@ pub use clip_planes::ClipPlaneState;
 pub use color_buffers::{ColorBuffer, ColorBuffers};
 pub use color_index::ColorIndexState;
 pub use error::{GlError, GlResult};
+pub use eval::{EvalCap, EvalState, Map1, Map2, MapQuery, MapTarget, MeshMode, MAX_EVAL_ORDER};
 pub use fragops::{FogGlState, FogParam, FragCap, FragOpsState};
 pub use immediate::{ClientArray, VertexArrays};
 pub use lighting::{LightModelParam, LightParam, LightingState, MaterialParam};
@@ -48,6 +52,7 @@ pub use pixels::{
 };
 pub use queries::{QueryState, QueryTarget};
 pub use raster::{bitmap_layout, limits, PointParam, RasterCap, RasterGlState};
+pub use select::{FeedbackToken, FeedbackType, RenderMode, SelectState, MAX_NAME_STACK_DEPTH};
 pub use shadow::{CopyFormat, PolygonOffsetState};
 pub use state::{Cap, GlState, HintMode, HintTarget, UnitState};
 pub use stencil::StencilGlState;
@@ -156,6 +161,10 @@ pub struct Context {
     lists: crate::lists::DisplayLists<Context>,
     /// glPushAttrib's stack (`context/attrib.rs`).
     attrib_stack: Vec<attrib::Pushed>,
+    /// glRenderMode, the name stack and the selection and feedback buffers.
+    select: SelectState,
+    /// GL_TEXTURE_PRIORITY of the textures given one (glPrioritizeTextures).
+    priorities: HashMap<u32, f32>,
 }
 
 impl Context {
@@ -182,6 +191,8 @@ impl Context {
             accum: None,
             lists: Default::default(),
             attrib_stack: Vec::new(),
+            select: SelectState::default(),
+            priorities: HashMap::new(),
         })
     }
 
@@ -277,6 +288,7 @@ impl Context {
             Cap::FragOps(f) => s.fragops.set(f, on),
             Cap::StencilTest => s.stencil.enabled = on,
             Cap::ClipPlane(i) => s.clip_planes.enabled[i] = on,
+            Cap::Eval(e) => s.eval.set(e, on),
             Cap::Lighting | Cap::Light(_) | Cap::ColorMaterial | Cap::PerPixelLighting => {
                 s.lighting.set_cap(cap, on, s.color)
             }
@@ -323,6 +335,7 @@ impl Context {
                 Cap::FragOps(f) => s.fragops.enabled(f),
                 Cap::StencilTest => s.stencil.enabled,
                 Cap::ClipPlane(i) => s.clip_planes.enabled[i],
+                Cap::Eval(e) => s.eval.enabled(e),
                 Cap::Lighting | Cap::Light(_) | Cap::ColorMaterial | Cap::PerPixelLighting => {
                     s.lighting.is_enabled(cap)
                 }
@@ -516,6 +529,11 @@ impl Context {
     /// glClear, honouring the colour mask and the scissor test.
     pub fn clear(&mut self, mask: ClearMask) -> GlResult {
         self.command(|c| {
+            if !c.rendering() {
+                // GL_SELECT and GL_FEEDBACK modes write no pixels (Mesa's
+                // behaviour too).
+                return Ok(());
+            }
             let s = &c.state;
             let clear = Clear {
                 color: (mask.color && s.color_buffers.draws_color()).then_some(s.clear_color),
@@ -647,6 +665,9 @@ impl Context {
     /// flags in `self.edge_flags`.
     fn draw(&mut self, mode: Primitive, vertices: &[VertexInput]) {
         let d = self.draw_state();
+        if !self.rendering() {
+            return self.sink_draw(&d, mode, vertices, None);
+        }
         parvo::pipeline::draw_flagged(&mut self.framebuffer, &d, mode, vertices, &self.edge_flags);
     }
 }

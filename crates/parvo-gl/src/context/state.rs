@@ -50,6 +50,8 @@ pub enum Cap {
     PolygonOffsetPoint,
     /// GL_POINT_SMOOTH, GL_LINE_SMOOTH, GL_LINE_STIPPLE, GL_POLYGON_STIPPLE.
     Raster(super::raster::RasterCap),
+    /// GL_MAP1_*, GL_MAP2_*, GL_AUTO_NORMAL.
+    Eval(super::eval::EvalCap),
     /// GL_LIGHTING.
     Lighting,
     /// GL_LIGHT0 + i (GL_INVALID_ENUM for i ≥ GL_MAX_LIGHTS).
@@ -237,6 +239,8 @@ pub struct GlState {
     pub clip_planes: super::clip_planes::ClipPlaneState,
     /// GL_ACCUM_CLEAR_VALUE (glClearAccum), each in [−1, 1].
     pub clear_accum: [f32; 4],
+    /// The evaluators' maps, enables and grids (`context/eval.rs`).
+    pub eval: super::eval::EvalState,
 }
 
 impl GlState {
@@ -289,6 +293,7 @@ impl GlState {
             stencil: Default::default(),
             clip_planes: Default::default(),
             clear_accum: [0.0; 4],
+            eval: Default::default(),
         }
     }
 }

@@ -145,6 +145,8 @@ pub(crate) struct OsContext {
     pub buffers: super::buffers::BufferObjects,
     /// What the C layer keeps on the attribute stacks (`ffi/attrib.rs`).
     pub attribs: super::attrib::AttribStacks,
+    /// The caller's glSelectBuffer and glFeedbackBuffer buffers.
+    pub select_buffers: super::select::ClientBuffers,
 }
 
 impl crate::lists::HasLists for OsContext {
@@ -180,6 +182,7 @@ impl OsContext {
             lists: Default::default(),
             buffers: Default::default(),
             attribs: Default::default(),
+            select_buffers: Default::default(),
         }
     }
 

@@ -61,6 +61,11 @@ fn capability(cap: GLenum) -> Option<Capability> {
         GL_CLIP_PLANE0..=GL_CLIP_PLANE5 => {
             Capability::Parvo(Cap::ClipPlane((cap - GL_CLIP_PLANE0) as usize))
         }
+        GL_AUTO_NORMAL
+        | GL_MAP1_COLOR_4..=GL_MAP1_VERTEX_4
+        | GL_MAP2_COLOR_4..=GL_MAP2_VERTEX_4 => {
+            Capability::Parvo(Cap::Eval(super::eval::eval_cap(cap)?))
+        }
         // One sample per pixel: kept, without effect (context/multisample.rs).
         GL_MULTISAMPLE
         | GL_SAMPLE_ALPHA_TO_COVERAGE
