@@ -230,7 +230,10 @@ impl BumpStage {
     ) -> Option<BumpStage> {
         let u = bump_unit(state)?;
         // A cube map has no (s, t) to differentiate along: no bump.
-        let au = units[u].as_ref().filter(|au| au.cube.is_none())?;
+        // Nor does a 3D texture's volume have a surface to bump.
+        let au = units[u]
+            .as_ref()
+            .filter(|au| au.cube.is_none() && au.volume.is_none())?;
         let tangent = layout.tangent()? - slot::TEXCOORDS;
         let bump = au.unit.env.bump;
         let [w, h] = au.sampler.base_size();

@@ -18,7 +18,7 @@ use crate::raster::{
 };
 use crate::texture::lanes::{LANES, WIDE};
 use crate::texture::simd::unorm8x4;
-use crate::texture::{lod, CubeSampler, ResolvedSampler, ShadowSampler};
+use crate::texture::{lod, CubeSampler, ResolvedSampler, ShadowSampler, VolumeSampler};
 use crate::MAX_TEXTURE_UNITS;
 
 /// The block's lanes after its coordinates (the scratch lanes from index
@@ -57,6 +57,9 @@ pub(crate) struct ActiveUnit<'a> {
     /// A cube map's sampling, when the unit's texture is one: it then
     /// samples in direction (s, t, r)/q ([`super::cube`]).
     pub(crate) cube: Option<CubeSampler<'a>>,
+    /// A 3D texture's sampling, when the unit's texture is one: it then
+    /// samples at (s, t, r)/q ([`super::volume`]).
+    pub(crate) volume: Option<VolumeSampler<'a>>,
     /// Whether q varies over the draw: else every vertex has q = 1
     /// exactly, and s/q, t/q are s, t (the interpolated q would only add
     /// rounding).
@@ -144,6 +147,10 @@ impl<'a> FragmentStage<'a> {
                 Some(_) => None,
                 None => ShadowSampler::new(tex),
             };
+            let volume = match tex.is_3d() {
+                true => Some(VolumeSampler::new(tex, bias)?),
+                false => None,
+            };
             let format = shadow
                 .as_ref()
                 .map_or(sampler.format(), ShadowSampler::format);
@@ -157,6 +164,7 @@ impl<'a> FragmentStage<'a> {
                 sampler,
                 shadow,
                 cube,
+                volume,
                 projective: projective[index],
                 sampled: false,
                 texels: 0,
@@ -254,8 +262,8 @@ impl ActiveUnit<'_> {
     /// The unit's filtered texels at the live quads (bit q of `quads`) in
     /// the live `groups` of a block whose coordinate varyings (those after
     /// the colour) are `coords`, into `out`, with `s`, `t` as scratch:
-    /// through [`super::cube`] for a cube map, else the divide and the 2D
-    /// sampling below.
+    /// through [`super::cube`] for a cube map, [`super::volume`] for a 3D
+    /// texture, else the divide and the 2D sampling below.
     #[inline(always)]
     fn sample_into(
         &self,
@@ -270,6 +278,12 @@ impl ActiveUnit<'_> {
             let base = self.slot - slot::TEXCOORDS;
             let v = std::array::from_fn(|k| &coords[base + k]);
             super::cube::sample_block(cube, v, self.projective, s, t, groups, quads, out);
+            return;
+        }
+        if let Some(volume) = &self.volume {
+            let base = self.slot - slot::TEXCOORDS;
+            let v = std::array::from_fn(|k| &coords[base + k]);
+            super::volume::sample_block(volume, v, self.projective, quads, out);
             return;
         }
         self.coordinates(coords, s, t, groups);

@@ -22,6 +22,7 @@ mod shadow;
 pub mod state;
 pub mod texgen;
 pub mod vertex;
+mod volume;
 
 pub use bump::{Bump, BumpMap};
 pub use combine::{AlphaOperand, Combine, CombineAlpha, CombineRgb, CombineSource, RgbOperand};

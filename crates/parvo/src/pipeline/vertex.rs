@@ -220,6 +220,11 @@ struct UnitStage {
     /// The top of its TEXTURE stack, or `None` for the identity (the
     /// coordinates pass unchanged, without rounding).
     matrix: Option<Mat4>,
+    /// Whether the unit's texture is 1D: its t is then ½·q at every
+    /// vertex, so that t/q = ½ exactly at every fragment and the 2D
+    /// sampler reads row 0 of the `width` x 1 levels with ∂t = 0
+    /// (`texture::volume`).
+    one_d: bool,
 }
 
 /// The vertex stage of one draw, resolved when the draw starts: the
@@ -263,6 +268,7 @@ impl VertexStage {
                 slot,
                 texgen: state.texgen[u],
                 matrix: (m != Mat4::IDENTITY).then_some(m),
+                one_d: state.units[u].as_ref().is_some_and(|tu| tu.texture.is_1d()),
             })
         });
         let texgen_on = units.iter().flatten().map(|u: &UnitStage| &u.texgen);
@@ -380,6 +386,9 @@ impl VertexStage {
             }
             if let Some(m) = unit.matrix {
                 tc = (m * Vec4::from_array(tc)).to_array();
+            }
+            if unit.one_d {
+                tc[1] = 0.5 * tc[3];
             }
             varyings[unit.slot..unit.slot + 4].copy_from_slice(&tc);
         }

@@ -277,6 +277,9 @@ impl Texture {
         if self.is_cube() {
             return self.generate_cube_mipmaps(linear_light);
         }
+        if self.is_3d() {
+            return self.generate_volume_mipmaps();
+        }
         let base = self.sampler.base_level as usize;
         let (Some(image), Some(format)) = (self.level(base), self.level_format(base)) else {
             return Err(Error::InvalidOperation(format!(

@@ -21,6 +21,8 @@ pub mod quad;
 pub mod sampler;
 pub mod shadow;
 pub mod simd;
+pub mod volume;
+pub mod volume_sampler;
 pub mod wrap;
 
 pub use cube::{CubeFace, CubeSampler};
@@ -31,10 +33,12 @@ pub use image::Image;
 pub use lod::Derivatives;
 pub use mipmap::{box_2x2, downsample, MipmapGeneration, PyramidStorage};
 pub use object::{
-    AreaFilter, Sampler, Texture, GL_EWA_PARVO, GL_TEXTURE_AREA_FILTER_PARVO, MAX_ANISOTROPY,
-    MAX_LEVELS,
+    AreaFilter, Dimensions, Sampler, Texture, GL_EWA_PARVO, GL_TEXTURE_AREA_FILTER_PARVO,
+    MAX_ANISOTROPY, MAX_LEVELS,
 };
 pub use pixel::{pack, unpack, PixelFormat, PixelLayout, PixelStore, PixelType};
 pub use sampler::{FilterKind, ResolvedSampler};
 pub use shadow::ShadowSampler;
+pub use volume::{MAX_3D_LEVELS, MAX_3D_TEXTURE_SIZE};
+pub use volume_sampler::VolumeSampler;
 pub use wrap::{LinearTaps, TexelIndex, Wrap};

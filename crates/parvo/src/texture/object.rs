@@ -78,6 +78,8 @@ pub struct Sampler {
     pub wrap_s: Wrap,
     /// GL_TEXTURE_WRAP_T.
     pub wrap_t: Wrap,
+    /// GL_TEXTURE_WRAP_R (GL 1.2; read by 3D textures only).
+    pub wrap_r: Wrap,
     /// GL_TEXTURE_BORDER_COLOR, each component in [0, 1].
     pub border_color: [f32; 4],
     /// GL_TEXTURE_MIN_LOD.
@@ -141,6 +143,7 @@ impl Default for Sampler {
             mag_filter: MagFilter::Linear,
             wrap_s: Wrap::Repeat,
             wrap_t: Wrap::Repeat,
+            wrap_r: Wrap::Repeat,
             border_color: [0.0; 4],
             min_lod: -1000.0,
             max_lod: 1000.0,
@@ -172,6 +175,27 @@ pub struct Texture {
     /// The six faces when this is a cube map ([`Texture::new_cube`]); its
     /// own levels are then unused.
     pub(super) cube: Option<Box<super::cube::CubeFaces>>,
+    /// How many dimensions the images have (1D textures ride the 2D
+    /// levels as `width` x 1 images; see [`super::volume`]).
+    pub(super) dims: Dimensions,
+    /// A 3D texture's depth of each level (index = level; 0 where not
+    /// specified). Its levels are stored as `width` x `height·depth`
+    /// images, slice k's rows after slice k − 1's ([`super::volume`]).
+    pub(super) depths: Vec<u32>,
+}
+
+/// The dimensionality of a texture's images: which of GL_TEXTURE_1D,
+/// GL_TEXTURE_2D (and the cube map's faces) or GL_TEXTURE_3D it was made
+/// for.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Default)]
+pub enum Dimensions {
+    /// GL_TEXTURE_1D: images of height 1 whose t is ignored.
+    One,
+    /// GL_TEXTURE_2D and cube maps.
+    #[default]
+    Two,
+    /// GL_TEXTURE_3D.
+    Three,
 }
 
 /// `floor(log2(n))` for `n ≥ 1`; 0 for `n = 0`.
@@ -222,13 +246,20 @@ impl Texture {
     ) -> Result<(), Error> {
         check_level(level)?;
         check_size(image.width(), image.height())?;
+        self.put_level(level, format, image);
+        Ok(())
+    }
+
+    /// Stores `image` as level `level` (< [`MAX_LEVELS`]) without checking
+    /// its sides (a 3D level's stacked slices may be taller than
+    /// GL_MAX_TEXTURE_SIZE).
+    pub(super) fn put_level(&mut self, level: usize, format: BaseFormat, image: Image) {
         if self.levels.len() <= level {
             self.levels.resize(level + 1, None);
             self.formats.resize(level + 1, None);
         }
         self.levels[level] = Some(image);
         self.formats[level] = Some(format);
-        Ok(())
     }
 
     /// glTexImage2D: specifies level `level` as a `width` x `height` image of
@@ -360,10 +391,10 @@ impl Texture {
     /// max level of `sp` (for a cube map's face, the cube's sampler).
     pub(crate) fn max_mip_level_with(&self, sp: &Sampler) -> usize {
         let base = sp.base_level as usize;
-        let Some(img) = self.level(base) else {
+        let Some([w, h, d]) = self.level_size(base) else {
             return base;
         };
-        let p = base + floor_log2(img.width().max(img.height())) as usize;
+        let p = base + floor_log2(w.max(h).max(d)) as usize;
         p.min(sp.max_level as usize).max(base)
     }
 
@@ -379,6 +410,9 @@ impl Texture {
     pub fn is_complete(&self) -> bool {
         if let Some(cube) = &self.cube {
             return cube.is_complete(&self.sampler);
+        }
+        if self.dims == Dimensions::Three {
+            return self.volume_is_complete();
         }
         let sp = &self.sampler;
         let base = sp.base_level as usize;
