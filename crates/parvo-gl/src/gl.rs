@@ -190,6 +190,21 @@ pub const GL_TEXTURE_2D: GLenum = 0x0DE1;
 pub const GL_PROXY_TEXTURE_2D: GLenum = 0x8064;
 /// `GL_TEXTURE_3D`: one of the capabilities (glEnable, glDisable, glIsEnabled).
 pub const GL_TEXTURE_3D: GLenum = 0x806F;
+/// `GL_PROXY_TEXTURE_1D`: the proxy target of glTexImage1D and
+/// glGetTexLevelParameter (GL 1.5 §3.8.1).
+pub const GL_PROXY_TEXTURE_1D: GLenum = 0x8063;
+/// `GL_PROXY_TEXTURE_3D`: the proxy target of glTexImage3D and
+/// glGetTexLevelParameter (GL 1.5 §3.8.1).
+pub const GL_PROXY_TEXTURE_3D: GLenum = 0x8070;
+/// `GL_TEXTURE_BINDING_1D`: glGet, the active unit's GL_TEXTURE_1D object.
+pub const GL_TEXTURE_BINDING_1D: GLenum = 0x8068;
+/// `GL_TEXTURE_BINDING_3D`: glGet, the active unit's GL_TEXTURE_3D object.
+pub const GL_TEXTURE_BINDING_3D: GLenum = 0x806A;
+/// `GL_MAX_3D_TEXTURE_SIZE`: glGet, the largest side of a 3D texture.
+pub const GL_MAX_3D_TEXTURE_SIZE: GLenum = 0x8073;
+/// `GL_TEXTURE_DEPTH`: glGetTexLevelParameter, a level's depth (1 but for
+/// 3D textures).
+pub const GL_TEXTURE_DEPTH: GLenum = 0x8071;
 /// `GL_TEXTURE_CUBE_MAP`: one of the capabilities (glEnable, glDisable, glIsEnabled).
 pub const GL_TEXTURE_CUBE_MAP: GLenum = 0x8513;
 /// `GL_TEXTURE_GEN_S`: one of the capabilities (glEnable, glDisable, glIsEnabled).
@@ -1055,7 +1070,8 @@ pub const GL_TEXTURE_CUBE_MAP_NEGATIVE_Y: GLenum = 0x8518;
 pub const GL_TEXTURE_CUBE_MAP_POSITIVE_Z: GLenum = 0x8519;
 /// `GL_TEXTURE_CUBE_MAP_NEGATIVE_Z`: an image target.
 pub const GL_TEXTURE_CUBE_MAP_NEGATIVE_Z: GLenum = 0x851A;
-/// `GL_PROXY_TEXTURE_CUBE_MAP`: the proxy target (not supported: GL_INVALID_ENUM, as GL_PROXY_TEXTURE_2D).
+/// `GL_PROXY_TEXTURE_CUBE_MAP`: the proxy target of a cube map's glTexImage2D and
+/// glGetTexLevelParameter (ARB_texture_cube_map).
 pub const GL_PROXY_TEXTURE_CUBE_MAP: GLenum = 0x851B;
 /// `GL_MAX_CUBE_MAP_TEXTURE_SIZE`: the largest face side (glGet*).
 pub const GL_MAX_CUBE_MAP_TEXTURE_SIZE: GLenum = 0x851C;

@@ -14,12 +14,29 @@ use std::sync::Arc;
 impl Context {
     /// Whether `name` names a texture object of either target.
     pub(super) fn names_a_texture(&self, name: u32) -> bool {
-        self.textures.contains_key(&name) || self.cube_textures.contains_key(&name)
+        self.created_for(name).is_some()
+    }
+
+    /// The target the object named `name` (not 0) was created for by its
+    /// first bind, if any.
+    pub(super) fn created_for(&self, name: u32) -> Option<TextureTarget> {
+        if name == 0 {
+            return None;
+        }
+        [
+            (&self.textures, TextureTarget::Texture2D),
+            (&self.cube_textures, TextureTarget::CubeMap),
+            (&self.textures_1d, TextureTarget::Texture1D),
+            (&self.textures_3d, TextureTarget::Texture3D),
+        ]
+        .into_iter()
+        .find(|(map, _)| map.contains_key(&name))
+        .map(|(_, target)| target)
     }
 
     /// glBindTexture(GL_TEXTURE_CUBE_MAP, `name`).
     pub(super) fn bind_cube_map(&mut self, name: u32) -> GlResult {
-        if name != 0 && self.textures.contains_key(&name) {
+        if self.created_for(name).is_some_and(|t| t != TextureTarget::CubeMap) {
             return Err(GlError::InvalidOperation);
         }
         self.cube_textures
@@ -64,6 +81,7 @@ impl Context {
         match target {
             TextureTarget::Texture2D => self.bound_texture(),
             TextureTarget::CubeMap => self.bound_cube_map(),
+            TextureTarget::Texture1D | TextureTarget::Texture3D => self.bound_dims(target),
             TextureTarget::CubeMapFace(_) => None,
         }
     }
@@ -74,6 +92,7 @@ impl Context {
     pub fn bound_image_levels(&self, target: TextureTarget) -> Option<&Texture> {
         match target {
             TextureTarget::Texture2D => self.bound_texture(),
+            TextureTarget::Texture1D | TextureTarget::Texture3D => self.bound_dims(target),
             TextureTarget::CubeMapFace(face) => self.bound_cube_map()?.face(face),
             TextureTarget::CubeMap => None,
         }
@@ -85,6 +104,7 @@ impl Context {
         match target {
             TextureTarget::Texture2D => Ok(self.bound_texture_mut()),
             TextureTarget::CubeMap => Ok(self.bound_cube_map_mut()),
+            TextureTarget::Texture1D | TextureTarget::Texture3D => self.bound_dims_mut(target),
             TextureTarget::CubeMapFace(_) => Err(GlError::InvalidEnum),
         }
     }

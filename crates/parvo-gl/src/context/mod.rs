@@ -8,6 +8,7 @@
 
 mod bump;
 mod cube;
+mod dims;
 mod error;
 mod fragops;
 mod immediate;
@@ -93,6 +94,10 @@ pub struct Context {
     /// 0 names a 2D texture in `textures` or a cube map here, never both:
     /// a texture's target is fixed by its first bind.
     cube_textures: HashMap<u32, Arc<Texture>>,
+    /// The 1D textures and the 3D textures, by name, kept as the cube maps
+    /// are (0: each target's default texture).
+    textures_1d: HashMap<u32, Arc<Texture>>,
+    textures_3d: HashMap<u32, Arc<Texture>>,
     next_texture_name: u32,
     /// Names returned by glGenTextures and not yet bound.
     reserved_names: HashSet<u32>,
@@ -122,6 +127,8 @@ impl Context {
             error: None,
             textures,
             cube_textures: HashMap::from([(0, Arc::new(Texture::new_cube()))]),
+            textures_1d: HashMap::from([(0, Arc::new(Texture::new_1d()))]),
+            textures_3d: HashMap::from([(0, Arc::new(Texture::new_3d()))]),
             next_texture_name: 1,
             reserved_names: HashSet::new(),
             begin: None,
@@ -203,6 +210,8 @@ impl Context {
         let s = &mut self.state;
         match cap {
             Cap::Texture2D => s.units[s.active_unit].texture_2d = on,
+            Cap::Texture1D => s.units[s.active_unit].texture_1d = on,
+            Cap::Texture3D => s.units[s.active_unit].texture_3d = on,
             Cap::TextureCubeMap => s.units[s.active_unit].texture_cube_map = on,
             Cap::TextureCubeMapSeamless => s.seamless_cube_map = on,
             Cap::TextureGen(k) => s.units[s.active_unit].texgen[k.index()].enabled = on,
@@ -247,6 +256,8 @@ impl Context {
             let s = &c.state;
             Ok(match cap.check()? {
                 Cap::Texture2D => s.units[s.active_unit].texture_2d,
+                Cap::Texture1D => s.units[s.active_unit].texture_1d,
+                Cap::Texture3D => s.units[s.active_unit].texture_3d,
                 Cap::TextureCubeMap => s.units[s.active_unit].texture_cube_map,
                 Cap::TextureCubeMapSeamless => s.seamless_cube_map,
                 Cap::TextureGen(k) => s.units[s.active_unit].texgen[k.index()].enabled,
@@ -543,11 +554,16 @@ impl Context {
         d.seamless_cube_map = s.seamless_cube_map;
         for (u, unit) in s.units.iter().enumerate() {
             d.texgen[u] = texgen::resolve(&unit.texgen);
-            // GL 1.5 §3.8.15: the cube map target wins over the 2D one.
+            // GL 1.5 §3.8.15: the cube map target wins over the 3D one,
+            // which wins over the 2D one, which wins over the 1D one.
             let tex = if unit.texture_cube_map {
                 self.cube_textures.get(&unit.cube_binding)
+            } else if unit.texture_3d {
+                self.textures_3d.get(&unit.binding_3d)
             } else if unit.texture_2d {
                 self.textures.get(&unit.binding)
+            } else if unit.texture_1d {
+                self.textures_1d.get(&unit.binding_1d)
             } else {
                 None
             };

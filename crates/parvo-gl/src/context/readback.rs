@@ -172,6 +172,14 @@ impl Context {
         Some((img.width(), img.height()))
     }
 
+    /// Width, height and depth of level `level` of image target `target`
+    /// on the active unit (depth 1 but for 3D textures), if it has an
+    /// image.
+    pub fn tex_level_extent(&self, target: TextureTarget, level: i32) -> Option<[u32; 3]> {
+        self.bound_image_levels(target)?
+            .level_size(usize::try_from(level).ok()?)
+    }
+
     /// glReadPixels in any format and component type of GL 1.5 (§4.3.2):
     /// colour through the pixel transfer (scale, bias, GL_MAP_COLOR), then
     /// GL_LUMINANCE = R + G + B clamped; GL_DEPTH_COMPONENT through the
@@ -241,20 +249,23 @@ impl Context {
         out: &mut [u8],
     ) -> GlResult {
         self.command(|c| {
-            let _ = target;
-            let max_level = parvo::MAX_TEXTURE_SIZE.trailing_zeros() as i32;
+            let max_level = match target {
+                TextureTarget::Texture3D => parvo::texture::MAX_3D_LEVELS as i32 - 1,
+                TextureTarget::CubeMap => return Err(GlError::InvalidEnum),
+                _ => parvo::MAX_TEXTURE_SIZE.trailing_zeros() as i32,
+            };
             if !(0..=max_level).contains(&level) {
                 return Err(GlError::InvalidValue);
             }
-            let unit = &c.state.units[c.state.active_unit];
-            let Some(tex) = c.textures.get(&unit.binding) else {
+            let Some(tex) = c.bound_image_levels(target) else {
                 return Ok(());
             };
-            let Some(img) = tex.level(level as usize) else {
+            let (Some(img), Some([w, h, d])) =
+                (tex.level(level as usize), tex.level_size(level as usize))
+            else {
                 return Ok(());
             };
             let base = tex.level_format(level as usize);
-            let (w, h) = (img.width(), img.height());
             let store = c.state.pack;
             let modes = c.state.pixels.pack_modes;
             let is_depth = base == Some(BaseFormat::DepthComponent);
@@ -275,7 +286,16 @@ impl Context {
                 }
                 return Ok(());
             }
-            layout(&store, w, h, format, ty, out.len())?;
+            // A 3D level packs slice by slice: slice k at (SKIP_IMAGES + k)
+            // images of IMAGE_HEIGHT rows (the height when 0), §6.1.4 with
+            // §3.8.1's layout.
+            let row = layout(&store, w, h, format, ty, usize::MAX)?.row_stride;
+            let rows = if modes.image_height > 0 { modes.image_height } else { h };
+            let slice = row * rows as usize;
+            let skip = slice * modes.skip_images as usize;
+            let last = skip + slice * (d as usize).saturating_sub(1);
+            let room = out.len().checked_sub(last).ok_or(GlError::InvalidOperation)?;
+            layout(&store, w, h, format, ty, room)?;
             let texels: Vec<[u8; 4]> = img
                 .texels()
                 .iter()
@@ -289,9 +309,13 @@ impl Context {
                 .collect();
             let t = &c.state.pixels.transfer;
             let transfer = (!t.color_identity()).then_some(t);
-            pack_colors(
-                &texels, w, h, format, ty, &store, &modes, transfer, true, out,
-            )
+            let per_slice = (w * h) as usize;
+            for k in 0..d as usize {
+                let texels = &texels[k * per_slice..][..per_slice];
+                let out = &mut out[skip + k * slice..];
+                pack_colors(texels, w, h, format, ty, &store, &modes, transfer, true, out)?;
+            }
+            Ok(())
         })
     }
 }

@@ -235,7 +235,9 @@ impl Context {
             let face = match target {
                 TextureTarget::Texture2D => None,
                 TextureTarget::CubeMapFace(face) => Some(face),
-                TextureTarget::CubeMap => return Err(GlError::InvalidEnum),
+                TextureTarget::CubeMap | TextureTarget::Texture1D | TextureTarget::Texture3D => {
+                    return Err(GlError::InvalidEnum)
+                }
             };
             match (internal, face) {
                 (CopyFormat::Color(format), Some(face)) => {
@@ -300,7 +302,9 @@ impl Context {
             }
             match target {
                 TextureTarget::Texture2D => {}
-                TextureTarget::CubeMap => return Err(GlError::InvalidEnum),
+                TextureTarget::CubeMap | TextureTarget::Texture1D | TextureTarget::Texture3D => {
+                    return Err(GlError::InvalidEnum)
+                }
                 TextureTarget::CubeMapFace(face) => {
                     // A face of the bound cube map (colour only).
                     if xoffset < 0 || yoffset < 0 {

@@ -13,8 +13,14 @@ use parvo::MAX_TEXTURE_UNITS;
 /// A capability of glEnable / glDisable / glIsEnabled.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
 pub enum Cap {
+    /// GL_TEXTURE_1D, of the active texture unit (the lowest precedence,
+    /// GL 1.5 §3.8.15).
+    Texture1D,
     /// GL_TEXTURE_2D, of the active texture unit.
     Texture2D,
+    /// GL_TEXTURE_3D, of the active texture unit (wins over GL_TEXTURE_2D
+    /// and GL_TEXTURE_1D).
+    Texture3D,
     /// GL_TEXTURE_CUBE_MAP, of the active texture unit (wins over
     /// GL_TEXTURE_2D on the same unit, GL 1.5 §3.8.15).
     TextureCubeMap,
@@ -100,6 +106,16 @@ pub enum HintTarget {
 /// One texture unit's state.
 #[derive(Debug, Clone, PartialEq)]
 pub struct UnitState {
+    /// Whether GL_TEXTURE_1D is enabled on this unit.
+    pub texture_1d: bool,
+    /// The texture object bound to GL_TEXTURE_1D (0 = the default 1D
+    /// texture).
+    pub binding_1d: u32,
+    /// Whether GL_TEXTURE_3D is enabled on this unit.
+    pub texture_3d: bool,
+    /// The texture object bound to GL_TEXTURE_3D (0 = the default 3D
+    /// texture).
+    pub binding_3d: u32,
     /// Whether GL_TEXTURE_2D is enabled on this unit.
     pub texture_2d: bool,
     /// The texture object bound to GL_TEXTURE_2D (0 = the default texture).
@@ -122,6 +138,10 @@ pub struct UnitState {
 impl Default for UnitState {
     fn default() -> Self {
         UnitState {
+            texture_1d: false,
+            binding_1d: 0,
+            texture_3d: false,
+            binding_3d: 0,
             texture_2d: false,
             binding: 0,
             texture_cube_map: false,

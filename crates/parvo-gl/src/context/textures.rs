@@ -23,8 +23,12 @@ use std::sync::Arc;
 /// glGetTexLevelParameter act on. Any other use is GL_INVALID_ENUM.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
 pub enum TextureTarget {
+    /// GL_TEXTURE_1D (an object and an image target).
+    Texture1D,
     /// GL_TEXTURE_2D.
     Texture2D,
+    /// GL_TEXTURE_3D (an object and an image target).
+    Texture3D,
     /// GL_TEXTURE_CUBE_MAP: the cube map bound to the active unit.
     CubeMap,
     /// GL_TEXTURE_CUBE_MAP_POSITIVE_X … _NEGATIVE_Z: one face of the bound
@@ -49,6 +53,8 @@ pub enum TexParam {
     WrapS(Wrap),
     /// GL_TEXTURE_WRAP_T.
     WrapT(Wrap),
+    /// GL_TEXTURE_WRAP_R (GL 1.2; used by 3D textures).
+    WrapR(Wrap),
     /// GL_TEXTURE_BORDER_COLOR (clamped to [0, 1]).
     BorderColor([f32; 4]),
     /// GL_TEXTURE_MIN_LOD.
@@ -165,9 +171,12 @@ impl Context {
             match target {
                 TextureTarget::Texture2D => {}
                 TextureTarget::CubeMap => return c.bind_cube_map(name),
+                TextureTarget::Texture1D | TextureTarget::Texture3D => {
+                    return c.bind_dims(target, name)
+                }
                 TextureTarget::CubeMapFace(_) => return Err(GlError::InvalidEnum),
             }
-            if name != 0 && c.cube_textures.contains_key(&name) {
+            if c.created_for(name).is_some_and(|t| t != TextureTarget::Texture2D) {
                 return Err(GlError::InvalidOperation);
             }
             c.textures
@@ -189,6 +198,7 @@ impl Context {
                     continue;
                 }
                 c.delete_cube_map(name);
+                c.delete_dims(name);
                 if c.textures.remove(&name).is_none() {
                     continue;
                 }
@@ -338,6 +348,7 @@ impl Context {
                 TexParam::AreaFilter(f) => sampler.area_filter = f,
                 TexParam::WrapS(w) => sampler.wrap_s = w,
                 TexParam::WrapT(w) => sampler.wrap_t = w,
+                TexParam::WrapR(w) => sampler.wrap_r = w,
                 TexParam::BorderColor(col) => sampler.border_color = col.map(super::clamp01),
                 TexParam::MinLod(v) => sampler.min_lod = v,
                 TexParam::MaxLod(v) => sampler.max_lod = v,
@@ -435,7 +446,9 @@ fn image_target(target: TextureTarget) -> GlResult<Option<CubeFace>> {
     match target {
         TextureTarget::Texture2D => Ok(None),
         TextureTarget::CubeMapFace(face) => Ok(Some(face)),
-        TextureTarget::CubeMap => Err(GlError::InvalidEnum),
+        TextureTarget::CubeMap | TextureTarget::Texture1D | TextureTarget::Texture3D => {
+            Err(GlError::InvalidEnum)
+        }
     }
 }
 

@@ -131,8 +131,9 @@ pub(crate) struct OsContext {
     pub other_caps: BTreeSet<GLenum>,
     /// The `internalformat` each texture level was specified with.
     pub internal_formats: super::internal_format::InternalFormats,
-    /// The levels of GL_PROXY_TEXTURE_2D.
-    pub proxy_2d: super::proxy::ProxyLevels,
+    /// The levels of the proxy targets (GL_PROXY_TEXTURE_1D, _2D, _3D,
+    /// _CUBE_MAP).
+    pub proxies: super::proxy::ProxyLevels,
     /// The converted arrays and indices of the last vertex-array draw, kept
     /// for the next one.
     pub converted: super::draw::Converted,
@@ -158,7 +159,7 @@ impl OsContext {
             arrays: ClientArrays::default(),
             other_caps: BTreeSet::new(),
             internal_formats: Default::default(),
-            proxy_2d: Default::default(),
+            proxies: Default::default(),
             converted: Default::default(),
         }
     }

@@ -10,7 +10,7 @@
 //! glGet takes GL_TEXTURE_BINDING_CUBE_MAP and GL_MAX_CUBE_MAP_TEXTURE_SIZE.
 //! A target of the wrong kind (a face where an object is meant or the
 //! reverse) is GL_INVALID_ENUM, as an unknown one is; GL_PROXY_TEXTURE_CUBE_MAP
-//! is not supported (nor is GL_PROXY_TEXTURE_2D).
+//! is `ffi/proxy.rs`'s.
 
 use super::binding::OsContext;
 use super::{fail, refuse_in_begin};
@@ -28,10 +28,13 @@ pub(crate) fn face_of(target: GLenum) -> Option<CubeFace> {
     }
 }
 
-/// Any texture target: GL_TEXTURE_2D, GL_TEXTURE_CUBE_MAP or a face.
+/// Any texture target: GL_TEXTURE_1D, _2D, _3D, GL_TEXTURE_CUBE_MAP or a
+/// face.
 fn any_target(target: GLenum) -> Option<TextureTarget> {
     match target {
+        GL_TEXTURE_1D => Some(TextureTarget::Texture1D),
         GL_TEXTURE_2D => Some(TextureTarget::Texture2D),
+        GL_TEXTURE_3D => Some(TextureTarget::Texture3D),
         GL_TEXTURE_CUBE_MAP => Some(TextureTarget::CubeMap),
         _ => face_of(target).map(TextureTarget::CubeMapFace),
     }
@@ -141,6 +144,7 @@ mod tests {
             any_target(GL_TEXTURE_CUBE_MAP),
             Some(TextureTarget::CubeMap)
         );
-        assert_eq!(any_target(GL_TEXTURE_3D), None);
+        assert_eq!(any_target(GL_TEXTURE_3D), Some(TextureTarget::Texture3D));
+        assert_eq!(any_target(GL_PROXY_TEXTURE_3D), None);
     }
 }

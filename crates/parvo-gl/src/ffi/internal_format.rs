@@ -84,11 +84,18 @@ impl InternalFormats {
         report(self.by_face.get(&(name, face)), levels, level)
     }
 
+    /// GL_TEXTURE_INTERNAL_FORMAT of `level` of a texture whose arguments
+    /// are not remembered (1D and 3D textures): the base format's GL name;
+    /// [`UNSPECIFIED_INTERNAL_FORMAT`] for a level not specified.
+    pub(crate) fn reported_base(&self, tex: Option<&Texture>, level: usize) -> GLint {
+        report(None, tex, level)
+    }
+
     /// GL_TEXTURE_INTERNAL_FORMAT of `level` of `tex` (named `name`): the
     /// remembered argument if it still names the level's base format, else
     /// the base format's GL name; [`UNSPECIFIED_INTERNAL_FORMAT`] for a
     /// level not specified.
-    pub(crate) fn reported(&self, name: GLuint, tex: Option<&Texture>, level: usize) -> GLint {
+        pub(crate) fn reported(&self, name: GLuint, tex: Option<&Texture>, level: usize) -> GLint {
         report(self.by_texture.get(&name), tex, level)
     }
 }

@@ -21,6 +21,7 @@ pub mod buffer_format;
 mod cube;
 mod current;
 mod decode;
+pub mod dims;
 pub mod draw;
 pub mod fragops;
 pub mod glu;

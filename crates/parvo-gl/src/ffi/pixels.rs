@@ -41,6 +41,34 @@ pub(crate) fn client_image_bytes(
     usize::try_from(total).unwrap_or(usize::MAX)
 }
 
+/// The bytes a `w` x `h` x `d` image spans in client memory under `store`
+/// and the image modes `modes` (GL 1.5 §3.8.1): (SKIP_IMAGES + d − 1)
+/// slices of IMAGE_HEIGHT rows (the height when 0), then one slice as
+/// [`client_image_bytes`] measures it. 0 for an empty image.
+pub(crate) fn client_volume_bytes(
+    store: &PixelStore,
+    modes: &crate::context::StoreModes,
+    size: [u32; 3],
+    format: PixelFormat,
+    ty: PixelType,
+) -> usize {
+    let [w, h, d] = size.map(|v| v.min(GLsizei::MAX as u32) as GLsizei);
+    let one = client_image_bytes(store, w, h, format, ty);
+    if one == 0 || d <= 0 {
+        return 0;
+    }
+    let rows = if modes.image_height > 0 {
+        modes.image_height as u128
+    } else {
+        h as u128
+    };
+    let row = store
+        .layout(w as u32, 1, format, ty)
+        .map_or(0, |l| l.row_stride as u128);
+    let skipped = (modes.skip_images as u128 + d as u128 - 1) * rows * row;
+    usize::try_from(skipped + one as u128).unwrap_or(usize::MAX)
+}
+
 /// The glPixelStore of `pname` with `value`.
 fn pixel_store(os: &mut OsContext, pname: GLenum, value: GLint) {
     if refuse_in_begin(os) {
@@ -144,29 +172,35 @@ pub unsafe extern "C" fn glGetTexImage(
         if refuse_in_begin(os) {
             return;
         }
-        if target != GL_TEXTURE_2D {
-            return fail(os, GlError::InvalidEnum);
-        }
+        let target = match target {
+            GL_TEXTURE_1D => crate::TextureTarget::Texture1D,
+            GL_TEXTURE_2D => crate::TextureTarget::Texture2D,
+            GL_TEXTURE_3D => crate::TextureTarget::Texture3D,
+            _ => return fail(os, GlError::InvalidEnum),
+        };
         let Some(f) = super::decode::<PixelFormat>(os, format) else {
             return;
         };
         let Some(t) = super::raster_pos::data_type(ty) else {
             return fail(os, GlError::InvalidEnum);
         };
-        let (w, h) = match os.gl.tex_level_size(level) {
+        let max_level = match target {
+            crate::TextureTarget::Texture3D => parvo::texture::MAX_3D_LEVELS as GLint - 1,
+            _ => 14,
+        };
+        let [w, h, d] = match os.gl.tex_level_extent(target, level) {
             Some(s) => s,
-            None if !(0..=14).contains(&level) => return fail(os, GlError::InvalidValue),
+            None if !(0..=max_level).contains(&level) => return fail(os, GlError::InvalidValue),
             None => return,
         };
         if pixels.is_null() {
             return;
         }
-        let len = client_image_bytes(&os.gl.state().pack, w as i32, h as i32, f, t.layout_type());
+        let s = os.gl.state();
+        let len = client_volume_bytes(&s.pack, &s.pixels.pack_modes, [w, h, d], f, t.layout_type());
         // SAFETY: room for the level under the pack modes, per the contract.
         let out = unsafe { std::slice::from_raw_parts_mut(pixels.cast::<u8>(), len) };
-        let _ = os
-            .gl
-            .get_tex_image(crate::TextureTarget::Texture2D, level, f, t, out);
+        let _ = os.gl.get_tex_image(target, level, f, t, out);
     })
 }
 

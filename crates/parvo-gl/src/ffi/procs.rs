@@ -255,6 +255,18 @@ proc_table! {
         glGetTexGenfv,
         glGetTexGendv,
     }
+    dims::{
+        glTexImage1D,
+        glTexImage3D,
+        glTexImage3DEXT,
+        glTexSubImage1D,
+        glTexSubImage3D,
+        glTexSubImage3DEXT,
+        glCopyTexImage1D,
+        glCopyTexSubImage1D,
+        glCopyTexSubImage3D,
+        glCopyTexSubImage3DEXT,
+    }
     shadow::{
         glCopyTexImage2D,
         glCopyTexSubImage2D,

@@ -216,6 +216,9 @@ pub(crate) fn query(os: &mut OsContext, pname: GLenum) -> Option<Vec<Value>> {
         GL_CLIENT_ACTIVE_TEXTURE => enum_(GL_TEXTURE0 + arrays.client_active_unit as GLenum),
         GL_TEXTURE_BINDING_2D => vec![Int(unit.binding as i64)],
         GL_TEXTURE_BINDING_CUBE_MAP => vec![Int(unit.cube_binding as i64)],
+        GL_TEXTURE_BINDING_1D => vec![Int(unit.binding_1d as i64)],
+        GL_TEXTURE_BINDING_3D => vec![Int(unit.binding_3d as i64)],
+        GL_MAX_3D_TEXTURE_SIZE => vec![Int(parvo::texture::MAX_3D_TEXTURE_SIZE as i64)],
         GL_MAX_CUBE_MAP_TEXTURE_SIZE => {
             vec![Int(parvo::texture::cube::MAX_CUBE_MAP_TEXTURE_SIZE as i64)]
         }

@@ -21,7 +21,9 @@ enum Capability {
 
 fn capability(cap: GLenum) -> Option<Capability> {
     Some(match cap {
+        GL_TEXTURE_1D => Capability::Parvo(Cap::Texture1D),
         GL_TEXTURE_2D => Capability::Parvo(Cap::Texture2D),
+        GL_TEXTURE_3D => Capability::Parvo(Cap::Texture3D),
         GL_TEXTURE_CUBE_MAP => Capability::Parvo(Cap::TextureCubeMap),
         GL_TEXTURE_CUBE_MAP_SEAMLESS => Capability::Parvo(Cap::TextureCubeMapSeamless),
         GL_DEPTH_TEST => Capability::Parvo(Cap::DepthTest),
@@ -58,9 +60,7 @@ fn capability(cap: GLenum) -> Option<Capability> {
         GL_FOG => Capability::Parvo(Cap::FragOps(crate::FragCap::Fog)),
         GL_COLOR_SUM => Capability::Parvo(Cap::FragOps(crate::FragCap::ColorSum)),
         GL_FOG_COORDINATE_ARRAY | GL_SECONDARY_COLOR_ARRAY => Capability::Client(cap),
-        GL_TEXTURE_1D | GL_TEXTURE_3D | GL_STENCIL_TEST | GL_POLYGON_SMOOTH => {
-            Capability::Other(cap)
-        }
+        GL_STENCIL_TEST | GL_POLYGON_SMOOTH => Capability::Other(cap),
         _ => return None,
     })
 }

@@ -13,6 +13,7 @@ use parvo::texture::{
 use std::ffi::c_void;
 
 use super::cube::{image_target, object_target};
+use super::proxy::{self, Proxy};
 
 /// `glGenTextures`: `n` unused names into `textures`. GL_INVALID_VALUE for
 /// a negative `n`; NULL `textures` is ignored.
@@ -112,12 +113,13 @@ pub unsafe extern "C" fn glTexImage2D(
     pixels: *const c_void,
 ) {
     with_gl((), |os| {
-        if target == GL_PROXY_TEXTURE_2D {
-            if !refuse_in_begin(os) {
-                let (w, h) = (width, height);
-                super::proxy::tex_image(os, level, internalformat, w, h, border, format, ty);
+        match Proxy::of(target) {
+            Some(p @ (Proxy::TwoD | Proxy::CubeMap)) => {
+                let size = [width, height, 1];
+                return proxy::tex_image(os, p, level, internalformat, size, border, format, ty);
             }
-            return;
+            Some(_) => return fail(os, GlError::InvalidEnum),
+            None => {}
         }
         let Some(t) = image_target(os, target) else {
             return;
@@ -285,6 +287,7 @@ fn tex_parameter(os: &mut OsContext, target: GLenum, pname: GLenum, arg: Arg) {
         GL_TEXTURE_MAG_FILTER => value(os, arg).map(TexParam::MagFilter),
         GL_TEXTURE_WRAP_S => value(os, arg).map(TexParam::WrapS),
         GL_TEXTURE_WRAP_T => value(os, arg).map(TexParam::WrapT),
+        GL_TEXTURE_WRAP_R => value(os, arg).map(TexParam::WrapR),
         GL_TEXTURE_BORDER_COLOR => match arg.as_color() {
             Some(c) => Some(TexParam::BorderColor(c)),
             None => return fail(os, GlError::InvalidEnum),
@@ -299,8 +302,6 @@ fn tex_parameter(os: &mut OsContext, target: GLenum, pname: GLenum, arg: Arg) {
             Some(f) => Some(TexParam::AreaFilter(f)),
             None => return fail(os, GlError::InvalidEnum),
         },
-        // Valid GL parameters with no effect in parvo (yet): accepted.
-        GL_TEXTURE_WRAP_R => value::<Wrap>(os, arg).and(None),
         // GL 1.4 §3.8.4: a boolean; any nonzero value (after rounding a
         // float to an integer, as Mesa does) is GL_TRUE.
         GL_GENERATE_MIPMAP => Some(TexParam::GenerateMipmap(arg.as_int() != 0)),
@@ -546,7 +547,7 @@ fn get_tex_parameter(os: &mut OsContext, target: GLenum, pname: GLenum) -> Optio
         GL_TEXTURE_MAG_FILTER => e(MagFilter::to_gl(s.mag_filter)),
         GL_TEXTURE_WRAP_S => e(Wrap::to_gl(s.wrap_s)),
         GL_TEXTURE_WRAP_T => e(Wrap::to_gl(s.wrap_t)),
-        GL_TEXTURE_WRAP_R => e(GL_REPEAT),
+        GL_TEXTURE_WRAP_R => e(Wrap::to_gl(s.wrap_r)),
         GL_TEXTURE_BORDER_COLOR => Got::Color(s.border_color),
         GL_TEXTURE_MIN_LOD => Got::Float(s.min_lod),
         GL_TEXTURE_MAX_LOD => Got::Float(s.max_lod),
@@ -676,26 +677,37 @@ fn get_tex_level_parameter(
     level: GLint,
     pname: GLenum,
 ) -> Option<GLint> {
-    if target == GL_PROXY_TEXTURE_2D {
-        return super::proxy::level_parameter(os, level, pname);
+    if let Some(p) = Proxy::of(target) {
+        return proxy::level_parameter(os, p, level, pname);
     }
     let t = image_target(os, target)?;
-    if !(0..parvo::texture::object::MAX_LEVELS as GLint).contains(&level) {
+    let levels = match t {
+        TextureTarget::Texture3D => parvo::texture::MAX_3D_LEVELS,
+        _ => parvo::texture::object::MAX_LEVELS,
+    };
+    if !(0..levels as GLint).contains(&level) {
         fail(os, GlError::InvalidValue);
         return None;
     }
     let level = level as usize;
     let tex = os.gl.bound_image_levels(t);
     let img = tex.and_then(|t| t.level(level));
+    let size = tex.and_then(|t| t.level_size(level)).unwrap_or([0; 3]);
     let format = tex.and_then(|t| t.level_format(level));
     let bits = |has: fn(BaseFormat) -> bool| format.map_or(0, |f| if has(f) { 8 } else { 0 });
     Some(match pname {
-        GL_TEXTURE_WIDTH => img.map_or(0, |i| i.width() as GLint),
-        GL_TEXTURE_HEIGHT => img.map_or(0, |i| i.height() as GLint),
+        GL_TEXTURE_WIDTH => size[0] as GLint,
+        GL_TEXTURE_HEIGHT => size[1] as GLint,
+        GL_TEXTURE_DEPTH => size[2] as GLint,
         GL_TEXTURE_INTERNAL_FORMAT => match t {
             TextureTarget::CubeMapFace(face) => {
                 let name = os.bound_cube_name();
                 os.internal_formats.reported_face(name, face, tex, level)
+            }
+            // 1D and 3D levels report their base format's name (the
+            // argument is remembered for 2D textures and faces only).
+            TextureTarget::Texture1D | TextureTarget::Texture3D => {
+                os.internal_formats.reported_base(tex, level)
             }
             _ => {
                 let name = os.bound_texture_name();

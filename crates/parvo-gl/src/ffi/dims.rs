@@ -1,0 +1,384 @@
+//! 1D and 3D texture images in the C ABI (GL 1.5 §3.8.1–3.8.2):
+//! glTexImage1D, glTexImage3D, glTexSubImage1D, glTexSubImage3D,
+//! glCopyTexImage1D, glCopyTexSubImage1D, glCopyTexSubImage3D (and the
+//! EXT_texture3D / EXT_subtexture / EXT_copy_texture names of the 3D ones).
+//! The proxy targets GL_PROXY_TEXTURE_1D and _3D go to `ffi/proxy.rs`.
+//! glBindTexture, glTexParameter (GL_TEXTURE_WRAP_R), glGetTexImage and
+//! glGetTexLevelParameter (GL_TEXTURE_DEPTH) take GL_TEXTURE_1D and
+//! GL_TEXTURE_3D through the targets of `ffi/cube.rs`.
+
+use super::decode::base_internal_format;
+use super::pixels::{client_image_bytes, client_volume_bytes};
+use super::proxy::{self, Proxy};
+use super::texture::format_and_type;
+use super::{fail, refuse_in_begin, with_gl};
+use crate::gl::*;
+use crate::GlError;
+use parvo::texture::BaseFormat;
+use std::ffi::c_void;
+
+/// Refuses a target other than `want` (GL_INVALID_ENUM) and any command
+/// inside glBegin/glEnd (GL_INVALID_OPERATION); true when refused.
+fn refuse_target(os: &mut super::binding::OsContext, target: GLenum, want: GLenum) -> bool {
+    if refuse_in_begin(os) {
+        return true;
+    }
+    if target != want {
+        fail(os, GlError::InvalidEnum);
+        return true;
+    }
+    false
+}
+
+/// `glTexImage1D`: level `level` of the texture bound to GL_TEXTURE_1D (or
+/// the proxy level of GL_PROXY_TEXTURE_1D); NULL `pixels` specifies
+/// storage without data. Errors: GL_INVALID_ENUM (target, format, type),
+/// GL_INVALID_VALUE (internal format, level, border, width),
+/// GL_INVALID_OPERATION (a depth format mismatch, inside glBegin).
+///
+/// # Safety
+/// `pixels` must be NULL or hold the row as the unpack modes lay it out.
+#[no_mangle]
+#[allow(clippy::too_many_arguments)]
+pub unsafe extern "C" fn glTexImage1D(
+    target: GLenum,
+    level: GLint,
+    internalformat: GLint,
+    width: GLsizei,
+    border: GLint,
+    format: GLenum,
+    ty: GLenum,
+    pixels: *const c_void,
+) {
+    with_gl((), |os| {
+        if target == GL_PROXY_TEXTURE_1D {
+            let size = [width, 1, 1];
+            return proxy::tex_image(os, Proxy::OneD, level, internalformat, size, border, format, ty);
+        }
+        if refuse_target(os, target, GL_TEXTURE_1D) {
+            return;
+        }
+        let Some((f, t)) = format_and_type(os, format, ty) else {
+            return;
+        };
+        let Some(internal) = base_internal_format(internalformat) else {
+            return fail(os, GlError::InvalidValue);
+        };
+        if width < 0 {
+            return fail(os, GlError::InvalidValue);
+        }
+        let data = (!pixels.is_null()).then(|| {
+            let len = client_image_bytes(&os.gl.state().unpack, width, 1, f, t);
+            // SAFETY: the caller's row occupies `len` bytes under the
+            // unpack modes (GL 1.5 §3.6.4), per the contract.
+            unsafe { std::slice::from_raw_parts(pixels.cast::<u8>(), len) }
+        });
+        let _ = os
+            .gl
+            .tex_image_1d(level, internal, width, border, f, t, data);
+    })
+}
+
+/// `glTexImage3D`: level `level` of the texture bound to GL_TEXTURE_3D (or
+/// the proxy level of GL_PROXY_TEXTURE_3D), unpacked with the unpack
+/// modes including GL_UNPACK_IMAGE_HEIGHT and GL_UNPACK_SKIP_IMAGES; NULL
+/// `pixels` specifies storage without data. Errors: GL_INVALID_ENUM
+/// (target, format, type), GL_INVALID_VALUE (internal format, level past
+/// log2(GL_MAX_3D_TEXTURE_SIZE), border, sides), GL_INVALID_OPERATION (a
+/// depth format, inside glBegin).
+///
+/// # Safety
+/// `pixels` must be NULL or hold the image as the unpack modes lay it out.
+#[no_mangle]
+#[allow(clippy::too_many_arguments)]
+pub unsafe extern "C" fn glTexImage3D(
+    target: GLenum,
+    level: GLint,
+    internalformat: GLint,
+    width: GLsizei,
+    height: GLsizei,
+    depth: GLsizei,
+    border: GLint,
+    format: GLenum,
+    ty: GLenum,
+    pixels: *const c_void,
+) {
+    with_gl((), |os| {
+        let size = [width, height, depth];
+        if target == GL_PROXY_TEXTURE_3D {
+            let p = Proxy::ThreeD;
+            return proxy::tex_image(os, p, level, internalformat, size, border, format, ty);
+        }
+        if refuse_target(os, target, GL_TEXTURE_3D) {
+            return;
+        }
+        let Some((f, t)) = format_and_type(os, format, ty) else {
+            return;
+        };
+        let Some(internal) = base_internal_format(internalformat) else {
+            return fail(os, GlError::InvalidValue);
+        };
+        if size.iter().any(|&v| v < 0) {
+            return fail(os, GlError::InvalidValue);
+        }
+        let data = (!pixels.is_null()).then(|| {
+            let s = os.gl.state();
+            let dims = size.map(|v| v as u32);
+            let len = client_volume_bytes(&s.unpack, &s.pixels.unpack_modes, dims, f, t);
+            // SAFETY: the caller's image occupies `len` bytes under the
+            // unpack modes (GL 1.5 §3.8.1), per the contract.
+            unsafe { std::slice::from_raw_parts(pixels.cast::<u8>(), len) }
+        });
+        let _ = os
+            .gl
+            .tex_image_3d(level, internal, size, border, f, t, data);
+    })
+}
+
+/// `glTexImage3DEXT` (EXT_texture3D): glTexImage3D.
+///
+/// # Safety
+/// As [`glTexImage3D`].
+#[no_mangle]
+#[allow(clippy::too_many_arguments)]
+pub unsafe extern "C" fn glTexImage3DEXT(
+    target: GLenum,
+    level: GLint,
+    internalformat: GLenum,
+    width: GLsizei,
+    height: GLsizei,
+    depth: GLsizei,
+    border: GLint,
+    format: GLenum,
+    ty: GLenum,
+    pixels: *const c_void,
+) {
+    // SAFETY: the same contract.
+    unsafe {
+        glTexImage3D(
+            target,
+            level,
+            internalformat as GLint,
+            width,
+            height,
+            depth,
+            border,
+            format,
+            ty,
+            pixels,
+        )
+    }
+}
+
+/// `glTexSubImage1D`: replaces texels `xoffset ..` of a level of the
+/// GL_TEXTURE_1D texture; NULL `pixels` does nothing. Errors:
+/// GL_INVALID_ENUM (target, format, type), GL_INVALID_VALUE (level,
+/// negative width or offset, a span outside the level),
+/// GL_INVALID_OPERATION (a level not defined).
+///
+/// # Safety
+/// `pixels` must be NULL or hold the row as the unpack modes lay it out.
+#[no_mangle]
+#[allow(clippy::too_many_arguments)]
+pub unsafe extern "C" fn glTexSubImage1D(
+    target: GLenum,
+    level: GLint,
+    xoffset: GLint,
+    width: GLsizei,
+    format: GLenum,
+    ty: GLenum,
+    pixels: *const c_void,
+) {
+    with_gl((), |os| {
+        if refuse_target(os, target, GL_TEXTURE_1D) {
+            return;
+        }
+        let Some((f, t)) = format_and_type(os, format, ty) else {
+            return;
+        };
+        if width < 0 {
+            return fail(os, GlError::InvalidValue);
+        }
+        if pixels.is_null() {
+            return;
+        }
+        let len = client_image_bytes(&os.gl.state().unpack, width, 1, f, t);
+        // SAFETY: the caller's row occupies `len` bytes, per the contract.
+        let data = unsafe { std::slice::from_raw_parts(pixels.cast::<u8>(), len) };
+        let _ = os.gl.tex_sub_image_1d(level, xoffset, width, f, t, data);
+    })
+}
+
+/// `glTexSubImage3D`: replaces a box of a level of the GL_TEXTURE_3D
+/// texture, unpacked as glTexImage3D unpacks; NULL `pixels` does nothing.
+/// Errors: GL_INVALID_ENUM (target, format, type), GL_INVALID_VALUE
+/// (level, negative sizes or offsets, a box outside the level),
+/// GL_INVALID_OPERATION (a level not defined).
+///
+/// # Safety
+/// `pixels` must be NULL or hold the box as the unpack modes lay it out.
+#[no_mangle]
+#[allow(clippy::too_many_arguments)]
+pub unsafe extern "C" fn glTexSubImage3D(
+    target: GLenum,
+    level: GLint,
+    xoffset: GLint,
+    yoffset: GLint,
+    zoffset: GLint,
+    width: GLsizei,
+    height: GLsizei,
+    depth: GLsizei,
+    format: GLenum,
+    ty: GLenum,
+    pixels: *const c_void,
+) {
+    with_gl((), |os| {
+        if refuse_target(os, target, GL_TEXTURE_3D) {
+            return;
+        }
+        let Some((f, t)) = format_and_type(os, format, ty) else {
+            return;
+        };
+        let size = [width, height, depth];
+        if size.iter().any(|&v| v < 0) {
+            return fail(os, GlError::InvalidValue);
+        }
+        if pixels.is_null() {
+            return;
+        }
+        let s = os.gl.state();
+        let dims = size.map(|v| v as u32);
+        let len = client_volume_bytes(&s.unpack, &s.pixels.unpack_modes, dims, f, t);
+        // SAFETY: the caller's box occupies `len` bytes, per the contract.
+        let data = unsafe { std::slice::from_raw_parts(pixels.cast::<u8>(), len) };
+        let offset = [xoffset, yoffset, zoffset];
+        let _ = os.gl.tex_sub_image_3d(level, offset, size, f, t, data);
+    })
+}
+
+/// `glTexSubImage3DEXT` (EXT_texture3D): glTexSubImage3D.
+///
+/// # Safety
+/// As [`glTexSubImage3D`].
+#[no_mangle]
+#[allow(clippy::too_many_arguments)]
+pub unsafe extern "C" fn glTexSubImage3DEXT(
+    target: GLenum,
+    level: GLint,
+    xoffset: GLint,
+    yoffset: GLint,
+    zoffset: GLint,
+    width: GLsizei,
+    height: GLsizei,
+    depth: GLsizei,
+    format: GLenum,
+    ty: GLenum,
+    pixels: *const c_void,
+) {
+    // SAFETY: the same contract.
+    unsafe {
+        glTexSubImage3D(
+            target, level, xoffset, yoffset, zoffset, width, height, depth, format, ty, pixels,
+        )
+    }
+}
+
+/// `glCopyTexImage1D`: level `level` of the GL_TEXTURE_1D texture from
+/// `width` pixels of the colour buffer's row at window (x, y) (the depth
+/// buffer's for a depth format). Errors: GL_INVALID_ENUM (target),
+/// GL_INVALID_VALUE (internal format, level, border, width),
+/// GL_INVALID_OPERATION (a depth format without a depth buffer, inside
+/// glBegin).
+#[no_mangle]
+pub extern "C" fn glCopyTexImage1D(
+    target: GLenum,
+    level: GLint,
+    internalformat: GLenum,
+    x: GLint,
+    y: GLint,
+    width: GLsizei,
+    border: GLint,
+) {
+    with_gl((), |os| {
+        if refuse_target(os, target, GL_TEXTURE_1D) {
+            return;
+        }
+        let Some(base) = base_internal_format(internalformat as GLint) else {
+            return fail(os, GlError::InvalidValue);
+        };
+        if base == BaseFormat::DepthComponent && os.depth_bits == 0 {
+            return fail(os, GlError::InvalidOperation);
+        }
+        let _ = os.gl.copy_tex_image_1d(level, base, x, y, width, border);
+    })
+}
+
+/// `glCopyTexSubImage1D`: replaces texels `xoffset ..` of a level of the
+/// GL_TEXTURE_1D texture with the colour buffer's row at window (x, y).
+/// Errors: GL_INVALID_ENUM (target), GL_INVALID_VALUE (level, negative
+/// width or offset, a span outside the level), GL_INVALID_OPERATION (a
+/// level not defined, inside glBegin).
+#[no_mangle]
+pub extern "C" fn glCopyTexSubImage1D(
+    target: GLenum,
+    level: GLint,
+    xoffset: GLint,
+    x: GLint,
+    y: GLint,
+    width: GLsizei,
+) {
+    with_gl((), |os| {
+        if refuse_target(os, target, GL_TEXTURE_1D) {
+            return;
+        }
+        let _ = os.gl.copy_tex_sub_image_1d(level, xoffset, x, y, width);
+    })
+}
+
+/// `glCopyTexSubImage3D`: replaces a rectangle of slice `zoffset` of a
+/// level of the GL_TEXTURE_3D texture with the colour buffer's rectangle
+/// at window (x, y). Errors: GL_INVALID_ENUM (target), GL_INVALID_VALUE
+/// (level, negative sizes or offsets, a rectangle outside the level),
+/// GL_INVALID_OPERATION (a level not defined, inside glBegin).
+#[no_mangle]
+#[allow(clippy::too_many_arguments)]
+pub extern "C" fn glCopyTexSubImage3D(
+    target: GLenum,
+    level: GLint,
+    xoffset: GLint,
+    yoffset: GLint,
+    zoffset: GLint,
+    x: GLint,
+    y: GLint,
+    width: GLsizei,
+    height: GLsizei,
+) {
+    with_gl((), |os| {
+        if refuse_target(os, target, GL_TEXTURE_3D) {
+            return;
+        }
+        let offset = [xoffset, yoffset, zoffset];
+        let _ = os
+            .gl
+            .copy_tex_sub_image_3d(level, offset, x, y, width, height);
+    })
+}
+
+/// `glCopyTexSubImage3DEXT` (EXT_copy_texture): glCopyTexSubImage3D.
+#[no_mangle]
+#[allow(clippy::too_many_arguments)]
+pub extern "C" fn glCopyTexSubImage3DEXT(
+    target: GLenum,
+    level: GLint,
+    xoffset: GLint,
+    yoffset: GLint,
+    zoffset: GLint,
+    x: GLint,
+    y: GLint,
+    width: GLsizei,
+    height: GLsizei,
+) {
+    glCopyTexSubImage3D(
+        target, level, xoffset, yoffset, zoffset, x, y, width, height,
+    )
+}
