@@ -146,6 +146,12 @@ typedef double GLclampd;
 #define GL_TEXTURE_2D 0x0DE1
 #define GL_PROXY_TEXTURE_2D 0x8064
 #define GL_TEXTURE_3D 0x806F
+#define GL_PROXY_TEXTURE_1D 0x8063
+#define GL_PROXY_TEXTURE_3D 0x8070
+#define GL_TEXTURE_BINDING_1D 0x8068
+#define GL_TEXTURE_BINDING_3D 0x806A
+#define GL_MAX_3D_TEXTURE_SIZE 0x8073
+#define GL_TEXTURE_DEPTH 0x8071
 #define GL_TEXTURE_CUBE_MAP 0x8513
 #define GL_TEXTURE_GEN_S 0x0C60
 #define GL_TEXTURE_GEN_T 0x0C61
@@ -1149,6 +1155,38 @@ GLAPI void GLAPIENTRY glCopyTexImage2D(GLenum target, GLint level,
 GLAPI void GLAPIENTRY glCopyTexSubImage2D(GLenum target, GLint level,
     GLint xoffset, GLint yoffset, GLint x, GLint y, GLsizei width,
     GLsizei height);
+
+/* 1D and 3D textures (GL 1.5 §3.8.1-3.8.2; EXT_texture3D) */
+GLAPI void GLAPIENTRY glTexImage1D(GLenum target, GLint level,
+    GLint internalformat, GLsizei width, GLint border, GLenum format,
+    GLenum type, const GLvoid *pixels);
+GLAPI void GLAPIENTRY glTexImage3D(GLenum target, GLint level,
+    GLint internalformat, GLsizei width, GLsizei height, GLsizei depth,
+    GLint border, GLenum format, GLenum type, const GLvoid *pixels);
+GLAPI void GLAPIENTRY glTexImage3DEXT(GLenum target, GLint level,
+    GLenum internalformat, GLsizei width, GLsizei height, GLsizei depth,
+    GLint border, GLenum format, GLenum type, const GLvoid *pixels);
+GLAPI void GLAPIENTRY glTexSubImage1D(GLenum target, GLint level,
+    GLint xoffset, GLsizei width, GLenum format, GLenum type,
+    const GLvoid *pixels);
+GLAPI void GLAPIENTRY glTexSubImage3D(GLenum target, GLint level,
+    GLint xoffset, GLint yoffset, GLint zoffset, GLsizei width,
+    GLsizei height, GLsizei depth, GLenum format, GLenum type,
+    const GLvoid *pixels);
+GLAPI void GLAPIENTRY glTexSubImage3DEXT(GLenum target, GLint level,
+    GLint xoffset, GLint yoffset, GLint zoffset, GLsizei width,
+    GLsizei height, GLsizei depth, GLenum format, GLenum type,
+    const GLvoid *pixels);
+GLAPI void GLAPIENTRY glCopyTexImage1D(GLenum target, GLint level,
+    GLenum internalformat, GLint x, GLint y, GLsizei width, GLint border);
+GLAPI void GLAPIENTRY glCopyTexSubImage1D(GLenum target, GLint level,
+    GLint xoffset, GLint x, GLint y, GLsizei width);
+GLAPI void GLAPIENTRY glCopyTexSubImage3D(GLenum target, GLint level,
+    GLint xoffset, GLint yoffset, GLint zoffset, GLint x, GLint y,
+    GLsizei width, GLsizei height);
+GLAPI void GLAPIENTRY glCopyTexSubImage3DEXT(GLenum target, GLint level,
+    GLint xoffset, GLint yoffset, GLint zoffset, GLint x, GLint y,
+    GLsizei width, GLsizei height);
 
 /* Pixel rectangles, bitmaps and the raster position (GL 1.5 §2.13,
    §3.6-3.7, §4.3). */
