@@ -93,8 +93,10 @@ fn targets_errors_and_queries() {
     // GL_TEXTURE_CUBE_MAP where an image target is meant; the proxy.
     face_image(GL_TEXTURE_CUBE_MAP, 0, GL_RGBA as GLint, 2, [0; 4]);
     expect_error(GL_INVALID_ENUM);
+    // The cube-map proxy answers (ARB_texture_cube_map): tests/ffi_proxy_dims.rs.
     face_image(GL_PROXY_TEXTURE_CUBE_MAP, 0, GL_RGBA as GLint, 2, [0; 4]);
-    expect_error(GL_INVALID_ENUM);
+    expect_error(GL_NO_ERROR);
+    assert_eq!(level_int(GL_PROXY_TEXTURE_CUBE_MAP, 0, GL_TEXTURE_WIDTH), 2);
     assert_eq!(level_int(GL_TEXTURE_CUBE_MAP, 0, GL_TEXTURE_WIDTH), -7);
     expect_error(GL_INVALID_ENUM);
     // SAFETY: NULL pixels: no memory is read.

@@ -36,7 +36,10 @@ impl Context {
 
     /// glBindTexture(GL_TEXTURE_CUBE_MAP, `name`).
     pub(super) fn bind_cube_map(&mut self, name: u32) -> GlResult {
-        if self.created_for(name).is_some_and(|t| t != TextureTarget::CubeMap) {
+        if self
+            .created_for(name)
+            .is_some_and(|t| t != TextureTarget::CubeMap)
+        {
             return Err(GlError::InvalidOperation);
         }
         self.cube_textures

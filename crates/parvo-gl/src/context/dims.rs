@@ -60,7 +60,10 @@ fn strip_volume(px: Vec<[f32; 4]>, size: [u32; 3], b: [u32; 3]) -> Vec<[f32; 4]>
 
 impl Context {
     /// The map of 1D or 3D textures.
-    fn dims_map(&mut self, target: TextureTarget) -> GlResult<&mut std::collections::HashMap<u32, Arc<Texture>>> {
+    fn dims_map(
+        &mut self,
+        target: TextureTarget,
+    ) -> GlResult<&mut std::collections::HashMap<u32, Arc<Texture>>> {
         match target {
             TextureTarget::Texture1D => Ok(&mut self.textures_1d),
             TextureTarget::Texture3D => Ok(&mut self.textures_3d),
@@ -136,7 +139,10 @@ impl Context {
             TextureTarget::Texture3D => Texture::new_3d,
             _ => Texture::new_1d,
         };
-        let tex = self.dims_map(target)?.entry(name).or_insert_with(|| Arc::new(fresh()));
+        let tex = self
+            .dims_map(target)?
+            .entry(name)
+            .or_insert_with(|| Arc::new(fresh()));
         Ok(Arc::make_mut(tex))
     }
 

@@ -290,11 +290,18 @@ impl Context {
             // images of IMAGE_HEIGHT rows (the height when 0), §6.1.4 with
             // §3.8.1's layout.
             let row = layout(&store, w, h, format, ty, usize::MAX)?.row_stride;
-            let rows = if modes.image_height > 0 { modes.image_height } else { h };
+            let rows = if modes.image_height > 0 {
+                modes.image_height
+            } else {
+                h
+            };
             let slice = row * rows as usize;
             let skip = slice * modes.skip_images as usize;
             let last = skip + slice * (d as usize).saturating_sub(1);
-            let room = out.len().checked_sub(last).ok_or(GlError::InvalidOperation)?;
+            let room = out
+                .len()
+                .checked_sub(last)
+                .ok_or(GlError::InvalidOperation)?;
             layout(&store, w, h, format, ty, room)?;
             let texels: Vec<[u8; 4]> = img
                 .texels()
@@ -313,7 +320,9 @@ impl Context {
             for k in 0..d as usize {
                 let texels = &texels[k * per_slice..][..per_slice];
                 let out = &mut out[skip + k * slice..];
-                pack_colors(texels, w, h, format, ty, &store, &modes, transfer, true, out)?;
+                pack_colors(
+                    texels, w, h, format, ty, &store, &modes, transfer, true, out,
+                )?;
             }
             Ok(())
         })

@@ -176,7 +176,9 @@ impl Context {
                 }
                 TextureTarget::CubeMapFace(_) => return Err(GlError::InvalidEnum),
             }
-            if c.created_for(name).is_some_and(|t| t != TextureTarget::Texture2D) {
+            if c.created_for(name)
+                .is_some_and(|t| t != TextureTarget::Texture2D)
+            {
                 return Err(GlError::InvalidOperation);
             }
             c.textures

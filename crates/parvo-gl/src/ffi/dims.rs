@@ -53,7 +53,16 @@ pub unsafe extern "C" fn glTexImage1D(
     with_gl((), |os| {
         if target == GL_PROXY_TEXTURE_1D {
             let size = [width, 1, 1];
-            return proxy::tex_image(os, Proxy::OneD, level, internalformat, size, border, format, ty);
+            return proxy::tex_image(
+                os,
+                Proxy::OneD,
+                level,
+                internalformat,
+                size,
+                border,
+                format,
+                ty,
+            );
         }
         if refuse_target(os, target, GL_TEXTURE_1D) {
             return;

@@ -95,7 +95,7 @@ impl InternalFormats {
     /// remembered argument if it still names the level's base format, else
     /// the base format's GL name; [`UNSPECIFIED_INTERNAL_FORMAT`] for a
     /// level not specified.
-        pub(crate) fn reported(&self, name: GLuint, tex: Option<&Texture>, level: usize) -> GLint {
+    pub(crate) fn reported(&self, name: GLuint, tex: Option<&Texture>, level: usize) -> GLint {
         report(self.by_texture.get(&name), tex, level)
     }
 }

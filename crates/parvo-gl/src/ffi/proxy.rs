@@ -132,7 +132,10 @@ pub(crate) fn tex_image(
     if proxy == Proxy::CubeMap && size[0] != size[1] {
         return fail(os, GlError::InvalidValue);
     }
-    let depth = (base == BaseFormat::DepthComponent, f == parvo::texture::PixelFormat::DepthComponent);
+    let depth = (
+        base == BaseFormat::DepthComponent,
+        f == parvo::texture::PixelFormat::DepthComponent,
+    );
     let depth_refused = matches!(proxy, Proxy::ThreeD | Proxy::CubeMap) && (depth.0 || depth.1);
     if depth.0 != depth.1 || depth_refused {
         return fail(os, GlError::InvalidOperation);
