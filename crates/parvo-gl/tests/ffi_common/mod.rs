@@ -1,6 +1,7 @@
 //! Shared helpers of the C ABI tests: an OSMesa context bound to a Vec<u8>.
 #![allow(dead_code, unused_imports)]
 
+pub use parvo_gl::ffi::dims::*;
 pub use parvo_gl::ffi::draw::*;
 pub use parvo_gl::ffi::fragops::*;
 pub use parvo_gl::ffi::glu::*;
