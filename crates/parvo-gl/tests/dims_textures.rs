@@ -861,3 +861,46 @@ fn copies_read_the_framebuffer() {
         .to_vec();
     assert_eq!(t[2..], [[255, 0, 0, 255], [0, 0, 255, 255]]);
 }
+
+/// gluBuild1DMipmaps (GLU 1.3 §3.2): a power-of-two row is level 0 and
+/// each level is the truncated average of texel pairs, `(a + b) / 2`, down
+/// to one texel; a row of 6 is first scaled to 8. The texture is then
+/// mipmap complete (§3.8.10).
+#[test]
+fn glu_build_1d_mipmaps() {
+    let mut gl = window(2, 2);
+    gl.bind_texture(T1D, 1).unwrap();
+    let row: Vec<u8> = [0u8, 100, 201, 255]
+        .iter()
+        .flat_map(|&l| [l, 0, 0, 255])
+        .collect();
+    parvo_gl::glu::build_1d_mipmaps(&mut gl, BaseFormat::Rgba, 4, PixelFormat::Rgba, UB, &row)
+        .unwrap();
+    gl.tex_parameter(T1D, TexParam::MinFilter(MinFilter::LinearMipmapLinear))
+        .unwrap();
+    let tex = gl.bound_object(T1D).unwrap();
+    assert!(tex.is_complete());
+    let red = |l: usize| -> Vec<u8> {
+        tex.level(l)
+            .unwrap()
+            .texels()
+            .iter()
+            .map(|t| t[0])
+            .collect()
+    };
+    assert_eq!(red(0), [0, 100, 201, 255]);
+    assert_eq!(red(1), [50, 228]);
+    assert_eq!(red(2), [139]);
+    assert_eq!(tex.level_size(2), Some([1, 1, 1]));
+    let six: Vec<u8> = (0..6).flat_map(|i| [40 * i as u8, 0, 0, 255]).collect();
+    parvo_gl::glu::build_1d_mipmaps(&mut gl, BaseFormat::Rgba, 6, PixelFormat::Rgba, UB, &six)
+        .unwrap();
+    let tex = gl.bound_object(T1D).unwrap();
+    assert_eq!(tex.level_size(0), Some([8, 1, 1]));
+    assert_eq!(tex.level_size(3), Some([1, 1, 1]));
+    assert!(tex.is_complete());
+    assert_eq!(
+        parvo_gl::glu::build_1d_mipmaps(&mut gl, BaseFormat::Rgba, 0, PixelFormat::Rgba, UB, &six),
+        Err(parvo_gl::glu::GluError::InvalidValue)
+    );
+}

@@ -197,6 +197,52 @@ pub unsafe extern "C" fn gluBuild2DMipmaps(
     })
 }
 
+/// `gluBuild1DMipmaps` (GLU 1.3 §3.2): level 0 of the texture bound to
+/// GL_TEXTURE_1D from the row at `data` (scaled to a power of two first if
+/// needed) and every halved level down to one texel
+/// ([`crate::glu::build_1d_mipmaps`]). Returns 0, or GLU_INVALID_ENUM
+/// (target, format, type), GLU_INVALID_VALUE (a width below 1, NULL
+/// `data`), GLU_INVALID_OPERATION (no current context). An
+/// `internal_format` glTexImage1D refuses records GL_INVALID_VALUE and
+/// returns 0, as libGLU does.
+///
+/// # Safety
+/// `data` must be NULL or hold the row as the unpack modes lay it out.
+#[no_mangle]
+pub unsafe extern "C" fn gluBuild1DMipmaps(
+    target: GLenum,
+    internal_format: GLint,
+    width: GLsizei,
+    format: GLenum,
+    ty: GLenum,
+    data: *const c_void,
+) -> GLint {
+    let no_context = GluError::InvalidOperation.code() as GLint;
+    with_gl(no_context, |os| {
+        glu_code((|| {
+            let (f, t) = glu_format_and_type(format, ty)?;
+            if target != GL_TEXTURE_1D {
+                return Err(GluError::InvalidEnum);
+            }
+            if width < 1 || data.is_null() {
+                return Err(GluError::InvalidValue);
+            }
+            if refuse_in_begin(os) {
+                return Ok(());
+            }
+            let Some(internal) = base_internal_format(internal_format) else {
+                os.gl.record_error(GlError::InvalidValue);
+                return Ok(());
+            };
+            let len = client_image_bytes(&os.gl.state().unpack, width, 1, f, t);
+            // SAFETY: non-NULL, and the caller's row spans `len` bytes
+            // under the unpack modes, per the contract.
+            let bytes = unsafe { std::slice::from_raw_parts(data.cast::<u8>(), len) };
+            crate::glu::build_1d_mipmaps(&mut os.gl, internal, width, f, t, bytes)
+        })())
+    })
+}
+
 /// Records `internal_format` for every level gluBuild2DMipmaps specified:
 /// 0 up to log2 of level 0's larger side.
 fn record_pyramid_formats(

@@ -76,6 +76,7 @@ proc_table! {
         gluLookAt,
         gluOrtho2D,
         gluScaleImage,
+        gluBuild1DMipmaps,
         gluBuild2DMipmaps,
         gluErrorString,
     }

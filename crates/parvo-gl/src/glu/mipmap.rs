@@ -210,6 +210,24 @@ fn set_unpack(ctx: &mut Context, s: &PixelStore) {
     let _ = ctx.pixel_store(false, PixelStoreParam::SkipPixels, as_i32(s.skip_pixels));
 }
 
+/// gluBuild1DMipmaps (GLU 1.3 §3.2) on the texture bound to
+/// GL_TEXTURE_1D: the `width`-pixel row of `format`/`ty` at `data` scaled
+/// to the nearest power of two that fits (as a level-1 proxy finds it),
+/// then halved down to one texel, each level specified with glTexImage1D —
+/// the levels gluBuild2DMipmaps builds from a `width` x 1 image (libGLU's
+/// rounding: `(a + b) / 2` for bytes). Errors as [`build_2d_mipmaps`]'.
+pub fn build_1d_mipmaps(
+    ctx: &mut Context,
+    internal: BaseFormat,
+    width: i32,
+    format: PixelFormat,
+    ty: PixelType,
+    data: &[u8],
+) -> Result<(), GluError> {
+    let target = TextureTarget::Texture1D;
+    build_2d_mipmaps_for(ctx, target, internal, width, 1, format, ty, data)
+}
+
 /// gluBuild2DMipmaps on the texture bound to GL_TEXTURE_2D: reads the
 /// `width` x `height` image of `format`/`ty` from `data` with the context's
 /// unpack modes; if a side is not a power of two, scales the image to
@@ -237,8 +255,10 @@ pub fn build_2d_mipmaps(
 /// [`build_2d_mipmaps`] into image target `target`: GL_TEXTURE_2D or a
 /// face of the bound cube map (GLU 1.3 accepts the cube map faces
 /// wherever it takes GL_TEXTURE_2D; a face's levels must be square, else
-/// the first glTexImage2D refuses them with GL_INVALID_VALUE).
-/// GL_TEXTURE_CUBE_MAP, which names no image, is [`GluError::InvalidEnum`].
+/// the first glTexImage2D refuses them with GL_INVALID_VALUE), or
+/// GL_TEXTURE_1D ([`build_1d_mipmaps`]: `height` is taken as 1).
+/// GL_TEXTURE_CUBE_MAP, which names no image, and GL_TEXTURE_3D are
+/// [`GluError::InvalidEnum`].
 #[allow(clippy::too_many_arguments)]
 pub fn build_2d_mipmaps_for(
     ctx: &mut Context,
@@ -250,9 +270,15 @@ pub fn build_2d_mipmaps_for(
     ty: PixelType,
     data: &[u8],
 ) -> Result<(), GluError> {
-    if target == TextureTarget::CubeMap {
+    if matches!(target, TextureTarget::CubeMap | TextureTarget::Texture3D) {
         return Err(GluError::InvalidEnum);
     }
+    // A 1D image is one row.
+    let height = if target == TextureTarget::Texture1D {
+        1
+    } else {
+        height
+    };
     if width < 1 || height < 1 {
         return Err(GluError::InvalidValue);
     }
@@ -294,17 +320,14 @@ pub fn build_2d_mipmaps_for(
         }
         let (lw, lh) = level.size();
         let (lty, bytes) = level.client_data();
-        let r = ctx.tex_image_2d(
-            target,
-            n,
-            internal,
-            lw as i32,
-            lh as i32,
-            0,
-            PixelFormat::Rgba,
-            lty,
-            Some(&bytes),
-        );
+        let (lw, lh) = (lw as i32, lh as i32);
+        let rgba = PixelFormat::Rgba;
+        let r = match target {
+            TextureTarget::Texture1D => {
+                ctx.tex_image_1d(n, internal, lw, 0, rgba, lty, Some(&bytes))
+            }
+            _ => ctx.tex_image_2d(target, n, internal, lw, lh, 0, rgba, lty, Some(&bytes)),
+        };
         if let Err(e) = r {
             result = Err(e.into());
             break;

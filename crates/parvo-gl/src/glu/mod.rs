@@ -1,11 +1,13 @@
 //! The GLU helpers parvo provides: gluPerspective, gluLookAt, gluOrtho2D,
 //! each multiplying the current matrix as GLU specifies; gluScaleImage and
-//! gluBuild2DMipmaps.
+//! gluBuild1DMipmaps, gluBuild2DMipmaps.
 
 mod mipmap;
 mod scale;
 
-pub use mipmap::{build_2d_mipmaps, build_2d_mipmaps_for, closest_fit, nearest_power};
+pub use mipmap::{
+    build_1d_mipmaps, build_2d_mipmaps, build_2d_mipmaps_for, closest_fit, nearest_power,
+};
 pub use scale::{scale_image, scale_image_with, GluError};
 
 use crate::context::{Context, GlResult};

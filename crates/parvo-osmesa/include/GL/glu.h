@@ -48,6 +48,9 @@ GLAPI GLint GLAPIENTRY gluScaleImage(
     GLenum format, GLsizei width_in, GLsizei height_in, GLenum type_in,
     const void *data_in, GLsizei width_out, GLsizei height_out,
     GLenum type_out, void *data_out);
+GLAPI GLint GLAPIENTRY gluBuild1DMipmaps(
+    GLenum target, GLint internal_format, GLsizei width, GLenum format,
+    GLenum type, const void *data);
 GLAPI GLint GLAPIENTRY gluBuild2DMipmaps(
     GLenum target, GLint internal_format, GLsizei width, GLsizei height,
     GLenum format, GLenum type, const void *data);
