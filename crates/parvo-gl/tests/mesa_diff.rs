@@ -152,7 +152,27 @@ use common::toolchain;
 /// GL_FRONT tracking, and GL_BACK with one colour, agree within 1 level,
 /// images 2 and 0-1). parvo's image of that case is held against the
 /// equation instead, in `tests/lighting.rs`.
+///
+/// 3D textures (`texture_1d_3d.c`, Mesa 22.3.6): every image under
+/// [`DEFAULT_RULE`] (parvo vs the nearer driver at most 1 level) except
+/// the mipmapped 32³ volume on a receding plane under
+/// GL_LINEAR_MIPMAP_LINEAR (image 6), where the drivers part as on the 2D
+/// receding planes: softpipe's 3D ρ approximation moves the blend (softpipe
+/// vs llvmpipe 7.6% of the pixels over 2 levels, up to 22), llvmpipe's
+/// level choice follows the spec's ρ with the r terms and its blend weight
+/// is approximated — Llvmpipe with [`LLVMPIPE_BLEND_WEIGHT`] (parvo vs
+/// llvmpipe at most 5 levels, 0.7% over 2; vs softpipe 8.3% over 2).
+/// parvo's 3D λ and level choice are checked against the closed form in
+/// `tests/dims_textures.rs` (`three_d_levels_follow_lambda_with_r`).
 const IMAGE_RULES: &[(&str, &[usize], ImageRule)] = &[
+    (
+        "texture_1d_3d",
+        &[6],
+        ImageRule {
+            reference: Reference::Llvmpipe,
+            tolerance: LLVMPIPE_BLEND_WEIGHT,
+        },
+    ),
     (
         "mipmap_levels",
         &[0, 1, 2],
@@ -412,6 +432,12 @@ mesa_diff_tests! {
     /// pack modes (GL_PACK_SWAP_BYTES too), the pixel transfer on reads, glGetTexImage and
     /// GL_PROXY_TEXTURE_2D (GL 1.5 §4.3.2, tables 4.5-4.7, §6.1.4, table 6.1, §3.8.1).
     read_formats,
+    /// 1D and 3D textures: 1D GL_NEAREST / GL_LINEAR / mipmaps (t ignored), a volume sliced at
+    /// several r (GL_LINEAR trilinear in the volume, GL_NEAREST), GL_TEXTURE_WRAP_R's modes, a
+    /// mipmapped 32³ volume on a receding plane, the precedence cube > 3D > 2D > 1D, object-linear
+    /// texgen on s, t, r (a solid texture), GL_UNPACK_SKIP_IMAGES / IMAGE_HEIGHT
+    /// (GL 1.5 §3.8.1, §3.8.7-3.8.10, §3.8.15, §2.11.4).
+    texture_1d_3d,
 }
 
 /// The list above names every `tests/c/*.c` file, so no program goes untested.
