@@ -20,6 +20,7 @@ mod points_lines;
 mod projector;
 mod shadow;
 mod shapes;
+mod solid;
 mod texgen;
 mod wrap;
 
@@ -67,6 +68,7 @@ pub fn pictures() -> Vec<Picture> {
         points_lines::PICTURE,
         cube_map::REFLECTION,
         env_map::PICTURE,
+        solid::PICTURE,
     ]);
     all
 }
