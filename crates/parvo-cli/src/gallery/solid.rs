@@ -100,7 +100,11 @@ fn wood(p: [f32; 3]) -> [f32; 3] {
 fn marble(p: [f32; 3]) -> [f32; 3] {
     let u = (p[0] * 1.3 + p[1] * 0.8 + p[2] * 0.5) * 7.0 + turbulence(p.map(|c| c * 3.0)) * 9.0;
     let vein = 1.0 - u.sin().abs().powf(0.35);
-    let base = mix([0.93, 0.92, 0.88], [0.82, 0.84, 0.80], noise(p.map(|c| c * 10.0)));
+    let base = mix(
+        [0.93, 0.92, 0.88],
+        [0.82, 0.84, 0.80],
+        noise(p.map(|c| c * 10.0)),
+    );
     mix(base, [0.18, 0.30, 0.26], vein)
 }
 
