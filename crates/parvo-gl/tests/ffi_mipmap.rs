@@ -330,7 +330,7 @@ fn bad_parameter_values_and_their_errors() {
     // Unknown parameter and target.
     glTexParameteri(T2D, 0x7777, 0);
     expect_error(GL_INVALID_ENUM);
-    glTexParameteri(GL_TEXTURE_1D, GL_TEXTURE_MIN_FILTER, GL_LINEAR as GLint);
+    glTexParameteri(GL_PROXY_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_LINEAR as GLint);
     expect_error(GL_INVALID_ENUM);
     assert_eq!(get_i(0x7777), -77);
     expect_error(GL_INVALID_ENUM);
@@ -601,7 +601,7 @@ fn generate_mipmap_on_a_non_power_of_two_texture() {
     // The EXT alias; errors: bad target, no base level.
     glGenerateMipmapEXT(T2D);
     expect_error(GL_NO_ERROR);
-    glGenerateMipmap(GL_TEXTURE_1D);
+    glGenerateMipmap(GL_PROXY_TEXTURE_2D);
     expect_error(GL_INVALID_ENUM);
     new_texture();
     glGenerateMipmap(T2D);
