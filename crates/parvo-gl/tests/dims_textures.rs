@@ -904,3 +904,80 @@ fn glu_build_1d_mipmaps() {
         Err(parvo_gl::glu::GluError::InvalidValue)
     );
 }
+
+/// GL 1.5 §2.11.4 and §2.10.2 feed r like s and t: GL_OBJECT_LINEAR on R
+/// gives r = p·(x, y, z, w), and the TEXTURE matrix then moves r. A quad
+/// at x in [0, 4] with r = x/4 (plane (1/4, 0, 0, 0)) samples slice k at
+/// pixel column k of the ramp volume (GL_NEAREST); a texture-matrix
+/// translation of r by ½ shifts it two slices (GL_REPEAT).
+#[test]
+fn texgen_r_and_the_texture_matrix_move_r() {
+    use parvo_gl::{TexGenCoord, TexGenFunction, TexGenParam};
+    for shift in [0.0f32, 0.5] {
+        let mut gl = window(4, 1);
+        ramp_volume(&mut gl);
+        params(
+            &mut gl,
+            T3D,
+            &[
+                TexParam::MinFilter(MinFilter::Nearest),
+                TexParam::MagFilter(MagFilter::Nearest),
+            ],
+        );
+        gl.enable(Cap::Texture3D).unwrap();
+        gl.tex_gen(
+            TexGenCoord::R,
+            TexGenParam::Mode(TexGenFunction::ObjectLinear),
+        )
+        .unwrap();
+        gl.tex_gen(
+            TexGenCoord::R,
+            TexGenParam::ObjectPlane([0.25, 0.0, 0.0, 0.0]),
+        )
+        .unwrap();
+        gl.enable(Cap::TextureGen(TexGenCoord::R)).unwrap();
+        gl.matrix_mode(MatrixMode::Texture).unwrap();
+        gl.translatef(0.0, 0.0, shift).unwrap();
+        gl.matrix_mode(MatrixMode::Modelview).unwrap();
+        quad(&mut gl, 4.0, 1.0, [[0.1, 0.1, 9.0, 1.0]; 4]);
+        for x in 0..4 {
+            let k = (x + (shift * 4.0) as i32) % 4;
+            assert_eq!(
+                pixel(&mut gl, x, 0)[2],
+                20 + 40 * k as u8,
+                "shift {shift} x {x}"
+            );
+            assert_eq!(pixel(&mut gl, x, 0)[0], 20, "s stays 0.1");
+        }
+    }
+}
+
+/// glGetTexImage of a 1D level (GL 1.5 §6.1.4): the row, packed.
+#[test]
+fn get_tex_image_1d() {
+    let mut gl = window(1, 1);
+    gl.bind_texture(T1D, 1).unwrap();
+    let row = [9u8, 8, 7, 255, 1, 2, 3, 255, 200, 100, 50, 255];
+    gl.tex_image_1d(0, BaseFormat::Rgb, 3, 0, PixelFormat::Rgba, UB, Some(&row))
+        .unwrap();
+    let mut out = [0u8; 9];
+    gl.get_tex_image(
+        T1D,
+        0,
+        PixelFormat::Rgb,
+        PixelDataType::UnsignedByte,
+        &mut out,
+    )
+    .unwrap();
+    assert_eq!(out, [9, 8, 7, 1, 2, 3, 200, 100, 50]);
+    assert_eq!(
+        gl.get_tex_image(
+            T3D,
+            9,
+            PixelFormat::Rgb,
+            PixelDataType::UnsignedByte,
+            &mut out
+        ),
+        Err(GlError::InvalidValue)
+    );
+}

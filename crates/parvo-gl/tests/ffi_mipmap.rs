@@ -330,7 +330,11 @@ fn bad_parameter_values_and_their_errors() {
     // Unknown parameter and target.
     glTexParameteri(T2D, 0x7777, 0);
     expect_error(GL_INVALID_ENUM);
-    glTexParameteri(GL_PROXY_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_LINEAR as GLint);
+    glTexParameteri(
+        GL_PROXY_TEXTURE_2D,
+        GL_TEXTURE_MIN_FILTER,
+        GL_LINEAR as GLint,
+    );
     expect_error(GL_INVALID_ENUM);
     assert_eq!(get_i(0x7777), -77);
     expect_error(GL_INVALID_ENUM);

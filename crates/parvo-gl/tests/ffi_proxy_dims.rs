@@ -404,3 +404,86 @@ fn sub_image_and_get_tex_image_3d() {
     expect_error(GL_NO_ERROR);
     assert_eq!(out, [0, 0, 0, 0, 0, 0, 11, 12, 0, 0, 21, 22]);
 }
+
+/// Absurd sizes with a real (small) pointer: GL_INVALID_VALUE before any
+/// memory is measured or read (no panic, nothing read past the buffer).
+#[test]
+fn absurd_sizes_are_refused_before_reading() {
+    let _s = Session::new(4, 4);
+    let px = [0u8; 16];
+    glBindTexture(GL_TEXTURE_3D, 1);
+    glBindTexture(GL_TEXTURE_1D, 2);
+    // SAFETY: each call is refused before reading `px`.
+    unsafe {
+        let p = px.as_ptr().cast();
+        glTexImage3D(
+            GL_TEXTURE_3D,
+            0,
+            GL_RGBA as GLint,
+            1 << 30,
+            1 << 30,
+            1 << 30,
+            0,
+            GL_RGBA,
+            GL_UNSIGNED_BYTE,
+            p,
+        );
+        expect_error(GL_INVALID_VALUE);
+        glTexImage3D(
+            GL_TEXTURE_3D,
+            0,
+            GL_RGBA as GLint,
+            4,
+            4,
+            GLsizei::MAX,
+            0,
+            GL_RGBA,
+            GL_UNSIGNED_BYTE,
+            p,
+        );
+        expect_error(GL_INVALID_VALUE);
+        glTexSubImage3D(
+            GL_TEXTURE_3D,
+            0,
+            0,
+            0,
+            0,
+            1,
+            GLsizei::MAX,
+            1,
+            GL_RGBA,
+            GL_UNSIGNED_BYTE,
+            p,
+        );
+        expect_error(GL_INVALID_VALUE);
+        glTexImage1D(
+            GL_TEXTURE_1D,
+            0,
+            GL_RGBA as GLint,
+            GLsizei::MAX,
+            0,
+            GL_RGBA,
+            GL_UNSIGNED_BYTE,
+            p,
+        );
+        expect_error(GL_INVALID_VALUE);
+        glTexSubImage1D(GL_TEXTURE_1D, 0, 0, -1, GL_RGBA, GL_UNSIGNED_BYTE, p);
+        expect_error(GL_INVALID_VALUE);
+        // A depth of 0: an empty level, no error, nothing read.
+        glTexImage3D(
+            GL_TEXTURE_3D,
+            0,
+            GL_RGBA as GLint,
+            4,
+            4,
+            0,
+            0,
+            GL_RGBA,
+            GL_UNSIGNED_BYTE,
+            p,
+        );
+        expect_error(GL_NO_ERROR);
+    }
+    assert_eq!(level_int(GL_TEXTURE_3D, 0, GL_TEXTURE_DEPTH), 0);
+    assert_eq!(level_int(GL_TEXTURE_3D, 0, GL_TEXTURE_HEIGHT), 4);
+}

@@ -280,3 +280,72 @@ fn indexed_draw_matches_the_expanded_vertices() {
         );
     }
 }
+
+/// A mipmapped 16³ volume of varied colours (GL_LINEAR_MIPMAP_LINEAR) and
+/// a mipmapped 32-texel 1D texture (GL_LINEAR_MIPMAP_NEAREST).
+fn volume_and_line() -> (Arc<Texture>, Arc<Texture>) {
+    let mut vol = Texture::new_3d();
+    let px: Vec<[f32; 4]> = (0..16 * 16 * 16u32)
+        .map(|n| {
+            let (i, j, k) = (n % 16, n / 16 % 16, n / 256);
+            [i as f32 / 15.0, j as f32 / 15.0, k as f32 / 15.0, 1.0]
+        })
+        .collect();
+    vol.upload_3d(0, BaseFormat::Rgba, [16, 16, 16], Some(&px))
+        .unwrap();
+    vol.generate_mipmaps(false).unwrap();
+    vol.sampler.min_filter = MinFilter::LinearMipmapLinear;
+    let mut line = Texture::new_1d();
+    let row: Vec<[f32; 4]> = (0..32)
+        .map(|i| [(i % 5) as f32 / 4.0, (i % 3) as f32 / 2.0, 0.5, 1.0])
+        .collect();
+    line.upload(0, BaseFormat::Rgb, 32, 1, Some(&row)).unwrap();
+    line.generate_mipmaps(false).unwrap();
+    line.sampler.min_filter = MinFilter::LinearMipmapNearest;
+    (Arc::new(vol), Arc::new(line))
+}
+
+/// Random triangles textured by a 3D texture on unit 0 (random r) and a
+/// 1D texture on unit 1.
+fn render_dims(isa: Isa) -> Vec<u8> {
+    let mut rng = Rng(99);
+    let mut fb = Framebuffer::new(W, H).unwrap();
+    let mut state = DrawState::new(W as i32, H as i32);
+    state.isa = isa;
+    state.transforms.projection = to_mat4(&perspective(55.0, W as f64 / H as f64, 0.7, 30.0));
+    state.depth_test = Some(CompareFunc::Less);
+    let (vol, line) = volume_and_line();
+    let env = TexEnv {
+        mode: TexEnvMode::Modulate,
+        ..Default::default()
+    };
+    state.units[0] = Some(TextureUnit { texture: vol, env });
+    state.units[1] = Some(TextureUnit { texture: line, env });
+    let mut tris = triangles(&mut rng, 200);
+    for v in &mut tris {
+        v.texcoords[0][2] = rng.range(-0.5, 1.5) as f32;
+        v.texcoords[1] = [rng.range(-1.0, 2.0) as f32, 0.3, 0.0, 1.0];
+    }
+    pipeline::draw(&mut fb, &state, Primitive::Triangles, &tris);
+    fb.to_rgba8_top_down()
+}
+
+// 1D and 3D units give the same bits for 1, 2 and 7 threads and for every
+// instruction set (the 3D sampler is scalar, in a fixed order).
+#[test]
+fn one_d_and_three_d_units_are_deterministic() {
+    let base = with_threads(1, || render_dims(Isa::Baseline));
+    let distinct: std::collections::HashSet<&[u8]> = base.chunks(4).collect();
+    assert!(distinct.len() > 1000, "busy ({} colours)", distinct.len());
+    for n in [2, 7] {
+        assert!(
+            base == with_threads(n, || render_dims(Isa::detect())),
+            "{n} threads"
+        );
+    }
+    for isa in [Isa::Avx2, Isa::Avx512] {
+        if isa.is_supported() {
+            assert!(base == with_threads(1, || render_dims(isa)), "{isa:?}");
+        }
+    }
+}

@@ -14,8 +14,15 @@ use super::texture::format_and_type;
 use super::{fail, refuse_in_begin, with_gl};
 use crate::gl::*;
 use crate::GlError;
-use parvo::texture::BaseFormat;
+use parvo::texture::{BaseFormat, MAX_3D_TEXTURE_SIZE};
 use std::ffi::c_void;
+
+/// Whether a side is beyond any level's (GL_INVALID_VALUE from the image
+/// command either way): checked before the client's memory is measured,
+/// so that no absurd size reaches a slice.
+fn absurd(sides: &[GLsizei], max: u32) -> bool {
+    sides.iter().any(|&v| v < 0 || v as i64 > max as i64 + 2)
+}
 
 /// Refuses a target other than `want` (GL_INVALID_ENUM) and any command
 /// inside glBegin/glEnd (GL_INVALID_OPERATION); true when refused.
@@ -73,7 +80,7 @@ pub unsafe extern "C" fn glTexImage1D(
         let Some(internal) = base_internal_format(internalformat) else {
             return fail(os, GlError::InvalidValue);
         };
-        if width < 0 {
+        if absurd(&[width], parvo::MAX_TEXTURE_SIZE) {
             return fail(os, GlError::InvalidValue);
         }
         let data = (!pixels.is_null()).then(|| {
@@ -127,7 +134,7 @@ pub unsafe extern "C" fn glTexImage3D(
         let Some(internal) = base_internal_format(internalformat) else {
             return fail(os, GlError::InvalidValue);
         };
-        if size.iter().any(|&v| v < 0) {
+        if absurd(&size, MAX_3D_TEXTURE_SIZE) {
             return fail(os, GlError::InvalidValue);
         }
         let data = (!pixels.is_null()).then(|| {
@@ -205,7 +212,7 @@ pub unsafe extern "C" fn glTexSubImage1D(
         let Some((f, t)) = format_and_type(os, format, ty) else {
             return;
         };
-        if width < 0 {
+        if absurd(&[width], parvo::MAX_TEXTURE_SIZE) {
             return fail(os, GlError::InvalidValue);
         }
         if pixels.is_null() {
@@ -249,7 +256,7 @@ pub unsafe extern "C" fn glTexSubImage3D(
             return;
         };
         let size = [width, height, depth];
-        if size.iter().any(|&v| v < 0) {
+        if absurd(&size, MAX_3D_TEXTURE_SIZE) {
             return fail(os, GlError::InvalidValue);
         }
         if pixels.is_null() {

@@ -74,7 +74,8 @@ const fn parse_version(s: &str) -> (i32, i32) {
 /// EXT_texture_env_combine has the same enum values as the ARB extension,
 /// whose superset parvo accepts (as Mesa does); EXT_texture_env_dot3 has
 /// other values and is not offered. EXT_texture_cube_map has the values of
-/// ARB_texture_cube_map.
+/// ARB_texture_cube_map; EXT_texture3D's (glTexImage3DEXT,
+/// glTexSubImage3DEXT) those of GL 1.2's 3D textures.
 const EXTENSIONS: &[u8] = b"GL_ARB_multitexture GL_ARB_texture_border_clamp \
 GL_ARB_texture_mirrored_repeat GL_EXT_texture_edge_clamp GL_SGIS_texture_edge_clamp \
 GL_SGIS_texture_lod GL_EXT_texture_lod_bias GL_EXT_texture_env_add GL_EXT_bgra \
@@ -84,7 +85,7 @@ GL_EXT_rescale_normal GL_NV_texgen_reflection GL_ARB_depth_texture GL_ARB_shadow
 GL_EXT_shadow_funcs GL_EXT_polygon_offset GL_ARB_point_parameters GL_EXT_point_parameters \
 GL_EXT_separate_specular_color GL_ARB_texture_cube_map GL_EXT_texture_cube_map \
 GL_ARB_seamless_cube_map GL_EXT_blend_color GL_EXT_blend_minmax GL_EXT_blend_subtract \
-GL_EXT_blend_func_separate GL_EXT_fog_coord GL_EXT_secondary_color\0";
+GL_EXT_blend_func_separate GL_EXT_fog_coord GL_EXT_secondary_color GL_EXT_texture3D\0";
 
 /// `glGetString`: GL_VENDOR, GL_RENDERER, GL_VERSION or GL_EXTENSIONS, as a
 /// static NUL-terminated string; NULL (with GL_INVALID_ENUM) for others.

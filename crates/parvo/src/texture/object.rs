@@ -178,10 +178,11 @@ pub struct Texture {
     /// How many dimensions the images have (1D textures ride the 2D
     /// levels as `width` x 1 images; see [`super::volume`]).
     pub(super) dims: Dimensions,
-    /// A 3D texture's depth of each level (index = level; 0 where not
-    /// specified). Its levels are stored as `width` x `height·depth`
-    /// images, slice k's rows after slice k − 1's ([`super::volume`]).
-    pub(super) depths: Vec<u32>,
+    /// A 3D texture's height and depth of each level (index = level; 0
+    /// where not specified). Its levels are stored as `width` x
+    /// `height·depth` images, slice k's rows after slice k − 1's
+    /// ([`super::volume`]).
+    pub(super) volume_sides: Vec<[u32; 2]>,
 }
 
 /// The dimensionality of a texture's images: which of GL_TEXTURE_1D,

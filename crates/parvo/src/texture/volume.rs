@@ -70,8 +70,7 @@ impl Texture {
         let img = self.level(level)?;
         match self.dims {
             Dimensions::Three => {
-                let d = self.depths.get(level).copied().unwrap_or(0);
-                let h = img.height().checked_div(d).unwrap_or(0);
+                let [h, d] = self.volume_sides.get(level).copied().unwrap_or([0; 2]);
                 Some([img.width(), h, d])
             }
             _ => Some([img.width(), img.height(), 1]),
@@ -120,12 +119,17 @@ impl Texture {
             Some(p) => Image::from_rgba(w, h * d, format, p)?,
             None => Image::try_zeroed(w, h * d)?,
         };
-        self.put_level(level, format, image);
-        if self.depths.len() <= level {
-            self.depths.resize(level + 1, 0);
-        }
-        self.depths[level] = d;
+        self.put_volume_level(level, format, image, [h, d]);
         Ok(())
+    }
+
+    /// Stores a 3D level: its stacked image and its height and depth.
+    fn put_volume_level(&mut self, level: usize, format: BaseFormat, image: Image, hd: [u32; 2]) {
+        self.put_level(level, format, image);
+        if self.volume_sides.len() <= level {
+            self.volume_sides.resize(level + 1, [0; 2]);
+        }
+        self.volume_sides[level] = hd;
     }
 
     /// glTexSubImage3D: replaces the box of `size` texels at `offset`
@@ -232,11 +236,7 @@ impl Texture {
             let [w, h, d] = csize;
             let image = Image::from_texels(w, h * d, texels)
                 .ok_or_else(|| Error::InvalidValue("3D mipmap size".into()))?;
-            self.put_level(level, format, image);
-            if self.depths.len() <= level {
-                self.depths.resize(level + 1, 0);
-            }
-            self.depths[level] = d;
+            self.put_volume_level(level, format, image, [h, d]);
         }
         Ok(())
     }
