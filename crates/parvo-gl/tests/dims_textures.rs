@@ -981,3 +981,77 @@ fn get_tex_image_1d() {
         Err(GlError::InvalidValue)
     );
 }
+
+/// gluBuild3DMipmaps (GLU 1.3 §3.2): a 4x2x2 volume is level 0, then
+/// 2x1x1 (each texel the average of a 2x2x2 box), then 1x1x1; a 3x3x5
+/// volume is first scaled to 4x4x4 (the nearest powers of two). The
+/// unpack modes are as they were afterwards, and the texture complete.
+#[test]
+fn glu_build_3d_mipmaps() {
+    let mut gl = window(2, 2);
+    gl.bind_texture(T3D, 1).unwrap();
+    // Red = 10·(i + 4j + 8k), an exact ramp.
+    let data: Vec<u8> = (0..16u8).flat_map(|n| [10 * n, 0, 0, 255]).collect();
+    parvo_gl::glu::build_3d_mipmaps(
+        &mut gl,
+        BaseFormat::Rgba,
+        [4, 2, 2],
+        PixelFormat::Rgba,
+        UB,
+        &data,
+    )
+    .unwrap();
+    gl.tex_parameter(T3D, TexParam::MinFilter(MinFilter::NearestMipmapNearest))
+        .unwrap();
+    let tex = gl.bound_object(T3D).unwrap();
+    assert!(tex.is_complete());
+    assert_eq!(tex.level_size(1), Some([2, 1, 1]));
+    assert_eq!(tex.level_size(2), Some([1, 1, 1]));
+    let red = |l: usize| -> Vec<u8> {
+        tex.level(l)
+            .unwrap()
+            .texels()
+            .iter()
+            .map(|t| t[0])
+            .collect()
+    };
+    // Child 0: i ∈ {0, 1}, all j, k: mean of 10·(i + 4j + 8k) = 10·(0.5 + 2 + 4) = 65.
+    assert_eq!(red(1), [65, 85]);
+    assert_eq!(red(2), [75]);
+    // GL_UNPACK_IMAGE_HEIGHT 3 is the height (the same layout); it is
+    // restored afterwards.
+    gl.pixel_store(false, PixelStoreParam::ImageHeight, 3)
+        .unwrap();
+    let odd = vec![128u8; 3 * 3 * 5 * 4];
+    parvo_gl::glu::build_3d_mipmaps(
+        &mut gl,
+        BaseFormat::Rgba,
+        [3, 3, 5],
+        PixelFormat::Rgba,
+        UB,
+        &odd,
+    )
+    .unwrap();
+    assert_eq!(gl.state().pixels.unpack_modes.image_height, 3);
+    let tex = gl.bound_object(T3D).unwrap();
+    assert_eq!(tex.level_size(0), Some([4, 4, 4]));
+    assert!(tex
+        .level(0)
+        .unwrap()
+        .texels()
+        .iter()
+        .all(|t| *t == [128, 128, 128, 128]));
+    assert!(tex.is_complete());
+    assert_eq!(gl.state().unpack.alignment, 4);
+    assert_eq!(
+        parvo_gl::glu::build_3d_mipmaps(
+            &mut gl,
+            BaseFormat::Rgba,
+            [3, 0, 5],
+            PixelFormat::Rgba,
+            UB,
+            &odd
+        ),
+        Err(parvo_gl::glu::GluError::InvalidValue)
+    );
+}

@@ -8,7 +8,7 @@
 
 use super::binding::OsContext;
 use super::decode::{base_internal_format, GlEnum};
-use super::pixels::client_image_bytes;
+use super::pixels::{client_image_bytes, client_volume_bytes};
 use super::{refuse_in_begin, with_gl};
 use crate::gl::*;
 use crate::glu::GluError;
@@ -239,6 +239,59 @@ pub unsafe extern "C" fn gluBuild1DMipmaps(
             // under the unpack modes, per the contract.
             let bytes = unsafe { std::slice::from_raw_parts(data.cast::<u8>(), len) };
             crate::glu::build_1d_mipmaps(&mut os.gl, internal, width, f, t, bytes)
+        })())
+    })
+}
+
+/// `gluBuild3DMipmaps` (GLU 1.3 §3.2): level 0 of the texture bound to
+/// GL_TEXTURE_3D from the image at `data` (each side scaled to a power of
+/// two first if needed) and every 2x2x2 box-filtered level down to 1x1x1
+/// ([`crate::glu::build_3d_mipmaps`]). Returns 0, or GLU_INVALID_ENUM
+/// (target, format, type), GLU_INVALID_VALUE (a side below 1 or absurdly
+/// large, NULL `data`), GLU_INVALID_OPERATION (no current context). An
+/// `internal_format` glTexImage3D refuses records GL_INVALID_VALUE and
+/// returns 0.
+///
+/// # Safety
+/// `data` must be NULL or hold the image as the unpack modes lay it out.
+#[no_mangle]
+#[allow(clippy::too_many_arguments)]
+pub unsafe extern "C" fn gluBuild3DMipmaps(
+    target: GLenum,
+    internal_format: GLint,
+    width: GLsizei,
+    height: GLsizei,
+    depth: GLsizei,
+    format: GLenum,
+    ty: GLenum,
+    data: *const c_void,
+) -> GLint {
+    let no_context = GluError::InvalidOperation.code() as GLint;
+    with_gl(no_context, |os| {
+        glu_code((|| {
+            let (f, t) = glu_format_and_type(format, ty)?;
+            if target != GL_TEXTURE_3D {
+                return Err(GluError::InvalidEnum);
+            }
+            let size = [width, height, depth];
+            // Sides over 2^12 could not be read into memory at all.
+            if size.iter().any(|&v| !(1..=1 << 12).contains(&v)) || data.is_null() {
+                return Err(GluError::InvalidValue);
+            }
+            if refuse_in_begin(os) {
+                return Ok(());
+            }
+            let Some(internal) = base_internal_format(internal_format) else {
+                os.gl.record_error(GlError::InvalidValue);
+                return Ok(());
+            };
+            let s = os.gl.state();
+            let dims = size.map(|v| v as u32);
+            let len = client_volume_bytes(&s.unpack, &s.pixels.unpack_modes, dims, f, t);
+            // SAFETY: non-NULL, and the caller's image spans `len` bytes
+            // under the unpack modes, per the contract.
+            let bytes = unsafe { std::slice::from_raw_parts(data.cast::<u8>(), len) };
+            crate::glu::build_3d_mipmaps(&mut os.gl, internal, size, f, t, bytes)
         })())
     })
 }

@@ -78,6 +78,7 @@ proc_table! {
         gluScaleImage,
         gluBuild1DMipmaps,
         gluBuild2DMipmaps,
+        gluBuild3DMipmaps,
         gluErrorString,
     }
     lighting::{

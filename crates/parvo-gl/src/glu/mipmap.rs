@@ -228,6 +228,90 @@ pub fn build_1d_mipmaps(
     build_2d_mipmaps_for(ctx, target, internal, width, 1, format, ty, data)
 }
 
+/// gluBuild3DMipmaps (GLU 1.3 §3.2) on the texture bound to
+/// GL_TEXTURE_3D: the `size` image of `format`/`ty` at `data`, unpacked
+/// with the context's unpack modes (GL_UNPACK_IMAGE_HEIGHT and
+/// GL_UNPACK_SKIP_IMAGES included), each side scaled to its
+/// [`nearest_power`] and then all halved until level 1 fits
+/// GL_MAX_3D_TEXTURE_SIZE / 2 (as libGLU asks a level-1 proxy), by area
+/// averaging; then each level the 2x2x2 box average of the one before
+/// (rounded; a side of 1 stays 1) down to 1x1x1, each specified with
+/// glTexImage3D. The unpack modes are left as they were.
+///
+/// Errors: a side below 1 ([`GluError::InvalidValue`]); `data` shorter than
+/// the image ([`GluError::InvalidOperation`]); a refused glTexImage3D (its
+/// GL error is recorded too).
+pub fn build_3d_mipmaps(
+    ctx: &mut Context,
+    internal: BaseFormat,
+    size: [i32; 3],
+    format: PixelFormat,
+    ty: PixelType,
+    data: &[u8],
+) -> Result<(), GluError> {
+    use parvo::texture::volume::resample_volume;
+    if size.iter().any(|&v| v < 1) {
+        return Err(GluError::InvalidValue);
+    }
+    let user = size.map(|v| v as u32);
+    let rgba = ctx.unpack_volume(user, format, ty, data)?;
+    let texels = pixel::to_rgba8(&rgba);
+    let limit = (parvo::texture::MAX_3D_TEXTURE_SIZE / 2) as u64;
+    let mut fit = user.map(|v| nearest_power(v).max(1));
+    while fit.iter().any(|&v| (if v > 1 { v / 2 } else { v }) > limit) {
+        fit = fit.map(|v| if v > 1 { v / 2 } else { v });
+    }
+    let fit = fit.map(|v| v as u32);
+    let mut level = if fit == user {
+        texels
+    } else {
+        resample_volume(&texels, user, fit)
+    };
+    let saved = (ctx.state().unpack, ctx.state().pixels.unpack_modes);
+    set_unpack(
+        ctx,
+        &PixelStore {
+            alignment: 1,
+            row_length: 0,
+            skip_rows: 0,
+            skip_pixels: 0,
+        },
+    );
+    let _ = ctx.pixel_store(false, PixelStoreParam::ImageHeight, 0);
+    let _ = ctx.pixel_store(false, PixelStoreParam::SkipImages, 0);
+    let mut result = Ok(());
+    let mut side = fit;
+    let levels = fit.iter().max().copied().unwrap_or(1).trailing_zeros() as i32;
+    for n in 0..=levels {
+        if n > 0 {
+            let half = side.map(|v| (v / 2).max(1));
+            level = resample_volume(&level, side, half);
+            side = half;
+        }
+        let bytes: Vec<u8> = level.iter().flatten().copied().collect();
+        let dims = side.map(|v| v as i32);
+        let ub = PixelType::UnsignedByte;
+        let r = ctx.tex_image_3d(n, internal, dims, 0, PixelFormat::Rgba, ub, Some(&bytes));
+        if let Err(e) = r {
+            result = Err(e.into());
+            break;
+        }
+    }
+    set_unpack(ctx, &saved.0);
+    let as_i32 = |v: u32| i32::try_from(v).unwrap_or(i32::MAX);
+    let _ = ctx.pixel_store(
+        false,
+        PixelStoreParam::ImageHeight,
+        as_i32(saved.1.image_height),
+    );
+    let _ = ctx.pixel_store(
+        false,
+        PixelStoreParam::SkipImages,
+        as_i32(saved.1.skip_images),
+    );
+    result
+}
+
 /// gluBuild2DMipmaps on the texture bound to GL_TEXTURE_2D: reads the
 /// `width` x `height` image of `format`/`ty` from `data` with the context's
 /// unpack modes; if a side is not a power of two, scales the image to

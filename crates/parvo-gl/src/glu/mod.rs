@@ -1,12 +1,13 @@
 //! The GLU helpers parvo provides: gluPerspective, gluLookAt, gluOrtho2D,
 //! each multiplying the current matrix as GLU specifies; gluScaleImage and
-//! gluBuild1DMipmaps, gluBuild2DMipmaps.
+//! gluBuild1DMipmaps, gluBuild2DMipmaps, gluBuild3DMipmaps.
 
 mod mipmap;
 mod scale;
 
 pub use mipmap::{
-    build_1d_mipmaps, build_2d_mipmaps, build_2d_mipmaps_for, closest_fit, nearest_power,
+    build_1d_mipmaps, build_2d_mipmaps, build_2d_mipmaps_for, build_3d_mipmaps, closest_fit,
+    nearest_power,
 };
 pub use scale::{scale_image, scale_image_with, GluError};
 

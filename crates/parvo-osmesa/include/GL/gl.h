@@ -1157,6 +1157,7 @@ GLAPI void GLAPIENTRY glCopyTexSubImage2D(GLenum target, GLint level,
     GLsizei height);
 
 /* 1D and 3D textures (GL 1.5 §3.8.1-3.8.2; EXT_texture3D) */
+#define GL_EXT_texture3D 1
 GLAPI void GLAPIENTRY glTexImage1D(GLenum target, GLint level,
     GLint internalformat, GLsizei width, GLint border, GLenum format,
     GLenum type, const GLvoid *pixels);

@@ -51,6 +51,9 @@ GLAPI GLint GLAPIENTRY gluScaleImage(
 GLAPI GLint GLAPIENTRY gluBuild1DMipmaps(
     GLenum target, GLint internal_format, GLsizei width, GLenum format,
     GLenum type, const void *data);
+GLAPI GLint GLAPIENTRY gluBuild3DMipmaps(
+    GLenum target, GLint internal_format, GLsizei width, GLsizei height,
+    GLsizei depth, GLenum format, GLenum type, const void *data);
 GLAPI GLint GLAPIENTRY gluBuild2DMipmaps(
     GLenum target, GLint internal_format, GLsizei width, GLsizei height,
     GLenum format, GLenum type, const void *data);

@@ -264,6 +264,14 @@ fn axis_weights(n: u32, m: u32) -> Vec<Vec<(usize, f32)>> {
         .collect()
 }
 
+/// A `psize` volume of RGBA8 texels (i fastest) resampled to `csize` by
+/// area averaging: each output texel the average of the input under it,
+/// each input texel weighed by its overlap (a 2x2x2 box for an exact
+/// halving; a stretch where a side grows), rounded to 8 bits.
+pub fn resample_volume(texels: &[[u8; 4]], psize: [u32; 3], csize: [u32; 3]) -> Vec<[u8; 4]> {
+    downsample_volume(texels, psize, csize)
+}
+
 /// A `csize` box reduction of a `psize` volume's RGBA8 texels (i fastest).
 fn downsample_volume(texels: &[[u8; 4]], psize: [u32; 3], csize: [u32; 3]) -> Vec<[u8; 4]> {
     let [wi, wj, wk] = [0, 1, 2].map(|a| axis_weights(psize[a], csize[a]));
