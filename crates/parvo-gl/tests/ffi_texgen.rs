@@ -532,12 +532,13 @@ fn identity_strings() {
         "GL_EXT_texture_env_combine",
         "GL_EXT_rescale_normal",
         "GL_NV_texgen_reflection",
+        "GL_EXT_texture3D",
     ] {
         assert!(ext.contains(&name), "{name} missing from {ext:?}");
     }
-    // Not offered: 3D textures, EXT_texture_env_dot3 (whose enums differ
-    // from the ARB extension's).
-    for name in ["GL_EXT_texture3D", "GL_EXT_texture_env_dot3"] {
+    // Not offered: EXT_texture_env_dot3 (whose enums differ from the ARB
+    // extension's).
+    for name in ["GL_EXT_texture_env_dot3"] {
         assert!(!ext.contains(&name), "{name}");
     }
     let mut seen = std::collections::HashSet::new();
