@@ -538,9 +538,7 @@ fn identity_strings() {
     }
     // Not offered: EXT_texture_env_dot3 (whose enums differ from the ARB
     // extension's).
-    for name in ["GL_EXT_texture_env_dot3"] {
-        assert!(!ext.contains(&name), "{name}");
-    }
+    assert!(!ext.contains(&"GL_EXT_texture_env_dot3"));
     let mut seen = std::collections::HashSet::new();
     assert!(ext.iter().all(|e| seen.insert(*e)), "duplicates in {ext:?}");
 }
