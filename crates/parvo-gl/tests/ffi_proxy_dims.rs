@@ -300,6 +300,30 @@ fn state_queries() {
     assert_eq!(level_int(GL_TEXTURE_1D, 1, GL_TEXTURE_HEIGHT), 1);
     assert_eq!(level_int(GL_TEXTURE_1D, 1, GL_TEXTURE_DEPTH), 1);
     assert_eq!(level_int(GL_TEXTURE_1D, 1, GL_TEXTURE_LUMINANCE_SIZE), 8);
+    assert_eq!(
+        level_int(GL_TEXTURE_1D, 1, GL_TEXTURE_INTERNAL_FORMAT),
+        GL_LUMINANCE as GLint
+    );
+    // SAFETY: NULL pixels.
+    unsafe {
+        glTexImage3D(
+            GL_TEXTURE_3D,
+            1,
+            GL_RGB8 as GLint,
+            4,
+            2,
+            1,
+            0,
+            GL_RGB,
+            GL_UNSIGNED_BYTE,
+            ptr::null(),
+        );
+    }
+    assert_eq!(
+        level_int(GL_TEXTURE_3D, 1, GL_TEXTURE_INTERNAL_FORMAT),
+        GL_RGB8 as GLint
+    );
+    assert_eq!(level_int(GL_TEXTURE_3D, 2, GL_TEXTURE_INTERNAL_FORMAT), 1);
     assert_eq!(level_int(GL_TEXTURE_3D, 9, GL_TEXTURE_WIDTH), -7);
     expect_error(GL_INVALID_VALUE);
     // Bad targets for each command.

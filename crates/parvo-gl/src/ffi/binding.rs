@@ -175,6 +175,17 @@ impl OsContext {
         s.units[s.active_unit].binding
     }
 
+    /// The name of the texture bound to GL_TEXTURE_3D (`three_d`) or
+    /// GL_TEXTURE_1D on the active unit.
+    pub(crate) fn bound_dims_name(&self, three_d: bool) -> GLuint {
+        let u = &self.gl.state().units[self.gl.state().active_unit];
+        if three_d {
+            u.binding_3d
+        } else {
+            u.binding_1d
+        }
+    }
+
     /// Whether a glBegin is open.
     pub(crate) fn in_begin(&self) -> bool {
         self.gl.in_begin()

@@ -24,6 +24,14 @@ fn absurd(sides: &[GLsizei], max: u32) -> bool {
     sides.iter().any(|&v| v < 0 || v as i64 > max as i64 + 2)
 }
 
+/// Remembers the `internalformat` of a level just specified, for
+/// GL_TEXTURE_INTERNAL_FORMAT.
+fn note(os: &mut super::binding::OsContext, three_d: bool, level: GLint, internalformat: GLint) {
+    let name = os.bound_dims_name(three_d);
+    os.internal_formats
+        .record_dims(name, three_d, level as usize, internalformat);
+}
+
 /// Refuses a target other than `want` (GL_INVALID_ENUM) and any command
 /// inside glBegin/glEnd (GL_INVALID_OPERATION); true when refused.
 fn refuse_target(os: &mut super::binding::OsContext, target: GLenum, want: GLenum) -> bool {
@@ -89,9 +97,13 @@ pub unsafe extern "C" fn glTexImage1D(
             // unpack modes (GL 1.5 §3.6.4), per the contract.
             unsafe { std::slice::from_raw_parts(pixels.cast::<u8>(), len) }
         });
-        let _ = os
+        if os
             .gl
-            .tex_image_1d(level, internal, width, border, f, t, data);
+            .tex_image_1d(level, internal, width, border, f, t, data)
+            .is_ok()
+        {
+            note(os, false, level, internalformat);
+        }
     })
 }
 
@@ -145,9 +157,13 @@ pub unsafe extern "C" fn glTexImage3D(
             // unpack modes (GL 1.5 §3.8.1), per the contract.
             unsafe { std::slice::from_raw_parts(pixels.cast::<u8>(), len) }
         });
-        let _ = os
+        if os
             .gl
-            .tex_image_3d(level, internal, size, border, f, t, data);
+            .tex_image_3d(level, internal, size, border, f, t, data)
+            .is_ok()
+        {
+            note(os, true, level, internalformat);
+        }
     })
 }
 
@@ -325,7 +341,13 @@ pub extern "C" fn glCopyTexImage1D(
         if base == BaseFormat::DepthComponent && os.depth_bits == 0 {
             return fail(os, GlError::InvalidOperation);
         }
-        let _ = os.gl.copy_tex_image_1d(level, base, x, y, width, border);
+        if os
+            .gl
+            .copy_tex_image_1d(level, base, x, y, width, border)
+            .is_ok()
+        {
+            note(os, false, level, internalformat as GLint);
+        }
     })
 }
 

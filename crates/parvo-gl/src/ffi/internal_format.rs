@@ -26,6 +26,9 @@ pub(crate) const UNSPECIFIED_INTERNAL_FORMAT: GLint = 1;
 pub(crate) struct InternalFormats {
     by_texture: HashMap<GLuint, [Option<GLint>; MAX_LEVELS]>,
     by_face: HashMap<(GLuint, CubeFace), [Option<GLint>; MAX_LEVELS]>,
+    /// The 1D (`false`) and 3D (`true`) textures' levels, by name (name 0
+    /// names a default object per target).
+    by_dims: HashMap<(GLuint, bool), [Option<GLint>; MAX_LEVELS]>,
 }
 
 impl InternalFormats {
@@ -47,6 +50,8 @@ impl InternalFormats {
     /// Forgets a deleted texture.
     pub(crate) fn forget(&mut self, name: GLuint) {
         self.by_texture.remove(&name);
+        self.by_dims.remove(&(name, false));
+        self.by_dims.remove(&(name, true));
         for face in CubeFace::ALL {
             self.by_face.remove(&(name, face));
         }
@@ -84,11 +89,24 @@ impl InternalFormats {
         report(self.by_face.get(&(name, face)), levels, level)
     }
 
-    /// GL_TEXTURE_INTERNAL_FORMAT of `level` of a texture whose arguments
-    /// are not remembered (1D and 3D textures): the base format's GL name;
-    /// [`UNSPECIFIED_INTERNAL_FORMAT`] for a level not specified.
-    pub(crate) fn reported_base(&self, tex: Option<&Texture>, level: usize) -> GLint {
-        report(None, tex, level)
+    /// Remembers `format` as the internal format of `level` of the 1D
+    /// (`three_d` false) or 3D texture `name`.
+    pub(crate) fn record_dims(&mut self, name: GLuint, three_d: bool, level: usize, format: GLint) {
+        if level < MAX_LEVELS {
+            self.by_dims.entry((name, three_d)).or_default()[level] = Some(format);
+        }
+    }
+
+    /// GL_TEXTURE_INTERNAL_FORMAT of `level` of the 1D or 3D texture
+    /// `name`, as [`InternalFormats::reported`].
+    pub(crate) fn reported_dims(
+        &self,
+        name: GLuint,
+        three_d: bool,
+        tex: Option<&Texture>,
+        level: usize,
+    ) -> GLint {
+        report(self.by_dims.get(&(name, three_d)), tex, level)
     }
 
     /// GL_TEXTURE_INTERNAL_FORMAT of `level` of `tex` (named `name`): the

@@ -704,10 +704,10 @@ fn get_tex_level_parameter(
                 let name = os.bound_cube_name();
                 os.internal_formats.reported_face(name, face, tex, level)
             }
-            // 1D and 3D levels report their base format's name (the
-            // argument is remembered for 2D textures and faces only).
             TextureTarget::Texture1D | TextureTarget::Texture3D => {
-                os.internal_formats.reported_base(tex, level)
+                let three_d = t == TextureTarget::Texture3D;
+                let name = os.bound_dims_name(three_d);
+                os.internal_formats.reported_dims(name, three_d, tex, level)
             }
             _ => {
                 let name = os.bound_texture_name();

@@ -299,12 +299,6 @@ fn downsample_volume(texels: &[[u8; 4]], psize: [u32; 3], csize: [u32; 3]) -> Ve
     out
 }
 
-/// The texel count of a `w` x `h` x `d` level, for the callers that check
-/// client data against it.
-pub fn texel_count(size: [u32; 3]) -> usize {
-    size.iter().map(|&v| v as usize).product()
-}
-
 const _: () = assert!(MAX_3D_LEVELS <= MAX_LEVELS);
 
 #[cfg(test)]
