@@ -86,7 +86,8 @@ fn interleaved_formats_set_up_the_arrays() {
     let p = data.as_ptr();
     // (format, texture, colour, normal, vertex size, colour offset,
     // normal offset, vertex offset, stride)
-    let rows: [(GLenum, bool, bool, bool, i32, usize, usize, usize, i32); 14] = [
+    type Row = (GLenum, bool, bool, bool, i32, usize, usize, usize, i32);
+    let rows: [Row; 14] = [
         (GL_V2F, false, false, false, 2, 0, 0, 0, 8),
         (GL_V3F, false, false, false, 3, 0, 0, 0, 12),
         (GL_C4UB_V2F, false, true, false, 2, 0, 0, 4, 12),

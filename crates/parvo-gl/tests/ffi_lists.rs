@@ -353,9 +353,7 @@ fn tex_image_is_unpacked_at_compile_time() {
         )
     };
     glEndList();
-    for b in &mut img {
-        *b = 255;
-    }
+    img.fill(255);
     glPixelStorei(GL_UNPACK_ALIGNMENT, 4);
     glPixelStorei(GL_UNPACK_ROW_LENGTH, 0);
     glPixelStorei(GL_UNPACK_SKIP_PIXELS, 0);

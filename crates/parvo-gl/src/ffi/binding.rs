@@ -131,8 +131,9 @@ pub(crate) struct OsContext {
     pub other_caps: BTreeSet<GLenum>,
     /// The `internalformat` each texture level was specified with.
     pub internal_formats: super::internal_format::InternalFormats,
-    /// The levels of GL_PROXY_TEXTURE_2D.
-    pub proxy_2d: super::proxy::ProxyLevels,
+    /// The levels of the proxy targets (GL_PROXY_TEXTURE_1D, _2D, _3D,
+    /// _CUBE_MAP).
+    pub proxies: super::proxy::ProxyLevels,
     /// The converted arrays and indices of the last vertex-array draw, kept
     /// for the next one.
     pub converted: super::draw::Converted,
@@ -176,7 +177,7 @@ impl OsContext {
             // GL_MULTISAMPLE starts enabled (GL 1.5 table 6.17).
             other_caps: BTreeSet::from([GL_MULTISAMPLE]),
             internal_formats: Default::default(),
-            proxy_2d: Default::default(),
+            proxies: Default::default(),
             converted: Default::default(),
             index_array: Default::default(),
             lists: Default::default(),
@@ -195,6 +196,17 @@ impl OsContext {
     pub(crate) fn bound_texture_name(&self) -> GLuint {
         let s = self.gl.state();
         s.units[s.active_unit].binding
+    }
+
+    /// The name of the texture bound to GL_TEXTURE_3D (`three_d`) or
+    /// GL_TEXTURE_1D on the active unit.
+    pub(crate) fn bound_dims_name(&self, three_d: bool) -> GLuint {
+        let u = &self.gl.state().units[self.gl.state().active_unit];
+        if three_d {
+            u.binding_3d
+        } else {
+            u.binding_1d
+        }
     }
 
     /// Whether a glBegin is open.

@@ -28,6 +28,7 @@ pub mod compressed;
 mod cube;
 mod current;
 mod decode;
+pub mod dims;
 pub mod draw;
 pub mod eval;
 pub mod fragops;

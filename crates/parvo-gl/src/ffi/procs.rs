@@ -241,7 +241,9 @@ proc_table! {
         gluOrtho2D,
         gluPickMatrix,
         gluScaleImage,
+        gluBuild1DMipmaps,
         gluBuild2DMipmaps,
+        gluBuild3DMipmaps,
         gluErrorString,
     }
     lighting::{
@@ -427,6 +429,18 @@ proc_table! {
         glGetTexGeniv,
         glGetTexGenfv,
         glGetTexGendv,
+    }
+    dims::{
+        glTexImage1D,
+        glTexImage3D,
+        glTexImage3DEXT,
+        glTexSubImage1D,
+        glTexSubImage3D,
+        glTexSubImage3DEXT,
+        glCopyTexImage1D,
+        glCopyTexSubImage1D,
+        glCopyTexSubImage3D,
+        glCopyTexSubImage3DEXT,
     }
     shadow::{
         glCopyTexImage2D,

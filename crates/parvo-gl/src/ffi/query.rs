@@ -74,7 +74,8 @@ const fn parse_version(s: &str) -> (i32, i32) {
 /// EXT_texture_env_combine has the same enum values as the ARB extension,
 /// whose superset parvo accepts (as Mesa does); EXT_texture_env_dot3 has
 /// other values and is not offered. EXT_texture_cube_map has the values of
-/// ARB_texture_cube_map.
+/// ARB_texture_cube_map; EXT_texture3D's (glTexImage3DEXT,
+/// glTexSubImage3DEXT) those of GL 1.2's 3D textures.
 const EXTENSIONS: &[u8] = b"GL_ARB_multitexture GL_ARB_texture_border_clamp \
 GL_ARB_texture_mirrored_repeat GL_EXT_texture_edge_clamp GL_SGIS_texture_edge_clamp \
 GL_SGIS_texture_lod GL_EXT_texture_lod_bias GL_EXT_texture_env_add GL_EXT_bgra \
@@ -84,7 +85,7 @@ GL_EXT_rescale_normal GL_NV_texgen_reflection GL_ARB_depth_texture GL_ARB_shadow
 GL_EXT_shadow_funcs GL_EXT_polygon_offset GL_ARB_point_parameters GL_EXT_point_parameters \
 GL_EXT_separate_specular_color GL_ARB_texture_cube_map GL_EXT_texture_cube_map \
 GL_ARB_seamless_cube_map GL_EXT_blend_color GL_EXT_blend_minmax GL_EXT_blend_subtract \
-GL_EXT_blend_func_separate GL_EXT_fog_coord GL_EXT_secondary_color \
+GL_EXT_blend_func_separate GL_EXT_fog_coord GL_EXT_secondary_color GL_EXT_texture3D \
 GL_ARB_occlusion_query GL_ARB_transpose_matrix\0";
 
 /// `glGetString`: GL_VENDOR, GL_RENDERER, GL_VERSION or GL_EXTENSIONS, as a
@@ -251,6 +252,9 @@ pub(crate) fn query(os: &mut OsContext, pname: GLenum) -> Option<Vec<Value>> {
         GL_CLIENT_ACTIVE_TEXTURE => enum_(GL_TEXTURE0 + arrays.client_active_unit as GLenum),
         GL_TEXTURE_BINDING_2D => vec![Int(unit.binding as i64)],
         GL_TEXTURE_BINDING_CUBE_MAP => vec![Int(unit.cube_binding as i64)],
+        GL_TEXTURE_BINDING_1D => vec![Int(unit.binding_1d as i64)],
+        GL_TEXTURE_BINDING_3D => vec![Int(unit.binding_3d as i64)],
+        GL_MAX_3D_TEXTURE_SIZE => vec![Int(parvo::texture::MAX_3D_TEXTURE_SIZE as i64)],
         GL_MAX_CUBE_MAP_TEXTURE_SIZE => {
             vec![Int(parvo::texture::cube::MAX_CUBE_MAP_TEXTURE_SIZE as i64)]
         }

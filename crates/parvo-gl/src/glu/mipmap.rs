@@ -210,6 +210,108 @@ fn set_unpack(ctx: &mut Context, s: &PixelStore) {
     let _ = ctx.pixel_store(false, PixelStoreParam::SkipPixels, as_i32(s.skip_pixels));
 }
 
+/// gluBuild1DMipmaps (GLU 1.3 §3.2) on the texture bound to
+/// GL_TEXTURE_1D: the `width`-pixel row of `format`/`ty` at `data` scaled
+/// to the nearest power of two that fits (as a level-1 proxy finds it),
+/// then halved down to one texel, each level specified with glTexImage1D —
+/// the levels gluBuild2DMipmaps builds from a `width` x 1 image (libGLU's
+/// rounding: `(a + b) / 2` for bytes). Errors as [`build_2d_mipmaps`]'.
+pub fn build_1d_mipmaps(
+    ctx: &mut Context,
+    internal: BaseFormat,
+    width: i32,
+    format: PixelFormat,
+    ty: PixelType,
+    data: &[u8],
+) -> Result<(), GluError> {
+    let target = TextureTarget::Texture1D;
+    build_2d_mipmaps_for(ctx, target, internal, width, 1, format, ty, data)
+}
+
+/// gluBuild3DMipmaps (GLU 1.3 §3.2) on the texture bound to
+/// GL_TEXTURE_3D: the `size` image of `format`/`ty` at `data`, unpacked
+/// with the context's unpack modes (GL_UNPACK_IMAGE_HEIGHT and
+/// GL_UNPACK_SKIP_IMAGES included), each side scaled to its
+/// [`nearest_power`] and then all halved until level 1 fits
+/// GL_MAX_3D_TEXTURE_SIZE / 2 (as libGLU asks a level-1 proxy), by area
+/// averaging; then each level the 2x2x2 box average of the one before
+/// (rounded; a side of 1 stays 1) down to 1x1x1, each specified with
+/// glTexImage3D. The unpack modes are left as they were.
+///
+/// Errors: a side below 1 ([`GluError::InvalidValue`]); `data` shorter than
+/// the image ([`GluError::InvalidOperation`]); a refused glTexImage3D (its
+/// GL error is recorded too).
+pub fn build_3d_mipmaps(
+    ctx: &mut Context,
+    internal: BaseFormat,
+    size: [i32; 3],
+    format: PixelFormat,
+    ty: PixelType,
+    data: &[u8],
+) -> Result<(), GluError> {
+    use parvo::texture::volume::resample_volume;
+    if size.iter().any(|&v| v < 1) {
+        return Err(GluError::InvalidValue);
+    }
+    let user = size.map(|v| v as u32);
+    let rgba = ctx.unpack_volume(user, format, ty, data)?;
+    let texels = pixel::to_rgba8(&rgba);
+    let limit = (parvo::texture::MAX_3D_TEXTURE_SIZE / 2) as u64;
+    let mut fit = user.map(|v| nearest_power(v).max(1));
+    while fit.iter().any(|&v| (if v > 1 { v / 2 } else { v }) > limit) {
+        fit = fit.map(|v| if v > 1 { v / 2 } else { v });
+    }
+    let fit = fit.map(|v| v as u32);
+    let mut level = if fit == user {
+        texels
+    } else {
+        resample_volume(&texels, user, fit)
+    };
+    let saved = (ctx.state().unpack, ctx.state().pixels.unpack_modes);
+    set_unpack(
+        ctx,
+        &PixelStore {
+            alignment: 1,
+            row_length: 0,
+            skip_rows: 0,
+            skip_pixels: 0,
+        },
+    );
+    let _ = ctx.pixel_store(false, PixelStoreParam::ImageHeight, 0);
+    let _ = ctx.pixel_store(false, PixelStoreParam::SkipImages, 0);
+    let mut result = Ok(());
+    let mut side = fit;
+    let levels = fit.iter().max().copied().unwrap_or(1).trailing_zeros() as i32;
+    for n in 0..=levels {
+        if n > 0 {
+            let half = side.map(|v| (v / 2).max(1));
+            level = resample_volume(&level, side, half);
+            side = half;
+        }
+        let bytes: Vec<u8> = level.iter().flatten().copied().collect();
+        let dims = side.map(|v| v as i32);
+        let ub = PixelType::UnsignedByte;
+        let r = ctx.tex_image_3d(n, internal, dims, 0, PixelFormat::Rgba, ub, Some(&bytes));
+        if let Err(e) = r {
+            result = Err(e.into());
+            break;
+        }
+    }
+    set_unpack(ctx, &saved.0);
+    let as_i32 = |v: u32| i32::try_from(v).unwrap_or(i32::MAX);
+    let _ = ctx.pixel_store(
+        false,
+        PixelStoreParam::ImageHeight,
+        as_i32(saved.1.image_height),
+    );
+    let _ = ctx.pixel_store(
+        false,
+        PixelStoreParam::SkipImages,
+        as_i32(saved.1.skip_images),
+    );
+    result
+}
+
 /// gluBuild2DMipmaps on the texture bound to GL_TEXTURE_2D: reads the
 /// `width` x `height` image of `format`/`ty` from `data` with the context's
 /// unpack modes; if a side is not a power of two, scales the image to
@@ -237,8 +339,10 @@ pub fn build_2d_mipmaps(
 /// [`build_2d_mipmaps`] into image target `target`: GL_TEXTURE_2D or a
 /// face of the bound cube map (GLU 1.3 accepts the cube map faces
 /// wherever it takes GL_TEXTURE_2D; a face's levels must be square, else
-/// the first glTexImage2D refuses them with GL_INVALID_VALUE).
-/// GL_TEXTURE_CUBE_MAP, which names no image, is [`GluError::InvalidEnum`].
+/// the first glTexImage2D refuses them with GL_INVALID_VALUE), or
+/// GL_TEXTURE_1D ([`build_1d_mipmaps`]: `height` is taken as 1).
+/// GL_TEXTURE_CUBE_MAP, which names no image, and GL_TEXTURE_3D are
+/// [`GluError::InvalidEnum`].
 #[allow(clippy::too_many_arguments)]
 pub fn build_2d_mipmaps_for(
     ctx: &mut Context,
@@ -250,9 +354,15 @@ pub fn build_2d_mipmaps_for(
     ty: PixelType,
     data: &[u8],
 ) -> Result<(), GluError> {
-    if target == TextureTarget::CubeMap {
+    if matches!(target, TextureTarget::CubeMap | TextureTarget::Texture3D) {
         return Err(GluError::InvalidEnum);
     }
+    // A 1D image is one row.
+    let height = if target == TextureTarget::Texture1D {
+        1
+    } else {
+        height
+    };
     if width < 1 || height < 1 {
         return Err(GluError::InvalidValue);
     }
@@ -294,17 +404,14 @@ pub fn build_2d_mipmaps_for(
         }
         let (lw, lh) = level.size();
         let (lty, bytes) = level.client_data();
-        let r = ctx.tex_image_2d(
-            target,
-            n,
-            internal,
-            lw as i32,
-            lh as i32,
-            0,
-            PixelFormat::Rgba,
-            lty,
-            Some(&bytes),
-        );
+        let (lw, lh) = (lw as i32, lh as i32);
+        let rgba = PixelFormat::Rgba;
+        let r = match target {
+            TextureTarget::Texture1D => {
+                ctx.tex_image_1d(n, internal, lw, 0, rgba, lty, Some(&bytes))
+            }
+            _ => ctx.tex_image_2d(target, n, internal, lw, lh, 0, rgba, lty, Some(&bytes)),
+        };
         if let Err(e) = r {
             result = Err(e.into());
             break;

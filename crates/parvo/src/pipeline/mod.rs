@@ -25,6 +25,7 @@ pub mod state;
 pub mod stencil;
 pub mod texgen;
 pub mod vertex;
+mod volume;
 
 pub use bump::{Bump, BumpMap};
 pub use combine::{AlphaOperand, Combine, CombineAlpha, CombineRgb, CombineSource, RgbOperand};
