@@ -7,5 +7,8 @@ pub mod gallery;
 pub mod minify;
 pub mod plane;
 pub mod png;
+pub mod progress;
 pub mod quality;
+pub mod render;
+pub mod scene;
 pub mod textures;

@@ -2,7 +2,7 @@
 //!
 //! With no arguments it renders the gallery into `./gallery/`.
 
-use parvo_cli::{bench, gallery, quality};
+use parvo_cli::{bench, gallery, quality, render};
 
 use anyhow::Result;
 use clap::{Parser, Subcommand};
@@ -29,6 +29,26 @@ enum Command {
         /// List the pictures instead of rendering them.
         #[arg(long)]
         list: bool,
+    },
+    /// Render a scene file (docs/scene-format.md) to a PNG, a numbered PNG
+    /// per frame of a range, or an animated GIF.
+    Render {
+        /// The scene file (TOML).
+        scene: PathBuf,
+        /// The output: OUT.png; with --frames, a name with #### for the
+        /// frame number (out/frame_####.png); or OUT.gif for a loop.
+        #[arg(short, long)]
+        out: PathBuf,
+        /// The picture size WxH (default: the scene's).
+        #[arg(long, value_parser = render::parse_size)]
+        size: Option<(u32, u32)>,
+        /// Render threads (default: every core; the image is the same).
+        #[arg(long)]
+        threads: Option<usize>,
+        /// The frames A..B (A to B-1) or A..=B (default: frame 0; a GIF
+        /// gets the whole animation).
+        #[arg(long, value_parser = render::FrameRange::parse)]
+        frames: Option<render::FrameRange>,
     },
     /// Time a fixed scene: the median frame time and Mpix/s.
     Bench {
@@ -85,6 +105,19 @@ fn run(cli: Cli) -> Result<()> {
         list: false,
     }) {
         Command::Gallery { out, only, list } => gallery::run(&out, only.as_deref(), list),
+        Command::Render {
+            scene,
+            out,
+            size,
+            threads,
+            frames,
+        } => render::run(&render::Options {
+            scene,
+            out,
+            size,
+            threads,
+            frames,
+        }),
         Command::Bench {
             scene,
             frames,

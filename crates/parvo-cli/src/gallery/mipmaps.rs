@@ -47,7 +47,7 @@ pub const LAYOUT: Picture = Picture {
 
 /// `c` tinted by `tint`: the tint scaled by the texel's brightness, so the
 /// pattern stays visible under the colour.
-fn tint_texel(c: [u8; 4], tint: [f32; 3]) -> [u8; 4] {
+pub(crate) fn tint_texel(c: [u8; 4], tint: [f32; 3]) -> [u8; 4] {
     let lum = (c[0] as f32 * 0.299 + c[1] as f32 * 0.587 + c[2] as f32 * 0.114) / 255.0;
     let k = 0.3 + 0.7 * lum;
     let [r, g, b] = tint.map(|t| (t * k * 255.0).round() as u8);

@@ -1,7 +1,7 @@
 //! The gallery: one picture per technique, each drawn through the
 //! GL-shaped Rust API exactly as a GL 1.x program would draw it.
 
-mod bump_textures;
+pub(crate) mod bump_textures;
 mod bump_wall;
 pub(crate) mod common;
 mod cube_map;
@@ -11,7 +11,7 @@ mod filters;
 mod lecture;
 mod lecture_mipmap;
 mod minification;
-mod mipmaps;
+pub(crate) mod mipmaps;
 mod multitexture;
 mod orange;
 mod per_pixel;
@@ -19,7 +19,7 @@ mod perspective;
 mod points_lines;
 mod projector;
 mod shadow;
-mod shapes;
+pub(crate) mod shapes;
 mod texgen;
 mod wrap;
 

@@ -80,6 +80,19 @@ pub fn torus(
     sides: u32,
     shade: Option<&Shade>,
 ) -> GlResult {
+    torus_on(gl, major, minor, rings, sides, shade, 1)
+}
+
+/// [`torus`] with its (s, t) on texture units 0 .. `units`.
+pub fn torus_on(
+    gl: &mut Context,
+    major: f32,
+    minor: f32,
+    rings: u32,
+    sides: u32,
+    shade: Option<&Shade>,
+    units: usize,
+) -> GlResult {
     let at = |i: u32, j: u32| {
         let (u, v) = (TAU * i as f32 / rings as f32, TAU * j as f32 / sides as f32);
         let n = [v.cos() * u.cos(), v.cos() * u.sin(), v.sin()];
@@ -94,7 +107,7 @@ pub fn torus(
         for j in 0..sides {
             for (a, b) in [(i, j), (i + 1, j), (i + 1, j + 1), (i, j + 1)] {
                 let (p, n, t, st) = at(a, b);
-                vertex(gl, shade, p, n, t, st);
+                vertex_on(gl, shade, units, p, n, t, st);
             }
         }
     }
@@ -152,6 +165,11 @@ pub fn sphere_on(
 
 /// The cube (−h, −h, −h)–(h, h, h), each face with (s, t) over [0, 1]².
 pub fn cube(gl: &mut Context, h: f32, shade: Option<&Shade>) -> GlResult {
+    cube_on(gl, h, shade, 1)
+}
+
+/// [`cube`] with its (s, t) on texture units 0 .. `units`.
+pub fn cube_on(gl: &mut Context, h: f32, shade: Option<&Shade>, units: usize) -> GlResult {
     // Per face: the normal and two in-face axes (s, t) with s × t = n.
     let faces: [([f32; 3], [f32; 3], [f32; 3]); 6] = [
         ([1.0, 0.0, 0.0], [0.0, 0.0, -1.0], [0.0, 1.0, 0.0]),
@@ -165,7 +183,8 @@ pub fn cube(gl: &mut Context, h: f32, shade: Option<&Shade>) -> GlResult {
     for (n, s, t) in faces {
         for (a, b) in [(-1.0, -1.0), (1.0, -1.0), (1.0, 1.0), (-1.0, 1.0)] {
             let p = [0, 1, 2].map(|k| h * (n[k] + a * s[k] + b * t[k]));
-            vertex(gl, shade, p, n, s, [(a + 1.0) / 2.0, (b + 1.0) / 2.0]);
+            let st = [(a + 1.0) / 2.0, (b + 1.0) / 2.0];
+            vertex_on(gl, shade, units, p, n, s, st);
         }
     }
     gl.end()
@@ -174,6 +193,11 @@ pub fn cube(gl: &mut Context, h: f32, shade: Option<&Shade>) -> GlResult {
 /// The square y = 0, |x|, |z| ≤ `h`, facing +y, in `n` x `n` quads, with
 /// (s, t) = (x, z) / (2h) + ½.
 pub fn floor(gl: &mut Context, h: f32, n: u32, shade: Option<&Shade>) -> GlResult {
+    floor_on(gl, h, n, shade, 1)
+}
+
+/// [`floor`] with its (s, t) on texture units 0 .. `units`.
+pub fn floor_on(gl: &mut Context, h: f32, n: u32, shade: Option<&Shade>, units: usize) -> GlResult {
     let at = |i: u32, j: u32| {
         let (u, v) = (i as f32 / n as f32, j as f32 / n as f32);
         ([h * (2.0 * u - 1.0), 0.0, h * (1.0 - 2.0 * v)], [u, v])
@@ -184,7 +208,8 @@ pub fn floor(gl: &mut Context, h: f32, n: u32, shade: Option<&Shade>) -> GlResul
             for (a, b) in [(i, j), (i + 1, j), (i + 1, j + 1), (i, j + 1)] {
                 let (p, st) = at(a, b);
                 // s along +x, t along −z: n × x̂ = −ẑ.
-                vertex(gl, shade, p, [0.0, 1.0, 0.0], [1.0, 0.0, 0.0], st);
+                let (n, t) = ([0.0, 1.0, 0.0], [1.0, 0.0, 0.0]);
+                vertex_on(gl, shade, units, p, n, t, st);
             }
         }
     }
@@ -214,4 +239,63 @@ pub fn wall(
         }
     }
     gl.end()
+}
+
+/// A capped cylinder along y, centred at the origin: `radius`, `height`,
+/// `slices` around and `stacks` along the side; s runs around (from +x
+/// towards −z), t up the side; each cap a fan of (s, t) = (x, z) / (2r) + ½.
+pub fn cylinder_on(
+    gl: &mut Context,
+    radius: f32,
+    height: f32,
+    slices: u32,
+    stacks: u32,
+    shade: Option<&Shade>,
+    units: usize,
+) -> GlResult {
+    let half = height / 2.0;
+    let side = |i: u32, j: u32| {
+        let u = TAU * i as f32 / slices as f32;
+        let (c, s) = (u.cos(), u.sin());
+        let y = -half + height * j as f32 / stacks as f32;
+        // Around from +x towards −z: ∂P/∂u ∝ (−sin u, 0, −cos u), and
+        // n × it = +y, the direction t grows in.
+        (
+            [radius * c, y, -radius * s],
+            [c, 0.0, -s],
+            [-s, 0.0, -c],
+            [i as f32 / slices as f32, j as f32 / stacks as f32],
+        )
+    };
+    gl.begin(Primitive::Quads)?;
+    for i in 0..slices {
+        for j in 0..stacks {
+            for (a, b) in [(i, j), (i + 1, j), (i + 1, j + 1), (i, j + 1)] {
+                let (p, n, t, st) = side(a, b);
+                vertex_on(gl, shade, units, p, n, t, st);
+            }
+        }
+    }
+    gl.end()?;
+    for (y, ny) in [(half, 1.0f32), (-half, -1.0)] {
+        gl.begin(Primitive::Polygon)?;
+        for k in 0..slices {
+            // Counter-clockwise seen from outside the cap.
+            let i = if ny > 0.0 { k } else { slices - k };
+            let u = TAU * i as f32 / slices as f32;
+            let (x, z) = (radius * u.cos(), -radius * u.sin());
+            let st = [x / (2.0 * radius) + 0.5, 0.5 - z / (2.0 * radius)];
+            vertex_on(
+                gl,
+                shade,
+                units,
+                [x, y, z],
+                [0.0, ny, 0.0],
+                [1.0, 0.0, 0.0],
+                st,
+            );
+        }
+        gl.end()?;
+    }
+    Ok(())
 }

@@ -1,0 +1,555 @@
+//! Drawing a scene through the GL-shaped Rust API, as a GL 1.x program
+//! would: gluPerspective and gluLookAt, glLight and glMaterial in world
+//! space, glFog, then per object its units' state (glTexParameter,
+//! glTexEnv, glTexGen, the TEXTURE matrix), its transform and its
+//! vertices. The built-in shapes are the gallery's.
+
+use super::assets::{Mesh, TexImage};
+use super::format::{self, SceneFile, Shape};
+use super::Scene;
+use crate::gallery::mipmaps::{tint_texel, LEVEL_TINTS};
+use crate::gallery::shapes::{self, Shade};
+use anyhow::{anyhow, Result};
+use parvo::pipeline::{
+    BlendFactor, ColorControl, CombineRgb, CompareFunc, CullFace, Face, FogMode, PolygonMode,
+    Primitive, TexEnvMode,
+};
+use parvo::texture::{AreaFilter, BaseFormat, MagFilter, MinFilter, PixelFormat, PixelType, Wrap};
+use parvo_gl::{
+    glu, Cap, ClearMask, Context, FogParam, GlResult, HintMode, HintTarget, LightModelParam,
+    LightParam, MaterialParam, MatrixMode, TexEnvParam, TexGenCoord, TexGenFunction, TexGenParam,
+    TexParam, TextureTarget,
+};
+
+const T2D: TextureTarget = TextureTarget::Texture2D;
+
+/// What the viewer changes over the scene file's own settings.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Overrides {
+    /// Every unit's min filter.
+    pub min_filter: Option<MinFilter>,
+    /// Every unit's maximum anisotropy.
+    pub anisotropy: Option<f32>,
+    /// Every unit's area filter.
+    pub area_filter: Option<AreaFilter>,
+    /// Perspective-correct (true) or affine (false) interpolation.
+    pub perspective_correct: Option<bool>,
+    /// Tint every unit's mip levels.
+    pub tint_levels: Option<bool>,
+    /// Draw every object as lines (glPolygonMode GL_LINE).
+    pub wireframe: bool,
+    /// Texturing on.
+    pub textures: bool,
+    /// Lighting on (when the scene lights).
+    pub lighting: bool,
+    /// Fog on (when the scene has fog).
+    pub fog: bool,
+}
+
+impl Default for Overrides {
+    fn default() -> Overrides {
+        Overrides {
+            min_filter: None,
+            anisotropy: None,
+            area_filter: None,
+            perspective_correct: None,
+            tint_levels: None,
+            wireframe: false,
+            textures: true,
+            lighting: true,
+            fog: true,
+        }
+    }
+}
+
+/// A context with a scene's textures uploaded, ready to draw its frames.
+pub struct Renderer {
+    /// The GL context drawn into.
+    pub gl: Context,
+    /// Per object, per unit, the texture name.
+    names: Vec<Vec<u32>>,
+    /// Per object, per unit, whether its levels are currently tinted.
+    tinted: Vec<Vec<bool>>,
+}
+
+impl Renderer {
+    /// A `width` x `height` context with every texture of `scene` made.
+    pub fn new(scene: &Scene, width: u32, height: u32) -> Result<Renderer> {
+        let mut gl = Context::new(width, height)?;
+        let mut names = Vec::new();
+        let mut tinted = Vec::new();
+        for (object, images) in scene.file.objects.iter().zip(&scene.images) {
+            let mut object_names = Vec::new();
+            let mut object_tints = Vec::new();
+            for (u, image) in images.iter().enumerate() {
+                let unit = object.get_ref().textures.get(u).map(|t| t.get_ref());
+                let srgb = unit.is_some_and(|t| t.srgb);
+                let tint = unit.is_some_and(|t| t.tint_levels);
+                let name = gl.gen_textures(1).map_err(gl_err)?[0];
+                upload(&mut gl, name, image, srgb, tint).map_err(gl_err)?;
+                object_names.push(name);
+                object_tints.push(tint);
+            }
+            names.push(object_names);
+            tinted.push(object_tints);
+        }
+        Ok(Renderer { gl, names, tinted })
+    }
+
+    /// Draws `state` (the scene at some time) over the whole framebuffer.
+    pub fn draw(&mut self, scene: &Scene, state: &SceneFile, ov: &Overrides) -> Result<()> {
+        self.retint(scene, ov).map_err(gl_err)?;
+        draw(&mut self.gl, scene, state, &self.names, ov).map_err(gl_err)?;
+        if let Some(e) = self.gl.get_error() {
+            return Err(anyhow!("GL error while drawing the scene: {e}"));
+        }
+        Ok(())
+    }
+
+    /// Re-specifies the units whose tint the overrides change.
+    fn retint(&mut self, scene: &Scene, ov: &Overrides) -> GlResult {
+        for (o, object) in scene.file.objects.iter().enumerate() {
+            for (u, image) in scene.images[o].iter().enumerate() {
+                let unit = object.get_ref().textures.get(u).map(|t| t.get_ref());
+                let want = ov
+                    .tint_levels
+                    .unwrap_or(unit.is_some_and(|t| t.tint_levels));
+                if want != self.tinted[o][u] {
+                    let srgb = unit.is_some_and(|t| t.srgb);
+                    upload(&mut self.gl, self.names[o][u], image, srgb, want)?;
+                    self.tinted[o][u] = want;
+                }
+            }
+        }
+        Ok(())
+    }
+}
+
+fn gl_err(e: impl std::fmt::Display) -> anyhow::Error {
+    anyhow!("GL refused the scene: {e}")
+}
+
+/// Specifies texture `name` from `image` with its whole pyramid
+/// (glGenerateMipmap, in linear light for sRGB content), each level tinted
+/// its own colour when `tint`.
+fn upload(gl: &mut Context, name: u32, image: &TexImage, srgb: bool, tint: bool) -> GlResult {
+    gl.active_texture(0)?;
+    gl.bind_texture(T2D, name)?;
+    tex_image(gl, 0, image.width, image.height, &image.rgba)?;
+    gl.tex_parameter(T2D, TexParam::GenerateMipmapLinearLight(srgb))?;
+    gl.generate_mipmap(T2D)?;
+    if tint {
+        for (level, tint) in LEVEL_TINTS.iter().enumerate() {
+            let Some(img) = gl.bound_texture().and_then(|t| t.level(level)).cloned() else {
+                break;
+            };
+            let bytes: Vec<u8> = img
+                .texels()
+                .iter()
+                .flat_map(|&c| tint_texel(c, *tint))
+                .collect();
+            tex_image(gl, level as i32, img.width(), img.height(), &bytes)?;
+        }
+    }
+    Ok(())
+}
+
+fn tex_image(gl: &mut Context, level: i32, w: u32, h: u32, rgba: &[u8]) -> GlResult {
+    gl.tex_image_2d(
+        T2D,
+        level,
+        BaseFormat::Rgba,
+        w as i32,
+        h as i32,
+        0,
+        PixelFormat::Rgba,
+        PixelType::UnsignedByte,
+        Some(rgba),
+    )
+}
+
+fn draw(
+    gl: &mut Context,
+    scene: &Scene,
+    s: &SceneFile,
+    names: &[Vec<u32>],
+    ov: &Overrides,
+) -> GlResult {
+    let (w, h) = (gl.framebuffer().width(), gl.framebuffer().height());
+    gl.viewport(0, 0, w as i32, h as i32)?;
+    let [r, g, b] = s.output.background.map(|c| c.0);
+    gl.clear_color(r, g, b, 1.0)?;
+    gl.clear(ClearMask::COLOR | ClearMask::DEPTH)?;
+    gl.enable(Cap::DepthTest)?;
+    gl.depth_func(CompareFunc::Less)?;
+    gl.enable(Cap::Normalize)?;
+    let correct = ov
+        .perspective_correct
+        .unwrap_or(s.camera.perspective_correct);
+    let hint = if correct {
+        HintMode::Nicest
+    } else {
+        HintMode::Fastest
+    };
+    gl.hint(HintTarget::PerspectiveCorrection, hint)?;
+    camera(gl, &s.camera, w as f64 / h as f64)?;
+    lighting(gl, s, ov.lighting)?;
+    fog(gl, s.fog.as_ref().filter(|_| ov.fog))?;
+    let lit = ov.lighting && s.lighting.is_some();
+    for (o, object) in s.objects.iter().enumerate() {
+        let object = object.get_ref();
+        let units = if ov.textures { names[o].len() } else { 0 };
+        units_state(gl, object, &names[o][..units], ov)?;
+        gl.push_matrix()?;
+        let [x, y, z] = object.translate;
+        gl.translatef(x, y, z)?;
+        let [angle, ax, ay, az] = object.rotate;
+        if angle != 0.0 {
+            gl.rotatef(angle, ax, ay, az)?;
+        }
+        let [sx, sy, sz] = object.scale;
+        gl.scalef(sx, sy, sz)?;
+        let mesh = scene.meshes[o].as_ref();
+        let mut color = object.color;
+        if let (Some(d), true) = (mesh.and_then(|m| m.diffuse), color == [1.0; 4]) {
+            color = [d[0], d[1], d[2], 1.0];
+        }
+        material(gl, object, color, lit)?;
+        per_object(gl, object, ov, true)?;
+        let shade = Shade {
+            color: [color[0], color[1], color[2]],
+            light: [0.0, 0.0, 1.0],
+            ambient: 1.0,
+        };
+        let shade = Some(&shade);
+        let units = units.max(1);
+        let (size, size2) = (object.size.0, object.size2.0);
+        let [a, b] = object.segments.map(|n| n.0);
+        match (object.shape, mesh) {
+            (_, Some(mesh)) => draw_mesh(gl, mesh, color, units)?,
+            (Some(Shape::Cube), _) => shapes::cube_on(gl, size, shade, units)?,
+            (Some(Shape::Sphere), _) => shapes::sphere_on(gl, size, a, b, shade, units)?,
+            (Some(Shape::Plane), _) => shapes::floor_on(gl, size, a, shade, units)?,
+            (Some(Shape::Torus), _) => shapes::torus_on(gl, size, size2, a, b, shade, units)?,
+            (Some(Shape::Cylinder), _) => shapes::cylinder_on(gl, size, size2, a, b, shade, units)?,
+            (None, None) => {}
+        }
+        per_object(gl, object, ov, false)?;
+        gl.pop_matrix()?;
+    }
+    // Leave every unit off and its matrix the identity.
+    units_state(gl, &format::Object::empty(), &[], ov)
+}
+
+fn camera(gl: &mut Context, c: &format::Camera, aspect: f64) -> GlResult {
+    let (near, far) = (*c.near.get_ref(), *c.far.get_ref());
+    gl.matrix_mode(MatrixMode::Projection)?;
+    gl.load_identity()?;
+    if let Some([l, r, b, t]) = c.frustum {
+        gl.frustum(l, r, b, t, near, far)?;
+    } else if let Some([l, r, b, t]) = c.ortho {
+        gl.ortho(l, r, b, t, near, far)?;
+    } else {
+        glu::perspective(gl, *c.fov.get_ref(), aspect, near, far)?;
+    }
+    gl.matrix_mode(MatrixMode::Modelview)?;
+    gl.load_identity()?;
+    let ([ex, ey, ez], [tx, ty, tz], [ux, uy, uz]) = (c.eye, c.target, c.up);
+    glu::look_at(gl, ex, ey, ez, tx, ty, tz, ux, uy, uz)
+}
+
+fn rgba(c: [f32; 3]) -> [f32; 4] {
+    [c[0], c[1], c[2], 1.0]
+}
+
+fn lighting(gl: &mut Context, s: &SceneFile, on: bool) -> GlResult {
+    let model = s.lighting.as_ref().filter(|_| on);
+    for i in 0..parvo::pipeline::MAX_LIGHTS {
+        gl.disable(Cap::Light(i))?;
+    }
+    let Some(model) = model else {
+        gl.disable(Cap::PerPixelLighting)?;
+        return gl.disable(Cap::Lighting);
+    };
+    gl.enable(Cap::Lighting)?;
+    gl.light_model(LightModelParam::Ambient(rgba(model.ambient)))?;
+    gl.light_model(LightModelParam::LocalViewer(model.local_viewer))?;
+    gl.light_model(LightModelParam::TwoSide(model.two_side))?;
+    let control = if model.separate_specular {
+        ColorControl::SeparateSpecularColor
+    } else {
+        ColorControl::SingleColor
+    };
+    gl.light_model(LightModelParam::ColorControl(control))?;
+    if model.per_pixel {
+        gl.enable(Cap::PerPixelLighting)?;
+    } else {
+        gl.disable(Cap::PerPixelLighting)?;
+    }
+    for (i, light) in s.lights.iter().enumerate() {
+        let l = light.get_ref();
+        gl.enable(Cap::Light(i))?;
+        // Given under the view matrix alone: world coordinates.
+        gl.light(i, LightParam::Position(l.position))?;
+        gl.light(i, LightParam::Ambient(rgba(l.ambient)))?;
+        gl.light(i, LightParam::Diffuse(rgba(l.diffuse)))?;
+        gl.light(i, LightParam::Specular(rgba(l.specular)))?;
+        gl.light(i, LightParam::SpotCutoff(l.spot_cutoff))?;
+        gl.light(i, LightParam::SpotExponent(l.spot_exponent))?;
+        gl.light(
+            i,
+            LightParam::SpotDirection(l.spot_direction.unwrap_or([0.0, 0.0, -1.0])),
+        )?;
+        let [c, lin, q] = l.attenuation;
+        gl.light(i, LightParam::ConstantAttenuation(c))?;
+        gl.light(i, LightParam::LinearAttenuation(lin))?;
+        gl.light(i, LightParam::QuadraticAttenuation(q))?;
+    }
+    Ok(())
+}
+
+fn fog(gl: &mut Context, f: Option<&format::Fog>) -> GlResult {
+    let cap = Cap::FragOps(parvo_gl::FragCap::Fog);
+    let Some(f) = f else {
+        return gl.disable(cap);
+    };
+    gl.enable(cap)?;
+    let mode = match f.mode {
+        format::FogMode::Linear => FogMode::Linear,
+        format::FogMode::Exp => FogMode::Exp,
+        format::FogMode::Exp2 => FogMode::Exp2,
+    };
+    gl.fog(FogParam::Mode(mode))?;
+    gl.fog(FogParam::Density(f.density))?;
+    gl.fog(FogParam::Start(f.start))?;
+    gl.fog(FogParam::End(f.end))?;
+    gl.fog(FogParam::Color(rgba(f.color)))
+}
+
+fn material(gl: &mut Context, o: &format::Object, color: [f32; 4], lit: bool) -> GlResult {
+    if !lit {
+        return Ok(());
+    }
+    let base = [color[0], color[1], color[2]];
+    let m = o.material.clone().unwrap_or(format::Material {
+        ambient: None,
+        diffuse: None,
+        specular: [0.0; 3],
+        emission: [0.0; 3],
+        shininess: 0.0,
+    });
+    let face = Face::FrontAndBack;
+    gl.material(
+        face,
+        MaterialParam::Ambient(rgba(m.ambient.unwrap_or(base))),
+    )?;
+    let mut diffuse = rgba(m.diffuse.unwrap_or(base));
+    diffuse[3] = color[3];
+    gl.material(face, MaterialParam::Diffuse(diffuse))?;
+    gl.material(face, MaterialParam::Specular(rgba(m.specular)))?;
+    gl.material(face, MaterialParam::Emission(rgba(m.emission)))?;
+    gl.material(face, MaterialParam::Shininess(m.shininess))
+}
+
+/// Culling, polygon mode and blending of one object: set before it is
+/// drawn (`on`), back to GL's defaults after.
+fn per_object(gl: &mut Context, o: &format::Object, ov: &Overrides, on: bool) -> GlResult {
+    if on && o.cull {
+        gl.enable(Cap::CullFace)?;
+    } else {
+        gl.disable(Cap::CullFace)?;
+    }
+    let mode = if on && (o.wireframe || ov.wireframe) {
+        PolygonMode::Line
+    } else {
+        PolygonMode::Fill
+    };
+    gl.polygon_mode(CullFace::FrontAndBack, mode)?;
+    match o.blend.filter(|_| on) {
+        None => gl.disable(Cap::Blend),
+        Some(format::BlendMode::Alpha) => {
+            gl.enable(Cap::Blend)?;
+            gl.blend_func(BlendFactor::SrcAlpha, BlendFactor::OneMinusSrcAlpha)
+        }
+        Some(format::BlendMode::Add) => {
+            gl.enable(Cap::Blend)?;
+            gl.blend_func(BlendFactor::One, BlendFactor::One)
+        }
+    }
+}
+
+/// Every unit's state for object `o`: units 0 .. names.len() on with the
+/// object's settings, the rest off; texgen planes given under the view
+/// matrix (world coordinates for eye-linear).
+fn units_state(gl: &mut Context, o: &format::Object, names: &[u32], ov: &Overrides) -> GlResult {
+    for u in 0..parvo::MAX_TEXTURE_UNITS {
+        gl.active_texture(u)?;
+        gl.matrix_mode(MatrixMode::Texture)?;
+        gl.load_identity()?;
+        gl.matrix_mode(MatrixMode::Modelview)?;
+        let Some(&name) = names.get(u) else {
+            gl.disable(Cap::Texture2D)?;
+            for c in TexGenCoord::ALL {
+                gl.disable(Cap::TextureGen(c))?;
+            }
+            continue;
+        };
+        let default_unit;
+        let t = match o.textures.get(u) {
+            Some(t) => t.get_ref(),
+            None => {
+                default_unit = format::TextureUnit::default_for_mtl();
+                &default_unit
+            }
+        };
+        gl.bind_texture(T2D, name)?;
+        gl.enable(Cap::Texture2D)?;
+        let min = ov.min_filter.unwrap_or(min_filter(t.min_filter));
+        gl.tex_parameter(T2D, TexParam::MinFilter(min))?;
+        gl.tex_parameter(T2D, TexParam::MagFilter(mag_filter(t.mag_filter)))?;
+        gl.tex_parameter(T2D, TexParam::WrapS(wrap(t.wrap_s.unwrap_or(t.wrap))))?;
+        gl.tex_parameter(T2D, TexParam::WrapT(wrap(t.wrap_t.unwrap_or(t.wrap))))?;
+        gl.tex_parameter(T2D, TexParam::BorderColor(t.border_color))?;
+        let aniso = ov.anisotropy.unwrap_or(t.anisotropy);
+        gl.tex_parameter(T2D, TexParam::MaxAnisotropy(aniso))?;
+        let area = ov.area_filter.unwrap_or(match t.area_filter {
+            format::AreaFilter::None => AreaFilter::None,
+            format::AreaFilter::Ewa => AreaFilter::Ewa,
+        });
+        gl.tex_parameter(T2D, TexParam::AreaFilter(area))?;
+        gl.tex_parameter(T2D, TexParam::LodBias(t.lod_bias))?;
+        env(gl, t)?;
+        texgen(gl, t)?;
+        let m = &t.matrix;
+        gl.matrix_mode(MatrixMode::Texture)?;
+        gl.translatef(m.translate[0], m.translate[1], 0.0)?;
+        if m.rotate != 0.0 {
+            gl.rotatef(m.rotate, 0.0, 0.0, 1.0)?;
+        }
+        gl.scalef(m.scale[0], m.scale[1], 1.0)?;
+        gl.matrix_mode(MatrixMode::Modelview)?;
+    }
+    gl.active_texture(0)
+}
+
+fn env(gl: &mut Context, t: &format::TextureUnit) -> GlResult {
+    use format::EnvMode as E;
+    let mode = match t.env {
+        E::Replace => TexEnvMode::Replace,
+        E::Modulate => TexEnvMode::Modulate,
+        E::Decal => TexEnvMode::Decal,
+        E::Blend => TexEnvMode::Blend,
+        E::Add => TexEnvMode::Add,
+        E::Combine => TexEnvMode::Combine,
+        E::Bump => TexEnvMode::Bump,
+    };
+    gl.tex_env(TexEnvParam::Mode(mode))?;
+    gl.tex_env(TexEnvParam::Color(t.env_color))?;
+    if let Some(f) = t.combine_rgb {
+        use format::CombineRgb as C;
+        let f = match f {
+            C::Replace => CombineRgb::Replace,
+            C::Modulate => CombineRgb::Modulate,
+            C::Add => CombineRgb::Add,
+            C::AddSigned => CombineRgb::AddSigned,
+            C::Interpolate => CombineRgb::Interpolate,
+            C::Subtract => CombineRgb::Subtract,
+            C::Dot3Rgb => CombineRgb::Dot3Rgb,
+        };
+        gl.tex_env(TexEnvParam::CombineRgb(f))?;
+    }
+    if t.env == E::Bump {
+        let map = match t.bump_map {
+            format::BumpMap::Height => parvo::pipeline::BumpMap::Height,
+            format::BumpMap::Normal => parvo::pipeline::BumpMap::TangentNormal,
+        };
+        gl.tex_env(TexEnvParam::BumpMap(map))?;
+        gl.tex_env(TexEnvParam::BumpScale(t.bump_scale))?;
+    }
+    Ok(())
+}
+
+fn texgen(gl: &mut Context, t: &format::TextureUnit) -> GlResult {
+    let Some(mode) = t.texgen else {
+        for c in TexGenCoord::ALL {
+            gl.disable(Cap::TextureGen(c))?;
+        }
+        return Ok(());
+    };
+    use format::TexGen as G;
+    let (function, coords): (TexGenFunction, &[TexGenCoord]) = match mode {
+        G::ObjectLinear => (TexGenFunction::ObjectLinear, &TexGenCoord::ALL),
+        G::EyeLinear => (TexGenFunction::EyeLinear, &TexGenCoord::ALL),
+        G::SphereMap => (TexGenFunction::SphereMap, &TexGenCoord::ALL[..2]),
+        G::ReflectionMap => (TexGenFunction::ReflectionMap, &TexGenCoord::ALL[..3]),
+        G::NormalMap => (TexGenFunction::NormalMap, &TexGenCoord::ALL[..3]),
+    };
+    let planes = t.texgen_planes.unwrap_or([
+        [1.0, 0.0, 0.0, 0.0],
+        [0.0, 1.0, 0.0, 0.0],
+        [0.0, 0.0, 1.0, 0.0],
+        [0.0, 0.0, 0.0, 1.0],
+    ]);
+    for (i, &c) in TexGenCoord::ALL.iter().enumerate() {
+        if !coords.contains(&c) {
+            gl.disable(Cap::TextureGen(c))?;
+            continue;
+        }
+        gl.tex_gen(c, TexGenParam::Mode(function))?;
+        match mode {
+            G::ObjectLinear => gl.tex_gen(c, TexGenParam::ObjectPlane(planes[i]))?,
+            G::EyeLinear => gl.tex_gen(c, TexGenParam::EyePlane(planes[i]))?,
+            _ => {}
+        }
+        gl.enable(Cap::TextureGen(c))?;
+    }
+    Ok(())
+}
+
+fn draw_mesh(gl: &mut Context, m: &Mesh, color: [f32; 4], units: usize) -> GlResult {
+    gl.begin(Primitive::Triangles)?;
+    gl.color4f(color[0], color[1], color[2], color[3]);
+    for &i in &m.indices {
+        let i = i as usize;
+        let ([nx, ny, nz], [s, t], [tx, ty, tz, tw]) = (m.normals[i], m.uvs[i], m.tangents[i]);
+        gl.normal3f(nx, ny, nz);
+        gl.tangent4f(tx, ty, tz, tw);
+        for u in 0..units {
+            gl.multi_tex_coord4f(u, s, t, 0.0, 1.0)?;
+        }
+        let [x, y, z] = m.positions[i];
+        gl.vertex3f(x, y, z);
+    }
+    gl.end()
+}
+
+/// The GL min filter of a scene-file name.
+pub fn min_filter(f: format::MinFilter) -> MinFilter {
+    use format::MinFilter as F;
+    match f {
+        F::Nearest => MinFilter::Nearest,
+        F::Linear => MinFilter::Linear,
+        F::NearestMipmapNearest => MinFilter::NearestMipmapNearest,
+        F::LinearMipmapNearest => MinFilter::LinearMipmapNearest,
+        F::NearestMipmapLinear => MinFilter::NearestMipmapLinear,
+        F::LinearMipmapLinear => MinFilter::LinearMipmapLinear,
+    }
+}
+
+fn mag_filter(f: format::MagFilter) -> MagFilter {
+    match f {
+        format::MagFilter::Nearest => MagFilter::Nearest,
+        format::MagFilter::Linear => MagFilter::Linear,
+    }
+}
+
+fn wrap(w: format::Wrap) -> Wrap {
+    use format::Wrap as W;
+    match w {
+        W::Repeat => Wrap::Repeat,
+        W::Clamp => Wrap::Clamp,
+        W::ClampToEdge => Wrap::ClampToEdge,
+        W::ClampToBorder => Wrap::ClampToBorder,
+        W::MirroredRepeat => Wrap::MirroredRepeat,
+    }
+}

@@ -1,0 +1,206 @@
+//! Scene files: a TOML description of a camera, lights, fog, objects
+//! (built-in shapes or OBJ meshes) with their texture units, and keyframe
+//! animation (`docs/scene-format.md`). [`Scene::load`] reads and checks a
+//! file and decodes every file it names; [`build`] draws it onto a
+//! `parvo_gl::Context`.
+
+pub mod animate;
+pub mod assets;
+pub mod build;
+pub mod format;
+pub mod parse;
+
+pub use build::{Overrides, Renderer};
+pub use parse::SceneError;
+
+use assets::{Mesh, TexImage};
+use format::SceneFile;
+use parse::Source;
+use std::path::{Path, PathBuf};
+
+/// A loaded scene: the parsed file, its decoded images and meshes, its
+/// checked animation tracks, and notes on what was defaulted.
+#[derive(Debug, Clone)]
+pub struct Scene {
+    /// The scene file's path.
+    pub path: PathBuf,
+    /// The file as written (the state at time 0 before tracks apply).
+    pub file: SceneFile,
+    /// Per object, its mesh when it names one.
+    pub meshes: Vec<Option<Mesh>>,
+    /// Per object, per texture unit, the unit's image.
+    pub images: Vec<Vec<TexImage>>,
+    /// The animation tracks.
+    pub tracks: Vec<animate::Track>,
+    /// What the loader computed or defaulted (missing normals, ...).
+    pub notes: Vec<String>,
+}
+
+impl Scene {
+    /// Reads, parses and checks the scene file at `path` and every file it
+    /// names (relative to the scene file's folder).
+    pub fn load(path: &Path) -> Result<Scene, SceneError> {
+        let source = Source::read(path)?;
+        let file = source.parse()?;
+        let dir = path.parent().unwrap_or(Path::new("")).to_path_buf();
+        let mut notes = Vec::new();
+        check_camera(&source, &file)?;
+        if let Some(light) = file.lights.get(parvo::pipeline::MAX_LIGHTS) {
+            return Err(source.error_at(
+                &light.span(),
+                format!(
+                    "too many lights: expected at most {}",
+                    parvo::pipeline::MAX_LIGHTS
+                ),
+            ));
+        }
+        let mut meshes = Vec::new();
+        let mut images = Vec::new();
+        for object in &file.objects {
+            let o = object.get_ref();
+            let mesh = match (&o.shape, &o.mesh) {
+                (Some(_), None) => None,
+                (None, Some(mesh)) => {
+                    let at = dir.join(mesh.get_ref());
+                    Some(
+                        assets::read_obj(&at, &mut notes)
+                            .map_err(|m| source.error_at(&mesh.span(), m))?,
+                    )
+                }
+                _ => {
+                    return Err(source.error_at(
+                        &object.span(),
+                        "an object needs exactly one of `shape` or `mesh`",
+                    ))
+                }
+            };
+            if o.textures.len() > parvo::MAX_TEXTURE_UNITS {
+                return Err(source.error_at(
+                    &o.textures[parvo::MAX_TEXTURE_UNITS].span(),
+                    format!(
+                        "too many texture units: expected at most {}",
+                        parvo::MAX_TEXTURE_UNITS
+                    ),
+                ));
+            }
+            let mut units = Vec::new();
+            for unit in &o.textures {
+                let u = unit.get_ref();
+                let image = match (&u.image, u.procedural) {
+                    (Some(file), None) => {
+                        assets::read_image(&dir.join(file.get_ref()), parvo::MAX_TEXTURE_SIZE)
+                            .map_err(|m| source.error_at(&file.span(), m))?
+                    }
+                    (None, Some(kind)) => assets::procedural(kind, u.procedural_size.0),
+                    _ => {
+                        return Err(source.error_at(
+                            &unit.span(),
+                            "a texture unit needs exactly one of `image` or `procedural`",
+                        ))
+                    }
+                };
+                if u.anisotropy < 1.0 || !u.anisotropy.is_finite() {
+                    return Err(source.error_at(
+                        &unit.span(),
+                        format!("expected `anisotropy` of 1 or more, found {}", u.anisotropy),
+                    ));
+                }
+                if u.env == format::EnvMode::Combine && u.combine_rgb.is_none() {
+                    return Err(
+                        source.error_at(&unit.span(), "`env = \"combine\"` needs `combine_rgb`")
+                    );
+                }
+                units.push(image);
+            }
+            // An OBJ whose MTL names a diffuse texture, given no unit of its
+            // own, gets that texture on unit 0.
+            if let (Some(m), true) = (&mesh, units.is_empty()) {
+                if let Some(tex) = &m.diffuse_texture {
+                    let span = o.mesh.as_ref().map(|m| m.span()).unwrap_or(0..0);
+                    units.push(
+                        assets::read_image(tex, parvo::MAX_TEXTURE_SIZE).map_err(|e| {
+                            source.error_at(&span, format!("its MTL's map_Kd: {e}"))
+                        })?,
+                    );
+                    notes.push(format!(
+                        "{}: texture unit 0 from the MTL's map_Kd `{}`",
+                        path.display(),
+                        tex.display()
+                    ));
+                }
+            }
+            meshes.push(mesh);
+            images.push(units);
+        }
+        let mut tracks = Vec::new();
+        if let Some(anim) = &file.animation {
+            for track in &anim.tracks {
+                let t = track.get_ref();
+                let target = animate::Target::parse(&t.property, &file)
+                    .and_then(|target| animate::check(target, &t.times, &t.values).map(|()| target))
+                    .map_err(|m| source.error_at(&track.span(), m))?;
+                tracks.push(animate::Track {
+                    target,
+                    times: t.times.clone(),
+                    values: t.values.clone(),
+                });
+            }
+        }
+        Ok(Scene {
+            path: path.to_path_buf(),
+            file,
+            meshes,
+            images,
+            tracks,
+            notes,
+        })
+    }
+
+    /// The number of frames of the animation (1 for a still scene).
+    pub fn frame_count(&self) -> u32 {
+        self.file.animation.as_ref().map_or(1, |a| a.frames.0)
+    }
+
+    /// Frames per second (24 for a still scene).
+    pub fn fps(&self) -> f64 {
+        self.file
+            .animation
+            .as_ref()
+            .map_or(24.0, |a| a.fps.0 as f64)
+    }
+
+    /// The scene's state at frame `frame`.
+    pub fn at_frame(&self, frame: u32) -> SceneFile {
+        animate::at_time(&self.file, &self.tracks, frame as f64 / self.fps())
+    }
+
+    /// The picture size the file asks for.
+    pub fn size(&self) -> (u32, u32) {
+        let [w, h] = self.file.output.size;
+        (w.0, h.0)
+    }
+}
+
+fn check_camera(source: &Source, file: &SceneFile) -> Result<(), SceneError> {
+    let c = &file.camera;
+    let (near, far, fov) = (*c.near.get_ref(), *c.far.get_ref(), *c.fov.get_ref());
+    if !(near.is_finite() && near > 0.0) {
+        return Err(source.error_at(
+            &c.near.span(),
+            format!("expected a positive `near`, found {near}"),
+        ));
+    }
+    if !(far.is_finite() && far > near) {
+        return Err(source.error_at(
+            &c.far.span(),
+            format!("expected `far` greater than `near` ({near}), found {far}"),
+        ));
+    }
+    if !(fov > 0.0 && fov < 180.0) {
+        return Err(source.error_at(
+            &c.fov.span(),
+            format!("expected a field of view between 0 and 180 degrees, found {fov}"),
+        ));
+    }
+    Ok(())
+}
