@@ -20,8 +20,16 @@ pub fn write(fb: &Framebuffer, path: &Path) -> Result<()> {
 pub fn write_rgb(width: u32, height: u32, rgb: Vec<u8>, path: &Path) -> Result<()> {
     let img = image::RgbImage::from_raw(width, height, rgb).context("image size")?;
     let tmp = path.with_extension("png.tmp");
-    img.save_with_format(&tmp, image::ImageFormat::Png)
-        .with_context(|| format!("writing {}", tmp.display()))?;
-    std::fs::rename(&tmp, path).with_context(|| format!("renaming into {}", path.display()))?;
-    Ok(())
+    let written = img
+        .save_with_format(&tmp, image::ImageFormat::Png)
+        .with_context(|| format!("cannot write {}", tmp.display()))
+        .and_then(|()| {
+            std::fs::rename(&tmp, path)
+                .with_context(|| format!("cannot write {} (renaming into it)", path.display()))
+        });
+    if written.is_err() {
+        // Nothing half-written is left behind.
+        let _ = std::fs::remove_file(&tmp);
+    }
+    written
 }

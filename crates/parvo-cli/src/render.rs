@@ -191,13 +191,15 @@ pub fn write_gif(out: &Path, w: u32, h: u32, fps: f64, frames: Vec<Vec<u8>>) -> 
             enc.encode_frame(image::Frame::from_parts(img, 0, 0, delay))
                 .with_context(|| format!("encoding `{}`", tmp.display()))?;
         }
-        Ok(())
+        drop(enc);
+        std::fs::rename(&tmp, out)
+            .with_context(|| format!("cannot write `{}` (renaming into it)", out.display()))
     })();
-    if let Err(e) = result {
+    if result.is_err() {
+        // Nothing half-written is left behind.
         let _ = std::fs::remove_file(&tmp);
-        return Err(e);
     }
-    std::fs::rename(&tmp, out).with_context(|| format!("renaming into `{}`", out.display()))
+    result
 }
 
 #[cfg(test)]

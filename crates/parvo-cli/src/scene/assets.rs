@@ -23,20 +23,26 @@ pub struct TexImage {
 /// Reads a PNG or JPEG (decided by its content, not its name), refusing
 /// images wider or taller than `max` texels before decoding them.
 pub fn read_image(path: &Path, max: u32) -> Result<TexImage, String> {
-    let reader = image::ImageReader::open(path)
-        .map_err(|e| format!("cannot open `{}`: {e}", path.display()))?
-        .with_guessed_format()
-        .map_err(|e| format!("cannot read `{}`: {e}", path.display()))?;
-    match reader.format() {
-        Some(image::ImageFormat::Png | image::ImageFormat::Jpeg) => {}
+    let bytes =
+        std::fs::read(path).map_err(|e| format!("cannot open `{}`: {e}", path.display()))?;
+    let format = match image::guess_format(&bytes) {
+        Ok(f @ (image::ImageFormat::Png | image::ImageFormat::Jpeg)) => f,
         _ => {
             return Err(format!(
                 "`{}` is not a PNG or JPEG image (expected PNG or JPEG data)",
                 path.display()
             ))
         }
+    };
+    // A JPEG ends with its end-of-image marker; without it the file was
+    // cut short (the decoder would fill the missing rows in grey).
+    if format == image::ImageFormat::Jpeg && !bytes.ends_with(&[0xFF, 0xD9]) {
+        return Err(format!(
+            "`{}` is a truncated JPEG (expected the end-of-image marker at its end)",
+            path.display()
+        ));
     }
-    let mut reader = reader;
+    let mut reader = image::ImageReader::with_format(std::io::Cursor::new(&bytes), format);
     let mut limits = image::Limits::default();
     limits.max_image_width = Some(max);
     limits.max_image_height = Some(max);

@@ -1,0 +1,321 @@
+//! Scene-file mistakes: each kind gives its message at the right file,
+//! line and column (the place of the offending key or value), and bad
+//! files named by a scene (corrupt or truncated PNG, JPEG, OBJ, MTL,
+//! oversized textures, missing paths) are refused with a clear message.
+
+use parvo_cli::scene::{Scene, SceneError};
+use std::path::{Path, PathBuf};
+
+/// A fresh folder under the target directory for one test.
+fn folder(name: &str) -> PathBuf {
+    let dir = Path::new(env!("CARGO_TARGET_TMPDIR"))
+        .join("scene_errors")
+        .join(name);
+    let _ = std::fs::remove_dir_all(&dir);
+    std::fs::create_dir_all(&dir).unwrap();
+    dir
+}
+
+const CAMERA: &str = "[camera]\neye = [0, 1, 4]\n";
+
+/// Loads `text` written as `scene.toml` in `dir`, expecting an error.
+fn error_in(dir: &Path, text: &str) -> SceneError {
+    let path = dir.join("scene.toml");
+    std::fs::write(&path, text).unwrap();
+    match Scene::load(&path) {
+        Ok(_) => panic!("the scene loaded:\n{text}"),
+        Err(e) => e,
+    }
+}
+
+/// Checks the error's place and that its message contains each of `words`.
+fn expect(e: &SceneError, line: usize, column: usize, words: &[&str]) {
+    let shown = e.to_string();
+    assert_eq!((e.line, e.column), (line, column), "{shown}");
+    assert!(shown.contains("scene.toml:"), "{shown}");
+    assert!(
+        shown.starts_with(&format!("{}:{line}:{column}: ", e.file.display())),
+        "{shown}"
+    );
+    for w in words {
+        assert!(shown.contains(w), "`{w}` not in: {shown}");
+    }
+}
+
+#[test]
+fn unknown_key_names_the_key_and_the_expected_ones() {
+    let dir = folder("unknown_key");
+    let e = error_in(&dir, &format!("{CAMERA}fov = 45\nzoom = 2\n"));
+    expect(
+        &e,
+        4,
+        1,
+        &["unknown field `zoom`", "expected one of", "`eye`"],
+    );
+}
+
+#[test]
+fn unknown_table_is_refused() {
+    let dir = folder("unknown_table");
+    let e = error_in(&dir, &format!("{CAMERA}[lights]\nx = 1\n"));
+    expect(&e, 3, 2, &["unknown field `lights`"]);
+}
+
+#[test]
+fn bad_enum_value_lists_the_accepted_ones() {
+    let dir = folder("bad_enum");
+    let text = format!(
+        "{CAMERA}[[object]]\nshape = \"cube\"\n[[object.texture]]\nprocedural = \"checker\"\nmin_filter = \"trilinear\"\n"
+    );
+    let e = error_in(&dir, &text);
+    expect(
+        &e,
+        7,
+        14,
+        &[
+            "unknown variant `trilinear`",
+            "linear_mipmap_linear",
+            "nearest",
+        ],
+    );
+}
+
+#[test]
+fn wrong_type_says_what_was_expected() {
+    let dir = folder("wrong_type");
+    let e = error_in(&dir, "[camera]\neye = \"far away\"\n");
+    expect(&e, 2, 7, &["invalid type", "expected an array"]);
+}
+
+#[test]
+fn missing_camera_is_reported() {
+    let dir = folder("missing_camera");
+    let e = error_in(&dir, "[[object]]\nshape = \"cube\"\n");
+    assert!(e.to_string().contains("missing field `camera`"), "{e}");
+}
+
+#[test]
+fn out_of_range_values_are_placed_at_the_value() {
+    let dir = folder("bad_values");
+    let e = error_in(
+        &dir,
+        &format!("{CAMERA}[[object]]\nshape = \"sphere\"\nsize = -1\n"),
+    );
+    expect(&e, 5, 8, &["expected a positive number, found -1"]);
+    let e = error_in(&dir, &format!("[output]\nsize = [0, 10]\n{CAMERA}"));
+    expect(&e, 2, 8, &["expected a size from 1 to 16384, found 0"]);
+    let e = error_in(&dir, &format!("[output]\nbackground = [0, 2, 0]\n{CAMERA}"));
+    expect(&e, 2, 14, &["expected a number from 0 to 1, found 2"]);
+    let e = error_in(&dir, &format!("{CAMERA}near = 5\nfar = 1\n"));
+    expect(
+        &e,
+        4,
+        7,
+        &["expected `far` greater than `near` (5), found 1"],
+    );
+    let e = error_in(&dir, &format!("{CAMERA}fov = 190\n"));
+    expect(&e, 3, 7, &["field of view between 0 and 180"]);
+    let e = error_in(
+        &dir,
+        &format!("{CAMERA}[[object]]\nshape = \"cube\"\n[[object.texture]]\nprocedural = \"checker\"\nanisotropy = 0.5\n"),
+    );
+    expect(&e, 5, 1, &["expected `anisotropy` of 1 or more, found 0.5"]);
+}
+
+#[test]
+fn toml_syntax_error_is_placed() {
+    let dir = folder("syntax");
+    let e = error_in(&dir, &format!("{CAMERA}target = [0, 0\n"));
+    assert_eq!(e.line, 3, "{e}");
+    assert!(e.to_string().contains("scene.toml:3:"), "{e}");
+}
+
+#[test]
+fn an_object_needs_one_shape_or_mesh() {
+    let dir = folder("shape_or_mesh");
+    let e = error_in(
+        &dir,
+        &format!("{CAMERA}[[object]]\ntranslate = [1, 0, 0]\n"),
+    );
+    expect(&e, 3, 1, &["exactly one of `shape` or `mesh`"]);
+    let e = error_in(
+        &dir,
+        &format!("{CAMERA}[[object]]\nshape = \"cube\"\n[[object.texture]]\nwrap = \"clamp\"\n"),
+    );
+    expect(&e, 5, 1, &["exactly one of `image` or `procedural`"]);
+}
+
+#[test]
+fn missing_files_are_placed_at_the_key_naming_them() {
+    let dir = folder("missing_files");
+    let text = format!(
+        "{CAMERA}[[object]]\nshape = \"cube\"\n[[object.texture]]\nimage = \"no/such.png\"\n"
+    );
+    let e = error_in(&dir, &text);
+    expect(&e, 6, 9, &["cannot open", "no/such.png"]);
+    let e = error_in(&dir, &format!("{CAMERA}[[object]]\nmesh = \"gone.obj\"\n"));
+    expect(&e, 4, 8, &["cannot open", "gone.obj"]);
+    let missing = dir.join("nothing_here.toml");
+    let e = Scene::load(&missing).unwrap_err();
+    assert!(e.to_string().contains("cannot read the scene file"), "{e}");
+}
+
+#[test]
+fn animation_tracks_are_checked() {
+    let dir = folder("tracks");
+    let head =
+        format!("{CAMERA}[[object]]\nname = \"a\"\nshape = \"cube\"\n[animation]\nframes = 4\n");
+    let e = error_in(
+        &dir,
+        &format!("{head}[[animation.track]]\nproperty = \"object.b.translate\"\ntimes = [0]\nvalues = [[0, 0, 0]]\n"),
+    );
+    expect(&e, 8, 1, &["no object is named `b`"]);
+    let e = error_in(
+        &dir,
+        &format!(
+            "{head}[[animation.track]]\nproperty = \"camera.zoom\"\ntimes = [0]\nvalues = [[0]]\n"
+        ),
+    );
+    expect(&e, 8, 1, &["unknown property `camera.zoom`", "camera.eye"]);
+    let e = error_in(
+        &dir,
+        &format!("{head}[[animation.track]]\nproperty = \"camera.eye\"\ntimes = [0, 1]\nvalues = [[0, 0]]\n"),
+    );
+    expect(&e, 8, 1, &["as many values as times"]);
+    let e = error_in(
+        &dir,
+        &format!("{head}[[animation.track]]\nproperty = \"camera.eye\"\ntimes = [1, 0]\nvalues = [[0, 0, 0], [1, 1, 1]]\n"),
+    );
+    expect(&e, 8, 1, &["strictly increasing"]);
+}
+
+/// A scene with one cube wearing `image`.
+fn textured(image: &str) -> String {
+    format!("{CAMERA}[[object]]\nshape = \"cube\"\n[[object.texture]]\nimage = \"{image}\"\n")
+}
+
+fn png_bytes(w: u32, h: u32) -> Vec<u8> {
+    let img = image::RgbImage::from_pixel(w, h, image::Rgb([200, 100, 50]));
+    let mut out = std::io::Cursor::new(Vec::new());
+    img.write_to(&mut out, image::ImageFormat::Png).unwrap();
+    out.into_inner()
+}
+
+fn jpeg_bytes(w: u32, h: u32) -> Vec<u8> {
+    let img = image::RgbImage::from_fn(w, h, |x, y| image::Rgb([(x * 7) as u8, (y * 5) as u8, 90]));
+    let mut out = std::io::Cursor::new(Vec::new());
+    img.write_to(&mut out, image::ImageFormat::Jpeg).unwrap();
+    out.into_inner()
+}
+
+#[test]
+fn corrupt_and_truncated_images_are_refused() {
+    let dir = folder("images");
+    let png = png_bytes(16, 16);
+    let jpeg = jpeg_bytes(32, 32);
+    // The good ones load.
+    std::fs::write(dir.join("good.png"), &png).unwrap();
+    std::fs::write(dir.join("good.jpg"), &jpeg).unwrap();
+    for good in ["good.png", "good.jpg"] {
+        let path = dir.join("scene.toml");
+        std::fs::write(&path, textured(good)).unwrap();
+        Scene::load(&path).unwrap_or_else(|e| panic!("{good}: {e}"));
+    }
+    let mut corrupt_png = png.clone();
+    for b in &mut corrupt_png[40..] {
+        *b ^= 0x5a;
+    }
+    let mut corrupt_jpeg = jpeg.clone();
+    for b in &mut corrupt_jpeg[2..40] {
+        *b = 0xff;
+    }
+    let cases: [(&str, Vec<u8>, &str); 5] = [
+        (
+            "truncated.png",
+            png[..png.len() / 2].to_vec(),
+            "not a valid image",
+        ),
+        ("corrupt.png", corrupt_png, "not a valid image"),
+        (
+            "truncated.jpg",
+            jpeg[..jpeg.len() / 2].to_vec(),
+            "is a truncated JPEG",
+        ),
+        ("corrupt.jpg", corrupt_jpeg, "not a valid image"),
+        (
+            "text.png",
+            b"hello, not an image".to_vec(),
+            "not a PNG or JPEG",
+        ),
+    ];
+    for (name, bytes, words) in cases {
+        std::fs::write(dir.join(name), bytes).unwrap();
+        let e = error_in(&dir, &textured(name));
+        expect(&e, 6, 9, &[name, words]);
+    }
+}
+
+#[test]
+fn textures_larger_than_the_limit_are_refused() {
+    let dir = folder("too_large");
+    let side = parvo::MAX_TEXTURE_SIZE + 1;
+    std::fs::write(dir.join("wide.png"), png_bytes(side, 1)).unwrap();
+    let e = error_in(&dir, &textured("wide.png"));
+    expect(
+        &e,
+        6,
+        9,
+        &["wide.png", "larger than the texture limit of 16384x16384"],
+    );
+}
+
+#[test]
+fn corrupt_and_truncated_meshes_are_refused() {
+    let dir = folder("meshes");
+    let obj = "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n";
+    let cases = [
+        (
+            "bad_number.obj",
+            "v 0 0 0\nv 1 zero 0\nv 0 1 0\nf 1 2 3\n",
+            "not a valid OBJ",
+        ),
+        (
+            "out_of_range.obj",
+            "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 9\n",
+            "not a valid OBJ",
+        ),
+        (
+            "truncated.obj",
+            "v 0 0 0\nv 1 0 0\nv 0 1",
+            "not a valid OBJ",
+        ),
+        ("no_faces.obj", "v 0 0 0\nv 1 0 0\n", "has no faces"),
+        (
+            "missing_mtl.obj",
+            "mtllib nowhere.mtl\nv 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n",
+            "MTL",
+        ),
+        (
+            "bad_mtl.obj",
+            "mtllib bad.mtl\nv 0 0 0\nv 1 0 0\nv 0 1 0\nusemtl m\nf 1 2 3\n",
+            "MTL",
+        ),
+    ];
+    std::fs::write(dir.join("bad.mtl"), "newmtl m\nKd 1 one 1\n").unwrap();
+    std::fs::write(dir.join("good.obj"), obj).unwrap();
+    let path = dir.join("scene.toml");
+    std::fs::write(&path, format!("{CAMERA}[[object]]\nmesh = \"good.obj\"\n")).unwrap();
+    let scene = Scene::load(&path).unwrap();
+    // Normals computed and texture coordinates projected, and said so.
+    assert_eq!(scene.notes.len(), 2, "{:?}", scene.notes);
+    assert!(scene.notes[0].contains("computed smooth normals"));
+    assert!(scene.notes[1].contains("no texture coordinates"));
+    let mesh = scene.meshes[0].as_ref().unwrap();
+    assert_eq!(mesh.normals, vec![[0.0, 0.0, 1.0]; 3]);
+    assert_eq!(mesh.uvs, vec![[0.0, 0.0], [1.0, 0.0], [0.0, 1.0]]);
+    for (name, text, words) in cases {
+        std::fs::write(dir.join(name), text).unwrap();
+        let e = error_in(&dir, &format!("{CAMERA}[[object]]\nmesh = \"{name}\"\n"));
+        expect(&e, 4, 8, &[name, words]);
+    }
+}
