@@ -8,6 +8,7 @@ mod cube_map;
 mod env;
 mod env_map;
 mod filters;
+pub mod index;
 mod lecture;
 mod lecture_mipmap;
 mod minification;
@@ -84,8 +85,9 @@ pub fn render(p: &Picture) -> Result<Context> {
 /// `parvo gallery`: renders the pictures whose name contains `only` (all
 /// when `None`) into `out`, printing each file written.
 pub fn run(out: &Path, only: Option<&str>, list: bool) -> Result<()> {
-    let chosen: Vec<Picture> = pictures()
-        .into_iter()
+    let all = pictures();
+    let chosen: Vec<&Picture> = all
+        .iter()
         .filter(|p| only.is_none_or(|o| p.name.contains(o)))
         .collect();
     if list {
@@ -101,21 +103,48 @@ pub fn run(out: &Path, only: Option<&str>, list: bool) -> Result<()> {
         ));
     }
     std::fs::create_dir_all(out).with_context(|| format!("creating {}", out.display()))?;
+    let mut summary = crate::progress::Summary::new();
+    let bar = crate::progress::bar(chosen.len() as u64, "pictures");
     for p in &chosen {
-        let start = std::time::Instant::now();
+        bar.set_message(p.name);
         let gl = render(p)?;
         let path = out.join(format!("{}.png", p.name));
         crate::png::write(gl.framebuffer(), &path)?;
-        println!(
-            "wrote {}  ({}x{}, {:.1} ms)  {}",
+        bar.println(format!(
+            "wrote {}  ({}x{})",
             path.display(),
             p.size.0,
-            p.size.1,
-            start.elapsed().as_secs_f64() * 1e3,
-            p.about
-        );
+            p.size.1
+        ));
+        summary.wrote(path.display().to_string());
+        bar.inc(1);
     }
+    bar.finish_and_clear();
+    // The page lists every picture whose PNG is in the folder now: those
+    // just written and those of earlier runs.
+    let present: Vec<&Picture> = all
+        .iter()
+        .filter(|p| out.join(format!("{}.png", p.name)).is_file())
+        .collect();
+    let page = out.join("index.html");
+    write_atomically(&page, index::html(&present).as_bytes())?;
+    summary.wrote(page.display().to_string());
+    println!("{}", summary.line());
     Ok(())
+}
+
+/// Writes `bytes` to a temporary file beside `path`, then renames it in.
+fn write_atomically(path: &Path, bytes: &[u8]) -> Result<()> {
+    let tmp = path.with_extension("html.tmp");
+    let written = std::fs::write(&tmp, bytes)
+        .with_context(|| format!("cannot write {}", tmp.display()))
+        .and_then(|()| {
+            std::fs::rename(&tmp, path).with_context(|| format!("cannot write {}", path.display()))
+        });
+    if written.is_err() {
+        let _ = std::fs::remove_file(&tmp);
+    }
+    written
 }
 
 #[cfg(test)]
