@@ -4,6 +4,7 @@
 pub mod bench;
 pub mod font;
 pub mod gallery;
+pub mod info;
 pub mod minify;
 pub mod plane;
 pub mod png;

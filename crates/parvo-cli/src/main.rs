@@ -2,7 +2,7 @@
 //!
 //! With no arguments it renders the gallery into `./gallery/`.
 
-use parvo_cli::{bench, gallery, quality, render};
+use parvo_cli::{bench, gallery, info, quality, render};
 
 use anyhow::Result;
 use clap::{Parser, Subcommand};
@@ -50,6 +50,9 @@ enum Command {
         #[arg(long, value_parser = render::FrameRange::parse)]
         frames: Option<render::FrameRange>,
     },
+    /// What this build offers: GL strings and extensions, limits, formats,
+    /// SIMD paths, threads.
+    Info,
     /// Time a fixed scene: the median frame time and Mpix/s.
     Bench {
         /// The scene: fill-flat, fill-nearest, fill-linear, plane-trilinear,
@@ -118,6 +121,7 @@ fn run(cli: Cli) -> Result<()> {
             threads,
             frames,
         }),
+        Command::Info => info::run(),
         Command::Bench {
             scene,
             frames,
