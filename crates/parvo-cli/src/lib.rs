@@ -13,3 +13,4 @@ pub mod quality;
 pub mod render;
 pub mod scene;
 pub mod textures;
+pub mod view;

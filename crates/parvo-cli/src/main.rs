@@ -2,7 +2,7 @@
 //!
 //! With no arguments it renders the gallery into `./gallery/`.
 
-use parvo_cli::{bench, gallery, info, quality, render};
+use parvo_cli::{bench, gallery, info, quality, render, view};
 
 use anyhow::Result;
 use clap::{Parser, Subcommand};
@@ -49,6 +49,26 @@ enum Command {
         /// gets the whole animation).
         #[arg(long, value_parser = render::FrameRange::parse)]
         frames: Option<render::FrameRange>,
+    },
+    /// Show a scene in a window: drag to orbit (right or shift-drag to
+    /// pan), wheel to zoom; keys F min filter, A anisotropy, E area filter,
+    /// P perspective/affine, M mip tint, W wireframe, T textures,
+    /// L lighting, G fog, Space pause, R reset, Esc quit.
+    View {
+        /// The scene file (TOML).
+        scene: PathBuf,
+        /// The window's size WxH (default: the scene's).
+        #[arg(long, value_parser = render::parse_size)]
+        size: Option<(u32, u32)>,
+        /// Draw --frames frames, save the last to FILE and close.
+        #[arg(long)]
+        screenshot: Option<PathBuf>,
+        /// With --screenshot: the frames to draw (default 1).
+        #[arg(long)]
+        frames: Option<u32>,
+        /// Render threads.
+        #[arg(long)]
+        threads: Option<usize>,
     },
     /// What this build offers: GL strings and extensions, limits, formats,
     /// SIMD paths, threads.
@@ -122,6 +142,19 @@ fn run(cli: Cli) -> Result<()> {
             frames,
         }),
         Command::Info => info::run(),
+        Command::View {
+            scene,
+            size,
+            screenshot,
+            frames,
+            threads,
+        } => view::run(&view::Options {
+            scene,
+            size,
+            screenshot,
+            frames,
+            threads,
+        }),
         Command::Bench {
             scene,
             frames,
