@@ -38,3 +38,20 @@ pub use context::{
     StoreModes,
 };
 pub use parvo::texture::CubeFace;
+
+/// The engine types that [`Context`]'s methods take and return (filters,
+/// wrap modes, formats, primitives, the environment, blending, lighting
+/// and fog enums, the framebuffer), so that a program depends on
+/// `parvo_gl` alone.
+pub use parvo::{
+    pipeline::{
+        AlphaOperand, BlendEquation, BlendFactor, BumpMap, ColorControl, ColorMaterialMode,
+        CombineAlpha, CombineRgb, CombineSource, CompareFunc, CullFace, Face, FogMode, FogSource,
+        FrontFace, LogicOp, PolygonMode, Primitive, RgbOperand, ShadeModel, TexEnvMode,
+    },
+    texture::{
+        AreaFilter, BaseFormat, DepthTextureMode, MagFilter, MinFilter, PixelFormat, PixelType,
+        TextureCompareMode, Wrap, MAX_ANISOTROPY,
+    },
+    Error, Framebuffer, MAX_TEXTURE_SIZE, MAX_TEXTURE_UNITS,
+};
