@@ -232,7 +232,8 @@ fn draw(
             (Some(Shape::Plane), _) => shapes::floor_on(gl, size, a, shade, units)?,
             (Some(Shape::Torus), _) => shapes::torus_on(gl, size, size2, a, b, shade, units)?,
             (Some(Shape::Cylinder), _) => shapes::cylinder_on(gl, size, size2, a, b, shade, units)?,
-            (None, None) => {}
+            // A teapot's mesh is made when the scene loads.
+            (Some(Shape::Teapot), None) | (None, None) => {}
         }
         per_object(gl, object, ov, false)?;
         gl.pop_matrix()?;

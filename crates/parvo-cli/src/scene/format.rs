@@ -292,6 +292,8 @@ pub enum Shape {
     Torus,
     /// A capped cylinder along y: radius `size`, height `size2`.
     Cylinder,
+    /// The Utah teapot, `size` · 2 wide, standing on y = 0 (spout +x).
+    Teapot,
 }
 
 /// Blending presets.

@@ -9,6 +9,7 @@ pub mod assets;
 pub mod build;
 pub mod format;
 pub mod parse;
+pub mod teapot;
 
 pub use build::{Overrides, Renderer};
 pub use parse::SceneError;
@@ -59,6 +60,9 @@ impl Scene {
         for object in &file.objects {
             let o = object.get_ref();
             let mesh = match (&o.shape, &o.mesh) {
+                (Some(format::Shape::Teapot), None) => {
+                    Some(teapot::mesh(o.segments[0].0.min(16), o.size.0))
+                }
                 (Some(_), None) => None,
                 (None, Some(mesh)) => {
                     let at = dir.join(mesh.get_ref());
