@@ -142,7 +142,12 @@ fn an_object_needs_one_shape_or_mesh() {
         &dir,
         &format!("{CAMERA}[[object]]\nshape = \"cube\"\n[[object.texture]]\nwrap = \"clamp\"\n"),
     );
-    expect(&e, 5, 1, &["exactly one of `image` or `procedural`"]);
+    expect(
+        &e,
+        5,
+        1,
+        &["exactly one of `image`, `procedural`, `cube_faces` or `cube_map`"],
+    );
 }
 
 #[test]
@@ -318,4 +323,40 @@ fn corrupt_and_truncated_meshes_are_refused() {
         let e = error_in(&dir, &format!("{CAMERA}[[object]]\nmesh = \"{name}\"\n"));
         expect(&e, 4, 8, &[name, words]);
     }
+}
+
+#[test]
+fn cube_maps_need_six_square_faces_of_one_size() {
+    let dir = folder("cube_faces");
+    std::fs::write(dir.join("a.png"), png_bytes(8, 8)).unwrap();
+    std::fs::write(dir.join("b.png"), png_bytes(8, 4)).unwrap();
+    let scene = |faces: &str| {
+        format!(
+            "{CAMERA}[[object]]\nshape = \"sphere\"\n[[object.texture]]\ncube_faces = [{faces}]\n"
+        )
+    };
+    let e = error_in(&dir, &scene("\"a.png\", \"a.png\""));
+    expect(&e, 6, 14, &["expected 6 cube faces", "found 2"]);
+    let e = error_in(
+        &dir,
+        &scene("\"a.png\", \"a.png\", \"a.png\", \"a.png\", \"b.png\", \"a.png\""),
+    );
+    expect(
+        &e,
+        6,
+        14,
+        &["cube face 5", "b.png", "is 8x4", "square faces all 8x8"],
+    );
+    let e = error_in(
+        &dir,
+        &scene("\"a.png\", \"a.png\", \"a.png\", \"a.png\", \"a.png\", \"gone.png\""),
+    );
+    expect(&e, 6, 14, &["cannot open", "gone.png"]);
+    let path = dir.join("scene.toml");
+    std::fs::write(
+        &path,
+        scene("\"a.png\", \"a.png\", \"a.png\", \"a.png\", \"a.png\", \"a.png\""),
+    )
+    .unwrap();
+    Scene::load(&path).unwrap();
 }

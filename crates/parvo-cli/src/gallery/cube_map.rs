@@ -58,17 +58,7 @@ fn environment(d: Vec3) -> [u8; 3] {
 fn environment_cube(gl: &mut Context, n: u32, min: MinFilter) -> GlResult<u32> {
     let name = gl.gen_textures(1)?[0];
     gl.bind_texture(CUBE, name)?;
-    for face in CubeFace::ALL {
-        let mut rgba = Vec::with_capacity((n * n * 4) as usize);
-        for j in 0..n {
-            for i in 0..n {
-                let sc = (2 * i + 1) as f32 / n as f32 - 1.0;
-                let tc = (2 * j + 1) as f32 / n as f32 - 1.0;
-                let d = face_direction(face.index() as u8, sc, tc);
-                rgba.extend(environment(Vec3::from(d)));
-                rgba.push(255);
-            }
-        }
+    for (face, rgba) in CubeFace::ALL.into_iter().zip(environment_faces(n)) {
         gl.tex_image_2d(
             TextureTarget::CubeMapFace(face),
             0,
@@ -93,6 +83,24 @@ fn environment_cube(gl: &mut Context, n: u32, min: MinFilter) -> GlResult<u32> {
         gl.generate_mipmap(CUBE)?;
     }
     Ok(name)
+}
+
+/// The environment's six faces, `n` x `n` RGBA8 texels each, in
+/// `CubeFace::ALL` order (+X, −X, +Y, −Y, +Z, −Z).
+pub(crate) fn environment_faces(n: u32) -> [Vec<u8>; 6] {
+    CubeFace::ALL.map(|face| {
+        let mut rgba = Vec::with_capacity((n * n * 4) as usize);
+        for j in 0..n {
+            for i in 0..n {
+                let sc = (2 * i + 1) as f32 / n as f32 - 1.0;
+                let tc = (2 * j + 1) as f32 / n as f32 - 1.0;
+                let d = face_direction(face.index() as u8, sc, tc);
+                rgba.extend(environment(Vec3::from(d)));
+                rgba.push(255);
+            }
+        }
+        rgba
+    })
 }
 
 /// The six faces unfolded around the view towards −z: −X, −Z, +X, +Z in a

@@ -4,7 +4,7 @@
 pub(crate) mod bump_textures;
 mod bump_wall;
 pub(crate) mod common;
-mod cube_map;
+pub(crate) mod cube_map;
 mod env;
 mod env_map;
 mod filters;

@@ -20,6 +20,73 @@ pub struct TexImage {
     pub rgba: Vec<u8>,
 }
 
+/// What a texture unit holds: a 2D image or a cube map's six faces
+/// (+X, −X, +Y, −Y, +Z, −Z, square and of one size).
+#[derive(Debug, Clone, PartialEq, Eq)]
+pub enum UnitImage {
+    /// GL_TEXTURE_2D.
+    Flat(TexImage),
+    /// GL_TEXTURE_CUBE_MAP.
+    Cube(Box<[TexImage; 6]>),
+}
+
+/// The six faces of a cube map from files; each must be square and all of
+/// one size (GL's cube completeness).
+pub fn read_cube(paths: &[std::path::PathBuf], max: u32) -> Result<UnitImage, String> {
+    if paths.len() != 6 {
+        return Err(format!(
+            "expected 6 cube faces (+X, -X, +Y, -Y, +Z, -Z), found {}",
+            paths.len()
+        ));
+    }
+    // A cube face's t grows down the face (GL 1.5 table 3.19: tc is −r_y
+    // on the side faces), so a face file's top row is row 0: the rows
+    // that `read_image` put bottom first go back to the file's order.
+    let faces: Vec<TexImage> = paths
+        .iter()
+        .map(|p| read_image(p, max).map(top_row_first))
+        .collect::<Result<_, _>>()?;
+    let side = faces[0].width;
+    if let Some((i, f)) = faces
+        .iter()
+        .enumerate()
+        .find(|(_, f)| f.width != side || f.height != side)
+    {
+        return Err(format!(
+            "cube face {} `{}` is {}x{}: expected square faces all {side}x{side}",
+            i + 1,
+            paths[i].display(),
+            f.width,
+            f.height
+        ));
+    }
+    let faces: [TexImage; 6] = faces.try_into().map_err(|_| "six faces".to_string())?;
+    Ok(UnitImage::Cube(Box::new(faces)))
+}
+
+/// `image` with its rows reversed.
+fn top_row_first(mut image: TexImage) -> TexImage {
+    let row = image.width as usize * 4;
+    image.rgba = image
+        .rgba
+        .chunks_exact(row)
+        .rev()
+        .flatten()
+        .copied()
+        .collect();
+    image
+}
+
+/// The gallery's sky cube map, `size` texels a side per face.
+pub fn sky_cube(size: u32) -> UnitImage {
+    let faces = crate::gallery::cube_map::environment_faces(size).map(|rgba| TexImage {
+        width: size,
+        height: size,
+        rgba,
+    });
+    UnitImage::Cube(Box::new(faces))
+}
+
 /// Reads a PNG or JPEG (decided by its content, not its name), refusing
 /// images wider or taller than `max` texels before decoding them.
 pub fn read_image(path: &Path, max: u32) -> Result<TexImage, String> {

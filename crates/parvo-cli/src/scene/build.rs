@@ -4,7 +4,7 @@
 //! glTexEnv, glTexGen, the TEXTURE matrix), its transform and its
 //! vertices. The built-in shapes are the gallery's.
 
-use super::assets::{Mesh, TexImage};
+use super::assets::{Mesh, TexImage, UnitImage};
 use super::format::{self, SceneFile, Shape};
 use super::Scene;
 use crate::gallery::mipmaps::{tint_texel, LEVEL_TINTS};
@@ -22,6 +22,7 @@ use parvo_gl::{
 };
 
 const T2D: TextureTarget = TextureTarget::Texture2D;
+const CUBE: TextureTarget = TextureTarget::CubeMap;
 
 /// What the viewer changes over the scene file's own settings.
 #[derive(Debug, Clone, PartialEq)]
@@ -86,7 +87,14 @@ impl Renderer {
                 let srgb = unit.is_some_and(|t| t.srgb);
                 let tint = unit.is_some_and(|t| t.tint_levels);
                 let name = gl.gen_textures(1).map_err(gl_err)?[0];
-                upload(&mut gl, name, image, srgb, tint).map_err(gl_err)?;
+                match image {
+                    UnitImage::Flat(image) => {
+                        upload(&mut gl, name, image, srgb, tint).map_err(gl_err)?
+                    }
+                    UnitImage::Cube(faces) => {
+                        upload_cube(&mut gl, name, faces, srgb).map_err(gl_err)?
+                    }
+                }
                 object_names.push(name);
                 object_tints.push(tint);
             }
@@ -110,6 +118,10 @@ impl Renderer {
     fn retint(&mut self, scene: &Scene, ov: &Overrides) -> GlResult {
         for (o, object) in scene.file.objects.iter().enumerate() {
             for (u, image) in scene.images[o].iter().enumerate() {
+                // Cube maps are not tinted.
+                let UnitImage::Flat(image) = image else {
+                    continue;
+                };
                 let unit = object.get_ref().textures.get(u).map(|t| t.get_ref());
                 let want = ov
                     .tint_levels
@@ -152,6 +164,27 @@ fn upload(gl: &mut Context, name: u32, image: &TexImage, srgb: bool, tint: bool)
         }
     }
     Ok(())
+}
+
+/// Specifies cube map `name` from its six faces with their pyramids.
+fn upload_cube(gl: &mut Context, name: u32, faces: &[TexImage; 6], srgb: bool) -> GlResult {
+    gl.active_texture(0)?;
+    gl.bind_texture(CUBE, name)?;
+    for (face, image) in parvo_gl::CubeFace::ALL.into_iter().zip(faces) {
+        gl.tex_image_2d(
+            TextureTarget::CubeMapFace(face),
+            0,
+            BaseFormat::Rgba,
+            image.width as i32,
+            image.height as i32,
+            0,
+            PixelFormat::Rgba,
+            PixelType::UnsignedByte,
+            Some(&image.rgba),
+        )?;
+    }
+    gl.tex_parameter(CUBE, TexParam::GenerateMipmapLinearLight(srgb))?;
+    gl.generate_mipmap(CUBE)
 }
 
 fn tex_image(gl: &mut Context, level: i32, w: u32, h: u32, rgba: &[u8]) -> GlResult {
@@ -199,7 +232,11 @@ fn draw(
     for (o, object) in s.objects.iter().enumerate() {
         let object = object.get_ref();
         let units = if ov.textures { names[o].len() } else { 0 };
-        units_state(gl, object, &names[o][..units], ov)?;
+        let cubes: Vec<bool> = scene.images[o]
+            .iter()
+            .map(|i| matches!(i, UnitImage::Cube(_)))
+            .collect();
+        units_state(gl, object, &names[o][..units], &cubes, ov)?;
         gl.push_matrix()?;
         let [x, y, z] = object.translate;
         gl.translatef(x, y, z)?;
@@ -239,7 +276,7 @@ fn draw(
         gl.pop_matrix()?;
     }
     // Leave every unit off and its matrix the identity.
-    units_state(gl, &format::Object::empty(), &[], ov)
+    units_state(gl, &format::Object::empty(), &[], &[], ov)
 }
 
 fn camera(gl: &mut Context, c: &format::Camera, aspect: f64) -> GlResult {
@@ -382,7 +419,13 @@ fn per_object(gl: &mut Context, o: &format::Object, ov: &Overrides, on: bool) ->
 /// Every unit's state for object `o`: units 0 .. names.len() on with the
 /// object's settings, the rest off; texgen planes given under the view
 /// matrix (world coordinates for eye-linear).
-fn units_state(gl: &mut Context, o: &format::Object, names: &[u32], ov: &Overrides) -> GlResult {
+fn units_state(
+    gl: &mut Context,
+    o: &format::Object,
+    names: &[u32],
+    cubes: &[bool],
+    ov: &Overrides,
+) -> GlResult {
     for u in 0..parvo::MAX_TEXTURE_UNITS {
         gl.active_texture(u)?;
         gl.matrix_mode(MatrixMode::Texture)?;
@@ -390,6 +433,7 @@ fn units_state(gl: &mut Context, o: &format::Object, names: &[u32], ov: &Overrid
         gl.matrix_mode(MatrixMode::Modelview)?;
         let Some(&name) = names.get(u) else {
             gl.disable(Cap::Texture2D)?;
+            gl.disable(Cap::TextureCubeMap)?;
             for c in TexGenCoord::ALL {
                 gl.disable(Cap::TextureGen(c))?;
             }
@@ -403,22 +447,39 @@ fn units_state(gl: &mut Context, o: &format::Object, names: &[u32], ov: &Overrid
                 &default_unit
             }
         };
-        gl.bind_texture(T2D, name)?;
-        gl.enable(Cap::Texture2D)?;
+        // A cube map's unit enables GL_TEXTURE_CUBE_MAP (which wins over
+        // GL_TEXTURE_2D) and clamps to its faces' edges.
+        let cube = cubes.get(u).copied().unwrap_or(false);
+        let (target, on, off) = if cube {
+            (CUBE, Cap::TextureCubeMap, Cap::Texture2D)
+        } else {
+            (T2D, Cap::Texture2D, Cap::TextureCubeMap)
+        };
+        gl.bind_texture(target, name)?;
+        gl.disable(off)?;
+        gl.enable(on)?;
         let min = ov.min_filter.unwrap_or(min_filter(t.min_filter));
-        gl.tex_parameter(T2D, TexParam::MinFilter(min))?;
-        gl.tex_parameter(T2D, TexParam::MagFilter(mag_filter(t.mag_filter)))?;
-        gl.tex_parameter(T2D, TexParam::WrapS(wrap(t.wrap_s.unwrap_or(t.wrap))))?;
-        gl.tex_parameter(T2D, TexParam::WrapT(wrap(t.wrap_t.unwrap_or(t.wrap))))?;
-        gl.tex_parameter(T2D, TexParam::BorderColor(t.border_color))?;
+        gl.tex_parameter(target, TexParam::MinFilter(min))?;
+        gl.tex_parameter(target, TexParam::MagFilter(mag_filter(t.mag_filter)))?;
+        let (ws, wt) = if cube {
+            (Wrap::ClampToEdge, Wrap::ClampToEdge)
+        } else {
+            (
+                wrap(t.wrap_s.unwrap_or(t.wrap)),
+                wrap(t.wrap_t.unwrap_or(t.wrap)),
+            )
+        };
+        gl.tex_parameter(target, TexParam::WrapS(ws))?;
+        gl.tex_parameter(target, TexParam::WrapT(wt))?;
+        gl.tex_parameter(target, TexParam::BorderColor(t.border_color))?;
         let aniso = ov.anisotropy.unwrap_or(t.anisotropy);
-        gl.tex_parameter(T2D, TexParam::MaxAnisotropy(aniso))?;
+        gl.tex_parameter(target, TexParam::MaxAnisotropy(aniso))?;
         let area = ov.area_filter.unwrap_or(match t.area_filter {
             format::AreaFilter::None => AreaFilter::None,
             format::AreaFilter::Ewa => AreaFilter::Ewa,
         });
-        gl.tex_parameter(T2D, TexParam::AreaFilter(area))?;
-        gl.tex_parameter(T2D, TexParam::LodBias(t.lod_bias))?;
+        gl.tex_parameter(target, TexParam::AreaFilter(area))?;
+        gl.tex_parameter(target, TexParam::LodBias(t.lod_bias))?;
         env(gl, t)?;
         texgen(gl, t)?;
         let m = &t.matrix;

@@ -333,6 +333,11 @@ pub struct TextureUnit {
     pub image: Option<Spanned<String>>,
     /// A procedural image instead of a file.
     pub procedural: Option<Procedural>,
+    /// A cube map of six square PNG/JPEG faces of one size, in the order
+    /// +X, −X, +Y, −Y, +Z, −Z (GL_TEXTURE_CUBE_MAP on this unit).
+    pub cube_faces: Option<Spanned<Vec<String>>>,
+    /// A procedural cube map instead of files.
+    pub cube_map: Option<ProceduralCube>,
     /// The procedural image's side in texels.
     #[serde(default = "default_procedural_size")]
     pub procedural_size: Side,
@@ -422,6 +427,14 @@ pub enum Procedural {
     BrickHeights,
     /// A slide for the projector.
     Slide,
+}
+
+/// The procedural cube maps.
+#[derive(Debug, Clone, Copy, Deserialize, PartialEq, Eq)]
+#[serde(rename_all = "snake_case")]
+pub enum ProceduralCube {
+    /// The gallery's sky with a sun over a checkered ground.
+    Sky,
 }
 
 /// GL_TEXTURE_MIN_FILTER values.

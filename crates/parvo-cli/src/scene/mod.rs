@@ -14,7 +14,7 @@ pub mod teapot;
 pub use build::{Overrides, Renderer};
 pub use parse::SceneError;
 
-use assets::{Mesh, TexImage};
+use assets::{Mesh, UnitImage};
 use format::SceneFile;
 use parse::Source;
 use std::path::{Path, PathBuf};
@@ -30,7 +30,7 @@ pub struct Scene {
     /// Per object, its mesh when it names one.
     pub meshes: Vec<Option<Mesh>>,
     /// Per object, per texture unit, the unit's image.
-    pub images: Vec<Vec<TexImage>>,
+    pub images: Vec<Vec<UnitImage>>,
     /// The animation tracks.
     pub tracks: Vec<animate::Track>,
     /// What the loader computed or defaulted (missing normals, ...).
@@ -90,18 +90,32 @@ impl Scene {
             let mut units = Vec::new();
             for unit in &o.textures {
                 let u = unit.get_ref();
-                let image = match (&u.image, u.procedural) {
-                    (Some(file), None) => {
+                let sources = [
+                    u.image.is_some(),
+                    u.procedural.is_some(),
+                    u.cube_faces.is_some(),
+                    u.cube_map.is_some(),
+                ];
+                if sources.iter().filter(|&&b| b).count() != 1 {
+                    return Err(source.error_at(
+                        &unit.span(),
+                        "a texture unit needs exactly one of `image`, `procedural`, \
+                         `cube_faces` or `cube_map`",
+                    ));
+                }
+                let image = if let Some(file) = &u.image {
+                    UnitImage::Flat(
                         assets::read_image(&dir.join(file.get_ref()), parvo::MAX_TEXTURE_SIZE)
-                            .map_err(|m| source.error_at(&file.span(), m))?
-                    }
-                    (None, Some(kind)) => assets::procedural(kind, u.procedural_size.0),
-                    _ => {
-                        return Err(source.error_at(
-                            &unit.span(),
-                            "a texture unit needs exactly one of `image` or `procedural`",
-                        ))
-                    }
+                            .map_err(|m| source.error_at(&file.span(), m))?,
+                    )
+                } else if let Some(kind) = u.procedural {
+                    UnitImage::Flat(assets::procedural(kind, u.procedural_size.0))
+                } else if let Some(files) = &u.cube_faces {
+                    let paths: Vec<PathBuf> = files.get_ref().iter().map(|f| dir.join(f)).collect();
+                    assets::read_cube(&paths, parvo::texture::cube::MAX_CUBE_MAP_TEXTURE_SIZE)
+                        .map_err(|m| source.error_at(&files.span(), m))?
+                } else {
+                    assets::sky_cube(u.procedural_size.0)
                 };
                 if u.anisotropy < 1.0 || !u.anisotropy.is_finite() {
                     return Err(source.error_at(
@@ -121,11 +135,9 @@ impl Scene {
             if let (Some(m), true) = (&mesh, units.is_empty()) {
                 if let Some(tex) = &m.diffuse_texture {
                     let span = o.mesh.as_ref().map(|m| m.span()).unwrap_or(0..0);
-                    units.push(
-                        assets::read_image(tex, parvo::MAX_TEXTURE_SIZE).map_err(|e| {
-                            source.error_at(&span, format!("its MTL's map_Kd: {e}"))
-                        })?,
-                    );
+                    let image = assets::read_image(tex, parvo::MAX_TEXTURE_SIZE)
+                        .map_err(|e| source.error_at(&span, format!("its MTL's map_Kd: {e}")))?;
+                    units.push(UnitImage::Flat(image));
                     notes.push(format!(
                         "{}: texture unit 0 from the MTL's map_Kd `{}`",
                         path.display(),
