@@ -360,3 +360,33 @@ fn cube_maps_need_six_square_faces_of_one_size() {
     .unwrap();
     Scene::load(&path).unwrap();
 }
+
+#[test]
+fn shadow_lights_are_checked() {
+    let dir = folder("shadows");
+    let light =
+        |pos: &str, shadow: &str| format!("[[light]]\nposition = {pos}\nshadow = {shadow}\n");
+    let head = format!("{CAMERA}[lighting]\n");
+    let e = error_in(
+        &dir,
+        &format!("{head}{}", light("[0, 5, 0, 0]", "{ size = 64 }")),
+    );
+    expect(&e, 6, 10, &["a shadow needs a positional light"]);
+    let e = error_in(
+        &dir,
+        &format!("{head}{}", light("[0, 5, 0, 1]", "{ range = [2, 1] }")),
+    );
+    expect(&e, 6, 10, &["0 < near < far", "[2, 1]"]);
+    let two = format!(
+        "{head}{}{}",
+        light("[0, 5, 0, 1]", "{}"),
+        light("[1, 5, 0, 1]", "{}")
+    );
+    let e = error_in(&dir, &two);
+    expect(&e, 9, 10, &["only one light can cast shadows"]);
+    let e = error_in(
+        &dir,
+        &format!("{head}{}", light("[0, 5, 0, 1]", "{ blur = 2 }")),
+    );
+    expect(&e, 6, 12, &["unknown field `blur`"]);
+}

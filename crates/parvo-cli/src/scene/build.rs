@@ -14,7 +14,9 @@ use parvo::pipeline::{
     BlendFactor, ColorControl, CombineRgb, CompareFunc, CullFace, Face, FogMode, PolygonMode,
     Primitive, TexEnvMode,
 };
-use parvo::texture::{AreaFilter, BaseFormat, MagFilter, MinFilter, PixelFormat, PixelType, Wrap};
+use parvo::texture::{
+    AreaFilter, BaseFormat, MagFilter, MinFilter, PixelFormat, PixelType, TextureCompareMode, Wrap,
+};
 use parvo_gl::{
     glu, Cap, ClearMask, Context, FogParam, GlResult, HintMode, HintTarget, LightModelParam,
     LightParam, MaterialParam, MatrixMode, TexEnvParam, TexGenCoord, TexGenFunction, TexGenParam,
@@ -71,6 +73,8 @@ pub struct Renderer {
     names: Vec<Vec<u32>>,
     /// Per object, per unit, whether its levels are currently tinted.
     tinted: Vec<Vec<bool>>,
+    /// The shadow map's texture, when a light casts shadows.
+    shadow: Option<u32>,
 }
 
 impl Renderer {
@@ -101,13 +105,28 @@ impl Renderer {
             names.push(object_names);
             tinted.push(object_tints);
         }
-        Ok(Renderer { gl, names, tinted })
+        let casts = scene
+            .file
+            .lights
+            .iter()
+            .any(|l| l.get_ref().shadow.is_some());
+        let shadow = if casts {
+            Some(gl.gen_textures(1).map_err(gl_err)?[0])
+        } else {
+            None
+        };
+        Ok(Renderer {
+            gl,
+            names,
+            tinted,
+            shadow,
+        })
     }
 
     /// Draws `state` (the scene at some time) over the whole framebuffer.
     pub fn draw(&mut self, scene: &Scene, state: &SceneFile, ov: &Overrides) -> Result<()> {
         self.retint(scene, ov).map_err(gl_err)?;
-        draw(&mut self.gl, scene, state, &self.names, ov).map_err(gl_err)?;
+        draw(&mut self.gl, scene, state, &self.names, self.shadow, ov).map_err(gl_err)?;
         if let Some(e) = self.gl.get_error() {
             return Err(anyhow!("GL error while drawing the scene: {e}"));
         }
@@ -201,14 +220,45 @@ fn tex_image(gl: &mut Context, level: i32, w: u32, h: u32, rgba: &[u8]) -> GlRes
     )
 }
 
+/// Which pass of a frame draws the objects.
+#[derive(Debug, Clone, Copy, PartialEq)]
+enum Pass {
+    /// The picture (without the shadowing light when there is one).
+    Base,
+    /// Depth only, from the shadowing light.
+    Depth,
+    /// The shadowing light alone, added through its shadow map (`texture`)
+    /// on the unit past each object's own.
+    Shadowed {
+        /// The shadow map.
+        texture: u32,
+    },
+}
+
+/// The shadowing light: its index and its map, when lighting is on.
+fn shadow_light<'a>(s: &'a SceneFile, ov: &Overrides) -> Option<(usize, &'a format::ShadowMap)> {
+    if !(ov.lighting && s.lighting.is_some()) {
+        return None;
+    }
+    s.lights
+        .iter()
+        .enumerate()
+        .find_map(|(i, l)| l.get_ref().shadow.as_ref().map(|m| (i, m.get_ref())))
+}
+
 fn draw(
     gl: &mut Context,
     scene: &Scene,
     s: &SceneFile,
     names: &[Vec<u32>],
+    shadow_texture: Option<u32>,
     ov: &Overrides,
 ) -> GlResult {
     let (w, h) = (gl.framebuffer().width(), gl.framebuffer().height());
+    let shadow = shadow_light(s, ov).zip(shadow_texture);
+    if let Some(((i, map), texture)) = shadow {
+        depth_pass(gl, scene, s, names, i, map, texture, ov)?;
+    }
     gl.viewport(0, 0, w as i32, h as i32)?;
     let [r, g, b] = s.output.background.map(|c| c.0);
     gl.clear_color(r, g, b, 1.0)?;
@@ -228,15 +278,163 @@ fn draw(
     camera(gl, &s.camera, w as f64 / h as f64)?;
     lighting(gl, s, ov.lighting)?;
     fog(gl, s.fog.as_ref().filter(|_| ov.fog))?;
-    let lit = ov.lighting && s.lighting.is_some();
+    let Some(((i, _), texture)) = shadow else {
+        return draw_objects(gl, scene, s, names, ov, Pass::Base);
+    };
+    // The light's contribution is drawn apart, added where its map says
+    // a point is lit (GL_ONE, GL_ONE over the same depths).
+    gl.disable(Cap::Light(i))?;
+    draw_objects(gl, scene, s, names, ov, Pass::Base)?;
+    for k in 0..s.lights.len() {
+        if k != i {
+            gl.disable(Cap::Light(k))?;
+        }
+    }
+    gl.enable(Cap::Light(i))?;
+    gl.light_model(LightModelParam::Ambient([0.0, 0.0, 0.0, 1.0]))?;
+    if s.fog.is_some() && ov.fog {
+        gl.fog(FogParam::Color([0.0, 0.0, 0.0, 1.0]))?;
+    }
+    gl.enable(Cap::Blend)?;
+    gl.blend_func(BlendFactor::One, BlendFactor::One)?;
+    gl.depth_func(CompareFunc::LessEqual)?;
+    draw_objects(gl, scene, s, names, ov, Pass::Shadowed { texture })?;
+    gl.disable(Cap::Blend)?;
+    gl.depth_func(CompareFunc::Less)
+}
+
+/// Pass 1 of the shadow map: the scene's depth from light `i` into the
+/// framebuffer's lower-left corner (colour writes off, polygon offset),
+/// taken into `texture` by glCopyTexImage2D as GL_DEPTH_COMPONENT, ready
+/// for GL_COMPARE_R_TO_TEXTURE with percentage-closer filtering.
+#[allow(clippy::too_many_arguments)]
+fn depth_pass(
+    gl: &mut Context,
+    scene: &Scene,
+    s: &SceneFile,
+    names: &[Vec<u32>],
+    i: usize,
+    map: &format::ShadowMap,
+    texture: u32,
+    ov: &Overrides,
+) -> GlResult {
+    let (w, h) = (gl.framebuffer().width(), gl.framebuffer().height());
+    let side = map.size.0.min(w).min(h) as i32;
+    gl.viewport(0, 0, side, side)?;
+    gl.clear(ClearMask::DEPTH)?;
+    gl.enable(Cap::DepthTest)?;
+    gl.depth_func(CompareFunc::Less)?;
+    light_view(gl, s, i, map)?;
+    gl.matrix_mode(MatrixMode::Modelview)?;
+    gl.color_mask(false, false, false, false)?;
+    gl.enable(Cap::PolygonOffsetFill)?;
+    gl.polygon_offset(map.offset[0], map.offset[1])?;
+    gl.disable(Cap::Lighting)?;
+    draw_objects(gl, scene, s, names, ov, Pass::Depth)?;
+    gl.disable(Cap::PolygonOffsetFill)?;
+    gl.color_mask(true, true, true, true)?;
+    gl.active_texture(0)?;
+    gl.bind_texture(T2D, texture)?;
+    gl.copy_tex_image_2d(T2D, 0, BaseFormat::DepthComponent, 0, 0, side, side, 0)?;
+    for p in [
+        TexParam::WrapS(Wrap::ClampToBorder),
+        TexParam::WrapT(Wrap::ClampToBorder),
+        TexParam::BorderColor([1.0; 4]),
+        TexParam::MinFilter(MinFilter::Linear),
+        TexParam::MagFilter(MagFilter::Linear),
+        TexParam::CompareMode(TextureCompareMode::CompareRToTexture),
+        TexParam::CompareFunc(CompareFunc::LessEqual),
+    ] {
+        gl.tex_parameter(T2D, p)?;
+    }
+    Ok(())
+}
+
+/// The light's projection on the projection stack and its view on the
+/// modelview stack.
+fn light_view(gl: &mut Context, s: &SceneFile, i: usize, map: &format::ShadowMap) -> GlResult {
+    gl.matrix_mode(MatrixMode::Projection)?;
+    gl.load_identity()?;
+    glu::perspective(gl, map.fov, 1.0, map.range[0], map.range[1])?;
+    gl.matrix_mode(MatrixMode::Modelview)?;
+    gl.load_identity()?;
+    light_look_at(gl, s, i, map)
+}
+
+fn light_look_at(gl: &mut Context, s: &SceneFile, i: usize, map: &format::ShadowMap) -> GlResult {
+    let p = s.lights[i].get_ref().position;
+    let [px, py, pz] = [p[0], p[1], p[2]].map(|c| (c / p[3]) as f64);
+    let [tx, ty, tz] = map.target;
+    // An up direction not along the light's view.
+    let d = [tx - px, ty - py, tz - pz];
+    let up = if d[0].abs() < 1e-6 && d[2].abs() < 1e-6 {
+        [0.0, 0.0, -1.0]
+    } else {
+        [0.0, 1.0, 0.0]
+    };
+    glu::look_at(gl, px, py, pz, tx, ty, tz, up[0], up[1], up[2])
+}
+
+/// The shadow map on unit `unit`: eye-linear texgen with the identity's
+/// rows as planes under the camera's view (world coordinates), then
+/// T(½) S(½) P V of the light on its TEXTURE matrix, GL_MODULATE.
+fn shadow_unit(gl: &mut Context, s: &SceneFile, unit: usize, texture: u32) -> GlResult {
+    let Some((i, map)) = shadow_light(s, &Overrides::default()) else {
+        return Ok(());
+    };
+    gl.active_texture(unit)?;
+    gl.bind_texture(T2D, texture)?;
+    gl.enable(Cap::Texture2D)?;
+    gl.tex_env(TexEnvParam::Mode(TexEnvMode::Modulate))?;
+    let rows = [
+        [1.0, 0.0, 0.0, 0.0],
+        [0.0, 1.0, 0.0, 0.0],
+        [0.0, 0.0, 1.0, 0.0],
+        [0.0, 0.0, 0.0, 1.0],
+    ];
+    for (c, plane) in TexGenCoord::ALL.into_iter().zip(rows) {
+        gl.tex_gen(c, TexGenParam::Mode(TexGenFunction::EyeLinear))?;
+        gl.tex_gen(c, TexGenParam::EyePlane(plane))?;
+        gl.enable(Cap::TextureGen(c))?;
+    }
+    gl.matrix_mode(MatrixMode::Texture)?;
+    gl.load_identity()?;
+    gl.translated(0.5, 0.5, 0.5)?;
+    gl.scaled(0.5, 0.5, 0.5)?;
+    glu::perspective(gl, map.fov, 1.0, map.range[0], map.range[1])?;
+    light_look_at(gl, s, i, map)?;
+    gl.matrix_mode(MatrixMode::Modelview)?;
+    gl.active_texture(0)
+}
+
+/// Every object, for `pass`.
+fn draw_objects(
+    gl: &mut Context,
+    scene: &Scene,
+    s: &SceneFile,
+    names: &[Vec<u32>],
+    ov: &Overrides,
+    pass: Pass,
+) -> GlResult {
+    let lit = ov.lighting && s.lighting.is_some() && pass != Pass::Depth;
     for (o, object) in s.objects.iter().enumerate() {
         let object = object.get_ref();
-        let units = if ov.textures { names[o].len() } else { 0 };
+        let units = if ov.textures && pass != Pass::Depth {
+            names[o].len()
+        } else {
+            0
+        };
         let cubes: Vec<bool> = scene.images[o]
             .iter()
             .map(|i| matches!(i, UnitImage::Cube(_)))
             .collect();
         units_state(gl, object, &names[o][..units], &cubes, ov)?;
+        if let Pass::Shadowed { texture } = pass {
+            // The view matrix alone is on the stack: world-space planes.
+            if units < parvo::MAX_TEXTURE_UNITS {
+                shadow_unit(gl, s, units, texture)?;
+            }
+        }
         gl.push_matrix()?;
         let [x, y, z] = object.translate;
         gl.translatef(x, y, z)?;
@@ -251,8 +449,18 @@ fn draw(
         if let (Some(d), true) = (mesh.and_then(|m| m.diffuse), color == [1.0; 4]) {
             color = [d[0], d[1], d[2], 1.0];
         }
-        material(gl, object, color, lit)?;
+        material(
+            gl,
+            object,
+            color,
+            lit,
+            matches!(pass, Pass::Shadowed { .. }),
+        )?;
         per_object(gl, object, ov, true)?;
+        if let Pass::Shadowed { .. } = pass {
+            gl.enable(Cap::Blend)?;
+            gl.blend_func(BlendFactor::One, BlendFactor::One)?;
+        }
         let shade = Shade {
             color: [color[0], color[1], color[2]],
             light: [0.0, 0.0, 1.0],
@@ -364,7 +572,15 @@ fn fog(gl: &mut Context, f: Option<&format::Fog>) -> GlResult {
     gl.fog(FogParam::Color(rgba(f.color)))
 }
 
-fn material(gl: &mut Context, o: &format::Object, color: [f32; 4], lit: bool) -> GlResult {
+/// glMaterial of an object (its emission left out when `added`: a pass
+/// added over the first would count it twice).
+fn material(
+    gl: &mut Context,
+    o: &format::Object,
+    color: [f32; 4],
+    lit: bool,
+    added: bool,
+) -> GlResult {
     if !lit {
         return Ok(());
     }
@@ -385,7 +601,8 @@ fn material(gl: &mut Context, o: &format::Object, color: [f32; 4], lit: bool) ->
     diffuse[3] = color[3];
     gl.material(face, MaterialParam::Diffuse(diffuse))?;
     gl.material(face, MaterialParam::Specular(rgba(m.specular)))?;
-    gl.material(face, MaterialParam::Emission(rgba(m.emission)))?;
+    let emission = if added { [0.0; 3] } else { m.emission };
+    gl.material(face, MaterialParam::Emission(rgba(emission)))?;
     gl.material(face, MaterialParam::Shininess(m.shininess))
 }
 

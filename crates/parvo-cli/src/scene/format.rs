@@ -160,6 +160,43 @@ pub struct Light {
     /// GL_CONSTANT/LINEAR/QUADRATIC_ATTENUATION.
     #[serde(default = "default_attenuation")]
     pub attenuation: [f32; 3],
+    /// This light casts shadows through a shadow map (at most one light,
+    /// positional).
+    pub shadow: Option<Spanned<ShadowMap>>,
+}
+
+/// `shadow = { ... }` of a light: the two-pass shadow map's frustum.
+#[derive(Debug, Clone, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct ShadowMap {
+    /// The point the light's frustum looks at.
+    #[serde(default)]
+    pub target: [f64; 3],
+    /// The frustum's field of view in degrees.
+    #[serde(default = "default_shadow_fov")]
+    pub fov: f64,
+    /// Its near and far distances.
+    #[serde(default = "default_shadow_range")]
+    pub range: [f64; 2],
+    /// The map's side in texels (at most the picture's smaller side).
+    #[serde(default = "default_shadow_size")]
+    pub size: Side,
+    /// glPolygonOffset(factor, units) of the depth pass.
+    #[serde(default = "default_shadow_offset")]
+    pub offset: [f32; 2],
+}
+
+fn default_shadow_fov() -> f64 {
+    60.0
+}
+fn default_shadow_range() -> [f64; 2] {
+    [0.5, 50.0]
+}
+fn default_shadow_size() -> Side {
+    Side(256)
+}
+fn default_shadow_offset() -> [f32; 2] {
+    [3.0, 8.0]
 }
 
 fn white() -> [f32; 3] {

@@ -55,6 +55,37 @@ impl Scene {
                 ),
             ));
         }
+        let mut shadows = file
+            .lights
+            .iter()
+            .filter_map(|l| l.get_ref().shadow.as_ref());
+        if let Some(sh) = shadows.nth(1) {
+            return Err(source.error_at(&sh.span(), "only one light can cast shadows"));
+        }
+        for light in &file.lights {
+            let (l, Some(sh)) = (light.get_ref(), light.get_ref().shadow.as_ref()) else {
+                continue;
+            };
+            let m = sh.get_ref();
+            let [near, far] = m.range;
+            let problem = if l.position[3] == 0.0 {
+                Some("a shadow needs a positional light (w = 1), not a direction".to_string())
+            } else if !(near > 0.0 && far > near && far.is_finite()) {
+                Some(format!(
+                    "expected `range` with 0 < near < far, found [{near}, {far}]"
+                ))
+            } else if !(m.fov > 0.0 && m.fov < 180.0) {
+                Some(format!(
+                    "expected `fov` between 0 and 180 degrees, found {}",
+                    m.fov
+                ))
+            } else {
+                None
+            };
+            if let Some(p) = problem {
+                return Err(source.error_at(&sh.span(), p));
+            }
+        }
         let mut meshes = Vec::new();
         let mut images = Vec::new();
         for object in &file.objects {
