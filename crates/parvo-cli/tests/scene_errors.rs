@@ -390,3 +390,22 @@ fn shadow_lights_are_checked() {
     );
     expect(&e, 6, 12, &["unknown field `blur`"]);
 }
+
+#[test]
+fn projectors_are_checked() {
+    let dir = folder("projector");
+    let unit = |p: &str| {
+        format!("{CAMERA}[[object]]\nshape = \"plane\"\n[[object.texture]]\nprocedural = \"slide\"\nprojector = {p}\n")
+    };
+    let e = error_in(&dir, &unit("{ position = [1, 2, 3], fov = 0 }"));
+    expect(
+        &e,
+        5,
+        1,
+        &["projector `fov` between 0 and 180", "found 0 and 1"],
+    );
+    let e = error_in(&dir, &unit("{ position = [0, 0, 0] }"));
+    expect(&e, 5, 1, &["`position` and `target` must differ"]);
+    let e = error_in(&dir, &unit("{ target = [0, 0, 0] }"));
+    expect(&e, 7, 13, &["missing field `position`"]);
+}

@@ -699,6 +699,10 @@ fn units_state(
         gl.tex_parameter(target, TexParam::LodBias(t.lod_bias))?;
         env(gl, t)?;
         texgen(gl, t)?;
+        if let Some(p) = &t.projector {
+            projector(gl, p)?;
+            continue;
+        }
         let m = &t.matrix;
         gl.matrix_mode(MatrixMode::Texture)?;
         gl.translatef(m.translate[0], m.translate[1], 0.0)?;
@@ -746,6 +750,37 @@ fn env(gl: &mut Context, t: &format::TextureUnit) -> GlResult {
         gl.tex_env(TexEnvParam::BumpScale(t.bump_scale))?;
     }
     Ok(())
+}
+
+/// The active unit as a slide projector: eye-linear texgen with the
+/// identity's rows as planes, given under the view matrix alone (world
+/// coordinates), and T(½) S(½) P V of the projector on its TEXTURE matrix.
+fn projector(gl: &mut Context, p: &format::Projector) -> GlResult {
+    let rows = [
+        [1.0, 0.0, 0.0, 0.0],
+        [0.0, 1.0, 0.0, 0.0],
+        [0.0, 0.0, 1.0, 0.0],
+        [0.0, 0.0, 0.0, 1.0],
+    ];
+    for (c, plane) in TexGenCoord::ALL.into_iter().zip(rows) {
+        gl.tex_gen(c, TexGenParam::Mode(TexGenFunction::EyeLinear))?;
+        gl.tex_gen(c, TexGenParam::EyePlane(plane))?;
+        gl.enable(Cap::TextureGen(c))?;
+    }
+    gl.matrix_mode(MatrixMode::Texture)?;
+    gl.load_identity()?;
+    gl.translated(0.5, 0.5, 0.5)?;
+    gl.scaled(0.5, 0.5, 0.5)?;
+    glu::perspective(gl, p.fov, p.aspect, 0.1, 1000.0)?;
+    let ([px, py, pz], [tx, ty, tz]) = (p.position, p.target);
+    let d = [tx - px, ty - py, tz - pz];
+    let up = if d[0].abs() < 1e-9 && d[2].abs() < 1e-9 {
+        [0.0, 0.0, -1.0]
+    } else {
+        [0.0, 1.0, 0.0]
+    };
+    glu::look_at(gl, px, py, pz, tx, ty, tz, up[0], up[1], up[2])?;
+    gl.matrix_mode(MatrixMode::Modelview)
 }
 
 fn texgen(gl: &mut Context, t: &format::TextureUnit) -> GlResult {

@@ -430,6 +430,31 @@ pub struct TextureUnit {
     /// The TEXTURE matrix: glTranslate, glRotate (degrees about z), glScale.
     #[serde(default)]
     pub matrix: TextureMatrix,
+    /// A slide projector: the image projected from a point (eye-linear
+    /// texgen of world coordinates, the projector's T(½) S(½) P V on the
+    /// TEXTURE matrix); replaces `texgen` and `matrix`.
+    pub projector: Option<Projector>,
+}
+
+/// `projector = { ... }` of a texture unit.
+#[derive(Debug, Clone, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct Projector {
+    /// Where the projector stands (world coordinates).
+    pub position: [f64; 3],
+    /// What it points at.
+    #[serde(default)]
+    pub target: [f64; 3],
+    /// Its vertical field of view in degrees.
+    #[serde(default = "default_shadow_fov")]
+    pub fov: f64,
+    /// Its width over its height.
+    #[serde(default = "one_f64")]
+    pub aspect: f64,
+}
+
+fn one_f64() -> f64 {
+    1.0
 }
 
 fn default_procedural_size() -> Side {

@@ -154,6 +154,24 @@ impl Scene {
                         format!("expected `anisotropy` of 1 or more, found {}", u.anisotropy),
                     ));
                 }
+                if let Some(p) = &u.projector {
+                    if !(p.fov > 0.0 && p.fov < 180.0 && p.aspect > 0.0 && p.aspect.is_finite()) {
+                        return Err(source.error_at(
+                            &unit.span(),
+                            format!(
+                                "expected a projector `fov` between 0 and 180 degrees and a \
+                                 positive `aspect`, found {} and {}",
+                                p.fov, p.aspect
+                            ),
+                        ));
+                    }
+                    if p.position == p.target {
+                        return Err(source.error_at(
+                            &unit.span(),
+                            "a projector's `position` and `target` must differ",
+                        ));
+                    }
+                }
                 if u.env == format::EnvMode::Combine && u.combine_rgb.is_none() {
                     return Err(
                         source.error_at(&unit.span(), "`env = \"combine\"` needs `combine_rgb`")
