@@ -4,8 +4,13 @@
 pub mod bench;
 pub mod font;
 pub mod gallery;
+pub mod info;
 pub mod minify;
 pub mod plane;
 pub mod png;
+pub mod progress;
 pub mod quality;
+pub mod render;
+pub mod scene;
 pub mod textures;
+pub mod view;

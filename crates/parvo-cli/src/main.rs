@@ -2,7 +2,7 @@
 //!
 //! With no arguments it renders the gallery into `./gallery/`.
 
-use parvo_cli::{bench, gallery, quality};
+use parvo_cli::{bench, gallery, info, quality, render, view};
 
 use anyhow::Result;
 use clap::{Parser, Subcommand};
@@ -30,6 +30,49 @@ enum Command {
         #[arg(long)]
         list: bool,
     },
+    /// Render a scene file (docs/scene-format.md) to a PNG, a numbered PNG
+    /// per frame of a range, or an animated GIF.
+    Render {
+        /// The scene file (TOML).
+        scene: PathBuf,
+        /// The output: OUT.png; with --frames, a name with #### for the
+        /// frame number (out/frame_####.png); or OUT.gif for a loop.
+        #[arg(short, long)]
+        out: PathBuf,
+        /// The picture size WxH (default: the scene's).
+        #[arg(long, value_parser = render::parse_size)]
+        size: Option<(u32, u32)>,
+        /// Render threads (default: every core; the image is the same).
+        #[arg(long)]
+        threads: Option<usize>,
+        /// The frames A..B (A to B-1) or A..=B (default: frame 0; a GIF
+        /// gets the whole animation).
+        #[arg(long, value_parser = render::FrameRange::parse)]
+        frames: Option<render::FrameRange>,
+    },
+    /// Show a scene in a window: drag to orbit (right or shift-drag to
+    /// pan), wheel to zoom; keys F min filter, A anisotropy, E area filter,
+    /// P perspective/affine, M mip tint, W wireframe, T textures,
+    /// L lighting, G fog, Space pause, R reset, Esc quit.
+    View {
+        /// The scene file (TOML).
+        scene: PathBuf,
+        /// The window's size WxH (default: the scene's).
+        #[arg(long, value_parser = render::parse_size)]
+        size: Option<(u32, u32)>,
+        /// Draw --frames frames, save the last to FILE and close.
+        #[arg(long)]
+        screenshot: Option<PathBuf>,
+        /// With --screenshot: the frames to draw (default 1).
+        #[arg(long)]
+        frames: Option<u32>,
+        /// Render threads.
+        #[arg(long)]
+        threads: Option<usize>,
+    },
+    /// What this build offers: GL strings and extensions, limits, formats,
+    /// SIMD paths, threads.
+    Info,
     /// Time a fixed scene: the median frame time and Mpix/s.
     Bench {
         /// The scene: fill-flat, fill-nearest, fill-linear, plane-trilinear,
@@ -85,6 +128,33 @@ fn run(cli: Cli) -> Result<()> {
         list: false,
     }) {
         Command::Gallery { out, only, list } => gallery::run(&out, only.as_deref(), list),
+        Command::Render {
+            scene,
+            out,
+            size,
+            threads,
+            frames,
+        } => render::run(&render::Options {
+            scene,
+            out,
+            size,
+            threads,
+            frames,
+        }),
+        Command::Info => info::run(),
+        Command::View {
+            scene,
+            size,
+            screenshot,
+            frames,
+            threads,
+        } => view::run(&view::Options {
+            scene,
+            size,
+            screenshot,
+            frames,
+            threads,
+        }),
         Command::Bench {
             scene,
             frames,
