@@ -11,7 +11,8 @@
 # GALLIUM_DRIVER=softpipe or llvmpipe picks Mesa's driver for `make render`.
 
 EXAMPLES  := projector texgen_stripes sphere_map light_map dot3 \
-             lecture_orange bump_vs_plain per_pixel_lighting
+             lecture_orange bump_vs_plain per_pixel_lighting \
+             stencil_reflection fogged_landscape
 CC        ?= cc
 CFLAGS    ?= -std=c99 -O2 -Wall -Wextra
 PARVO_LIB ?= $(abspath ../target/release)

@@ -22,10 +22,11 @@ typedef struct {
 /* Parses OUTPUT.ppm [WIDTH [HEIGHT]] (`width` x `height` by default; one
  * size makes a square) with an optional `flag` anywhere (NULL for none;
  * *flag_set tells whether it was given), then makes an RGBA context with a
- * 24-bit depth buffer current on a fresh buffer. Exits with 1 on a bad
- * command line and 2 when the context cannot be made. */
-static inline void example_begin_sized(Example *ex, int argc, char **argv, const char *flag,
-                                       int *flag_set, int width, int height)
+ * 24-bit depth buffer and `stencil` stencil bits current on a fresh
+ * buffer. Exits with 1 on a bad command line and 2 when the context cannot
+ * be made. */
+static inline void example_begin_stencil(Example *ex, int argc, char **argv, const char *flag,
+                                         int *flag_set, int width, int height, int stencil)
 {
     int sizes = 0, i;
     ex->out = NULL;
@@ -50,13 +51,20 @@ static inline void example_begin_sized(Example *ex, int argc, char **argv, const
                 flag ? " " : "", flag ? flag : "");
         exit(1);
     }
-    ex->ctx = OSMesaCreateContextExt(OSMESA_RGBA, 24, 0, 0, NULL);
+    ex->ctx = OSMesaCreateContextExt(OSMESA_RGBA, 24, stencil, 0, NULL);
     ex->pixels = (GLubyte *)calloc((size_t)ex->width * ex->height, 4);
     if (!ex->ctx || !ex->pixels ||
         !OSMesaMakeCurrent(ex->ctx, ex->pixels, GL_UNSIGNED_BYTE, ex->width, ex->height)) {
         fprintf(stderr, "OSMesa context setup failed\n");
         exit(2);
     }
+}
+
+/* example_begin_stencil without a stencil buffer. */
+static inline void example_begin_sized(Example *ex, int argc, char **argv, const char *flag,
+                                       int *flag_set, int width, int height)
+{
+    example_begin_stencil(ex, argc, argv, flag, flag_set, width, height, 0);
 }
 
 /* example_begin_sized with 512x512 by default. */

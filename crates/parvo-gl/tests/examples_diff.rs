@@ -124,6 +124,25 @@ const CASES: &[Case] = &[
         args: &["--gl-only"],
         rule: DEFAULT_RULE,
     },
+    // The lit torus and sphere mirrored in a stencilled floor, the mirror
+    // image cut at the floor by a user clip plane, a stencilled planar
+    // shadow (GL 1.5 §2.11, §2.14, §4.1.4, §4.1.7). Measured: 1 pixel
+    // over 2 levels from llvmpipe.
+    Case {
+        name: "stencil_reflection",
+        program: "stencil_reflection",
+        args: &[],
+        rule: DEFAULT_RULE,
+    },
+    // A lit height-field terrain under GL_LINEAR, GL_EXP and GL_EXP2 fog
+    // (768x256; GL 1.5 §3.10, §2.14.3). Measured: no pixel over 1 level
+    // from llvmpipe.
+    Case {
+        name: "fogged_landscape",
+        program: "fogged_landscape",
+        args: &[],
+        rule: DEFAULT_RULE,
+    },
 ];
 
 /// What a cell of a parvo-only program's picture must be against the
@@ -247,6 +266,16 @@ fn bump_vs_plain_gl_only() {
 #[test]
 fn per_pixel_lighting_gl_only() {
     check("per_pixel_lighting_gl_only");
+}
+
+#[test]
+fn stencil_reflection() {
+    check("stencil_reflection");
+}
+
+#[test]
+fn fogged_landscape() {
+    check("fogged_landscape");
 }
 
 /// Compiles `program` against parvo alone and runs it with `args`: its
@@ -374,6 +403,8 @@ fn every_example_has_a_case() {
         "lecture_orange_gl_only",
         "bump_vs_plain_gl_only",
         "per_pixel_lighting_gl_only",
+        "stencil_reflection",
+        "fogged_landscape",
     ];
     let mut names: Vec<&str> = CASES.iter().map(|c| c.name).collect();
     names.sort();

@@ -269,7 +269,9 @@ fn depth_buffer_follows_mesas_choice() {
             glGetIntegerv(GL_DEPTH_BITS, &mut v[0]);
             glGetIntegerv(GL_STENCIL_BITS, &mut v[1]);
         }
-        assert_eq!(v, [bits, 0], "{depth}/{stencil}");
+        // Stencil bits with a depth buffer: Mesa's Z24_S8, 8 stencil bits.
+        let stencil_bits = if bits == 24 && stencil > 0 { 8 } else { 0 };
+        assert_eq!(v, [bits, stencil_bits], "{depth}/{stencil}");
         glClearDepth(0.5);
         glClear(GL_DEPTH_BUFFER_BIT);
         glFinish();

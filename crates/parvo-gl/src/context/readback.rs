@@ -222,6 +222,53 @@ impl Context {
         })
     }
 
+    /// glReadPixels(GL_STENCIL_INDEX) (GL 1.5 §4.3.2): the stencil values
+    /// of the rectangle as integers of type `ty` (floats for GL_FLOAT), one
+    /// per pixel, with the pack modes (GL_PACK_SWAP_BYTES too); zero
+    /// outside the framebuffer. GL_INVALID_OPERATION without a stencil
+    /// buffer or for an `out` shorter than the rectangle, GL_INVALID_VALUE
+    /// for a negative size. (GL_INDEX_SHIFT, GL_INDEX_OFFSET and
+    /// GL_MAP_STENCIL are not applied.)
+    pub fn read_stencil_pixels(
+        &mut self,
+        [x, y, width, height]: [i32; 4],
+        ty: PixelDataType,
+        out: &mut [u8],
+    ) -> GlResult {
+        self.command(|c| {
+            if width < 0 || height < 0 {
+                return Err(GlError::InvalidValue);
+            }
+            if c.stencil_bits() == 0 {
+                return Err(GlError::InvalidOperation);
+            }
+            let (w, h) = (width as u32, height as u32);
+            // One component per pixel, laid out as any one-component format.
+            let layout = layout(&c.state.pack, w, h, PixelFormat::Luminance, ty, out.len())?;
+            let swap = c.state.pixels.pack_modes.swap_bytes && ty.size() > 1;
+            let values = c.framebuffer.read_stencil(x, y, w, h);
+            for j in 0..h as usize {
+                for i in 0..w as usize {
+                    let s = values[j * w as usize + i];
+                    let at = layout.start + j * layout.row_stride + i * layout.pixel_size;
+                    let mut b = [0u8; 4];
+                    let n = ty.size();
+                    match ty {
+                        PixelDataType::Float => b = (s as f32).to_ne_bytes(),
+                        _ if n == 1 => b[0] = s,
+                        _ if n == 2 => b[..2].copy_from_slice(&(s as u16).to_ne_bytes()),
+                        _ => b = (s as u32).to_ne_bytes(),
+                    }
+                    if swap {
+                        b[..n].reverse();
+                    }
+                    out[at..at + n].copy_from_slice(&b[..n]);
+                }
+            }
+            Ok(())
+        })
+    }
+
     /// glGetTexImage (GL 1.5 §6.1.4): level `level` of the texture bound
     /// to the active unit, its texels as table 6.1 gives them (LUMINANCE
     /// (L, 0, 0, 1), LUMINANCE_ALPHA (L, 0, 0, A), INTENSITY (I, 0, 0, 1),

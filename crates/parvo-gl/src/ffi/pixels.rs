@@ -103,6 +103,10 @@ pub unsafe extern "C" fn glReadPixels(
         if refuse_in_begin(os) {
             return;
         }
+        if format == GL_STENCIL_INDEX {
+            // SAFETY: as the contract says, for one value per pixel.
+            return unsafe { read_stencil(os, [x, y, width, height], ty, pixels) };
+        }
         let Some(f) = super::decode::<PixelFormat>(os, format) else {
             return;
         };
@@ -122,6 +126,39 @@ pub unsafe extern "C" fn glReadPixels(
         let out = unsafe { std::slice::from_raw_parts_mut(pixels.cast::<u8>(), len) };
         let _ = os.gl.read_pixels_as(x, y, width, height, f, t, out);
     })
+}
+
+/// glReadPixels(GL_STENCIL_INDEX): GL_INVALID_ENUM for an unknown type
+/// (GL_BITMAP included), GL_INVALID_OPERATION without a stencil buffer.
+///
+/// # Safety
+/// `pixels` must be NULL or have room for the rectangle's values as the
+/// pack modes lay them out.
+unsafe fn read_stencil(
+    os: &mut super::binding::OsContext,
+    rect: [GLint; 4],
+    ty: GLenum,
+    pixels: *mut c_void,
+) {
+    let Some(t) = super::raster_pos::data_type(ty) else {
+        return fail(os, GlError::InvalidEnum);
+    };
+    if pixels.is_null() || rect[2] < 0 || rect[3] < 0 {
+        if rect[2] < 0 || rect[3] < 0 {
+            fail(os, GlError::InvalidValue);
+        }
+        return;
+    }
+    let len = client_image_bytes(
+        &os.gl.state().pack,
+        rect[2],
+        rect[3],
+        PixelFormat::Luminance,
+        t.layout_type(),
+    );
+    // SAFETY: the caller's memory has room for `len` bytes, per the contract.
+    let out = unsafe { std::slice::from_raw_parts_mut(pixels.cast::<u8>(), len) };
+    let _ = os.gl.read_stencil_pixels(rect, t, out);
 }
 
 /// `glGetTexImage` (GL 1.5 §6.1.4): a level of the bound 2D texture,

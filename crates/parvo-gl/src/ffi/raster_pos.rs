@@ -656,7 +656,7 @@ pub(crate) fn data_type(ty: GLenum) -> Option<PixelDataType> {
 
 /// `glDrawPixels` (GL 1.5 §3.6.4, §4.3.1). Errors: GL_INVALID_ENUM for an
 /// unknown format or type (GL_BITMAP too); GL_INVALID_OPERATION for
-/// GL_STENCIL_INDEX (parvo has no stencil buffer) and GL_COLOR_INDEX
+/// GL_STENCIL_INDEX (parvo does not draw stencil indices yet) and GL_COLOR_INDEX
 /// (parvo does not convert colour indices); GL_INVALID_VALUE for a negative size. NULL `pixels` draws
 /// nothing (Mesa's behaviour).
 ///

@@ -5,7 +5,9 @@
  *  1. every stencil operation (rows: fail, zfail, zpass) on stored 0 and 255, reference 0x5A;
  *  2. the write mask (0x0F, 0xF0) on the operations, and a scissored, masked glClear;
  *  3. overdraw counting with GL_INCR under the depth test (three overlapping triangles);
- *  4. the stencil state glGet reports (GL_STENCIL_BITS, func, ref clamped, masks, ops, clear).
+ *  4. the stencil state glGet reports (GL_STENCIL_BITS, func, ref clamped, masks, ops, clear);
+ *  5. glReadPixels(GL_STENCIL_INDEX) of image 3's stencil as GL_UNSIGNED_BYTE (one channel);
+ *  6. the same of a 5x3 rectangle as GL_FLOAT, GL_UNSIGNED_SHORT and GL_INT (as integers).
  * Each image but 4 shows the stencil values themselves: the red channel is the stored value
  * (bit b drawn with GL_EQUAL on mask 1<<b and added with GL_ONE, GL_ONE).
  */
@@ -210,5 +212,30 @@ int main(int argc, char **argv)
     glGetIntegerv(GL_STENCIL_VALUE_MASK, &state[11]);
     harness_check("state");
     harness_write_ints(&h, state, 12);
+
+    /* 5, 6: the stencil read back. */
+    {
+        GLubyte *s = (GLubyte *)malloc((size_t)h.width * h.height);
+        GLfloat f[15];
+        GLushort us[15];
+        GLint si[15], all[45];
+        if (!s)
+            harness_die(2, "out of memory");
+        glPixelStorei(GL_PACK_ALIGNMENT, 1);
+        glReadPixels(0, 0, h.width, h.height, GL_STENCIL_INDEX, GL_UNSIGNED_BYTE, s);
+        harness_write_image(&h, (unsigned)h.width, (unsigned)h.height, 1, (unsigned)h.width,
+                            IMAGE_COMPARED, s);
+        free(s);
+        glReadPixels(120, 40, 5, 3, GL_STENCIL_INDEX, GL_FLOAT, f);
+        glReadPixels(120, 40, 5, 3, GL_STENCIL_INDEX, GL_UNSIGNED_SHORT, us);
+        glReadPixels(120, 40, 5, 3, GL_STENCIL_INDEX, GL_INT, si);
+        for (i = 0; i < 15; i++) {
+            all[i] = (GLint)f[i];
+            all[15 + i] = us[i];
+            all[30 + i] = si[i];
+        }
+        harness_check("read stencil");
+        harness_write_ints(&h, all, 45);
+    }
     return harness_end(&h);
 }
