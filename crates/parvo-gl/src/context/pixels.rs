@@ -7,7 +7,6 @@ use super::{Context, GlError, GlResult};
 use parvo::pipeline::pixels::{draw_fragments, raster_position, PixelFragment, RasterPos};
 use parvo::pipeline::VertexInput;
 use parvo::texture::{PixelFormat, PixelStore, PixelType};
-use parvo::MAX_TEXTURE_UNITS;
 
 /// The pixel-store modes beyond table 3.1's first four, per direction.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
@@ -224,7 +223,8 @@ impl Context {
     /// glWindowPos3f (GL 1.4 §2.13): the raster position at window
     /// (x, y) and depth n + z(f − n) of the depth range, valid, with the
     /// current colour (unlit) and texture coordinates (untransformed), and
-    /// distance 0.
+    /// distance 0 (the current fog coordinate when GL_FOG_COORDINATE_SOURCE
+    /// is GL_FOG_COORDINATE).
     pub fn window_pos(&mut self, x: f32, y: f32, z: f32) -> GlResult {
         self.command(|c| {
             let s = &c.state;
@@ -235,7 +235,10 @@ impl Context {
                 valid: true,
                 color: s.color.map(clamp01),
                 texcoords: std::array::from_fn(|u| s.units[u].texcoord),
-                distance: 0.0,
+                distance: match s.fragops.fog.params.source {
+                    parvo::pipeline::FogSource::FogCoordinate => s.fragops.fog.coord,
+                    parvo::pipeline::FogSource::FragmentDepth => 0.0,
+                },
             };
             Ok(())
         })
@@ -376,7 +379,7 @@ impl Context {
             })
         });
         let d = self.draw_state();
-        draw_fragments(&mut self.framebuffer, &d, &rp.texcoords, frags);
+        draw_fragments(&mut self.framebuffer, &d, &rp, frags);
     }
 
     /// Sends a `width` x `height` rectangle of colours or depths (row-major,
@@ -429,8 +432,7 @@ impl Context {
             })
         });
         let d = self.draw_state();
-        let tc: [[f32; 4]; MAX_TEXTURE_UNITS] = rp.texcoords;
-        draw_fragments(&mut self.framebuffer, &d, &tc, frags);
+        draw_fragments(&mut self.framebuffer, &d, &rp, frags);
     }
 }
 

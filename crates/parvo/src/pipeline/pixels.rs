@@ -110,13 +110,21 @@ pub fn raster_position(state: &DrawState, v: &VertexInput, previous: &RasterPos)
         t.copy_from_slice(&out.varyings[at..at + 4]);
         t
     });
+    // GL 1.5 §2.13: the raster distance is the eye distance of the vertex,
+    // or its fog coordinate when fog takes the fog coordinate as its
+    // source; it is the fog coordinate of the pixel rectangles drawn from
+    // it (§3.6.4, §3.10).
     let eye = s.transforms.modelview * Vec4::from_array(v.position);
+    let distance = match s.fog {
+        Some(f) if f.source == super::fog::FogSource::FogCoordinate => v.fog_coord,
+        _ => (eye.truncate() / eye.w).length(),
+    };
     RasterPos {
         window,
         valid: true,
         color,
         texcoords,
-        distance: eye.truncate().length(),
+        distance,
     }
 }
 
@@ -139,14 +147,18 @@ pub struct PixelFragment {
 const CHUNK: usize = 1 << 14;
 
 /// Draws `fragments` (in order) through the fragment stage of `state`:
-/// its texture units with `texcoords`, alpha test, depth test, blending,
-/// scissor and masks. Fragments outside the framebuffer are dropped.
+/// its texture units with the raster position's texture coordinates,
+/// fog with its raster distance as every fragment's fog coordinate
+/// (GL 1.5 §3.6.4: the fragments take the raster position's associated
+/// data; §3.10), the alpha, stencil and depth tests, blending, scissor and
+/// masks. Fragments outside the framebuffer are dropped.
 pub fn draw_fragments(
     fb: &mut Framebuffer,
     state: &DrawState,
-    texcoords: &[[f32; 4]; MAX_TEXTURE_UNITS],
+    raster: &RasterPos,
     fragments: impl IntoIterator<Item = PixelFragment>,
 ) {
+    let texcoords = &raster.texcoords;
     let (w, h) = (fb.width() as i32, fb.height() as i32);
     let mut s = state.clone();
     s.transforms = Default::default();
@@ -163,6 +175,9 @@ pub fn draw_fragments(
     s.raster = RasterState::default();
     // Pixel fragments are past clipping (GL 1.5 §3.6.4).
     s.clip_planes = Default::default();
+    if let Some(f) = s.fog.as_mut() {
+        f.source = super::fog::FogSource::FogCoordinate;
+    }
     let (sx, sy) = (2.0 / w as f32, 2.0 / h as f32);
     let mut batch: Vec<VertexInput> = Vec::with_capacity(CHUNK.min(1024));
     let flush = |fb: &mut Framebuffer, batch: &mut Vec<VertexInput>| {
@@ -186,6 +201,7 @@ pub fn draw_fragments(
             color: f.color.map(|c| if c.is_nan() { 0.0 } else { c }),
             normal: [0.0, 0.0, 1.0],
             texcoords: *texcoords,
+            fog_coord: raster.distance,
             ..VertexInput::default()
         });
         if batch.len() == CHUNK {
