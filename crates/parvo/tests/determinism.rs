@@ -280,3 +280,68 @@ fn indexed_draw_matches_the_expanded_vertices() {
         );
     }
 }
+
+/// Overdraw counted in the stencil buffer (GL_INCR_WRAP where depth
+/// passes, GL_DECR where it fails), the colour written only where the
+/// count is odd, two user clip planes cutting the triangles: the stencil
+/// values and the colour, per pixel.
+fn render_stencilled() -> (Vec<u8>, Vec<u8>) {
+    let mut rng = Rng(77);
+    let mut fb = Framebuffer::new(W, H).unwrap();
+    let mut state = DrawState::new(W as i32, H as i32);
+    state.transforms.projection = to_mat4(&perspective(55.0, W as f64 / H as f64, 0.7, 30.0));
+    state.depth_test = Some(CompareFunc::Less);
+    state.clip_planes[1] = Some([0.3, 1.0, 0.0, 2.0]);
+    state.clip_planes[5] = Some([-1.0, 0.2, 0.1, 4.0]);
+    state.stencil = Some(pipeline::Stencil {
+        zfail: pipeline::StencilOp::Decr,
+        zpass: pipeline::StencilOp::IncrWrap,
+        ..pipeline::Stencil::default()
+    });
+    pipeline::draw(
+        &mut fb,
+        &state,
+        Primitive::Triangles,
+        &triangles(&mut rng, 400),
+    );
+    state.stencil = Some(pipeline::Stencil {
+        func: CompareFunc::Equal,
+        reference: 1,
+        value_mask: 1,
+        ..pipeline::Stencil::default()
+    });
+    state.depth_test = None;
+    pipeline::draw(
+        &mut fb,
+        &state,
+        Primitive::Triangles,
+        &triangles(&mut rng, 100),
+    );
+    let stencil = (0..H)
+        .flat_map(|y| (0..W).map(move |x| (x, y)))
+        .map(|(x, y)| fb.stencil_at(x, y))
+        .collect();
+    (fb.to_rgba8_top_down(), stencil)
+}
+
+// GL 1.5 §4.1.4: the stencil operations run per fragment in primitive
+// order, so 1, 2 and 7 threads leave the same stencil values and colours
+// (with user clip planes cutting the triangles, §2.11).
+#[test]
+fn thread_count_does_not_change_the_stencil() {
+    let run = |n: usize| {
+        rayon::ThreadPoolBuilder::new()
+            .num_threads(n)
+            .build()
+            .unwrap()
+            .install(render_stencilled)
+    };
+    let one = run(1);
+    let distinct: std::collections::HashSet<u8> = one.1.iter().copied().collect();
+    assert!(distinct.len() > 4, "the overdraw varies ({distinct:?})");
+    for n in [2, 7] {
+        let other = run(n);
+        assert!(one.0 == other.0, "colour differs with {n} threads");
+        assert!(one.1 == other.1, "stencil differs with {n} threads");
+    }
+}
