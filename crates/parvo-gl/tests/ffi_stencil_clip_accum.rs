@@ -211,9 +211,17 @@ fn blend_equation_separate() {
     assert_eq!(s.pixel(1, 1), [192, 128, 64, 127]);
 }
 
-/// Every new entry point is in OSMesaGetProcAddress.
+/// Every new entry point is in OSMesaGetProcAddress, and GL_EXTENSIONS
+/// names EXT_stencil_wrap and EXT_blend_equation_separate.
 #[test]
 fn entry_points_are_found() {
+    let _s = Session::new(2, 2);
+    // SAFETY: glGetString returns a NUL-terminated static string.
+    let ext = unsafe { std::ffi::CStr::from_ptr(glGetString(GL_EXTENSIONS).cast()) };
+    let ext = ext.to_str().unwrap();
+    for name in ["GL_EXT_stencil_wrap", "GL_EXT_blend_equation_separate"] {
+        assert!(ext.split(' ').any(|e| e == name), "{name} in {ext}");
+    }
     for name in [
         "glStencilFunc",
         "glStencilOp",

@@ -30,8 +30,8 @@ const RENDERER: &[u8] = b"parvo software renderer\0";
 ///
 /// 1.1 is the API level of parvo's entry points (texture objects, vertex
 /// arrays, glGetTexLevelParameter, GL_PROXY_TEXTURE_2D, ...). It is not a
-/// claim to all of GL 1.1: display lists, fog, stencil, accumulation and
-/// glDrawPixels are not implemented yet (the README lists them). GL 1.2
+/// claim to all of GL 1.1: display lists, among others, are not
+/// implemented yet (the README lists what is missing). GL 1.2
 /// also needs 3D textures and the packed pixel types, and GL 1.3
 /// compressed textures and multisampling; the later features parvo does have (multitexture,
 /// GL_COMBINE, texture border clamp, ...) are announced as the extensions
@@ -84,7 +84,8 @@ GL_EXT_rescale_normal GL_NV_texgen_reflection GL_ARB_depth_texture GL_ARB_shadow
 GL_EXT_shadow_funcs GL_EXT_polygon_offset GL_ARB_point_parameters GL_EXT_point_parameters \
 GL_EXT_separate_specular_color GL_ARB_texture_cube_map GL_EXT_texture_cube_map \
 GL_ARB_seamless_cube_map GL_EXT_blend_color GL_EXT_blend_minmax GL_EXT_blend_subtract \
-GL_EXT_blend_func_separate GL_EXT_fog_coord GL_EXT_secondary_color\0";
+GL_EXT_blend_func_separate GL_EXT_fog_coord GL_EXT_secondary_color GL_EXT_stencil_wrap \
+GL_EXT_blend_equation_separate\0";
 
 /// `glGetString`: GL_VENDOR, GL_RENDERER, GL_VERSION or GL_EXTENSIONS, as a
 /// static NUL-terminated string; NULL (with GL_INVALID_ENUM) for others.

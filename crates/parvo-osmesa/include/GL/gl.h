@@ -1393,6 +1393,7 @@ GLAPI void GLAPIENTRY glSecondaryColor3fvEXT(const GLfloat *v);
 
 
 /* The stencil buffer (GL 1.5 section 4.1.4; EXT_stencil_wrap). */
+#define GL_EXT_stencil_wrap 1
 #define GL_KEEP 0x1E00
 #define GL_INCR 0x1E02
 #define GL_DECR 0x1E03
@@ -1438,6 +1439,7 @@ GLAPI void GLAPIENTRY glAccum(GLenum op, GLfloat value);
 GLAPI void GLAPIENTRY glClearAccum(GLfloat red, GLfloat green, GLfloat blue, GLfloat alpha);
 
 /* glBlendEquationSeparate (GL 2.0, EXT_blend_equation_separate). */
+#define GL_EXT_blend_equation_separate 1
 #define GL_BLEND_EQUATION_RGB 0x8009
 #define GL_BLEND_EQUATION_ALPHA 0x883D
 #define GL_BLEND_EQUATION_RGB_EXT 0x8009
