@@ -10,6 +10,7 @@ mod ffi_common;
 use ffi_common::*;
 use parvo_gl::ffi::accum::*;
 use parvo_gl::ffi::clip_planes::*;
+use parvo_gl::ffi::raster_pos::*;
 use parvo_gl::ffi::stencil::*;
 use std::ffi::CString;
 
@@ -108,6 +109,96 @@ fn no_stencil_buffer_passes_everything() {
     glFinish();
     expect_error(GL_NO_ERROR);
     assert_eq!(&buf[..4], &[255, 0, 0, 255]);
+    // Stencil pixel rectangles need a stencil buffer (GL 1.5 §4.3.1-4.3.3).
+    let mut b = [7u8; 4];
+    // SAFETY: one byte read or written each (four available).
+    unsafe {
+        glRasterPos2i(1, 1);
+        glDrawPixels(1, 1, GL_STENCIL_INDEX, GL_UNSIGNED_BYTE, b.as_ptr().cast());
+        expect_error(GL_INVALID_OPERATION);
+        glReadPixels(
+            0,
+            0,
+            1,
+            1,
+            GL_STENCIL_INDEX,
+            GL_UNSIGNED_BYTE,
+            b.as_mut_ptr().cast(),
+        );
+        expect_error(GL_INVALID_OPERATION);
+    }
+    glCopyPixels(0, 0, 1, 1, GL_STENCIL);
+    expect_error(GL_INVALID_OPERATION);
+    assert_eq!(b, [7; 4]);
+    OSMesaDestroyContext(ctx);
+}
+
+/// Stencil indices drawn, copied and read back: the low 8 bits of each
+/// index through the write mask; GL_BITMAP is GL_INVALID_ENUM for them and
+/// a negative size GL_INVALID_VALUE.
+#[test]
+fn stencil_pixels_round_trip() {
+    let (ctx, _buf) = context(24, 8, 0);
+    pixel_projection(16, 16);
+    let idx: [u16; 4] = [0x105, 0x2FF, 7, 0x180];
+    let mut out = [0u8; 8];
+    // SAFETY: 2x2 shorts in, up to 2x2 bytes out (alignment 1 for bytes).
+    unsafe {
+        glPixelStorei(GL_PACK_ALIGNMENT, 1);
+        glRasterPos2i(3, 4);
+        glStencilMask(0x7F);
+        glDrawPixels(
+            2,
+            2,
+            GL_STENCIL_INDEX,
+            GL_UNSIGNED_SHORT,
+            idx.as_ptr().cast(),
+        );
+        expect_error(GL_NO_ERROR);
+        glReadPixels(
+            3,
+            4,
+            2,
+            2,
+            GL_STENCIL_INDEX,
+            GL_UNSIGNED_BYTE,
+            out.as_mut_ptr().cast(),
+        );
+        assert_eq!(&out[..4], &[0x05, 0x7F, 0x07, 0x00]);
+        glStencilMask(0xFF);
+        glRasterPos2i(10, 10);
+        glCopyPixels(3, 4, 2, 2, GL_STENCIL);
+        glReadPixels(
+            10,
+            10,
+            2,
+            2,
+            GL_STENCIL_INDEX,
+            GL_UNSIGNED_BYTE,
+            out.as_mut_ptr().cast(),
+        );
+        assert_eq!(&out[..4], &[0x05, 0x7F, 0x07, 0x00]);
+        glDrawPixels(1, 1, GL_STENCIL_INDEX, GL_BITMAP, idx.as_ptr().cast());
+        expect_error(GL_INVALID_ENUM);
+        glDrawPixels(
+            -1,
+            1,
+            GL_STENCIL_INDEX,
+            GL_UNSIGNED_BYTE,
+            idx.as_ptr().cast(),
+        );
+        expect_error(GL_INVALID_VALUE);
+        glReadPixels(
+            0,
+            0,
+            1,
+            1,
+            GL_STENCIL_INDEX,
+            GL_BITMAP,
+            out.as_mut_ptr().cast(),
+        );
+        expect_error(GL_INVALID_ENUM);
+    }
     OSMesaDestroyContext(ctx);
 }
 

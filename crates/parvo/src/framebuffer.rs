@@ -368,6 +368,18 @@ impl Framebuffer {
         t.stencil_at(t.index(x, y))
     }
 
+    /// Writes stencil value `value` at window pixel (x, y) (inside the
+    /// framebuffer) through the write mask `mask`: glDrawPixels and
+    /// glCopyPixels of stencil indices.
+    pub fn write_stencil(&mut self, x: u32, y: u32, value: u8, mask: u8) {
+        let i = ((y / TILE) * self.tiles_x + x / TILE) as usize;
+        let tile = &mut self.tiles[i];
+        tile.flush_clear();
+        let at = tile.index(x, y);
+        let s = &mut tile.stencil[at];
+        *s = (*s & !mask) | (value & mask);
+    }
+
     /// glClear of the stencil buffer (GL 1.5 §4.2.3): `value` written
     /// through the write mask `mask` (glStencilMask) into the pixels of
     /// the scissor rectangle `scissor` (x, y, width, height), or of the

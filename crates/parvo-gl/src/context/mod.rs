@@ -21,6 +21,7 @@ mod readback;
 mod shadow;
 mod state;
 mod stencil;
+mod stencil_pixels;
 mod texgen;
 mod textures;
 mod transform;

@@ -656,7 +656,7 @@ pub(crate) fn data_type(ty: GLenum) -> Option<PixelDataType> {
 
 /// `glDrawPixels` (GL 1.5 §3.6.4, §4.3.1). Errors: GL_INVALID_ENUM for an
 /// unknown format or type (GL_BITMAP too); GL_INVALID_OPERATION for
-/// GL_STENCIL_INDEX (parvo does not draw stencil indices yet) and GL_COLOR_INDEX
+/// GL_STENCIL_INDEX without a stencil buffer and GL_COLOR_INDEX
 /// (parvo does not convert colour indices); GL_INVALID_VALUE for a negative size. NULL `pixels` draws
 /// nothing (Mesa's behaviour).
 ///
@@ -674,7 +674,11 @@ pub unsafe extern "C" fn glDrawPixels(
         if refuse_in_begin(os) {
             return;
         }
-        if format == GL_STENCIL_INDEX || format == GL_COLOR_INDEX {
+        if format == GL_STENCIL_INDEX {
+            // SAFETY: as the contract says, one index per group.
+            return unsafe { draw_stencil(os, width, height, ty, pixels) };
+        }
+        if format == GL_COLOR_INDEX {
             if data_type(ty).is_none() && ty != GL_BITMAP {
                 return fail(os, GlError::InvalidEnum);
             }
@@ -712,8 +716,46 @@ pub unsafe extern "C" fn glDrawPixels(
     })
 }
 
-/// `glCopyPixels` (GL 1.5 §4.3.3): GL_COLOR or GL_DEPTH; GL_STENCIL is
-/// GL_INVALID_OPERATION (no stencil buffer), other types GL_INVALID_ENUM.
+/// glDrawPixels(GL_STENCIL_INDEX): GL_INVALID_ENUM for an unknown type
+/// (GL_BITMAP included), GL_INVALID_VALUE for a negative size,
+/// GL_INVALID_OPERATION without a stencil buffer.
+///
+/// # Safety
+/// `pixels` must be NULL or hold the indices as the unpack modes lay them
+/// out.
+unsafe fn draw_stencil(
+    os: &mut OsContext,
+    width: GLsizei,
+    height: GLsizei,
+    ty: GLenum,
+    pixels: *const c_void,
+) {
+    let Some(t) = data_type(ty) else {
+        return fail(os, GlError::InvalidEnum);
+    };
+    if width < 0 || height < 0 {
+        return fail(os, GlError::InvalidValue);
+    }
+    let data = if pixels.is_null() || width == 0 || height == 0 {
+        None
+    } else {
+        let Ok(layout) = os.gl.state().unpack.layout(
+            width as u32,
+            height as u32,
+            PixelFormat::Luminance,
+            t.layout_type(),
+        ) else {
+            return fail(os, GlError::InvalidValue);
+        };
+        // SAFETY: the caller guarantees the rectangle's bytes.
+        Some(unsafe { std::slice::from_raw_parts(pixels.cast::<u8>(), layout.needed) })
+    };
+    let _ = os.gl.draw_stencil_pixels(width, height, t, data);
+}
+
+/// `glCopyPixels` (GL 1.5 §4.3.3): GL_COLOR, GL_DEPTH or GL_STENCIL
+/// (GL_INVALID_OPERATION without a stencil buffer), other types
+/// GL_INVALID_ENUM.
 #[no_mangle]
 pub extern "C" fn glCopyPixels(x: GLint, y: GLint, width: GLsizei, height: GLsizei, ty: GLenum) {
     with_gl((), |os| {
@@ -723,7 +765,10 @@ pub extern "C" fn glCopyPixels(x: GLint, y: GLint, width: GLsizei, height: GLsiz
         let t = match ty {
             GL_COLOR => CopyPixelsType::Color,
             GL_DEPTH => CopyPixelsType::Depth,
-            GL_STENCIL => return fail(os, GlError::InvalidOperation),
+            GL_STENCIL => {
+                let _ = os.gl.copy_stencil_pixels(x, y, width, height);
+                return;
+            }
             _ => return fail(os, GlError::InvalidEnum),
         };
         let _ = os.gl.copy_pixels(x, y, width, height, t);

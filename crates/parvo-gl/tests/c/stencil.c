@@ -7,7 +7,9 @@
  *  3. overdraw counting with GL_INCR under the depth test (three overlapping triangles);
  *  4. the stencil state glGet reports (GL_STENCIL_BITS, func, ref clamped, masks, ops, clear);
  *  5. glReadPixels(GL_STENCIL_INDEX) of image 3's stencil as GL_UNSIGNED_BYTE (one channel);
- *  6. the same of a 5x3 rectangle as GL_FLOAT, GL_UNSIGNED_SHORT and GL_INT (as integers).
+ *  6. the same of a 5x3 rectangle as GL_FLOAT, GL_UNSIGNED_SHORT and GL_INT (as integers);
+ *  7. glDrawPixels(GL_STENCIL_INDEX) of bytes, shorts and floats, zoomed by 2 and 3, through
+ *     the write mask and a scissor box, and glCopyPixels(GL_STENCIL) of a part of it.
  * Each image but 4 shows the stencil values themselves: the red channel is the stored value
  * (bit b drawn with GL_EQUAL on mask 1<<b and added with GL_ONE, GL_ONE).
  */
@@ -236,6 +238,45 @@ int main(int argc, char **argv)
         }
         harness_check("read stencil");
         harness_write_ints(&h, all, 45);
+    }
+
+    /* 7: stencil indices drawn and copied. */
+    {
+        GLubyte b[16 * 8];
+        GLushort us[8 * 8];
+        GLfloat f[6 * 4];
+        for (i = 0; i < 16 * 8; i++)
+            b[i] = (GLubyte)(i * 7 + 3);
+        for (i = 0; i < 8 * 8; i++)
+            us[i] = (GLushort)(0x100 + i * 13); /* the low 8 bits are kept */
+        for (i = 0; i < 6 * 4; i++)
+            f[i] = (GLfloat)(i * 10);
+        glClearStencil(0);
+        glStencilMask(0xFF);
+        glClear(GL_STENCIL_BUFFER_BIT);
+        pixel_ortho(h.width, h.height);
+        glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
+        glRasterPos2i(4, 4);
+        glDrawPixels(16, 8, GL_STENCIL_INDEX, GL_UNSIGNED_BYTE, b);
+        glRasterPos2i(40, 4);
+        glPixelZoom(2.0f, 3.0f);
+        glDrawPixels(8, 8, GL_STENCIL_INDEX, GL_UNSIGNED_SHORT, us);
+        glPixelZoom(1.0f, 1.0f);
+        glRasterPos2i(80, 4);
+        glStencilMask(0xF0);
+        glDrawPixels(6, 4, GL_STENCIL_INDEX, GL_FLOAT, f);
+        glStencilMask(0xFF);
+        glEnable(GL_SCISSOR_TEST);
+        glScissor(120, 0, 20, 40);
+        glRasterPos2i(110, 4);
+        glDrawPixels(16, 8, GL_STENCIL_INDEX, GL_UNSIGNED_BYTE, b);
+        glDisable(GL_SCISSOR_TEST);
+        glRasterPos2i(150, 50);
+        glPixelZoom(3.0f, 2.0f);
+        glCopyPixels(40, 4, 16, 24, GL_STENCIL);
+        glPixelZoom(1.0f, 1.0f);
+        harness_check("draw stencil");
+        show_stencil(&h);
     }
     return harness_end(&h);
 }
