@@ -12,9 +12,9 @@
 
 EXAMPLES  := projector texgen_stripes sphere_map light_map dot3 \
              lecture_orange bump_vs_plain per_pixel_lighting \
-             shadow_map cube_map_reflection env_map_from_scene
-             lit_lists
-             bezier_surface picking bitmapped_text
+             shadow_map cube_map_reflection env_map_from_scene \
+             lit_lists bezier_surface picking bitmapped_text \
+             stencil_reflection fogged_landscape
 CC        ?= cc
 CFLAGS    ?= -std=c99 -O2 -Wall -Wextra
 PARVO_LIB ?= $(abspath ../target/release)
@@ -47,7 +47,8 @@ render-parvo: $(EXAMPLES:%=build/%.parvo.ppm)
 # passed; under Mesa they draw their GL-only fallback), and so do the
 # gallery's wide pictures.
 OWN_SIZE := lecture_orange bump_vs_plain per_pixel_lighting \
-            shadow_map cube_map_reflection env_map_from_scene
+            shadow_map cube_map_reflection env_map_from_scene \
+            lit_lists fogged_landscape
 size_of = $(if $(filter $(1),$(OWN_SIZE)),,$(SIZE))
 
 build/%.mesa.ppm: build/mesa/%

@@ -31,6 +31,7 @@ mod select;
 mod shadow;
 mod state;
 mod stencil;
+mod stencil_pixels;
 mod texgen;
 mod textures;
 mod transform;

@@ -661,7 +661,7 @@ pub(crate) fn data_type(ty: GLenum) -> Option<PixelDataType> {
 
 /// `glDrawPixels` (GL 1.5 §3.6.4, §4.3.1). Errors: GL_INVALID_ENUM for an
 /// unknown format or type (GL_BITMAP too); GL_INVALID_OPERATION for
-/// GL_STENCIL_INDEX (parvo has no stencil buffer) and GL_COLOR_INDEX
+/// GL_STENCIL_INDEX without a stencil buffer and GL_COLOR_INDEX
 /// (parvo does not convert colour indices); GL_INVALID_VALUE for a negative size. NULL `pixels` draws
 /// nothing (Mesa's behaviour).
 ///
@@ -702,7 +702,12 @@ fn draw_pixels_len(
     format: GLenum,
     ty: GLenum,
 ) -> Option<usize> {
-    let f = PixelFormat::from_gl(format)?;
+    // Stencil indices are unpacked as one-component groups.
+    let f = if format == GL_STENCIL_INDEX {
+        PixelFormat::Luminance
+    } else {
+        PixelFormat::from_gl(format)?
+    };
     let t = data_type(ty)?;
     if width <= 0 || height <= 0 {
         return None;
@@ -728,7 +733,10 @@ fn draw_pixels(
     if refuse_in_begin(os) {
         return;
     }
-    if format == GL_STENCIL_INDEX || format == GL_COLOR_INDEX {
+    if format == GL_STENCIL_INDEX {
+        return draw_stencil(os, width, height, ty, pixels);
+    }
+    if format == GL_COLOR_INDEX {
         if data_type(ty).is_none() && ty != GL_BITMAP {
             return fail(os, GlError::InvalidEnum);
         }
@@ -762,8 +770,33 @@ fn draw_pixels(
     os.dirty = true;
 }
 
-/// `glCopyPixels` (GL 1.5 §4.3.3): GL_COLOR or GL_DEPTH; GL_STENCIL is
-/// GL_INVALID_OPERATION (no stencil buffer), other types GL_INVALID_ENUM.
+/// glDrawPixels(GL_STENCIL_INDEX) executed, with the caller's bytes as
+/// `pixel_cmd` read them (`None` for NULL): GL_INVALID_ENUM for an unknown
+/// type (GL_BITMAP included), GL_INVALID_VALUE for a negative size,
+/// GL_INVALID_OPERATION without a stencil buffer.
+fn draw_stencil(
+    os: &mut OsContext,
+    width: GLsizei,
+    height: GLsizei,
+    ty: GLenum,
+    pixels: Option<&[u8]>,
+) {
+    let Some(t) = data_type(ty) else {
+        return fail(os, GlError::InvalidEnum);
+    };
+    if width < 0 || height < 0 {
+        return fail(os, GlError::InvalidValue);
+    }
+    let data = match pixels {
+        Some(p) if width > 0 && height > 0 => Some(p),
+        _ => None,
+    };
+    let _ = os.gl.draw_stencil_pixels(width, height, t, data);
+}
+
+/// `glCopyPixels` (GL 1.5 §4.3.3): GL_COLOR, GL_DEPTH or GL_STENCIL
+/// (GL_INVALID_OPERATION without a stencil buffer), other types
+/// GL_INVALID_ENUM.
 #[no_mangle]
 pub extern "C" fn glCopyPixels(x: GLint, y: GLint, width: GLsizei, height: GLsizei, ty: GLenum) {
     gl_cmd(move |os| {
@@ -773,7 +806,10 @@ pub extern "C" fn glCopyPixels(x: GLint, y: GLint, width: GLsizei, height: GLsiz
         let t = match ty {
             GL_COLOR => CopyPixelsType::Color,
             GL_DEPTH => CopyPixelsType::Depth,
-            GL_STENCIL => return fail(os, GlError::InvalidOperation),
+            GL_STENCIL => {
+                let _ = os.gl.copy_stencil_pixels(x, y, width, height);
+                return;
+            }
             _ => return fail(os, GlError::InvalidEnum),
         };
         let _ = os.gl.copy_pixels(x, y, width, height, t);
