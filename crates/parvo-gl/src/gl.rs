@@ -941,9 +941,31 @@ pub const OSMESA_RGB: GLenum = 0x1907;
 pub const OSMESA_BGR: GLenum = 0x4;
 /// `OSMESA_RGB_565`: one of the OSMesa colour buffer formats.
 pub const OSMESA_RGB_565: GLenum = 0x5;
-/// `GL_UNSIGNED_SHORT_5_6_5`: the type of OSMESA_RGB_565 buffers (a GL 1.2
-/// packed pixel type; parvo's pixel transfer does not take it).
+/// `GL_UNSIGNED_SHORT_5_6_5`: a GL 1.2 packed pixel type (GL 1.5 table
+/// 3.8), also the type of OSMESA_RGB_565 buffers.
 pub const GL_UNSIGNED_SHORT_5_6_5: GLenum = 0x8363;
+/// `GL_UNSIGNED_BYTE_3_3_2`: a GL 1.2 packed pixel type (GL 1.5 table 3.8).
+pub const GL_UNSIGNED_BYTE_3_3_2: GLenum = 0x8032;
+/// `GL_UNSIGNED_SHORT_4_4_4_4`: a GL 1.2 packed pixel type (GL 1.5 table 3.8).
+pub const GL_UNSIGNED_SHORT_4_4_4_4: GLenum = 0x8033;
+/// `GL_UNSIGNED_SHORT_5_5_5_1`: a GL 1.2 packed pixel type (GL 1.5 table 3.8).
+pub const GL_UNSIGNED_SHORT_5_5_5_1: GLenum = 0x8034;
+/// `GL_UNSIGNED_INT_8_8_8_8`: a GL 1.2 packed pixel type (GL 1.5 table 3.8).
+pub const GL_UNSIGNED_INT_8_8_8_8: GLenum = 0x8035;
+/// `GL_UNSIGNED_INT_10_10_10_2`: a GL 1.2 packed pixel type (GL 1.5 table 3.8).
+pub const GL_UNSIGNED_INT_10_10_10_2: GLenum = 0x8036;
+/// `GL_UNSIGNED_BYTE_2_3_3_REV`: a GL 1.2 packed pixel type (GL 1.5 table 3.8).
+pub const GL_UNSIGNED_BYTE_2_3_3_REV: GLenum = 0x8362;
+/// `GL_UNSIGNED_SHORT_5_6_5_REV`: a GL 1.2 packed pixel type (GL 1.5 table 3.8).
+pub const GL_UNSIGNED_SHORT_5_6_5_REV: GLenum = 0x8364;
+/// `GL_UNSIGNED_SHORT_4_4_4_4_REV`: a GL 1.2 packed pixel type (GL 1.5 table 3.8).
+pub const GL_UNSIGNED_SHORT_4_4_4_4_REV: GLenum = 0x8365;
+/// `GL_UNSIGNED_SHORT_1_5_5_5_REV`: a GL 1.2 packed pixel type (GL 1.5 table 3.8).
+pub const GL_UNSIGNED_SHORT_1_5_5_5_REV: GLenum = 0x8366;
+/// `GL_UNSIGNED_INT_8_8_8_8_REV`: a GL 1.2 packed pixel type (GL 1.5 table 3.8).
+pub const GL_UNSIGNED_INT_8_8_8_8_REV: GLenum = 0x8367;
+/// `GL_UNSIGNED_INT_2_10_10_10_REV`: a GL 1.2 packed pixel type (GL 1.5 table 3.8).
+pub const GL_UNSIGNED_INT_2_10_10_10_REV: GLenum = 0x8368;
 
 // OSMesaPixelStore parameters.
 /// `OSMESA_ROW_LENGTH`: one of the OSMesaPixelStore parameters.

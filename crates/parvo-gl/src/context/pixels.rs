@@ -6,6 +6,7 @@
 use super::{Context, GlError, GlResult};
 use parvo::pipeline::pixels::{draw_fragments, raster_position, PixelFragment, RasterPos};
 use parvo::pipeline::VertexInput;
+use parvo::texture::convert::read_group;
 use parvo::texture::{PixelFormat, PixelStore, PixelType};
 use parvo::MAX_TEXTURE_UNITS;
 
@@ -434,67 +435,10 @@ impl Context {
     }
 }
 
-/// The component type of glDrawPixels data (GL 1.5 table 3.5; GL_BITMAP
-/// is glBitmap's).
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
-pub enum PixelDataType {
-    /// GL_UNSIGNED_BYTE: c / 255.
-    UnsignedByte,
-    /// GL_BYTE: (2c + 1) / 255.
-    Byte,
-    /// GL_UNSIGNED_SHORT: c / 65535.
-    UnsignedShort,
-    /// GL_SHORT: (2c + 1) / 65535.
-    Short,
-    /// GL_UNSIGNED_INT: c / (2^32 − 1).
-    UnsignedInt,
-    /// GL_INT: (2c + 1) / (2^32 − 1).
-    Int,
-    /// GL_FLOAT, as given.
-    Float,
-}
-
-impl PixelDataType {
-    /// Bytes per component.
-    pub fn size(self) -> usize {
-        match self {
-            PixelDataType::UnsignedByte | PixelDataType::Byte => 1,
-            PixelDataType::UnsignedShort | PixelDataType::Short => 2,
-            _ => 4,
-        }
-    }
-
-    /// The unsigned type of the same size (its memory layout).
-    pub fn layout_type(self) -> PixelType {
-        match self.size() {
-            1 => PixelType::UnsignedByte,
-            2 => PixelType::UnsignedShort,
-            _ => PixelType::UnsignedInt,
-        }
-    }
-
-    /// Component `b` (native order after `swap`) as a float (GL 1.5 table
-    /// 2.9), unclamped.
-    fn read(self, b: &[u8], swap: bool) -> f32 {
-        let mut x = [0u8; 4];
-        let n = self.size();
-        x[..n].copy_from_slice(&b[..n]);
-        if swap {
-            x[..n].reverse();
-        }
-        match self {
-            PixelDataType::UnsignedByte => x[0] as f32 / 255.0,
-            PixelDataType::Byte => (2.0 * (x[0] as i8) as f32 + 1.0) / 255.0,
-            PixelDataType::UnsignedShort => u16::from_ne_bytes([x[0], x[1]]) as f32 / 65535.0,
-            PixelDataType::Short => (2.0 * i16::from_ne_bytes([x[0], x[1]]) as f32 + 1.0) / 65535.0,
-            PixelDataType::UnsignedInt => (u32::from_ne_bytes(x) as f64 / u32::MAX as f64) as f32,
-            PixelDataType::Int => {
-                ((2.0 * i32::from_ne_bytes(x) as f64 + 1.0) / u32::MAX as f64) as f32
-            }
-            PixelDataType::Float => f32::from_ne_bytes(x),
-        }
-    }
-}
+/// The component type of glDrawPixels, glReadPixels and glGetTexImage
+/// data: the engine's [`PixelType`], every type of GL 1.5 table 3.5 but
+/// GL_BITMAP (glBitmap's).
+pub use parvo::texture::PixelType as PixelDataType;
 
 /// What glCopyPixels copies.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
@@ -516,7 +460,7 @@ fn unpack_components(
     ty: PixelDataType,
     data: &[u8],
 ) -> GlResult<Vec<f32>> {
-    let layout = store.layout(width, height, format, ty.layout_type())?;
+    let layout = store.layout(width, height, format, ty)?;
     if data.len() < layout.needed {
         return Err(GlError::InvalidOperation);
     }
@@ -528,15 +472,12 @@ fn unpack_components(
     let mut out = Vec::new();
     out.try_reserve_exact(count)
         .map_err(|_| GlError::OutOfMemory)?;
-    let size = ty.size();
-    let swap = modes.swap_bytes && size > 1;
+    let swap = modes.swap_bytes;
     for j in 0..height as usize {
         for i in 0..width as usize {
             let at = layout.start + j * layout.row_stride + i * layout.pixel_size;
             let group = &data[at..][..layout.pixel_size];
-            for c in 0..n {
-                out.push(ty.read(&group[c * size..], swap));
-            }
+            out.extend_from_slice(&read_group(ty, n, group, swap)[..n]);
         }
     }
     Ok(out)
@@ -615,6 +556,7 @@ impl Context {
             if width < 0 || height < 0 {
                 return Err(GlError::InvalidValue);
             }
+            ty.check_format(format)?;
             let Some(data) = data else { return Ok(()) };
             if !c.state.pixels.raster_pos.valid || width == 0 || height == 0 {
                 return Ok(());

@@ -5,7 +5,8 @@
 
 use super::pixels::{PixelDataType, PixelTransfer, StoreModes};
 use super::{Context, GlError, GlResult, TextureTarget};
-use parvo::texture::{BaseFormat, PixelFormat, PixelStore, PixelType};
+use parvo::texture::convert::{write_group, Component};
+use parvo::texture::{BaseFormat, PixelFormat, PixelStore};
 
 /// One pixel's components before packing.
 #[derive(Clone, Copy)]
@@ -16,79 +17,25 @@ enum Source {
     Float([f32; 4]),
 }
 
-/// An unsigned component of `bits` bits from a unorm8 value, exactly
-/// (c / 255 · (2^bits − 1)): 8 → v, 16 → 257 v, 32 → 0x01010101 v.
-fn widen(v: u8, bits: u32) -> i64 {
-    match bits {
-        8 => v as i64,
-        16 => v as i64 * 257,
-        _ => v as i64 * 0x0101_0101,
-    }
-}
-
-/// Writes component value `c` (a unorm8 value or a float in [0, 1]) as
-/// `ty` into `dst` (GL 1.5 table 4.7: unsigned (2^b − 1) c, signed
-/// ((2^b − 1) c − 1) / 2 as Mesa computes it, floats as they are).
-fn put(dst: &mut [u8], ty: PixelDataType, exact: Option<u8>, c: f32, swap: bool) {
-    let bits = 8 * ty.size() as u32;
-    let unsigned = || match exact {
-        Some(v) => widen(v, bits),
-        None => (clamp01(c) as f64 * ((1u64 << bits) - 1) as f64).round() as i64,
-    };
-    let n = ty.size();
-    let mut b = [0u8; 4];
-    match ty {
-        PixelDataType::UnsignedByte => b[0] = unsigned() as u8,
-        PixelDataType::Byte => b[0] = ((unsigned() - 1) / 2) as i8 as u8,
-        PixelDataType::UnsignedShort => b[..2].copy_from_slice(&(unsigned() as u16).to_ne_bytes()),
-        PixelDataType::Short => {
-            b[..2].copy_from_slice(&(((unsigned() - 1) / 2) as i16).to_ne_bytes())
-        }
-        PixelDataType::UnsignedInt => b.copy_from_slice(&(unsigned() as u32).to_ne_bytes()),
-        PixelDataType::Int => b.copy_from_slice(&(((unsigned() - 1) / 2) as i32).to_ne_bytes()),
-        PixelDataType::Float => {
-            let f = match exact {
-                Some(v) => parvo::color::from_unorm8(v),
-                None => c,
-            };
-            b.copy_from_slice(&f.to_ne_bytes())
-        }
-    }
-    if swap {
-        b[..n].reverse();
-    }
-    dst[..n].copy_from_slice(&b[..n]);
-}
-
-fn clamp01(v: f32) -> f32 {
-    if v > 0.0 {
-        v.min(1.0)
-    } else {
-        0.0
-    }
-}
-
 /// The components of `format` from one pixel, in memory order (GL 1.5
 /// §4.3.2: L = R + G + B clamped; with `l_is_r`, L = R as glGetTexImage
 /// has it).
-fn components(format: PixelFormat, s: Source, l_is_r: bool) -> ([(Option<u8>, f32); 4], usize) {
-    let (e, f): ([Option<u8>; 4], [f32; 4]) = match s {
-        Source::Exact(p) => (p.map(Some), p.map(parvo::color::from_unorm8)),
-        Source::Float(p) => ([None; 4], p),
+fn components(format: PixelFormat, s: Source, l_is_r: bool) -> ([Component; 4], usize) {
+    let at = |k: usize| match s {
+        Source::Exact(p) => Component::Exact(p[k]),
+        Source::Float(p) => Component::Float(p[k]),
     };
-    let at = |k: usize| (e[k], f[k]);
     let l = if l_is_r {
         at(0)
     } else {
         match s {
             Source::Exact(p) => {
-                let v = (p[0] as u16 + p[1] as u16 + p[2] as u16).min(255) as u8;
-                (Some(v), parvo::color::from_unorm8(v))
+                Component::Exact((p[0] as u16 + p[1] as u16 + p[2] as u16).min(255) as u8)
             }
-            Source::Float(p) => (None, (p[0] + p[1] + p[2]).min(1.0)),
+            Source::Float(p) => Component::Float((p[0] + p[1] + p[2]).min(1.0)),
         }
     };
-    let z = (None, 0.0);
+    let z = Component::Exact(0);
     match format {
         PixelFormat::Red => ([at(0), z, z, z], 1),
         PixelFormat::Green => ([at(1), z, z, z], 1),
@@ -113,12 +60,7 @@ fn layout(
     ty: PixelDataType,
     out_len: usize,
 ) -> GlResult<parvo::texture::PixelLayout> {
-    let lt = match ty.size() {
-        1 => PixelType::UnsignedByte,
-        2 => PixelType::UnsignedShort,
-        _ => PixelType::UnsignedInt,
-    };
-    let layout = store.layout(w, h, format, lt)?;
+    let layout = store.layout(w, h, format, ty)?;
     if out_len < layout.needed {
         return Err(GlError::InvalidOperation);
     }
@@ -140,8 +82,7 @@ fn pack_colors(
     out: &mut [u8],
 ) -> GlResult {
     let layout = layout(store, w, h, format, ty, out.len())?;
-    let size = ty.size();
-    let swap = modes.swap_bytes && size > 1;
+    let swap = modes.swap_bytes;
     for j in 0..h as usize {
         for i in 0..w as usize {
             let p = pixels[j * w as usize + i];
@@ -151,10 +92,7 @@ fn pack_colors(
             };
             let (comps, n) = components(format, s, l_is_r);
             let at = layout.start + j * layout.row_stride + i * layout.pixel_size;
-            let group = &mut out[at..at + layout.pixel_size];
-            for (k, &(e, c)) in comps[..n].iter().enumerate() {
-                put(&mut group[k * size..], ty, e, c, swap);
-            }
+            write_group(ty, &comps[..n], swap, &mut out[at..at + layout.pixel_size]);
         }
     }
     Ok(())
@@ -202,12 +140,12 @@ impl Context {
             if format == PixelFormat::DepthComponent {
                 let layout = layout(&store, w, h, format, ty, out.len())?;
                 let depths = c.framebuffer.read_depth(x, y, w, h);
-                let swap = modes.swap_bytes && ty.size() > 1;
+                let swap = modes.swap_bytes;
                 for j in 0..h as usize {
                     for i in 0..w as usize {
-                        let d = t.depth(depths[j * w as usize + i]);
+                        let d = Component::Float(t.depth(depths[j * w as usize + i]));
                         let at = layout.start + j * layout.row_stride + i * layout.pixel_size;
-                        put(&mut out[at..], ty, None, d, swap);
+                        write_group(ty, &[d], swap, &mut out[at..]);
                     }
                 }
                 return Ok(());
@@ -263,14 +201,15 @@ impl Context {
             }
             if is_depth {
                 let layout = layout(&store, w, h, format, ty, out.len())?;
-                let swap = modes.swap_bytes && ty.size() > 1;
+                let swap = modes.swap_bytes;
                 let t = &c.state.pixels.transfer;
                 let depths = img.depth().unwrap_or(&[]);
                 for j in 0..h as usize {
                     for i in 0..w as usize {
                         let d = depths.get(j * w as usize + i).copied().unwrap_or(0.0);
                         let at = layout.start + j * layout.row_stride + i * layout.pixel_size;
-                        put(&mut out[at..], ty, None, t.depth(d), swap);
+                        let d = Component::Float(t.depth(d));
+                        write_group(ty, &[d], swap, &mut out[at..]);
                     }
                 }
                 return Ok(());

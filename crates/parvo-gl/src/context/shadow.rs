@@ -12,6 +12,7 @@
 use super::{Context, GlError, GlResult, TextureTarget};
 use parvo::color::from_unorm8;
 use parvo::raster::PolygonOffset;
+use parvo::texture::convert::{write_group, Component};
 use parvo::texture::{pixel, BaseFormat, DepthPrecision, PixelFormat, PixelType};
 use parvo::MAX_TEXTURE_SIZE;
 
@@ -400,18 +401,9 @@ impl Context {
             }
             for j in 0..h as usize {
                 for i in 0..w as usize {
-                    let d = depths[j * w as usize + i] as f64;
+                    let d = Component::Float(depths[j * w as usize + i]);
                     let at = layout.start + j * layout.row_stride + i * layout.pixel_size;
-                    let dst = &mut out[at..at + layout.pixel_size];
-                    match ty {
-                        PixelType::UnsignedByte => dst[0] = (d * 255.0).round() as u8,
-                        PixelType::UnsignedShort => {
-                            dst.copy_from_slice(&((d * 65535.0).round() as u16).to_ne_bytes())
-                        }
-                        PixelType::UnsignedInt => dst
-                            .copy_from_slice(&((d * u32::MAX as f64).round() as u32).to_ne_bytes()),
-                        PixelType::Float => dst.copy_from_slice(&(d as f32).to_ne_bytes()),
-                    }
+                    write_group(ty, &[d], false, &mut out[at..at + layout.pixel_size]);
                 }
             }
             Ok(())

@@ -224,6 +224,11 @@ impl Context {
         ty: PixelType,
         data: Option<&[u8]>,
     ) -> GlResult {
+        // GL 1.5 §3.6.4: a packed type must match the format, with or
+        // without data.
+        if let Err(e) = ty.check_format(format) {
+            return self.command(|_| Err(e.into()));
+        }
         // ARB_depth_texture: a depth internal format takes depth pixels
         // and only those.
         let depth = (

@@ -9,7 +9,7 @@ use parvo::pipeline::{
     CombineSource, CompareFunc, CullFace, Face, FrontFace, Primitive, RgbOperand, ShadeModel,
     TexEnvMode,
 };
-use parvo::texture::{BaseFormat, MagFilter, MinFilter, PixelFormat, PixelType, Wrap};
+use parvo::texture::{BaseFormat, MagFilter, MinFilter, PackedType, PixelFormat, PixelType, Wrap};
 
 /// A Rust enum with a GL enum value for each variant.
 pub(crate) trait GlEnum: Sized + Copy {
@@ -270,12 +270,49 @@ gl_enum!(PixelFormat {
     GL_DEPTH_COMPONENT => PixelFormat::DepthComponent,
 });
 
-gl_enum!(PixelType {
-    GL_UNSIGNED_BYTE => PixelType::UnsignedByte,
-    GL_UNSIGNED_SHORT => PixelType::UnsignedShort,
-    GL_UNSIGNED_INT => PixelType::UnsignedInt,
-    GL_FLOAT => PixelType::Float,
+gl_enum!(PackedType {
+    GL_UNSIGNED_BYTE_3_3_2 => PackedType::UnsignedByte332,
+    GL_UNSIGNED_BYTE_2_3_3_REV => PackedType::UnsignedByte233Rev,
+    GL_UNSIGNED_SHORT_5_6_5 => PackedType::UnsignedShort565,
+    GL_UNSIGNED_SHORT_5_6_5_REV => PackedType::UnsignedShort565Rev,
+    GL_UNSIGNED_SHORT_4_4_4_4 => PackedType::UnsignedShort4444,
+    GL_UNSIGNED_SHORT_4_4_4_4_REV => PackedType::UnsignedShort4444Rev,
+    GL_UNSIGNED_SHORT_5_5_5_1 => PackedType::UnsignedShort5551,
+    GL_UNSIGNED_SHORT_1_5_5_5_REV => PackedType::UnsignedShort1555Rev,
+    GL_UNSIGNED_INT_8_8_8_8 => PackedType::UnsignedInt8888,
+    GL_UNSIGNED_INT_8_8_8_8_REV => PackedType::UnsignedInt8888Rev,
+    GL_UNSIGNED_INT_10_10_10_2 => PackedType::UnsignedInt1010102,
+    GL_UNSIGNED_INT_2_10_10_10_REV => PackedType::UnsignedInt2101010Rev,
 });
+
+/// The pixel types of GL 1.5 table 3.5 (GL_BITMAP aside): the scalar
+/// types and the packed ones of table 3.8.
+impl GlEnum for PixelType {
+    fn from_gl(v: GLenum) -> Option<Self> {
+        Some(match v {
+            GL_UNSIGNED_BYTE => PixelType::UnsignedByte,
+            GL_BYTE => PixelType::Byte,
+            GL_UNSIGNED_SHORT => PixelType::UnsignedShort,
+            GL_SHORT => PixelType::Short,
+            GL_UNSIGNED_INT => PixelType::UnsignedInt,
+            GL_INT => PixelType::Int,
+            GL_FLOAT => PixelType::Float,
+            _ => PixelType::Packed(PackedType::from_gl(v)?),
+        })
+    }
+    fn to_gl(self) -> GLenum {
+        match self {
+            PixelType::UnsignedByte => GL_UNSIGNED_BYTE,
+            PixelType::Byte => GL_BYTE,
+            PixelType::UnsignedShort => GL_UNSIGNED_SHORT,
+            PixelType::Short => GL_SHORT,
+            PixelType::UnsignedInt => GL_UNSIGNED_INT,
+            PixelType::Int => GL_INT,
+            PixelType::Float => GL_FLOAT,
+            PixelType::Packed(p) => p.to_gl(),
+        }
+    }
+}
 
 /// The base internal format of a glTexImage2D `internalformat`: the base
 /// names, the sized names of GL 1.5 table 3.16, and the GL 1.0 component

@@ -73,6 +73,9 @@ fn glu_code(r: Result<(), GluError>) -> GLint {
 fn glu_format_and_type(format: GLenum, ty: GLenum) -> Result<(PixelFormat, PixelType), GluError> {
     let f = PixelFormat::from_gl(format).ok_or(GluError::InvalidEnum)?;
     let t = PixelType::from_gl(ty).ok_or(GluError::InvalidEnum)?;
+    if matches!(t, PixelType::Packed(_)) {
+        return Err(GluError::InvalidEnum);
+    }
     Ok((f, t))
 }
 

@@ -11,7 +11,9 @@ use std::ffi::c_void;
 /// The bytes a `width` x `height` image of `format`/`ty` spans in client
 /// memory under `store` (GL 1.5 §3.6.4): from the start of the buffer to
 /// the end of the last pixel of the last row (the last row's padding is not
-/// needed). 0 for an empty image.
+/// needed). 0 for an empty image, or for a format the packed type does not
+/// take (the command then records GL_INVALID_OPERATION without touching
+/// memory).
 pub(crate) fn client_image_bytes(
     store: &PixelStore,
     width: GLsizei,
@@ -22,23 +24,9 @@ pub(crate) fn client_image_bytes(
     if width <= 0 || height <= 0 {
         return 0;
     }
-    let n = format.components() as u128;
-    let s = ty.size() as u128;
-    let a = store.alignment.max(1) as u128;
-    let l = if store.row_length > 0 {
-        store.row_length as u128
-    } else {
-        width as u128
-    };
-    let k = if s >= a {
-        n * l
-    } else {
-        (a / s) * (s * n * l).div_ceil(a)
-    };
-    let row = k * s;
-    let start = store.skip_pixels as u128 * n * s + store.skip_rows as u128 * row;
-    let total = start + (height as u128 - 1) * row + width as u128 * n * s;
-    usize::try_from(total).unwrap_or(usize::MAX)
+    store
+        .layout(width as u32, height as u32, format, ty)
+        .map_or(0, |l| l.needed)
 }
 
 /// The glPixelStore of `pname` with `value`.
@@ -116,7 +104,7 @@ pub unsafe extern "C" fn glReadPixels(
         if pixels.is_null() {
             return;
         }
-        let len = client_image_bytes(&os.gl.state().pack, width, height, f, t.layout_type());
+        let len = client_image_bytes(&os.gl.state().pack, width, height, f, t);
         // SAFETY: the caller's memory has room for `len` bytes (the
         // rectangle under the pack modes), per the contract.
         let out = unsafe { std::slice::from_raw_parts_mut(pixels.cast::<u8>(), len) };
@@ -161,7 +149,7 @@ pub unsafe extern "C" fn glGetTexImage(
         if pixels.is_null() {
             return;
         }
-        let len = client_image_bytes(&os.gl.state().pack, w as i32, h as i32, f, t.layout_type());
+        let len = client_image_bytes(&os.gl.state().pack, w as i32, h as i32, f, t);
         // SAFETY: room for the level under the pack modes, per the contract.
         let out = unsafe { std::slice::from_raw_parts_mut(pixels.cast::<u8>(), len) };
         let _ = os

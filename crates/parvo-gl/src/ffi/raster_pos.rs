@@ -639,19 +639,11 @@ pub unsafe extern "C" fn glGetPixelMapusv(map: GLenum, values: *mut GLushort) {
     }
 }
 
-/// The type of glDrawPixels data (GL_BITMAP and unknown types are
+/// The type of glDrawPixels, glReadPixels and glGetTexImage data: every
+/// type of GL 1.5 table 3.5 but GL_BITMAP (that and unknown types are
 /// GL_INVALID_ENUM).
 pub(crate) fn data_type(ty: GLenum) -> Option<PixelDataType> {
-    Some(match ty {
-        GL_UNSIGNED_BYTE => PixelDataType::UnsignedByte,
-        GL_BYTE => PixelDataType::Byte,
-        GL_UNSIGNED_SHORT => PixelDataType::UnsignedShort,
-        GL_SHORT => PixelDataType::Short,
-        GL_UNSIGNED_INT => PixelDataType::UnsignedInt,
-        GL_INT => PixelDataType::Int,
-        GL_FLOAT => PixelDataType::Float,
-        _ => return None,
-    })
+    <PixelDataType as super::decode::GlEnum>::from_gl(ty)
 }
 
 /// `glDrawPixels` (GL 1.5 §3.6.4, §4.3.1). Errors: GL_INVALID_ENUM for an
@@ -692,17 +684,14 @@ pub unsafe extern "C" fn glDrawPixels(
         let data = if pixels.is_null() || width == 0 || height == 0 {
             None
         } else {
-            let Ok(layout) = os.gl.state().unpack.layout(
-                width as u32,
-                height as u32,
-                f,
-                match t.size() {
-                    1 => parvo::texture::PixelType::UnsignedByte,
-                    2 => parvo::texture::PixelType::UnsignedShort,
-                    _ => parvo::texture::PixelType::Float,
-                },
-            ) else {
-                return fail(os, GlError::InvalidValue);
+            let layout = match os
+                .gl
+                .state()
+                .unpack
+                .layout(width as u32, height as u32, f, t)
+            {
+                Ok(layout) => layout,
+                Err(e) => return fail(os, e.into()),
             };
             // SAFETY: the caller guarantees the rectangle's bytes.
             Some(unsafe { std::slice::from_raw_parts(pixels.cast::<u8>(), layout.needed) })

@@ -263,7 +263,7 @@ pub fn build_2d_mipmaps_for(
             let texels = pixel::to_rgba8(&rgba);
             Level::Bytes(Image::from_texels(w, h, texels).expect("unpack gives w·h pixels"))
         }
-        PixelType::Float | PixelType::UnsignedShort | PixelType::UnsignedInt => Level::Floats {
+        _ => Level::Floats {
             width: w,
             height: h,
             pixels: rgba,

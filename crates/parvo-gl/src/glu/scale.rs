@@ -11,6 +11,7 @@
 //! single-precision arithmetic.
 
 use crate::context::{Context, GlError};
+use parvo::texture::convert::{write_group, Component};
 use parvo::texture::{PixelFormat, PixelStore, PixelType};
 
 /// A GLU error (the value GLU functions return instead of 0).
@@ -113,6 +114,11 @@ pub fn scale_image_with(
     type_out: PixelType,
     data_out: &mut [u8],
 ) -> Result<(), GluError> {
+    // parvo's GLU scales the scalar types only (GLU 1.3's packed types
+    // are refused as an unknown type).
+    if matches!(type_in, PixelType::Packed(_)) || matches!(type_out, PixelType::Packed(_)) {
+        return Err(GluError::InvalidEnum);
+    }
     if width_in == 0 || height_in == 0 || width_out == 0 || height_out == 0 {
         return Ok(());
     }
@@ -151,6 +157,12 @@ pub fn scale_image_with(
                     PixelType::Float => {
                         dst.copy_from_slice(&(v as f32 / 65535.0).to_ne_bytes());
                     }
+                    // The signed types: v / 65535 converted as
+                    // glReadPixels converts it.
+                    _ => {
+                        let c = Component::Float(v as f32 / 65535.0);
+                        write_group(type_out, &[c], false, dst);
+                    }
                 }
             }
         }
@@ -166,6 +178,7 @@ fn to_u16(c: f32, ty: PixelType) -> u16 {
         PixelType::UnsignedInt => (65535.0 * c as f64) as u16,
         // Truncated, as C converts the float product.
         PixelType::Float => (65535.0 * c) as u16,
+        _ => (65535.0 * c).round() as u16,
     }
 }
 

@@ -6,6 +6,7 @@
 //! [`BaseFormat::expand`]).
 
 pub mod aniso;
+pub mod convert;
 pub mod cube;
 pub mod depth;
 pub mod ewa;
@@ -16,6 +17,7 @@ pub mod lanes;
 pub mod lod;
 pub mod mipmap;
 pub mod object;
+pub mod packed;
 pub mod pixel;
 pub mod quad;
 pub mod sampler;
@@ -34,6 +36,7 @@ pub use object::{
     AreaFilter, Sampler, Texture, GL_EWA_PARVO, GL_TEXTURE_AREA_FILTER_PARVO, MAX_ANISOTROPY,
     MAX_LEVELS,
 };
+pub use packed::PackedType;
 pub use pixel::{pack, unpack, PixelFormat, PixelLayout, PixelStore, PixelType};
 pub use sampler::{FilterKind, ResolvedSampler};
 pub use shadow::ShadowSampler;

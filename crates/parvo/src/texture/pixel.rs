@@ -1,7 +1,9 @@
 //! Client pixel data: formats, types, and the pixel-store modes of
 //! glPixelStorei (GL 1.5 §3.6.1, §3.6.4 unpacking; §4.3.2 packing).
 
-use crate::color::{from_unorm8, unorm8};
+use super::convert::{read_group, write_group, Component};
+use super::packed::PackedType;
+use crate::color::unorm8;
 use crate::Error;
 
 /// The `format` argument of glTexImage2D / glReadPixels.
@@ -51,26 +53,58 @@ impl PixelFormat {
     }
 }
 
-/// The `type` argument of glTexImage2D / glReadPixels.
+/// The `type` argument of glTexImage2D, glDrawPixels, glReadPixels and
+/// glGetTexImage (GL 1.5 table 3.5, GL_BITMAP aside).
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
 pub enum PixelType {
-    /// GL_UNSIGNED_BYTE.
+    /// GL_UNSIGNED_BYTE: c / 255.
     UnsignedByte,
+    /// GL_BYTE: (2c + 1) / 255.
+    Byte,
     /// GL_UNSIGNED_SHORT: c / 65535.
     UnsignedShort,
+    /// GL_SHORT: (2c + 1) / 65535.
+    Short,
     /// GL_UNSIGNED_INT: c / (2^32 − 1), computed in f64 and rounded once.
     UnsignedInt,
+    /// GL_INT: (2c + 1) / (2^32 − 1).
+    Int,
     /// GL_FLOAT.
     Float,
+    /// One of the packed types of table 3.8: a whole group in one element.
+    Packed(PackedType),
 }
 
 impl PixelType {
-    /// Bytes per component.
+    /// Bytes per element: a component of the scalar types, a whole group
+    /// of a packed type. GL_*_SWAP_BYTES reverses each element.
     pub fn size(self) -> usize {
         match self {
-            PixelType::UnsignedByte => 1,
-            PixelType::UnsignedShort => 2,
-            PixelType::UnsignedInt | PixelType::Float => 4,
+            PixelType::UnsignedByte | PixelType::Byte => 1,
+            PixelType::UnsignedShort | PixelType::Short => 2,
+            PixelType::UnsignedInt | PixelType::Int | PixelType::Float => 4,
+            PixelType::Packed(p) => p.size(),
+        }
+    }
+
+    /// Elements per group of `format`: its components, or 1 for a packed
+    /// type (GL 1.5 §3.6.4).
+    pub fn elements(self, format: PixelFormat) -> usize {
+        match self {
+            PixelType::Packed(_) => 1,
+            _ => format.components(),
+        }
+    }
+
+    /// Checks that `format` may be used with this type: a packed type's
+    /// component count must match the format's (table 3.8),
+    /// [`Error::InvalidOperation`] otherwise.
+    pub fn check_format(self, format: PixelFormat) -> Result<(), Error> {
+        match self {
+            PixelType::Packed(p) if !p.accepts(format) => Err(Error::InvalidOperation(format!(
+                "pixel type {p:?} does not take format {format:?}"
+            ))),
+            _ => Ok(()),
         }
     }
 }
@@ -113,7 +147,10 @@ impl PixelStore {
     }
 
     /// Where a `width` x `height` rectangle of `format`/`ty` pixels lies in
-    /// client memory under these modes (GL 1.5 §3.6.4, §4.3.2).
+    /// client memory under these modes (GL 1.5 §3.6.4, §4.3.2; a packed
+    /// type's group is one element). Errors: an invalid alignment
+    /// ([`Error::InvalidValue`]), a format the packed type does not take
+    /// ([`Error::InvalidOperation`]).
     pub fn layout(
         &self,
         width: u32,
@@ -122,7 +159,8 @@ impl PixelStore {
         ty: PixelType,
     ) -> Result<PixelLayout, Error> {
         self.validate()?;
-        let n = format.components() as u128;
+        ty.check_format(format)?;
+        let n = ty.elements(format) as u128;
         let size = ty.size() as u128;
         let align = self.alignment as u128;
         let l = if self.row_length > 0 {
@@ -210,11 +248,13 @@ pub(crate) fn clamp01(c: f32) -> f32 {
 /// into RGBA floats in [0, 1] per GL 1.5 §3.6.4: each group's components go
 /// to their RGBA places; GL_LUMINANCE and GL_LUMINANCE_ALPHA copy L into R,
 /// G and B ("Conversion to RGB"); then missing R, G, B become 0 and missing
-/// A becomes 1 ("Final Expansion to RGBA"). Bytes become c/255; floats
-/// (native byte order) are clamped to [0, 1], NaN to 0.
+/// A becomes 1 ("Final Expansion to RGBA"). Components convert per
+/// [`read_group`] (native byte order; packed types per tables 3.8–3.11)
+/// and are clamped to [0, 1], NaN to 0.
 ///
-/// Errors: an invalid alignment ([`Error::InvalidValue`]), or `data` shorter
-/// than the rectangle reaches ([`Error::DataTooShort`]).
+/// Errors: an invalid alignment ([`Error::InvalidValue`]), a format the
+/// packed type does not take ([`Error::InvalidOperation`]), or `data`
+/// shorter than the rectangle reaches ([`Error::DataTooShort`]).
 pub fn unpack(
     width: u32,
     height: u32,
@@ -236,28 +276,13 @@ pub fn unpack(
         .map_err(|_| Error::OutOfMemory(format!("{width}x{height} unpacked pixels")))?;
     let slots = component_slots(format);
     let defaults = [0.0, 0.0, 0.0, 1.0];
-    let size = ty.size();
+    let n = format.components();
     for j in 0..h {
         for i in 0..w {
             let group = &data[layout.offset(i, j)..][..layout.pixel_size];
-            let read = |c: usize| -> f32 {
-                let bytes = &group[c * size..][..size];
-                match ty {
-                    PixelType::UnsignedByte => from_unorm8(bytes[0]),
-                    PixelType::UnsignedShort => {
-                        u16::from_ne_bytes([bytes[0], bytes[1]]) as f32 / 65535.0
-                    }
-                    PixelType::UnsignedInt => {
-                        let c = u32::from_ne_bytes([bytes[0], bytes[1], bytes[2], bytes[3]]);
-                        (c as f64 / u32::MAX as f64) as f32
-                    }
-                    PixelType::Float => {
-                        clamp01(f32::from_ne_bytes([bytes[0], bytes[1], bytes[2], bytes[3]]))
-                    }
-                }
-            };
+            let c = read_group(ty, n, group, false);
             out.push(std::array::from_fn(|k| match slots[k] {
-                Some(c) => read(c),
+                Some(s) => clamp01(c[s]),
                 None => defaults[k],
             }));
         }
@@ -288,8 +313,9 @@ fn pack_components(format: PixelFormat, p: [u8; 4]) -> ([u8; 4], usize) {
 
 /// Writes RGBA8 pixels (row-major, first row first) to client memory in
 /// `format`/`ty` with the pack modes `store` (GL 1.5 §4.3.2), as glReadPixels
-/// does: GL_LUMINANCE is R + G + B clamped to 1; floats are c/255 in native
-/// byte order. Bytes between rows and skipped pixels are left untouched.
+/// does: GL_LUMINANCE is R + G + B clamped to 1; each component converts
+/// per [`write_group`] (native byte order). Bytes between rows and skipped
+/// pixels are left untouched.
 ///
 /// Errors: an invalid alignment, fewer than `width * height` pixels
 /// ([`Error::InvalidValue`]), or `out` shorter than the rectangle reaches
@@ -323,25 +349,12 @@ pub fn pack(
             given: out.len(),
         });
     }
-    let size = ty.size();
     for j in 0..h {
         for i in 0..w {
             let (comps, n) = pack_components(format, pixels[j * w + i]);
             let group = &mut out[layout.offset(i, j)..][..layout.pixel_size];
-            for (c, &v) in comps[..n].iter().enumerate() {
-                let dst = &mut group[c * size..][..size];
-                match ty {
-                    PixelType::UnsignedByte => dst[0] = v,
-                    // c/255 as 16 and 32 bits: exactly c·257, c·0x01010101.
-                    PixelType::UnsignedShort => {
-                        dst.copy_from_slice(&(v as u16 * 257).to_ne_bytes())
-                    }
-                    PixelType::UnsignedInt => {
-                        dst.copy_from_slice(&(v as u32 * 0x0101_0101).to_ne_bytes())
-                    }
-                    PixelType::Float => dst.copy_from_slice(&from_unorm8(v).to_ne_bytes()),
-                }
-            }
+            let comps = comps.map(Component::Exact);
+            write_group(ty, &comps[..n], false, group);
         }
     }
     Ok(())
