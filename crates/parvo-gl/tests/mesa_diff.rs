@@ -407,6 +407,11 @@ mesa_diff_tests! {
     /// pack modes (GL_PACK_SWAP_BYTES too), the pixel transfer on reads, glGetTexImage and
     /// GL_PROXY_TEXTURE_2D (GL 1.5 §4.3.2, tables 4.5-4.7, §6.1.4, table 6.1, §3.8.1).
     read_formats,
+    /// The packed pixel types of GL 1.2 with the formats they take: textures uploaded and
+    /// read back with glGetTexImage, glDrawPixels and glReadPixels, swap bytes on whole
+    /// elements, signed texture uploads, and the mismatches' GL_INVALID_OPERATION (GL 1.5
+    /// §3.6.4 tables 3.8-3.11, §3.8.1, §4.3.2, §6.1.4).
+    packed_pixels,
 }
 
 /// The list above names every `tests/c/*.c` file, so no program goes untested.
