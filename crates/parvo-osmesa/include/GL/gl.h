@@ -508,8 +508,20 @@ typedef double GLclampd;
 #define GL_TEXTURE6 0x84C6
 #define GL_TEXTURE7 0x84C7
 
-/* The packed pixel type of OSMESA_RGB_565 buffers. */
+/* The packed pixel types of GL 1.2 (GL 1.5 table 3.8); 5_6_5 is also the
+ * type of OSMESA_RGB_565 buffers. */
+#define GL_UNSIGNED_BYTE_3_3_2 0x8032
+#define GL_UNSIGNED_SHORT_4_4_4_4 0x8033
+#define GL_UNSIGNED_SHORT_5_5_5_1 0x8034
+#define GL_UNSIGNED_INT_8_8_8_8 0x8035
+#define GL_UNSIGNED_INT_10_10_10_2 0x8036
+#define GL_UNSIGNED_BYTE_2_3_3_REV 0x8362
 #define GL_UNSIGNED_SHORT_5_6_5 0x8363
+#define GL_UNSIGNED_SHORT_5_6_5_REV 0x8364
+#define GL_UNSIGNED_SHORT_4_4_4_4_REV 0x8365
+#define GL_UNSIGNED_SHORT_1_5_5_5_REV 0x8366
+#define GL_UNSIGNED_INT_8_8_8_8_REV 0x8367
+#define GL_UNSIGNED_INT_2_10_10_10_REV 0x8368
 
 /* Colour buffers, colour-index state, multisampling, compressed textures
  * and the transposed matrices (GL 1.5 §2.7, §2.11.2, §3.8.3, §4.1.3,
