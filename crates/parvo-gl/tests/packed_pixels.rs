@@ -476,3 +476,47 @@ fn signed_types_upload_textures() {
     // −1: (−2 + 1)/(2^32 − 1) < 0 → 0.
     assert_eq!(get(&mut gl), [0, 255, 0, 0]);
 }
+
+/// GL 1.5 §3.8.1 with ARB_texture_cube_map's face targets: a face takes a
+/// packed image (and a packed sub-image) as a 2D texture does, and a
+/// mismatched format is GL_INVALID_OPERATION there too.
+#[test]
+fn cube_faces_take_packed_types() {
+    use parvo::texture::CubeFace;
+    let face = TextureTarget::CubeMapFace(CubeFace::NegativeY);
+    let p = PackedType::UnsignedShort1555Rev;
+    let ty = PixelType::Packed(p);
+    let vals: Vec<[u32; 4]> = (0..4u32).map(|i| [i * 10, 31 - i, i * 7, i & 1]).collect();
+    let mut gl = Context::new(4, 4).unwrap();
+    let name = gl.gen_textures(1).unwrap()[0];
+    gl.bind_texture(TextureTarget::CubeMap, name).unwrap();
+    let rgba = BaseFormat::Rgba;
+    let data = client(p, &vals);
+    let bgra = PixelFormat::Bgra;
+    gl.tex_image_2d(face, 0, rgba, 2, 2, 0, bgra, ty, Some(&data))
+        .unwrap();
+    let sub = client(PackedType::UnsignedShort565, &[[31, 0, 16, 0]]);
+    let t565 = PixelType::Packed(PackedType::UnsignedShort565);
+    gl.tex_sub_image_2d(face, 0, 1, 1, 1, 1, PixelFormat::Rgb, t565, &sub)
+        .unwrap();
+    let lum = PixelFormat::Luminance;
+    assert_eq!(
+        gl.tex_image_2d(face, 0, rgba, 2, 2, 0, lum, ty, Some(&data)),
+        Err(GlError::InvalidOperation)
+    );
+    assert_eq!(
+        gl.tex_sub_image_2d(face, 0, 0, 0, 1, 1, PixelFormat::Bgr, t565, &sub),
+        Err(GlError::InvalidOperation)
+    );
+    let tex = gl.bound_cube_map().unwrap();
+    let texels = tex
+        .face(CubeFace::NegativeY)
+        .unwrap()
+        .level(0)
+        .unwrap()
+        .texels();
+    for (i, v) in vals.iter().enumerate().take(3) {
+        assert_eq!(texels[i], rgba8(p, bgra, *v), "texel {i}");
+    }
+    assert_eq!(texels[3], [255, 0, 132, 255]);
+}
