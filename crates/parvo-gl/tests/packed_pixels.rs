@@ -118,9 +118,9 @@ fn read(gl: &mut Context, format: PixelFormat, ty: PixelType, bytes: usize) -> V
 /// GL 1.5 §3.6.4 and §4.3.2: for every packed type and every format it
 /// takes, glDrawPixels of known bit patterns lands in the framebuffer as
 /// round(f · 255 / (2^n − 1)) in the components' RGBA places, and
-/// glReadPixels in the same type gives the fields back, round(v · (2^n −
-/// 1) / 255) of the stored bytes (the identity for fields of 8 bits or
-/// fewer).
+/// glReadPixels in the same type gives the fields back, round(v ·
+/// (2^n − 1) / 255) of the stored bytes (the identity for fields of 8
+/// bits or fewer).
 #[test]
 fn draw_and_read_every_packed_type_exactly() {
     for p in PackedType::ALL {

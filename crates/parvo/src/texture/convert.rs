@@ -257,7 +257,8 @@ mod tests {
         let c = read_group(ty, 4, &e.to_ne_bytes(), false);
         assert_eq!(c, [1.0, 0.0, (512.0f64 / 1023.0) as f32, 1.0]);
         let ty = PixelType::Packed(UnsignedByte332);
-        let c = read_group(ty, 3, &[0b101_010_01], false);
+        // R = 0b101, G = 0b010, B = 0b01.
+        let c = read_group(ty, 3, &[0b1010_1001], false);
         assert_eq!(c, [5.0 / 7.0, 2.0 / 7.0, 1.0 / 3.0, 0.0]);
     }
 
