@@ -97,6 +97,23 @@ fn proxies_check_their_arguments() {
         )
     };
     expect_error(GL_INVALID_ENUM);
+    // GL 1.5 §3.6.4: a packed type whose components the format does not
+    // match, and a packed type with a sized depth format.
+    for (internal, format, ty) in [
+        (GL_RGBA as GLint, GL_LUMINANCE, GL_UNSIGNED_SHORT_5_6_5),
+        (GL_RGBA as GLint, GL_RGB, GL_UNSIGNED_INT_8_8_8_8_REV),
+        (
+            GL_DEPTH_COMPONENT24 as GLint,
+            GL_DEPTH_COMPONENT,
+            GL_UNSIGNED_INT_2_10_10_10_REV,
+        ),
+    ] {
+        for target in [GL_PROXY_TEXTURE_2D, GL_TEXTURE_2D] {
+            // SAFETY: NULL data.
+            unsafe { glTexImage2D(target, 0, internal, 4, 4, 0, format, ty, ptr::null()) };
+            expect_error(GL_INVALID_OPERATION);
+        }
+    }
     assert_eq!(proxy_level(99, GL_TEXTURE_WIDTH), -1);
     expect_error(GL_INVALID_VALUE);
     assert_eq!(proxy_level(0, 0x7777), -1);

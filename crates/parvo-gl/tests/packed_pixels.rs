@@ -234,6 +234,9 @@ fn mismatched_formats_are_invalid_operation() {
                 assert_eq!(r, io, "{what}");
                 assert_eq!(gl.tex_level_size(0), None, "{what}: no image");
             }
+            let unsized_depth = parvo::texture::DepthPrecision::UNSIZED;
+            let r = gl.tex_image_2d_depth(T2D, 0, unsized_depth, 2, 2, 0, ty, None);
+            assert_eq!(r, io, "{what}: depth");
             // A defined level, then a mismatched sub-image and read-back.
             let ub = PixelType::UnsignedByte;
             gl.tex_image_2d(T2D, 0, rgba, 2, 2, 0, PixelFormat::Rgba, ub, Some(&data))
@@ -519,4 +522,33 @@ fn cube_faces_take_packed_types() {
         assert_eq!(texels[i], rgba8(p, bgra, *v), "texel {i}");
     }
     assert_eq!(texels[3], [255, 0, 132, 255]);
+}
+
+/// GL 1.5 §4.3.2: `Context::read_pixels` (the Rust API's glReadPixels)
+/// honours GL_PACK_SWAP_BYTES, colour and depth.
+#[test]
+fn read_pixels_honours_pack_swap_bytes() {
+    let mut gl = Context::new(1, 1).unwrap();
+    gl.window_pos(0.0, 0.0, 0.0).unwrap();
+    let px = [10u8, 20, 30, 40];
+    gl.draw_pixels(1, 1, PixelFormat::Rgba, PixelType::UnsignedByte, Some(&px))
+        .unwrap();
+    gl.pixel_store(true, PixelStoreParam::SwapBytes, 1).unwrap();
+    let mut out = [0u8; 4];
+    let t = PixelType::Packed(PackedType::UnsignedInt8888);
+    gl.read_pixels(0, 0, 1, 1, PixelFormat::Rgba, t, &mut out)
+        .unwrap();
+    assert_eq!(out, 0x0A14_1E28u32.to_be_bytes());
+    // A depth of 0x1234 / 65535 drawn, then read with swapped bytes.
+    gl.enable(Cap::DepthTest).unwrap();
+    let us = PixelType::UnsignedShort;
+    let z = 0x1234u16.to_ne_bytes();
+    gl.draw_pixels(1, 1, PixelFormat::DepthComponent, us, Some(&z))
+        .unwrap();
+    let mut d = [0u8; 2];
+    gl.read_pixels(0, 0, 1, 1, PixelFormat::DepthComponent, us, &mut d)
+        .unwrap();
+    let mut want = z;
+    want.reverse();
+    assert_eq!(d, want);
 }

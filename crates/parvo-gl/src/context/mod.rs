@@ -474,8 +474,10 @@ impl Context {
         })
     }
 
-    /// glReadPixels into `out` with the pack modes: GL_INVALID_VALUE for a
-    /// negative size, GL_INVALID_OPERATION if `out` is too short.
+    /// glReadPixels into `out` with the pack modes: the same as
+    /// [`Context::read_pixels_as`] (pixel transfer, GL_PACK_SWAP_BYTES,
+    /// every format and type). GL_INVALID_VALUE for a negative size,
+    /// GL_INVALID_OPERATION if `out` is too short.
     #[allow(clippy::too_many_arguments)]
     pub fn read_pixels(
         &mut self,
@@ -487,18 +489,7 @@ impl Context {
         ty: PixelType,
         out: &mut [u8],
     ) -> GlResult {
-        if format == PixelFormat::DepthComponent {
-            return self.read_depth_pixels(x, y, width, height, ty, out);
-        }
-        self.command(|c| {
-            if width < 0 || height < 0 {
-                return Err(GlError::InvalidValue);
-            }
-            let (w, h) = (width as u32, height as u32);
-            let pixels = c.framebuffer.read_rgba8(x, y, w, h);
-            parvo::texture::pixel::pack(w, h, &pixels, format, ty, &c.state.pack, out)?;
-            Ok(())
-        })
+        self.read_pixels_as(x, y, width, height, format, ty, out)
     }
 
     /// glFinish / glFlush: parvo draws synchronously, so every command has

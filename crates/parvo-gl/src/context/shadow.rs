@@ -12,7 +12,6 @@
 use super::{Context, GlError, GlResult, TextureTarget};
 use parvo::color::from_unorm8;
 use parvo::raster::PolygonOffset;
-use parvo::texture::convert::{write_group, Component};
 use parvo::texture::{pixel, BaseFormat, DepthPrecision, PixelFormat, PixelType};
 use parvo::MAX_TEXTURE_SIZE;
 
@@ -118,6 +117,8 @@ impl Context {
         data: Option<&[u8]>,
     ) -> GlResult {
         self.command(|c| {
+            // GL 1.5 §3.6.4: no packed type takes GL_DEPTH_COMPONENT.
+            ty.check_format(PixelFormat::DepthComponent)?;
             // ARB_depth_texture has 2D depth textures only (cube maps of
             // depth came with GL 3.0).
             if target != TextureTarget::Texture2D {
@@ -375,9 +376,10 @@ impl Context {
     }
 
     /// glReadPixels(GL_DEPTH_COMPONENT) into `out` with the pack modes
-    /// (GL 1.5 §4.3.2): the depth buffer's values as `ty` (unsigned types
-    /// as round(d · (2^b − 1)), GL_FLOAT as is). Pixels outside the
-    /// framebuffer read as 0. GL_INVALID_VALUE for a negative size,
+    /// (GL 1.5 §4.3.2): the depth buffer's values through the depth scale
+    /// and bias as `ty` (unsigned types as round(d · (2^b − 1)), GL_FLOAT
+    /// as is), as [`Context::read_pixels_as`] gives them. Pixels outside
+    /// the framebuffer read as 0. GL_INVALID_VALUE for a negative size,
     /// GL_INVALID_OPERATION if `out` is too short.
     #[allow(clippy::too_many_arguments)]
     pub fn read_depth_pixels(
@@ -389,24 +391,7 @@ impl Context {
         ty: PixelType,
         out: &mut [u8],
     ) -> GlResult {
-        self.command(|c| {
-            if width < 0 || height < 0 {
-                return Err(GlError::InvalidValue);
-            }
-            let (w, h) = (width as u32, height as u32);
-            let depths = c.framebuffer.read_depth(x, y, w, h);
-            let layout = c.state.pack.layout(w, h, PixelFormat::DepthComponent, ty)?;
-            if out.len() < layout.needed {
-                return Err(GlError::InvalidOperation);
-            }
-            for j in 0..h as usize {
-                for i in 0..w as usize {
-                    let d = Component::Float(depths[j * w as usize + i]);
-                    let at = layout.start + j * layout.row_stride + i * layout.pixel_size;
-                    write_group(ty, &[d], false, &mut out[at..at + layout.pixel_size]);
-                }
-            }
-            Ok(())
-        })
+        let f = PixelFormat::DepthComponent;
+        self.read_pixels_as(x, y, width, height, f, ty, out)
     }
 }

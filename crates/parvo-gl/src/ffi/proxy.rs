@@ -49,8 +49,12 @@ pub(crate) fn tex_image(
     format: GLenum,
     ty: GLenum,
 ) {
-    if format_and_type(os, format, ty).is_none() {
+    let Some((f, t)) = format_and_type(os, format, ty) else {
         return;
+    };
+    // GL 1.5 §3.6.4: a packed type must match the format.
+    if let Err(e) = t.check_format(f) {
+        return fail(os, e.into());
     }
     let Some(base) = base_internal_format(internalformat) else {
         return fail(os, GlError::InvalidValue);
