@@ -533,6 +533,21 @@ fn glu_scale_image_averages_2x2_to_1x1() {
     assert_eq!(bad_enum, GLU_INVALID_ENUM as GLint);
     assert_eq!(bad_type, GLU_INVALID_ENUM as GLint);
     assert_eq!(bad_value, GLU_INVALID_VALUE as GLint);
+    // parvo's GLU does not scale the packed pixel types (GL_INVALID_ENUM
+    // as for an unknown type), in either direction.
+    // SAFETY: as above; refused before any access.
+    let (packed_in, packed_out) = unsafe {
+        let p = input.as_ptr().cast();
+        let q = out.as_mut_ptr().cast();
+        let t = GL_UNSIGNED_INT_8_8_8_8;
+        (
+            gluScaleImage(GL_RGBA, 1, 1, t, p, 1, 1, GL_UNSIGNED_BYTE, q),
+            gluScaleImage(GL_RGBA, 2, 2, GL_UNSIGNED_BYTE, p, 1, 1, t, q),
+        )
+    };
+    assert_eq!(packed_in, GLU_INVALID_ENUM as GLint);
+    assert_eq!(packed_out, GLU_INVALID_ENUM as GLint);
+    assert_eq!(out, [64, 65, 66, 67, 0xAA, 0xAA, 0xAA, 0xAA]);
     // GLU errors are not GL errors.
     expect_error(GL_NO_ERROR);
     // SAFETY: gluErrorString returns static NUL-terminated strings.
