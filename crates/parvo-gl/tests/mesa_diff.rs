@@ -457,6 +457,11 @@ mesa_diff_tests! {
     /// texgen on s, t, r (a solid texture), GL_UNPACK_SKIP_IMAGES / IMAGE_HEIGHT
     /// (GL 1.5 §3.8.1, §3.8.7-3.8.10, §3.8.15, §2.11.4).
     texture_1d_3d,
+    /// The packed pixel types of GL 1.2 with the formats they take: textures uploaded and
+    /// read back with glGetTexImage, glDrawPixels and glReadPixels, swap bytes on whole
+    /// elements, signed texture uploads, and the mismatches' GL_INVALID_OPERATION (GL 1.5
+    /// §3.6.4 tables 3.8-3.11, §3.8.1, §4.3.2, §6.1.4).
+    packed_pixels,
 }
 
 /// The programs of `tests/c` whose output is text rather than images

@@ -37,6 +37,9 @@ fn read_index(ty: PixelDataType, b: &[u8], swap: bool) -> u8 {
                 0
             }
         }
+        // Refused before any index is read (a packed type takes colour
+        // formats only, GL 1.5 table 3.8).
+        PixelDataType::Packed(_) => 0,
     };
     v as u8
 }
@@ -56,7 +59,7 @@ impl Context {
             if width < 0 || height < 0 {
                 return Err(GlError::InvalidValue);
             }
-            if c.stencil_bits() == 0 {
+            if c.stencil_bits() == 0 || matches!(ty, PixelDataType::Packed(_)) {
                 return Err(GlError::InvalidOperation);
             }
             let Some(data) = data else { return Ok(()) };
@@ -65,10 +68,7 @@ impl Context {
             }
             let (w, h) = (width as u32, height as u32);
             // One index per group, laid out as any one-component format.
-            let layout = c
-                .state
-                .unpack
-                .layout(w, h, PixelFormat::Luminance, ty.layout_type())?;
+            let layout = c.state.unpack.layout(w, h, PixelFormat::Luminance, ty)?;
             if data.len() < layout.needed {
                 return Err(GlError::InvalidOperation);
             }

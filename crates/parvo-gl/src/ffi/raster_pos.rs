@@ -644,19 +644,11 @@ pub unsafe extern "C" fn glGetPixelMapusv(map: GLenum, values: *mut GLushort) {
     }
 }
 
-/// The type of glDrawPixels data (GL_BITMAP and unknown types are
+/// The type of glDrawPixels, glReadPixels and glGetTexImage data: every
+/// type of GL 1.5 table 3.5 but GL_BITMAP (that and unknown types are
 /// GL_INVALID_ENUM).
 pub(crate) fn data_type(ty: GLenum) -> Option<PixelDataType> {
-    Some(match ty {
-        GL_UNSIGNED_BYTE => PixelDataType::UnsignedByte,
-        GL_BYTE => PixelDataType::Byte,
-        GL_UNSIGNED_SHORT => PixelDataType::UnsignedShort,
-        GL_SHORT => PixelDataType::Short,
-        GL_UNSIGNED_INT => PixelDataType::UnsignedInt,
-        GL_INT => PixelDataType::Int,
-        GL_FLOAT => PixelDataType::Float,
-        _ => return None,
-    })
+    <PixelDataType as super::decode::GlEnum>::from_gl(ty)
 }
 
 /// `glDrawPixels` (GL 1.5 §3.6.4, §4.3.1). Errors: GL_INVALID_ENUM for an
@@ -685,15 +677,6 @@ pub unsafe extern "C" fn glDrawPixels(
     }
 }
 
-/// The unpack size type of glDrawPixels' `t`.
-fn unpack_type(t: PixelDataType) -> parvo::texture::PixelType {
-    match t.size() {
-        1 => parvo::texture::PixelType::UnsignedByte,
-        2 => parvo::texture::PixelType::UnsignedShort,
-        _ => parvo::texture::PixelType::Float,
-    }
-}
-
 /// The bytes glDrawPixels reads, if its arguments give a size.
 fn draw_pixels_len(
     os: &OsContext,
@@ -716,7 +699,7 @@ fn draw_pixels_len(
         .gl
         .state()
         .unpack
-        .layout(width as u32, height as u32, f, unpack_type(t))
+        .layout(width as u32, height as u32, f, t)
         .ok()?;
     Some(layout.needed)
 }
@@ -757,7 +740,7 @@ fn draw_pixels(
                 .gl
                 .state()
                 .unpack
-                .layout(width as u32, height as u32, f, unpack_type(t))
+                .layout(width as u32, height as u32, f, t)
                 .is_err()
             {
                 return fail(os, GlError::InvalidValue);
