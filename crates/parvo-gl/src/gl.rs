@@ -1352,7 +1352,7 @@ pub const GL_SAMPLE_COVERAGE_VALUE: GLenum = 0x80AA;
 /// `GL_SAMPLE_COVERAGE_INVERT`: glSampleCoverage's invert flag (glGet).
 pub const GL_SAMPLE_COVERAGE_INVERT: GLenum = 0x80AB;
 /// `GL_MULTISAMPLE_BIT`: the multisample attribute group (glPushAttrib).
-pub const GL_MULTISAMPLE_BIT: GLbitfield = 0x2000_0000;
+pub const GL_MULTISAMPLE_BIT: GLbitfield = 0x20000000;
 
 // Compressed textures (GL 1.5 §3.8.3): the commands exist, and no specific
 // compressed format is supported (GL_NUM_COMPRESSED_TEXTURE_FORMATS is 0).

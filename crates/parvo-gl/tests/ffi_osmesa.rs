@@ -197,7 +197,8 @@ fn create_takes_what_mesa_takes() {
     assert!(!attribs(&[OSMESA_DEPTH_BITS, (-1i32) as GLenum, 0]));
     assert!(attribs(&[major, 1, minor, 0, 0]));
     assert!(attribs(&[major, 1, minor, 1, 0]));
-    assert!(!attribs(&[major, 1, minor, 2, 0]), "GL_VERSION says 1.1");
+    assert!(attribs(&[major, 1, minor, 5, 0]));
+    assert!(!attribs(&[major, 1, minor, 6, 0]), "GL_VERSION says 1.5");
     assert!(!attribs(&[major, 2, 0]));
     assert!(!attribs(&[
         major,

@@ -513,14 +513,14 @@ fn eye_linear_generation_draws() {
     expect_error(GL_NO_ERROR);
 }
 
-/// GL_VERSION says only what parvo offers whole (1.1), and GL_EXTENSIONS
+/// GL_VERSION says what parvo offers whole (1.5), and GL_EXTENSIONS
 /// announces the combine, crossbar, dot3 and texgen extensions.
 #[test]
 fn identity_strings() {
     let _s = Session::new(4, 4);
     // SAFETY: glGetString returns a static NUL-terminated string.
     let version = unsafe { CStr::from_ptr(glGetString(GL_VERSION).cast()) };
-    assert!(version.to_str().unwrap().starts_with("1.1 "), "{version:?}");
+    assert!(version.to_str().unwrap().starts_with("1.5 "), "{version:?}");
     // SAFETY: as above.
     let ext = unsafe { CStr::from_ptr(glGetString(GL_EXTENSIONS).cast()) };
     let ext: Vec<&str> = ext.to_str().unwrap().split(' ').collect();

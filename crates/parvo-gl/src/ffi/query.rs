@@ -28,17 +28,17 @@ const RENDERER: &[u8] = b"parvo software renderer\0";
 /// OSMesaCreateContextAttribs checks a requested version against) are
 /// read from it.
 ///
-/// 1.1 is the API level of parvo's entry points (texture objects, vertex
-/// arrays, glGetTexLevelParameter, GL_PROXY_TEXTURE_2D, ...). It is not a
-/// claim to all of GL 1.1: display lists, among others, are not
-/// implemented yet (the README lists what is missing). GL 1.2
-/// also needs 3D textures and the packed pixel types, and GL 1.3
-/// compressed textures and multisampling; the later features parvo does have (multitexture,
-/// GL_COMBINE, texture border clamp, ...) are announced as the extensions
-/// below.
+/// 1.5: every command of GL 1.0–1.5 (GL 1.5 has no shaders) that Mesa's
+/// libOSMesa exports is exported and implemented
+/// (`parvo-osmesa/tests/core_commands.rs` keeps that true). Where the
+/// spec lets an implementation offer less, parvo does: no specific
+/// compressed texture format (GL_NUM_COMPRESSED_TEXTURE_FORMATS is 0), one
+/// sample per pixel (GL_SAMPLE_BUFFERS is 0), a single-buffered RGBA
+/// context without colour-index mode or auxiliary buffers, and not the
+/// optional imaging subset (GL_ARB_imaging is not announced).
 macro_rules! version_number {
     () => {
-        "1.1"
+        "1.5"
     };
 }
 
@@ -87,7 +87,8 @@ GL_EXT_separate_specular_color GL_ARB_texture_cube_map GL_EXT_texture_cube_map \
 GL_ARB_seamless_cube_map GL_EXT_blend_color GL_EXT_blend_minmax GL_EXT_blend_subtract \
 GL_EXT_blend_func_separate GL_EXT_fog_coord GL_EXT_secondary_color GL_EXT_texture3D \
 GL_ARB_occlusion_query GL_ARB_transpose_matrix GL_EXT_stencil_wrap \
-GL_EXT_blend_equation_separate\0";
+GL_EXT_blend_equation_separate GL_ARB_vertex_buffer_object GL_ARB_texture_compression \
+GL_ARB_multisample GL_EXT_packed_pixels\0";
 
 /// `glGetString`: GL_VENDOR, GL_RENDERER, GL_VERSION or GL_EXTENSIONS, as a
 /// static NUL-terminated string; NULL (with GL_INVALID_ENUM) for others.

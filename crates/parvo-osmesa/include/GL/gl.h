@@ -11,10 +11,9 @@
  * The numbers are written in the registry's form (0x0DE1), so that Mesa's
  * <GL/glext.h> included after this header redefines them identically.
  *
- * GL_VERSION_1_1 stands for the API level of these entry points, not for
- * all of GL 1.1 (parvo has no lines, points, display lists, fog, stencil
- * or accumulation yet); later features parvo has are announced as the
- * extensions glGetString(GL_EXTENSIONS) lists, each defined below.
+ * GL_VERSION_1_1 ... GL_VERSION_1_5 say what glGetString(GL_VERSION) says:
+ * every GL 1.0-1.5 command is declared here and implemented; the
+ * extensions glGetString(GL_EXTENSIONS) lists are each defined below.
  *
  * crates/parvo-osmesa/tests/headers.rs keeps this file true: the functions
  * declared are the library's exports, every prototype is checked against
@@ -47,6 +46,10 @@ extern "C" {
 #endif
 
 #define GL_VERSION_1_1 1
+#define GL_VERSION_1_2 1
+#define GL_VERSION_1_3 1
+#define GL_VERSION_1_4 1
+#define GL_VERSION_1_5 1
 
 /* The scalar types (OpenGL 1.5, table 2.2). */
 typedef unsigned int GLenum;
@@ -567,6 +570,7 @@ typedef double GLclampd;
 #define GL_SAMPLE_COVERAGE 0x80A0
 #define GL_SAMPLE_COVERAGE_INVERT 0x80AB
 #define GL_SAMPLE_COVERAGE_VALUE 0x80AA
+#define GL_MULTISAMPLE_BIT 0x20000000
 #define GL_STEREO 0x0C33
 #define GL_TEXTURE_COMPRESSED_IMAGE_SIZE 0x86A0
 #define GL_TEXTURE_COMPRESSION_HINT 0x84EF
@@ -576,6 +580,10 @@ typedef double GLclampd;
 
 /* Occlusion queries (GL 1.5 §4.1.6; ARB_occlusion_query has the same values). */
 #define GL_ARB_occlusion_query 1
+#define GL_ARB_vertex_buffer_object 1
+#define GL_ARB_texture_compression 1
+#define GL_ARB_multisample 1
+#define GL_EXT_packed_pixels 1
 #define GL_ARB_transpose_matrix 1
 #define GL_QUERY_COUNTER_BITS 0x8864
 #define GL_CURRENT_QUERY 0x8865
