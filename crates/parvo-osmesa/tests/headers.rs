@@ -262,7 +262,10 @@ fn values_are_mesas_and_parvos() {
     let parvo = parvo_constants();
     let extensions = gl_extensions();
     let (major, minor) = parvo_gl::ffi::query::GL_API_VERSION;
-    let version_macro = format!("GL_VERSION_{major}_{minor}");
+    // GL_VERSION_1_1 up to GL_VERSION's own (Mesa's headers define each
+    // version a context offers).
+    assert_eq!(major, 1, "a GL 2 context would have shaders");
+    let version_macros: Vec<String> = (1..=minor).map(|m| format!("GL_VERSION_1_{m}")).collect();
     let mut unit = String::from(
         "#include <GL/gl.h>\n#include <GL/glext.h>\n#include <GL/glu.h>\n#include <GL/osmesa.h>\n",
     );
@@ -300,7 +303,7 @@ fn values_are_mesas_and_parvos() {
                 .or_else(|| name.strip_suffix("_SGIS"))
                 .or_else(|| name.strip_suffix("_NV"))
                 .unwrap_or(&name);
-            let is_flag = v == 1 && (extensions.contains(&name) || name == version_macro);
+            let is_flag = v == 1 && (extensions.contains(&name) || version_macros.contains(&name));
             if is_flag {
                 flags.push(name.clone());
             } else if name.starts_with("OSMESA_") && name.ends_with("_VERSION") {
@@ -334,7 +337,7 @@ fn values_are_mesas_and_parvos() {
         }
     }
     let mut wanted: Vec<String> = extensions.clone();
-    wanted.push(version_macro);
+    wanted.extend(version_macros);
     wanted.sort();
     flags.sort();
     if flags != wanted {
