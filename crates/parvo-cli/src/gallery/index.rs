@@ -26,6 +26,7 @@ const NOTES: &[(&str, &str, &str)] = &[
     ("shadow_", "Shadow maps", "glPolygonOffset, glCopyTexImage2D(GL_DEPTH_COMPONENT), GL_TEXTURE_COMPARE_MODE = GL_COMPARE_R_TO_TEXTURE, glTexGen(GL_EYE_LINEAR)"),
     ("points_lines", "Points, lines and polygon modes", "glPolygonMode, glLineWidth, glLineStipple, glPointSize, GL_LINE_SMOOTH, GL_POINT_SMOOTH"),
     ("cube_map", "Cube maps", "glTexImage2D(GL_TEXTURE_CUBE_MAP_POSITIVE_X ...), glTexGen(GL_REFLECTION_MAP), GL_TEXTURE_CUBE_MAP_SEAMLESS"),
+    ("solid_texture", "3D textures: solid wood and marble", "glTexImage3D, GL_TEXTURE_3D, GL_TEXTURE_WRAP_R, glTexGen(GL_OBJECT_LINEAR) on s, t, r"),
 ];
 
 /// The lecture topic and the calls of picture `name` (empty when unknown).
