@@ -57,3 +57,8 @@ pub(crate) fn query(os: &OsContext, pname: GLenum) -> Option<Vec<Value>> {
         _ => None,
     }
 }
+
+exports! {
+    glAccum,
+    glClearAccum,
+}

@@ -154,3 +154,10 @@ pub(crate) fn query(os: &OsContext, pname: GLenum) -> Option<Vec<Value>> {
     };
     Some(vec![Value::Int(v as i64)])
 }
+
+exports! {
+    glPushAttrib,
+    glPopAttrib,
+    glPushClientAttrib,
+    glPopClientAttrib,
+}

@@ -444,56 +444,6 @@ pub unsafe extern "C" fn glGetBufferPointerv(
     })
 }
 
-/// Defines an ARB-named alias of an entry point.
-macro_rules! arb_alias {
-    ($($(#[$s:meta])* $alias:ident => $name:ident($($a:ident: $t:ty),*) $(-> $r:ty)?;)*) => {$(
-        #[doc = concat!("`", stringify!($alias), "`: ARB_vertex_buffer_object's name of [`", stringify!($name), "`].")]
-        $(#[$s])*
-        #[no_mangle]
-        pub unsafe extern "C" fn $alias($($a: $t),*) $(-> $r)? {
-            // SAFETY: the same contract as the core entry point.
-            #[allow(unused_unsafe)]
-            unsafe { $name($($a),*) }
-        }
-    )*};
-}
-
-arb_alias! {
-    /// # Safety
-    /// As the core entry point.
-    glGenBuffersARB => glGenBuffers(n: GLsizei, buffers: *mut GLuint);
-    /// # Safety
-    /// As the core entry point.
-    glDeleteBuffersARB => glDeleteBuffers(n: GLsizei, buffers: *const GLuint);
-    /// # Safety
-    /// Always safe.
-    glBindBufferARB => glBindBuffer(target: GLenum, buffer: GLuint);
-    /// # Safety
-    /// Always safe.
-    glIsBufferARB => glIsBuffer(buffer: GLuint) -> GLboolean;
-    /// # Safety
-    /// As the core entry point.
-    glBufferDataARB => glBufferData(target: GLenum, size: GLsizeiptr, data: *const c_void, usage: GLenum);
-    /// # Safety
-    /// As the core entry point.
-    glBufferSubDataARB => glBufferSubData(target: GLenum, offset: GLintptr, size: GLsizeiptr, data: *const c_void);
-    /// # Safety
-    /// As the core entry point.
-    glGetBufferSubDataARB => glGetBufferSubData(target: GLenum, offset: GLintptr, size: GLsizeiptr, data: *mut c_void);
-    /// # Safety
-    /// Always safe.
-    glMapBufferARB => glMapBuffer(target: GLenum, access: GLenum) -> *mut c_void;
-    /// # Safety
-    /// Always safe.
-    glUnmapBufferARB => glUnmapBuffer(target: GLenum) -> GLboolean;
-    /// # Safety
-    /// As the core entry point.
-    glGetBufferParameterivARB => glGetBufferParameteriv(target: GLenum, pname: GLenum, params: *mut GLint);
-    /// # Safety
-    /// As the core entry point.
-    glGetBufferPointervARB => glGetBufferPointerv(target: GLenum, pname: GLenum, params: *mut *mut c_void);
-}
-
 /// The client arrays with each buffer-sourced array pointed at its
 /// buffer's store (and bounded by it), for a draw. GL_INVALID_OPERATION
 /// when an enabled array's buffer is mapped.
@@ -562,4 +512,29 @@ pub(crate) fn query(os: &OsContext, pname: GLenum) -> Option<Vec<Value>> {
         _ => return None,
     };
     Some(vec![Value::Int(v as i64)])
+}
+
+exports! {
+    glGenBuffers,
+    glDeleteBuffers,
+    glBindBuffer,
+    glIsBuffer,
+    glBufferData,
+    glBufferSubData,
+    glGetBufferSubData,
+    glMapBuffer,
+    glUnmapBuffer,
+    glGetBufferParameteriv,
+    glGetBufferPointerv;
+    unsafe alias glGenBuffersARB => glGenBuffers(n: GLsizei, buffers: *mut GLuint);
+    unsafe alias glDeleteBuffersARB => glDeleteBuffers(n: GLsizei, buffers: *const GLuint);
+    unsafe alias glBindBufferARB => glBindBuffer(target: GLenum, buffer: GLuint);
+    unsafe alias glIsBufferARB => glIsBuffer(buffer: GLuint) -> GLboolean;
+    unsafe alias glBufferDataARB => glBufferData(target: GLenum, size: GLsizeiptr, data: *const c_void, usage: GLenum);
+    unsafe alias glBufferSubDataARB => glBufferSubData(target: GLenum, offset: GLintptr, size: GLsizeiptr, data: *const c_void);
+    unsafe alias glGetBufferSubDataARB => glGetBufferSubData(target: GLenum, offset: GLintptr, size: GLsizeiptr, data: *mut c_void);
+    unsafe alias glMapBufferARB => glMapBuffer(target: GLenum, access: GLenum) -> *mut c_void;
+    unsafe alias glUnmapBufferARB => glUnmapBuffer(target: GLenum) -> GLboolean;
+    unsafe alias glGetBufferParameterivARB => glGetBufferParameteriv(target: GLenum, pname: GLenum, params: *mut GLint);
+    unsafe alias glGetBufferPointervARB => glGetBufferPointerv(target: GLenum, pname: GLenum, params: *mut *mut c_void);
 }

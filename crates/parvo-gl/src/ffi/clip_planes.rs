@@ -66,3 +66,8 @@ pub(crate) fn query(pname: GLenum) -> Option<Vec<Value>> {
         _ => None,
     }
 }
+
+exports! {
+    glClipPlane,
+    glGetClipPlane,
+}

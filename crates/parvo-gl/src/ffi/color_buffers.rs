@@ -75,3 +75,8 @@ pub(crate) fn query(s: &GlState, pname: GLenum) -> Option<Vec<Value>> {
         _ => return None,
     })
 }
+
+exports! {
+    glDrawBuffer,
+    glReadBuffer,
+}

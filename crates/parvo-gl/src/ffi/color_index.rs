@@ -188,3 +188,19 @@ pub(crate) fn query(os: &OsContext, s: &GlState, pname: GLenum) -> Option<Vec<Va
         _ => return None,
     })
 }
+
+exports! {
+    glIndexf,
+    glIndexd,
+    glIndexi,
+    glIndexs,
+    glIndexub,
+    glIndexfv,
+    glIndexdv,
+    glIndexiv,
+    glIndexsv,
+    glIndexubv,
+    glIndexMask,
+    glClearIndex,
+    glIndexPointer,
+}

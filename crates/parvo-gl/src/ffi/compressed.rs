@@ -192,140 +192,6 @@ pub extern "C" fn glGetCompressedTexImage(target: GLenum, level: GLint, _img: *m
     })
 }
 
-/// `glCompressedTexImage1DARB`: [`glCompressedTexImage1D`].
-#[no_mangle]
-pub extern "C" fn glCompressedTexImage1DARB(
-    target: GLenum,
-    level: GLint,
-    internalformat: GLenum,
-    width: GLsizei,
-    border: GLint,
-    image_size: GLsizei,
-    data: *const c_void,
-) {
-    glCompressedTexImage1D(
-        target,
-        level,
-        internalformat,
-        width,
-        border,
-        image_size,
-        data,
-    )
-}
-
-/// `glCompressedTexImage2DARB`: [`glCompressedTexImage2D`].
-#[no_mangle]
-#[allow(clippy::too_many_arguments)]
-pub extern "C" fn glCompressedTexImage2DARB(
-    target: GLenum,
-    level: GLint,
-    internalformat: GLenum,
-    width: GLsizei,
-    height: GLsizei,
-    border: GLint,
-    image_size: GLsizei,
-    data: *const c_void,
-) {
-    glCompressedTexImage2D(
-        target,
-        level,
-        internalformat,
-        width,
-        height,
-        border,
-        image_size,
-        data,
-    )
-}
-
-/// `glCompressedTexImage3DARB`: [`glCompressedTexImage3D`].
-#[no_mangle]
-#[allow(clippy::too_many_arguments)]
-pub extern "C" fn glCompressedTexImage3DARB(
-    target: GLenum,
-    level: GLint,
-    internalformat: GLenum,
-    width: GLsizei,
-    height: GLsizei,
-    depth: GLsizei,
-    border: GLint,
-    image_size: GLsizei,
-    data: *const c_void,
-) {
-    glCompressedTexImage3D(
-        target,
-        level,
-        internalformat,
-        width,
-        height,
-        depth,
-        border,
-        image_size,
-        data,
-    )
-}
-
-/// `glCompressedTexSubImage1DARB`: [`glCompressedTexSubImage1D`].
-#[no_mangle]
-pub extern "C" fn glCompressedTexSubImage1DARB(
-    target: GLenum,
-    level: GLint,
-    xoffset: GLint,
-    width: GLsizei,
-    format: GLenum,
-    image_size: GLsizei,
-    data: *const c_void,
-) {
-    glCompressedTexSubImage1D(target, level, xoffset, width, format, image_size, data)
-}
-
-/// `glCompressedTexSubImage2DARB`: [`glCompressedTexSubImage2D`].
-#[no_mangle]
-#[allow(clippy::too_many_arguments)]
-pub extern "C" fn glCompressedTexSubImage2DARB(
-    target: GLenum,
-    level: GLint,
-    xoffset: GLint,
-    yoffset: GLint,
-    width: GLsizei,
-    height: GLsizei,
-    format: GLenum,
-    image_size: GLsizei,
-    data: *const c_void,
-) {
-    glCompressedTexSubImage2D(
-        target, level, xoffset, yoffset, width, height, format, image_size, data,
-    )
-}
-
-/// `glCompressedTexSubImage3DARB`: [`glCompressedTexSubImage3D`].
-#[no_mangle]
-#[allow(clippy::too_many_arguments)]
-pub extern "C" fn glCompressedTexSubImage3DARB(
-    target: GLenum,
-    level: GLint,
-    xoffset: GLint,
-    yoffset: GLint,
-    zoffset: GLint,
-    width: GLsizei,
-    height: GLsizei,
-    depth: GLsizei,
-    format: GLenum,
-    image_size: GLsizei,
-    data: *const c_void,
-) {
-    glCompressedTexSubImage3D(
-        target, level, xoffset, yoffset, zoffset, width, height, depth, format, image_size, data,
-    )
-}
-
-/// `glGetCompressedTexImageARB`: [`glGetCompressedTexImage`].
-#[no_mangle]
-pub extern "C" fn glGetCompressedTexImageARB(target: GLenum, level: GLint, img: *mut c_void) {
-    glGetCompressedTexImage(target, level, img)
-}
-
 /// The glGet values of the compression state, or `None` if `pname` is not
 /// one of them.
 pub(crate) fn query(pname: GLenum) -> Option<Vec<Value>> {
@@ -334,4 +200,21 @@ pub(crate) fn query(pname: GLenum) -> Option<Vec<Value>> {
         GL_COMPRESSED_TEXTURE_FORMATS => Vec::new(),
         _ => return None,
     })
+}
+
+exports! {
+    glCompressedTexImage1D,
+    glCompressedTexImage2D,
+    glCompressedTexImage3D,
+    glCompressedTexSubImage1D,
+    glCompressedTexSubImage2D,
+    glCompressedTexSubImage3D,
+    glGetCompressedTexImage;
+    alias glCompressedTexImage1DARB => glCompressedTexImage1D(target: GLenum, level: GLint, internalformat: GLenum, width: GLsizei, border: GLint, image_size: GLsizei, data: *const c_void);
+    alias glCompressedTexImage2DARB => glCompressedTexImage2D(target: GLenum, level: GLint, internalformat: GLenum, width: GLsizei, height: GLsizei, border: GLint, image_size: GLsizei, data: *const c_void);
+    alias glCompressedTexImage3DARB => glCompressedTexImage3D(target: GLenum, level: GLint, internalformat: GLenum, width: GLsizei, height: GLsizei, depth: GLsizei, border: GLint, image_size: GLsizei, data: *const c_void);
+    alias glCompressedTexSubImage1DARB => glCompressedTexSubImage1D(target: GLenum, level: GLint, xoffset: GLint, width: GLsizei, format: GLenum, image_size: GLsizei, data: *const c_void);
+    alias glCompressedTexSubImage2DARB => glCompressedTexSubImage2D(target: GLenum, level: GLint, xoffset: GLint, yoffset: GLint, width: GLsizei, height: GLsizei, format: GLenum, image_size: GLsizei, data: *const c_void);
+    alias glCompressedTexSubImage3DARB => glCompressedTexSubImage3D(target: GLenum, level: GLint, xoffset: GLint, yoffset: GLint, zoffset: GLint, width: GLsizei, height: GLsizei, depth: GLsizei, format: GLenum, image_size: GLsizei, data: *const c_void);
+    alias glGetCompressedTexImageARB => glGetCompressedTexImage(target: GLenum, level: GLint, img: *mut c_void);
 }

@@ -179,41 +179,6 @@ pub unsafe extern "C" fn glTexImage3D(
     unsafe { super::lists::pixel_cmd(pixels.cast(), len, run) }
 }
 
-/// `glTexImage3DEXT` (EXT_texture3D): glTexImage3D.
-///
-/// # Safety
-/// As [`glTexImage3D`].
-#[no_mangle]
-#[allow(clippy::too_many_arguments)]
-pub unsafe extern "C" fn glTexImage3DEXT(
-    target: GLenum,
-    level: GLint,
-    internalformat: GLenum,
-    width: GLsizei,
-    height: GLsizei,
-    depth: GLsizei,
-    border: GLint,
-    format: GLenum,
-    ty: GLenum,
-    pixels: *const c_void,
-) {
-    // SAFETY: the same contract.
-    unsafe {
-        glTexImage3D(
-            target,
-            level,
-            internalformat as GLint,
-            width,
-            height,
-            depth,
-            border,
-            format,
-            ty,
-            pixels,
-        )
-    }
-}
-
 /// `glTexSubImage1D`: replaces texels `xoffset ..` of a level of the
 /// GL_TEXTURE_1D texture; NULL `pixels` does nothing. Errors:
 /// GL_INVALID_ENUM (target, format, type), GL_INVALID_VALUE (level,
@@ -310,33 +275,6 @@ pub unsafe extern "C" fn glTexSubImage3D(
     unsafe { super::lists::pixel_cmd(pixels.cast(), len, run) }
 }
 
-/// `glTexSubImage3DEXT` (EXT_texture3D): glTexSubImage3D.
-///
-/// # Safety
-/// As [`glTexSubImage3D`].
-#[no_mangle]
-#[allow(clippy::too_many_arguments)]
-pub unsafe extern "C" fn glTexSubImage3DEXT(
-    target: GLenum,
-    level: GLint,
-    xoffset: GLint,
-    yoffset: GLint,
-    zoffset: GLint,
-    width: GLsizei,
-    height: GLsizei,
-    depth: GLsizei,
-    format: GLenum,
-    ty: GLenum,
-    pixels: *const c_void,
-) {
-    // SAFETY: the same contract.
-    unsafe {
-        glTexSubImage3D(
-            target, level, xoffset, yoffset, zoffset, width, height, depth, format, ty, pixels,
-        )
-    }
-}
-
 /// `glCopyTexImage1D`: level `level` of the GL_TEXTURE_1D texture from
 /// `width` pixels of the colour buffer's row at window (x, y) (the depth
 /// buffer's for a depth format). Errors: GL_INVALID_ENUM (target),
@@ -424,21 +362,15 @@ pub extern "C" fn glCopyTexSubImage3D(
     })
 }
 
-/// `glCopyTexSubImage3DEXT` (EXT_copy_texture): glCopyTexSubImage3D.
-#[no_mangle]
-#[allow(clippy::too_many_arguments)]
-pub extern "C" fn glCopyTexSubImage3DEXT(
-    target: GLenum,
-    level: GLint,
-    xoffset: GLint,
-    yoffset: GLint,
-    zoffset: GLint,
-    x: GLint,
-    y: GLint,
-    width: GLsizei,
-    height: GLsizei,
-) {
-    glCopyTexSubImage3D(
-        target, level, xoffset, yoffset, zoffset, x, y, width, height,
-    )
+exports! {
+    glTexImage1D,
+    glTexImage3D,
+    glTexSubImage1D,
+    glTexSubImage3D,
+    glCopyTexImage1D,
+    glCopyTexSubImage1D,
+    glCopyTexSubImage3D;
+    unsafe alias glTexImage3DEXT => glTexImage3D(target: GLenum, level: GLint, internalformat: GLint, width: GLsizei, height: GLsizei, depth: GLsizei, border: GLint, format: GLenum, ty: GLenum, pixels: *const c_void);
+    unsafe alias glTexSubImage3DEXT => glTexSubImage3D(target: GLenum, level: GLint, xoffset: GLint, yoffset: GLint, zoffset: GLint, width: GLsizei, height: GLsizei, depth: GLsizei, format: GLenum, ty: GLenum, pixels: *const c_void);
+    alias glCopyTexSubImage3DEXT => glCopyTexSubImage3D(target: GLenum, level: GLint, xoffset: GLint, yoffset: GLint, zoffset: GLint, x: GLint, y: GLint, width: GLsizei, height: GLsizei);
 }

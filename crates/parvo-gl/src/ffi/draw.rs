@@ -169,12 +169,6 @@ pub extern "C" fn glFogCoordPointer(ty: GLenum, stride: GLsizei, ptr: *const c_v
     })
 }
 
-/// `glFogCoordPointerEXT`: [`glFogCoordPointer`].
-#[no_mangle]
-pub extern "C" fn glFogCoordPointerEXT(ty: GLenum, stride: GLsizei, ptr: *const c_void) {
-    glFogCoordPointer(ty, stride, ptr)
-}
-
 /// `glSecondaryColorPointer` (GL 1.4; EXT_secondary_color): size 3, the
 /// colour types.
 #[no_mangle]
@@ -187,17 +181,6 @@ pub extern "C" fn glSecondaryColorPointer(
     with_gl((), |os| {
         set_pointer(os, Which::SecondaryColor, size, ty, stride, ptr)
     })
-}
-
-/// `glSecondaryColorPointerEXT`: [`glSecondaryColorPointer`].
-#[no_mangle]
-pub extern "C" fn glSecondaryColorPointerEXT(
-    size: GLint,
-    ty: GLenum,
-    stride: GLsizei,
-    ptr: *const c_void,
-) {
-    glSecondaryColorPointer(size, ty, stride, ptr)
 }
 
 /// `glNormalPointer`: GL_BYTE, GL_SHORT, GL_INT, GL_FLOAT or GL_DOUBLE.
@@ -725,4 +708,21 @@ impl Element {
             os.gl.vertex4f(v[0], v[1], v[2], v[3]);
         }
     }
+}
+
+exports! {
+    glEnableClientState,
+    glDisableClientState,
+    glVertexPointer,
+    glTexCoordPointer,
+    glColorPointer,
+    glNormalPointer,
+    glTangentPointerPARVO,
+    glDrawArrays,
+    glDrawElements,
+    glArrayElement,
+    glFogCoordPointer,
+    glSecondaryColorPointer;
+    alias glFogCoordPointerEXT => glFogCoordPointer(ty: GLenum, stride: GLsizei, ptr: *const c_void);
+    alias glSecondaryColorPointerEXT => glSecondaryColorPointer(size: GLint, ty: GLenum, stride: GLsizei, ptr: *const c_void);
 }

@@ -502,3 +502,29 @@ pub(crate) fn query(os: &OsContext, pname: GLenum) -> Option<Vec<Value>> {
         _ => return None,
     })
 }
+
+exports! {
+    glMap1f,
+    glMap1d,
+    glMap2f,
+    glMap2d,
+    glEvalCoord1f,
+    glEvalCoord1d,
+    glEvalCoord2f,
+    glEvalCoord2d,
+    glEvalCoord1fv,
+    glEvalCoord1dv,
+    glEvalCoord2fv,
+    glEvalCoord2dv,
+    glMapGrid1f,
+    glMapGrid1d,
+    glMapGrid2f,
+    glMapGrid2d,
+    glEvalMesh1,
+    glEvalMesh2,
+    glEvalPoint1,
+    glEvalPoint2,
+    glGetMapfv,
+    glGetMapdv,
+    glGetMapiv,
+}

@@ -37,12 +37,6 @@ pub extern "C" fn glBlendFuncSeparate(
     })
 }
 
-/// `glBlendFuncSeparateEXT`: [`glBlendFuncSeparate`].
-#[no_mangle]
-pub extern "C" fn glBlendFuncSeparateEXT(sr: GLenum, dr: GLenum, sa: GLenum, da: GLenum) {
-    glBlendFuncSeparate(sr, dr, sa, da)
-}
-
 /// `glBlendEquation`: GL_INVALID_ENUM for an unknown equation.
 #[no_mangle]
 pub extern "C" fn glBlendEquation(mode: GLenum) {
@@ -51,12 +45,6 @@ pub extern "C" fn glBlendEquation(mode: GLenum) {
             let _ = os.gl.blend_equation(e);
         }
     })
-}
-
-/// `glBlendEquationEXT`: [`glBlendEquation`].
-#[no_mangle]
-pub extern "C" fn glBlendEquationEXT(mode: GLenum) {
-    glBlendEquation(mode)
 }
 
 /// `glBlendEquationSeparate` (GL 2.0, EXT_blend_equation_separate): the
@@ -74,24 +62,12 @@ pub extern "C" fn glBlendEquationSeparate(mode_rgb: GLenum, mode_alpha: GLenum) 
     })
 }
 
-/// `glBlendEquationSeparateEXT`: [`glBlendEquationSeparate`].
-#[no_mangle]
-pub extern "C" fn glBlendEquationSeparateEXT(mode_rgb: GLenum, mode_alpha: GLenum) {
-    glBlendEquationSeparate(mode_rgb, mode_alpha)
-}
-
 /// `glBlendColor` (components clamped to [0, 1]).
 #[no_mangle]
 pub extern "C" fn glBlendColor(r: GLclampf, g: GLclampf, b: GLclampf, a: GLclampf) {
     gl_cmd(move |os| {
         let _ = os.gl.blend_color(r, g, b, a);
     })
-}
-
-/// `glBlendColorEXT`: [`glBlendColor`].
-#[no_mangle]
-pub extern "C" fn glBlendColorEXT(r: GLclampf, g: GLclampf, b: GLclampf, a: GLclampf) {
-    glBlendColor(r, g, b, a)
 }
 
 /// `glLogicOp`: GL_INVALID_ENUM for an unknown operation.
@@ -281,18 +257,6 @@ pub unsafe extern "C" fn glFogCoorddv(coord: *const GLdouble) {
     }
 }
 
-/// `glFogCoordfEXT`: [`glFogCoordf`].
-#[no_mangle]
-pub extern "C" fn glFogCoordfEXT(coord: GLfloat) {
-    glFogCoordf(coord)
-}
-
-/// `glFogCoorddEXT`: [`glFogCoordd`].
-#[no_mangle]
-pub extern "C" fn glFogCoorddEXT(coord: GLdouble) {
-    glFogCoordd(coord)
-}
-
 /// The glGet values of the fog state, `None` for another `pname`.
 fn fog_query(s: &GlState, pname: GLenum) -> Option<Vec<Value>> {
     let f = &s.fragops.fog;
@@ -367,24 +331,43 @@ secondary_color! {
     glSecondaryColor3i, glSecondaryColor3iv, GLint, |c: GLint| ((2.0 * c as f64 + 1.0) / 4294967295.0) as f32;
 }
 
-/// `glSecondaryColor3fEXT`: [`glSecondaryColor3f`].
-#[no_mangle]
-pub extern "C" fn glSecondaryColor3fEXT(r: GLfloat, g: GLfloat, b: GLfloat) {
-    glSecondaryColor3f(r, g, b)
-}
-
-/// `glSecondaryColor3ubEXT`: [`glSecondaryColor3ub`].
-#[no_mangle]
-pub extern "C" fn glSecondaryColor3ubEXT(r: GLubyte, g: GLubyte, b: GLubyte) {
-    glSecondaryColor3ub(r, g, b)
-}
-
-/// `glSecondaryColor3fvEXT`: [`glSecondaryColor3fv`].
-///
-/// # Safety
-/// As [`glSecondaryColor3fv`].
-#[no_mangle]
-pub unsafe extern "C" fn glSecondaryColor3fvEXT(v: *const GLfloat) {
-    // SAFETY: the same contract.
-    unsafe { glSecondaryColor3fv(v) }
+exports! {
+    glBlendFuncSeparate,
+    glBlendEquation,
+    glBlendEquationSeparate,
+    glBlendColor,
+    glLogicOp,
+    glFogf,
+    glFogi,
+    glFogfv,
+    glFogiv,
+    glFogCoordf,
+    glFogCoordd,
+    glFogCoordfv,
+    glFogCoorddv,
+    glSecondaryColor3f,
+    glSecondaryColor3fv,
+    glSecondaryColor3d,
+    glSecondaryColor3dv,
+    glSecondaryColor3ub,
+    glSecondaryColor3ubv,
+    glSecondaryColor3us,
+    glSecondaryColor3usv,
+    glSecondaryColor3ui,
+    glSecondaryColor3uiv,
+    glSecondaryColor3b,
+    glSecondaryColor3bv,
+    glSecondaryColor3s,
+    glSecondaryColor3sv,
+    glSecondaryColor3i,
+    glSecondaryColor3iv;
+    alias glBlendFuncSeparateEXT => glBlendFuncSeparate(sr: GLenum, dr: GLenum, sa: GLenum, da: GLenum);
+    alias glBlendEquationEXT => glBlendEquation(mode: GLenum);
+    alias glBlendEquationSeparateEXT => glBlendEquationSeparate(mode_rgb: GLenum, mode_alpha: GLenum);
+    alias glBlendColorEXT => glBlendColor(r: GLclampf, g: GLclampf, b: GLclampf, a: GLclampf);
+    alias glFogCoordfEXT => glFogCoordf(coord: GLfloat);
+    alias glFogCoorddEXT => glFogCoordd(coord: GLdouble);
+    alias glSecondaryColor3fEXT => glSecondaryColor3f(r: GLfloat, g: GLfloat, b: GLfloat);
+    alias glSecondaryColor3ubEXT => glSecondaryColor3ub(r: GLubyte, g: GLubyte, b: GLubyte);
+    unsafe alias glSecondaryColor3fvEXT => glSecondaryColor3fv(v: *const GLfloat);
 }

@@ -298,12 +298,19 @@ pub unsafe extern "C" fn glGetPointerv(pname: GLenum, params: *mut *mut c_void) 
     })
 }
 
-/// `glGetPointervEXT`: EXT_vertex_array's name of [`glGetPointerv`].
-///
-/// # Safety
-/// As [`glGetPointerv`].
-#[no_mangle]
-pub unsafe extern "C" fn glGetPointervEXT(pname: GLenum, params: *mut *mut c_void) {
-    // SAFETY: forwarded contract.
-    unsafe { glGetPointerv(pname, params) }
+exports! {
+    glRectd,
+    glRectdv,
+    glRectf,
+    glRectfv,
+    glRecti,
+    glRectiv,
+    glRects,
+    glRectsv,
+    glInterleavedArrays,
+    glDrawRangeElements,
+    glMultiDrawArrays,
+    glMultiDrawElements,
+    glGetPointerv;
+    unsafe alias glGetPointervEXT => glGetPointerv(pname: GLenum, params: *mut *mut c_void);
 }

@@ -359,3 +359,15 @@ pub extern "C" fn gluErrorString(error_code: GLenum) -> *const GLubyte {
     };
     s.as_ptr()
 }
+
+exports! {
+    gluPerspective,
+    gluLookAt,
+    gluOrtho2D,
+    gluPickMatrix,
+    gluScaleImage,
+    gluBuild1DMipmaps,
+    gluBuild2DMipmaps,
+    gluBuild3DMipmaps,
+    gluErrorString,
+}

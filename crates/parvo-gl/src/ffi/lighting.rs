@@ -515,3 +515,23 @@ pub(crate) fn query(s: &GlState, pname: GLenum) -> Option<Vec<Value>> {
         _ => return None,
     })
 }
+
+exports! {
+    glLightf,
+    glLighti,
+    glLightfv,
+    glLightiv,
+    glGetLightfv,
+    glGetLightiv,
+    glMaterialf,
+    glMateriali,
+    glMaterialfv,
+    glMaterialiv,
+    glGetMaterialfv,
+    glGetMaterialiv,
+    glLightModelf,
+    glLightModeli,
+    glLightModelfv,
+    glLightModeliv,
+    glColorMaterial,
+}

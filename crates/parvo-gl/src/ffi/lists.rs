@@ -257,3 +257,14 @@ pub(crate) fn query(os: &OsContext, pname: GLenum) -> Option<Vec<Value>> {
     };
     Some(vec![Value::Int(v)])
 }
+
+exports! {
+    glNewList,
+    glEndList,
+    glCallList,
+    glCallLists,
+    glListBase,
+    glGenLists,
+    glDeleteLists,
+    glIsList,
+}

@@ -265,42 +265,29 @@ pub unsafe extern "C" fn glMultTransposeMatrixd(m: *const GLdouble) {
     })
 }
 
-/// `glLoadTransposeMatrixfARB`: [`glLoadTransposeMatrixf`].
-///
-/// # Safety
-/// As [`glLoadTransposeMatrixf`].
-#[no_mangle]
-pub unsafe extern "C" fn glLoadTransposeMatrixfARB(m: *const GLfloat) {
-    // SAFETY: the same contract.
-    unsafe { glLoadTransposeMatrixf(m) }
-}
-
-/// `glLoadTransposeMatrixdARB`: [`glLoadTransposeMatrixd`].
-///
-/// # Safety
-/// As [`glLoadTransposeMatrixd`].
-#[no_mangle]
-pub unsafe extern "C" fn glLoadTransposeMatrixdARB(m: *const GLdouble) {
-    // SAFETY: the same contract.
-    unsafe { glLoadTransposeMatrixd(m) }
-}
-
-/// `glMultTransposeMatrixfARB`: [`glMultTransposeMatrixf`].
-///
-/// # Safety
-/// As [`glMultTransposeMatrixf`].
-#[no_mangle]
-pub unsafe extern "C" fn glMultTransposeMatrixfARB(m: *const GLfloat) {
-    // SAFETY: the same contract.
-    unsafe { glMultTransposeMatrixf(m) }
-}
-
-/// `glMultTransposeMatrixdARB`: [`glMultTransposeMatrixd`].
-///
-/// # Safety
-/// As [`glMultTransposeMatrixd`].
-#[no_mangle]
-pub unsafe extern "C" fn glMultTransposeMatrixdARB(m: *const GLdouble) {
-    // SAFETY: the same contract.
-    unsafe { glMultTransposeMatrixd(m) }
+exports! {
+    glMatrixMode,
+    glLoadIdentity,
+    glLoadMatrixf,
+    glLoadMatrixd,
+    glMultMatrixf,
+    glMultMatrixd,
+    glPushMatrix,
+    glPopMatrix,
+    glTranslatef,
+    glTranslated,
+    glRotatef,
+    glRotated,
+    glScalef,
+    glScaled,
+    glFrustum,
+    glOrtho,
+    glLoadTransposeMatrixf,
+    glLoadTransposeMatrixd,
+    glMultTransposeMatrixf,
+    glMultTransposeMatrixd;
+    unsafe alias glLoadTransposeMatrixfARB => glLoadTransposeMatrixf(m: *const GLfloat);
+    unsafe alias glLoadTransposeMatrixdARB => glLoadTransposeMatrixd(m: *const GLdouble);
+    unsafe alias glMultTransposeMatrixfARB => glMultTransposeMatrixf(m: *const GLfloat);
+    unsafe alias glMultTransposeMatrixdARB => glMultTransposeMatrixd(m: *const GLdouble);
 }

@@ -15,6 +15,10 @@
 //!   argument is ignored), and OSMesa handles are validated against the
 //!   registry of live contexts before use.
 
+// First, so that every module below can use `exports!`.
+#[macro_use]
+mod exports;
+
 pub mod accum;
 mod arrays;
 pub mod attrib;
@@ -63,6 +67,13 @@ pub use current::{osmesa_context, OSMesaContext};
 /// finds each), for tools and tests that check a build of the library.
 pub fn exported_names() -> &'static [&'static str] {
     procs::NAMES
+}
+
+/// Every alias the C ABI exports (an ARB, EXT… name of a core entry
+/// point) paired with the core entry point's name: the alias is a wrapper
+/// that calls the core function, declared once in its module's `exports!`.
+pub fn aliases() -> &'static [(&'static str, &'static str)] {
+    procs::ALIASES
 }
 
 use crate::gl::*;

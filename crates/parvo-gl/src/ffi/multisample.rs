@@ -15,12 +15,6 @@ pub extern "C" fn glSampleCoverage(value: GLclampf, invert: GLboolean) {
     })
 }
 
-/// `glSampleCoverageARB`: [`glSampleCoverage`].
-#[no_mangle]
-pub extern "C" fn glSampleCoverageARB(value: GLclampf, invert: GLboolean) {
-    glSampleCoverage(value, invert)
-}
-
 /// The glGet values of the multisample state, or `None` if `pname` is not
 /// one of them.
 pub(crate) fn query(s: &GlState, pname: GLenum) -> Option<Vec<Value>> {
@@ -30,4 +24,9 @@ pub(crate) fn query(s: &GlState, pname: GLenum) -> Option<Vec<Value>> {
         GL_SAMPLE_COVERAGE_INVERT => vec![Value::Bool(s.sample_coverage.invert)],
         _ => return None,
     })
+}
+
+exports! {
+    glSampleCoverage;
+    alias glSampleCoverageARB => glSampleCoverage(value: GLclampf, invert: GLboolean);
 }

@@ -447,3 +447,19 @@ pub extern "C" fn OSMesaPostprocess(
     _enable_value: std::ffi::c_uint,
 ) {
 }
+
+exports! {
+    OSMesaCreateContext,
+    OSMesaCreateContextExt,
+    OSMesaCreateContextAttribs,
+    OSMesaDestroyContext,
+    OSMesaMakeCurrent,
+    OSMesaGetCurrentContext,
+    OSMesaPixelStore,
+    OSMesaGetIntegerv,
+    OSMesaGetColorBuffer,
+    OSMesaGetDepthBuffer,
+    OSMesaGetProcAddress,
+    OSMesaColorClamp,
+    OSMesaPostprocess,
+}

@@ -229,6 +229,13 @@ pub unsafe extern "C" fn glGetTexImage(
     })
 }
 
+exports! {
+    glPixelStorei,
+    glPixelStoref,
+    glReadPixels,
+    glGetTexImage,
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;

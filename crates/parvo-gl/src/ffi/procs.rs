@@ -1,651 +1,108 @@
-//! The name → address table behind OSMesaGetProcAddress.
+//! The name → address table behind OSMesaGetProcAddress, joined from the
+//! `exports!` list every ffi module ends with (see `exports`).
 
-/// Expands to a `match` from each function's C name to its address.
-macro_rules! proc_table {
-    ($($module:ident :: { $($name:ident),* $(,)? })*) => {
-        /// The address of the exported function called `name`, if any.
-        pub(crate) fn address_of(name: &str) -> Option<*const ()> {
-            Some(match name {
-                $($(stringify!($name) => super::$module::$name as *const (),)*)*
-                _ => return None,
-            })
-        }
+use super::exports::{Alias, Export};
 
-        /// Every name the table knows: every exported entry point.
-        pub(crate) const NAMES: &[&str] = &[$($(stringify!($name),)*)*];
+/// Joins the named modules' `EXPORTS` and `ALIASES` lists.
+macro_rules! table_of {
+    ($($module:ident),* $(,)?) => {
+        /// Every module's `EXPORTS`, in the order listed.
+        const TABLES: &[&[Export]] = &[$(super::$module::EXPORTS),*];
+        /// Every module's `ALIASES`, in the order listed.
+        const ALIAS_TABLES: &[&[Alias]] = &[$(super::$module::ALIASES),*];
     };
 }
 
-proc_table! {
-    color_buffers::{glDrawBuffer, glReadBuffer}
-    color_index::{
-        glIndexf,
-        glIndexd,
-        glIndexi,
-        glIndexs,
-        glIndexub,
-        glIndexfv,
-        glIndexdv,
-        glIndexiv,
-        glIndexsv,
-        glIndexubv,
-        glIndexMask,
-        glClearIndex,
-        glIndexPointer,
+table_of![
+    color_buffers,
+    color_index,
+    compressed,
+    multisample,
+    queries,
+    stencil,
+    clip_planes,
+    accum,
+    attrib,
+    geometry,
+    buffers,
+    lists,
+    select,
+    residency,
+    eval,
+    fragops,
+    draw,
+    glu,
+    lighting,
+    matrix,
+    osmesa,
+    pixels,
+    query,
+    raster,
+    raster_pos,
+    state,
+    texgen,
+    dims,
+    shadow,
+    texture,
+    vertex,
+];
+
+/// The number of entries in all of `tables`.
+const fn total<T>(tables: &[&[T]]) -> usize {
+    let mut n = 0;
+    let mut i = 0;
+    while i < tables.len() {
+        n += tables[i].len();
+        i += 1;
     }
-    compressed::{
-        glCompressedTexImage1D,
-        glCompressedTexImage2D,
-        glCompressedTexImage3D,
-        glCompressedTexSubImage1D,
-        glCompressedTexSubImage2D,
-        glCompressedTexSubImage3D,
-        glGetCompressedTexImage,
-        glCompressedTexImage1DARB,
-        glCompressedTexImage2DARB,
-        glCompressedTexImage3DARB,
-        glCompressedTexSubImage1DARB,
-        glCompressedTexSubImage2DARB,
-        glCompressedTexSubImage3DARB,
-        glGetCompressedTexImageARB,
+    n
+}
+
+/// The names of every export of `TABLES`, in order.
+const fn export_names<const N: usize>() -> [&'static str; N] {
+    let mut out = [""; N];
+    let (mut t, mut k) = (0, 0);
+    while t < TABLES.len() {
+        let mut i = 0;
+        while i < TABLES[t].len() {
+            out[k] = TABLES[t][i].0;
+            k += 1;
+            i += 1;
+        }
+        t += 1;
     }
-    multisample::{glSampleCoverage, glSampleCoverageARB}
-    queries::{
-        glGenQueries,
-        glDeleteQueries,
-        glIsQuery,
-        glBeginQuery,
-        glEndQuery,
-        glGetQueryiv,
-        glGetQueryObjectiv,
-        glGetQueryObjectuiv,
-        glGenQueriesARB,
-        glDeleteQueriesARB,
-        glIsQueryARB,
-        glBeginQueryARB,
-        glEndQueryARB,
-        glGetQueryivARB,
-        glGetQueryObjectivARB,
-        glGetQueryObjectuivARB,
+    out
+}
+
+/// Every alias pair of `ALIAS_TABLES`, in order.
+const fn alias_pairs<const N: usize>() -> [Alias; N] {
+    let mut out = [("", ""); N];
+    let (mut t, mut k) = (0, 0);
+    while t < ALIAS_TABLES.len() {
+        let mut i = 0;
+        while i < ALIAS_TABLES[t].len() {
+            out[k] = ALIAS_TABLES[t][i];
+            k += 1;
+            i += 1;
+        }
+        t += 1;
     }
-    stencil::{
-        glStencilFunc,
-        glStencilOp,
-        glStencilMask,
-        glClearStencil,
-    }
-    clip_planes::{
-        glClipPlane,
-        glGetClipPlane,
-    }
-    accum::{
-        glAccum,
-        glClearAccum,
-    }
-    attrib::{
-        glPushAttrib,
-        glPopAttrib,
-        glPushClientAttrib,
-        glPopClientAttrib,
-    }
-    geometry::{
-        glRectd,
-        glRectdv,
-        glRectf,
-        glRectfv,
-        glRecti,
-        glRectiv,
-        glRects,
-        glRectsv,
-        glInterleavedArrays,
-        glDrawRangeElements,
-        glMultiDrawArrays,
-        glMultiDrawElements,
-        glGetPointerv,
-        glGetPointervEXT,
-    }
-    buffers::{
-        glGenBuffers,
-        glDeleteBuffers,
-        glBindBuffer,
-        glIsBuffer,
-        glBufferData,
-        glBufferSubData,
-        glGetBufferSubData,
-        glMapBuffer,
-        glUnmapBuffer,
-        glGetBufferParameteriv,
-        glGetBufferPointerv,
-        glGenBuffersARB,
-        glDeleteBuffersARB,
-        glBindBufferARB,
-        glIsBufferARB,
-        glBufferDataARB,
-        glBufferSubDataARB,
-        glGetBufferSubDataARB,
-        glMapBufferARB,
-        glUnmapBufferARB,
-        glGetBufferParameterivARB,
-        glGetBufferPointervARB,
-    }
-    lists::{
-        glNewList,
-        glEndList,
-        glCallList,
-        glCallLists,
-        glListBase,
-        glGenLists,
-        glDeleteLists,
-        glIsList,
-    }
-    select::{
-        glRenderMode,
-        glSelectBuffer,
-        glFeedbackBuffer,
-        glInitNames,
-        glPushName,
-        glPopName,
-        glLoadName,
-        glPassThrough,
-    }
-    residency::{
-        glPrioritizeTextures,
-        glAreTexturesResident,
-        glPrioritizeTexturesEXT,
-        glAreTexturesResidentEXT,
-    }
-    eval::{
-        glMap1f,
-        glMap1d,
-        glMap2f,
-        glMap2d,
-        glEvalCoord1f,
-        glEvalCoord1d,
-        glEvalCoord2f,
-        glEvalCoord2d,
-        glEvalCoord1fv,
-        glEvalCoord1dv,
-        glEvalCoord2fv,
-        glEvalCoord2dv,
-        glMapGrid1f,
-        glMapGrid1d,
-        glMapGrid2f,
-        glMapGrid2d,
-        glEvalMesh1,
-        glEvalMesh2,
-        glEvalPoint1,
-        glEvalPoint2,
-        glGetMapfv,
-        glGetMapdv,
-        glGetMapiv,
-    }
-    fragops::{
-        glBlendFuncSeparate,
-        glBlendFuncSeparateEXT,
-        glBlendEquation,
-        glBlendEquationEXT,
-        glBlendEquationSeparate,
-        glBlendEquationSeparateEXT,
-        glBlendColor,
-        glBlendColorEXT,
-        glLogicOp,
-        glFogf,
-        glFogi,
-        glFogfv,
-        glFogiv,
-        glFogCoordf,
-        glFogCoordd,
-        glFogCoordfv,
-        glFogCoorddv,
-        glFogCoordfEXT,
-        glFogCoorddEXT,
-        glSecondaryColor3f,
-        glSecondaryColor3fv,
-        glSecondaryColor3d,
-        glSecondaryColor3dv,
-        glSecondaryColor3ub,
-        glSecondaryColor3ubv,
-        glSecondaryColor3us,
-        glSecondaryColor3usv,
-        glSecondaryColor3ui,
-        glSecondaryColor3uiv,
-        glSecondaryColor3b,
-        glSecondaryColor3bv,
-        glSecondaryColor3s,
-        glSecondaryColor3sv,
-        glSecondaryColor3i,
-        glSecondaryColor3iv,
-        glSecondaryColor3fEXT,
-        glSecondaryColor3ubEXT,
-        glSecondaryColor3fvEXT,
-    }
-    draw::{
-        glEnableClientState,
-        glDisableClientState,
-        glVertexPointer,
-        glTexCoordPointer,
-        glColorPointer,
-        glNormalPointer,
-        glTangentPointerPARVO,
-        glDrawArrays,
-        glDrawElements,
-        glArrayElement,
-        glFogCoordPointer,
-        glFogCoordPointerEXT,
-        glSecondaryColorPointer,
-        glSecondaryColorPointerEXT,
-    }
-    glu::{
-        gluPerspective,
-        gluLookAt,
-        gluOrtho2D,
-        gluPickMatrix,
-        gluScaleImage,
-        gluBuild1DMipmaps,
-        gluBuild2DMipmaps,
-        gluBuild3DMipmaps,
-        gluErrorString,
-    }
-    lighting::{
-        glLightf,
-        glLighti,
-        glLightfv,
-        glLightiv,
-        glGetLightfv,
-        glGetLightiv,
-        glMaterialf,
-        glMateriali,
-        glMaterialfv,
-        glMaterialiv,
-        glGetMaterialfv,
-        glGetMaterialiv,
-        glLightModelf,
-        glLightModeli,
-        glLightModelfv,
-        glLightModeliv,
-        glColorMaterial,
-    }
-    matrix::{
-        glMatrixMode,
-        glLoadIdentity,
-        glLoadMatrixf,
-        glLoadMatrixd,
-        glMultMatrixf,
-        glMultMatrixd,
-        glPushMatrix,
-        glPopMatrix,
-        glTranslatef,
-        glTranslated,
-        glRotatef,
-        glRotated,
-        glScalef,
-        glScaled,
-        glFrustum,
-        glOrtho,
-        glLoadTransposeMatrixf,
-        glLoadTransposeMatrixd,
-        glMultTransposeMatrixf,
-        glMultTransposeMatrixd,
-        glLoadTransposeMatrixfARB,
-        glLoadTransposeMatrixdARB,
-        glMultTransposeMatrixfARB,
-        glMultTransposeMatrixdARB,
-    }
-    osmesa::{
-        OSMesaCreateContext,
-        OSMesaCreateContextExt,
-        OSMesaCreateContextAttribs,
-        OSMesaDestroyContext,
-        OSMesaMakeCurrent,
-        OSMesaGetCurrentContext,
-        OSMesaPixelStore,
-        OSMesaGetIntegerv,
-        OSMesaGetColorBuffer,
-        OSMesaGetDepthBuffer,
-        OSMesaGetProcAddress,
-        OSMesaColorClamp,
-        OSMesaPostprocess,
-    }
-    pixels::{
-        glPixelStorei,
-        glPixelStoref,
-        glReadPixels,
-        glGetTexImage,
-    }
-    query::{
-        glGetError,
-        glGetString,
-        glGetIntegerv,
-        glGetFloatv,
-        glGetDoublev,
-        glGetBooleanv,
-    }
-    raster::{
-        glPointSize,
-        glLineWidth,
-        glLineStipple,
-        glPolygonMode,
-        glPolygonStipple,
-        glGetPolygonStipple,
-        glPointParameterf,
-        glPointParameterfv,
-        glPointParameteri,
-        glPointParameteriv,
-        glPointParameterfARB,
-        glPointParameterfvARB,
-        glPointParameterfEXT,
-        glPointParameterfvEXT,
-        glEdgeFlag,
-        glEdgeFlagv,
-        glEdgeFlagPointer,
-    }
-    raster_pos::{
-        glRasterPos2s,
-        glRasterPos2sv,
-        glRasterPos2i,
-        glRasterPos2iv,
-        glRasterPos2f,
-        glRasterPos2fv,
-        glRasterPos2d,
-        glRasterPos2dv,
-        glRasterPos3s,
-        glRasterPos3sv,
-        glRasterPos3i,
-        glRasterPos3iv,
-        glRasterPos3f,
-        glRasterPos3fv,
-        glRasterPos3d,
-        glRasterPos3dv,
-        glRasterPos4s,
-        glRasterPos4sv,
-        glRasterPos4i,
-        glRasterPos4iv,
-        glRasterPos4f,
-        glRasterPos4fv,
-        glRasterPos4d,
-        glRasterPos4dv,
-        glWindowPos2s,
-        glWindowPos2sv,
-        glWindowPos2i,
-        glWindowPos2iv,
-        glWindowPos2f,
-        glWindowPos2fv,
-        glWindowPos2d,
-        glWindowPos2dv,
-        glWindowPos3s,
-        glWindowPos3sv,
-        glWindowPos3i,
-        glWindowPos3iv,
-        glWindowPos3f,
-        glWindowPos3fv,
-        glWindowPos3d,
-        glWindowPos3dv,
-        glBitmap,
-        glPixelZoom,
-        glPixelTransferf,
-        glPixelTransferi,
-        glPixelMapfv,
-        glPixelMapuiv,
-        glPixelMapusv,
-        glGetPixelMapfv,
-        glGetPixelMapuiv,
-        glGetPixelMapusv,
-        glDrawPixels,
-        glCopyPixels,
-    }
-    state::{
-        glEnable,
-        glDisable,
-        glIsEnabled,
-        glHint,
-        glDepthFunc,
-        glDepthMask,
-        glClearDepth,
-        glDepthRange,
-        glViewport,
-        glScissor,
-        glClear,
-        glClearColor,
-        glColorMask,
-        glCullFace,
-        glFrontFace,
-        glShadeModel,
-        glAlphaFunc,
-        glBlendFunc,
-        glActiveTexture,
-        glActiveTextureARB,
-        glClientActiveTexture,
-        glClientActiveTextureARB,
-        glFinish,
-        glFlush,
-    }
-    texgen::{
-        glTexGeni,
-        glTexGenf,
-        glTexGend,
-        glTexGeniv,
-        glTexGenfv,
-        glTexGendv,
-        glGetTexGeniv,
-        glGetTexGenfv,
-        glGetTexGendv,
-    }
-    dims::{
-        glTexImage1D,
-        glTexImage3D,
-        glTexImage3DEXT,
-        glTexSubImage1D,
-        glTexSubImage3D,
-        glTexSubImage3DEXT,
-        glCopyTexImage1D,
-        glCopyTexSubImage1D,
-        glCopyTexSubImage3D,
-        glCopyTexSubImage3DEXT,
-    }
-    shadow::{
-        glCopyTexImage2D,
-        glCopyTexSubImage2D,
-        glPolygonOffset,
-        glPolygonOffsetEXT,
-    }
-    texture::{
-        glGenTextures,
-        glBindTexture,
-        glDeleteTextures,
-        glIsTexture,
-        glTexImage2D,
-        glTexSubImage2D,
-        glGetTexParameteriv,
-        glGetTexParameterfv,
-        glGetTexEnviv,
-        glGetTexEnvfv,
-        glGetTexLevelParameteriv,
-        glGetTexLevelParameterfv,
-        glGenerateMipmap,
-        glGenerateMipmapEXT,
-        glTexParameterf,
-        glTexParameteri,
-        glTexParameterfv,
-        glTexParameteriv,
-        glTexEnvf,
-        glTexEnvi,
-        glTexEnvfv,
-        glTexEnviv,
-    }
-    vertex::{
-        glBegin,
-        glEnd,
-        glVertex2d,
-        glVertex2dv,
-        glVertex2f,
-        glVertex2fv,
-        glVertex2i,
-        glVertex2iv,
-        glVertex2s,
-        glVertex2sv,
-        glVertex3d,
-        glVertex3dv,
-        glVertex3f,
-        glVertex3fv,
-        glVertex3i,
-        glVertex3iv,
-        glVertex3s,
-        glVertex3sv,
-        glVertex4d,
-        glVertex4dv,
-        glVertex4f,
-        glVertex4fv,
-        glVertex4i,
-        glVertex4iv,
-        glVertex4s,
-        glVertex4sv,
-        glColor3b,
-        glColor3bv,
-        glColor3d,
-        glColor3dv,
-        glColor3f,
-        glColor3fv,
-        glColor3i,
-        glColor3iv,
-        glColor3s,
-        glColor3sv,
-        glColor3ub,
-        glColor3ubv,
-        glColor3ui,
-        glColor3uiv,
-        glColor3us,
-        glColor3usv,
-        glColor4b,
-        glColor4bv,
-        glColor4d,
-        glColor4dv,
-        glColor4f,
-        glColor4fv,
-        glColor4i,
-        glColor4iv,
-        glColor4s,
-        glColor4sv,
-        glColor4ub,
-        glColor4ubv,
-        glColor4ui,
-        glColor4uiv,
-        glColor4us,
-        glColor4usv,
-        glNormal3b,
-        glNormal3bv,
-        glNormal3d,
-        glNormal3dv,
-        glNormal3f,
-        glNormal3fv,
-        glNormal3i,
-        glNormal3iv,
-        glNormal3s,
-        glNormal3sv,
-        glTangent3dPARVO,
-        glTangent3dvPARVO,
-        glTangent3fPARVO,
-        glTangent3fvPARVO,
-        glTangent4dPARVO,
-        glTangent4dvPARVO,
-        glTangent4fPARVO,
-        glTangent4fvPARVO,
-        glTexCoord1d,
-        glTexCoord1dv,
-        glTexCoord1f,
-        glTexCoord1fv,
-        glTexCoord1i,
-        glTexCoord1iv,
-        glTexCoord1s,
-        glTexCoord1sv,
-        glTexCoord2d,
-        glTexCoord2dv,
-        glTexCoord2f,
-        glTexCoord2fv,
-        glTexCoord2i,
-        glTexCoord2iv,
-        glTexCoord2s,
-        glTexCoord2sv,
-        glTexCoord3d,
-        glTexCoord3dv,
-        glTexCoord3f,
-        glTexCoord3fv,
-        glTexCoord3i,
-        glTexCoord3iv,
-        glTexCoord3s,
-        glTexCoord3sv,
-        glTexCoord4d,
-        glTexCoord4dv,
-        glTexCoord4f,
-        glTexCoord4fv,
-        glTexCoord4i,
-        glTexCoord4iv,
-        glTexCoord4s,
-        glTexCoord4sv,
-        glMultiTexCoord1d,
-        glMultiTexCoord1dv,
-        glMultiTexCoord1f,
-        glMultiTexCoord1fv,
-        glMultiTexCoord1i,
-        glMultiTexCoord1iv,
-        glMultiTexCoord1s,
-        glMultiTexCoord1sv,
-        glMultiTexCoord2d,
-        glMultiTexCoord2dv,
-        glMultiTexCoord2f,
-        glMultiTexCoord2fv,
-        glMultiTexCoord2i,
-        glMultiTexCoord2iv,
-        glMultiTexCoord2s,
-        glMultiTexCoord2sv,
-        glMultiTexCoord3d,
-        glMultiTexCoord3dv,
-        glMultiTexCoord3f,
-        glMultiTexCoord3fv,
-        glMultiTexCoord3i,
-        glMultiTexCoord3iv,
-        glMultiTexCoord3s,
-        glMultiTexCoord3sv,
-        glMultiTexCoord4d,
-        glMultiTexCoord4dv,
-        glMultiTexCoord4f,
-        glMultiTexCoord4fv,
-        glMultiTexCoord4i,
-        glMultiTexCoord4iv,
-        glMultiTexCoord4s,
-        glMultiTexCoord4sv,
-        glMultiTexCoord1dARB,
-        glMultiTexCoord1dvARB,
-        glMultiTexCoord1fARB,
-        glMultiTexCoord1fvARB,
-        glMultiTexCoord1iARB,
-        glMultiTexCoord1ivARB,
-        glMultiTexCoord1sARB,
-        glMultiTexCoord1svARB,
-        glMultiTexCoord2dARB,
-        glMultiTexCoord2dvARB,
-        glMultiTexCoord2fARB,
-        glMultiTexCoord2fvARB,
-        glMultiTexCoord2iARB,
-        glMultiTexCoord2ivARB,
-        glMultiTexCoord2sARB,
-        glMultiTexCoord2svARB,
-        glMultiTexCoord3dARB,
-        glMultiTexCoord3dvARB,
-        glMultiTexCoord3fARB,
-        glMultiTexCoord3fvARB,
-        glMultiTexCoord3iARB,
-        glMultiTexCoord3ivARB,
-        glMultiTexCoord3sARB,
-        glMultiTexCoord3svARB,
-        glMultiTexCoord4dARB,
-        glMultiTexCoord4dvARB,
-        glMultiTexCoord4fARB,
-        glMultiTexCoord4fvARB,
-        glMultiTexCoord4iARB,
-        glMultiTexCoord4ivARB,
-        glMultiTexCoord4sARB,
-        glMultiTexCoord4svARB,
-    }
+    out
+}
+
+/// Every name the table knows: every exported entry point.
+pub(crate) const NAMES: &[&str] = &export_names::<{ total(TABLES) }>();
+
+/// Every alias (an ARB, EXT… name of a core function) with its core name.
+pub(crate) const ALIASES: &[Alias] = &alias_pairs::<{ total(ALIAS_TABLES) }>();
+
+/// The address of the exported function called `name`, if any.
+pub(crate) fn address_of(name: &str) -> Option<*const ()> {
+    TABLES
+        .iter()
+        .flat_map(|table| table.iter())
+        .find(|(n, _)| *n == name)
+        .map(|&(_, address)| address)
 }
 
 #[cfg(test)]
@@ -658,5 +115,23 @@ mod tests {
             assert!(address_of(name).is_some(), "{name}");
         }
         assert!(address_of("glNoSuchFunction").is_none());
+    }
+
+    #[test]
+    fn no_name_is_listed_twice() {
+        let mut names = NAMES.to_vec();
+        names.sort_unstable();
+        let before = names.len();
+        names.dedup();
+        assert_eq!(names.len(), before, "a name is in two exports! lists");
+    }
+
+    #[test]
+    fn every_alias_is_exported_with_its_core_function() {
+        for &(alias, core) in ALIASES {
+            assert!(NAMES.contains(&alias), "{alias}");
+            assert!(NAMES.contains(&core), "{alias} => {core}");
+            assert_ne!(alias, core);
+        }
     }
 }

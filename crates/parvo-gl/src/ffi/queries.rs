@@ -152,70 +152,21 @@ pub unsafe extern "C" fn glGetQueryObjectuiv(id: GLuint, pname: GLenum, params: 
     })
 }
 
-/// `glGenQueriesARB`: [`glGenQueries`].
-///
-/// # Safety
-/// As [`glGenQueries`].
-#[no_mangle]
-pub unsafe extern "C" fn glGenQueriesARB(n: GLsizei, ids: *mut GLuint) {
-    // SAFETY: the same contract.
-    unsafe { glGenQueries(n, ids) }
-}
-
-/// `glDeleteQueriesARB`: [`glDeleteQueries`].
-///
-/// # Safety
-/// As [`glDeleteQueries`].
-#[no_mangle]
-pub unsafe extern "C" fn glDeleteQueriesARB(n: GLsizei, ids: *const GLuint) {
-    // SAFETY: the same contract.
-    unsafe { glDeleteQueries(n, ids) }
-}
-
-/// `glIsQueryARB`: [`glIsQuery`].
-#[no_mangle]
-pub extern "C" fn glIsQueryARB(id: GLuint) -> GLboolean {
-    glIsQuery(id)
-}
-
-/// `glBeginQueryARB`: [`glBeginQuery`].
-#[no_mangle]
-pub extern "C" fn glBeginQueryARB(target: GLenum, id: GLuint) {
-    glBeginQuery(target, id)
-}
-
-/// `glEndQueryARB`: [`glEndQuery`].
-#[no_mangle]
-pub extern "C" fn glEndQueryARB(target: GLenum) {
-    glEndQuery(target)
-}
-
-/// `glGetQueryivARB`: [`glGetQueryiv`].
-///
-/// # Safety
-/// As [`glGetQueryiv`].
-#[no_mangle]
-pub unsafe extern "C" fn glGetQueryivARB(target: GLenum, pname: GLenum, params: *mut GLint) {
-    // SAFETY: the same contract.
-    unsafe { glGetQueryiv(target, pname, params) }
-}
-
-/// `glGetQueryObjectivARB`: [`glGetQueryObjectiv`].
-///
-/// # Safety
-/// As [`glGetQueryObjectiv`].
-#[no_mangle]
-pub unsafe extern "C" fn glGetQueryObjectivARB(id: GLuint, pname: GLenum, params: *mut GLint) {
-    // SAFETY: the same contract.
-    unsafe { glGetQueryObjectiv(id, pname, params) }
-}
-
-/// `glGetQueryObjectuivARB`: [`glGetQueryObjectuiv`].
-///
-/// # Safety
-/// As [`glGetQueryObjectuiv`].
-#[no_mangle]
-pub unsafe extern "C" fn glGetQueryObjectuivARB(id: GLuint, pname: GLenum, params: *mut GLuint) {
-    // SAFETY: the same contract.
-    unsafe { glGetQueryObjectuiv(id, pname, params) }
+exports! {
+    glGenQueries,
+    glDeleteQueries,
+    glIsQuery,
+    glBeginQuery,
+    glEndQuery,
+    glGetQueryiv,
+    glGetQueryObjectiv,
+    glGetQueryObjectuiv;
+    unsafe alias glGenQueriesARB => glGenQueries(n: GLsizei, ids: *mut GLuint);
+    unsafe alias glDeleteQueriesARB => glDeleteQueries(n: GLsizei, ids: *const GLuint);
+    alias glIsQueryARB => glIsQuery(id: GLuint) -> GLboolean;
+    alias glBeginQueryARB => glBeginQuery(target: GLenum, id: GLuint);
+    alias glEndQueryARB => glEndQuery(target: GLenum);
+    unsafe alias glGetQueryivARB => glGetQueryiv(target: GLenum, pname: GLenum, params: *mut GLint);
+    unsafe alias glGetQueryObjectivARB => glGetQueryObjectiv(id: GLuint, pname: GLenum, params: *mut GLint);
+    unsafe alias glGetQueryObjectuivARB => glGetQueryObjectuiv(id: GLuint, pname: GLenum, params: *mut GLuint);
 }

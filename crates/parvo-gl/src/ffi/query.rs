@@ -345,3 +345,12 @@ get_fn!(glGetIntegerv, GLint, to_int);
 get_fn!(glGetFloatv, GLfloat, to_double);
 get_fn!(glGetDoublev, GLdouble, to_double);
 get_fn!(glGetBooleanv, GLboolean, to_bool);
+
+exports! {
+    glGetError,
+    glGetString,
+    glGetIntegerv,
+    glGetFloatv,
+    glGetDoublev,
+    glGetBooleanv,
+}

@@ -163,8 +163,6 @@ macro_rules! point_parameter_fns {
 point_parameter_fns! {
     glPointParameterf, glPointParameterfv, GLfloat;
     glPointParameteri, glPointParameteriv, GLint;
-    glPointParameterfARB, glPointParameterfvARB, GLfloat;
-    glPointParameterfEXT, glPointParameterfvEXT, GLfloat;
 }
 
 /// `glEdgeFlag`: the current edge flag (allowed between glBegin and glEnd).
@@ -231,4 +229,24 @@ pub(crate) fn query(os: &mut OsContext, pname: GLenum) -> Option<Vec<Value>> {
         GL_EDGE_FLAG_ARRAY_STRIDE => vec![Int(os.arrays.edge_flag.stride as i64)],
         _ => return None,
     })
+}
+
+exports! {
+    glPointSize,
+    glLineWidth,
+    glLineStipple,
+    glPolygonMode,
+    glPolygonStipple,
+    glGetPolygonStipple,
+    glPointParameterf,
+    glPointParameterfv,
+    glPointParameteri,
+    glPointParameteriv,
+    glEdgeFlag,
+    glEdgeFlagv,
+    glEdgeFlagPointer;
+    alias glPointParameterfARB => glPointParameterf(pname: GLenum, param: GLfloat);
+    unsafe alias glPointParameterfvARB => glPointParameterfv(pname: GLenum, params: *const GLfloat);
+    alias glPointParameterfEXT => glPointParameterf(pname: GLenum, param: GLfloat);
+    unsafe alias glPointParameterfvEXT => glPointParameterfv(pname: GLenum, params: *const GLfloat);
 }

@@ -77,30 +77,9 @@ pub unsafe extern "C" fn glAreTexturesResident(
     })
 }
 
-/// `glPrioritizeTexturesEXT`: glPrioritizeTextures.
-///
-/// # Safety
-/// As glPrioritizeTextures.
-#[no_mangle]
-pub unsafe extern "C" fn glPrioritizeTexturesEXT(
-    n: GLsizei,
-    textures: *const GLuint,
-    priorities: *const GLclampf,
-) {
-    // SAFETY: forwarded contract.
-    unsafe { glPrioritizeTextures(n, textures, priorities) }
-}
-
-/// `glAreTexturesResidentEXT`: glAreTexturesResident.
-///
-/// # Safety
-/// As glAreTexturesResident.
-#[no_mangle]
-pub unsafe extern "C" fn glAreTexturesResidentEXT(
-    n: GLsizei,
-    textures: *const GLuint,
-    residences: *mut GLboolean,
-) -> GLboolean {
-    // SAFETY: forwarded contract.
-    unsafe { glAreTexturesResident(n, textures, residences) }
+exports! {
+    glPrioritizeTextures,
+    glAreTexturesResident;
+    unsafe alias glPrioritizeTexturesEXT => glPrioritizeTextures(n: GLsizei, textures: *const GLuint, priorities: *const GLclampf);
+    unsafe alias glAreTexturesResidentEXT => glAreTexturesResident(n: GLsizei, textures: *const GLuint, residences: *mut GLboolean) -> GLboolean;
 }

@@ -207,3 +207,14 @@ pub(crate) fn query(os: &OsContext, pname: GLenum) -> Option<Vec<Value>> {
         _ => return None,
     })
 }
+
+exports! {
+    glRenderMode,
+    glSelectBuffer,
+    glFeedbackBuffer,
+    glInitNames,
+    glPushName,
+    glPopName,
+    glLoadName,
+    glPassThrough,
+}

@@ -170,3 +170,10 @@ pub extern "C" fn glPolygonOffset(factor: GLfloat, units: GLfloat) {
 pub extern "C" fn glPolygonOffsetEXT(factor: GLfloat, bias: GLfloat) {
     glPolygonOffset(factor, (bias as f64 / MIN_RESOLVABLE_DEPTH) as f32)
 }
+
+exports! {
+    glCopyTexImage2D,
+    glCopyTexSubImage2D,
+    glPolygonOffset,
+    glPolygonOffsetEXT,
+}

@@ -326,12 +326,6 @@ pub extern "C" fn glActiveTexture(texture: GLenum) {
     })
 }
 
-/// `glActiveTextureARB`: GL_ARB_multitexture's name for glActiveTexture.
-#[no_mangle]
-pub extern "C" fn glActiveTextureARB(texture: GLenum) {
-    glActiveTexture(texture)
-}
-
 /// `glClientActiveTexture`: the unit glTexCoordPointer and
 /// GL_TEXTURE_COORD_ARRAY refer to; GL_INVALID_ENUM past
 /// GL_MAX_TEXTURE_UNITS.
@@ -346,13 +340,6 @@ pub extern "C" fn glClientActiveTexture(texture: GLenum) {
         }
         None => fail(os, GlError::InvalidEnum),
     })
-}
-
-/// `glClientActiveTextureARB`: GL_ARB_multitexture's name for
-/// glClientActiveTexture.
-#[no_mangle]
-pub extern "C" fn glClientActiveTextureARB(texture: GLenum) {
-    glClientActiveTexture(texture)
 }
 
 /// `glFinish`: every command has completed; the picture is copied into the
@@ -380,4 +367,31 @@ pub(crate) fn capability_enabled_quiet(os: &mut OsContext, cap: GLenum) -> Optio
         Capability::Client(array) => super::draw::client_state(os, array),
         Capability::Other(c) => Some(os.other_caps.contains(&c)),
     }
+}
+
+exports! {
+    glEnable,
+    glDisable,
+    glIsEnabled,
+    glHint,
+    glDepthFunc,
+    glDepthMask,
+    glClearDepth,
+    glDepthRange,
+    glViewport,
+    glScissor,
+    glClear,
+    glClearColor,
+    glColorMask,
+    glCullFace,
+    glFrontFace,
+    glShadeModel,
+    glAlphaFunc,
+    glBlendFunc,
+    glActiveTexture,
+    glClientActiveTexture,
+    glFinish,
+    glFlush;
+    alias glActiveTextureARB => glActiveTexture(texture: GLenum);
+    alias glClientActiveTextureARB => glClientActiveTexture(texture: GLenum);
 }

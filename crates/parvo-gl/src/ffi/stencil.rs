@@ -75,3 +75,10 @@ pub(crate) fn query(os: &OsContext, pname: GLenum) -> Option<Vec<Value>> {
         _ => None,
     }
 }
+
+exports! {
+    glStencilFunc,
+    glStencilOp,
+    glStencilMask,
+    glClearStencil,
+}

@@ -239,3 +239,15 @@ pub unsafe extern "C" fn glGetTexGendv(coord: GLenum, pname: GLenum, params: *mu
         unsafe { write_out(params, &out) };
     })
 }
+
+exports! {
+    glTexGeni,
+    glTexGenf,
+    glTexGend,
+    glTexGeniv,
+    glTexGenfv,
+    glTexGendv,
+    glGetTexGeniv,
+    glGetTexGenfv,
+    glGetTexGendv,
+}

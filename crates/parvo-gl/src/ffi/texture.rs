@@ -432,12 +432,6 @@ pub extern "C" fn glGenerateMipmap(target: GLenum) {
     })
 }
 
-/// `glGenerateMipmapEXT` (EXT_framebuffer_object): glGenerateMipmap.
-#[no_mangle]
-pub extern "C" fn glGenerateMipmapEXT(target: GLenum) {
-    glGenerateMipmap(target)
-}
-
 /// Defines the four glTexParameter-shaped entry points.
 macro_rules! param_fns {
     ($f:ident, $i:ident, $fv:ident, $iv:ident, $apply:ident, $what:literal) => {
@@ -872,4 +866,29 @@ pub unsafe extern "C" fn glGetTexLevelParameterfv(
             unsafe { write_out(params, &[v as GLfloat]) };
         }
     })
+}
+
+exports! {
+    glGenTextures,
+    glBindTexture,
+    glDeleteTextures,
+    glIsTexture,
+    glTexImage2D,
+    glTexSubImage2D,
+    glGetTexParameteriv,
+    glGetTexParameterfv,
+    glGetTexEnviv,
+    glGetTexEnvfv,
+    glGetTexLevelParameteriv,
+    glGetTexLevelParameterfv,
+    glGenerateMipmap,
+    glTexParameterf,
+    glTexParameteri,
+    glTexParameterfv,
+    glTexParameteriv,
+    glTexEnvf,
+    glTexEnvi,
+    glTexEnvfv,
+    glTexEnviv;
+    alias glGenerateMipmapEXT => glGenerateMipmap(target: GLenum);
 }

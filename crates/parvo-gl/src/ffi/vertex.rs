@@ -481,64 +481,178 @@ multi_attrib!(
 multi_attrib!(glMultiTexCoord4f, glMultiTexCoord4fv, GLfloat, [s, t, r, q]);
 multi_attrib!(glMultiTexCoord4i, glMultiTexCoord4iv, GLint, [s, t, r, q]);
 multi_attrib!(glMultiTexCoord4s, glMultiTexCoord4sv, GLshort, [s, t, r, q]);
-multi_attrib!(glMultiTexCoord1dARB, glMultiTexCoord1dvARB, GLdouble, [s]);
-multi_attrib!(glMultiTexCoord1fARB, glMultiTexCoord1fvARB, GLfloat, [s]);
-multi_attrib!(glMultiTexCoord1iARB, glMultiTexCoord1ivARB, GLint, [s]);
-multi_attrib!(glMultiTexCoord1sARB, glMultiTexCoord1svARB, GLshort, [s]);
-multi_attrib!(
-    glMultiTexCoord2dARB,
-    glMultiTexCoord2dvARB,
-    GLdouble,
-    [s, t]
-);
-multi_attrib!(glMultiTexCoord2fARB, glMultiTexCoord2fvARB, GLfloat, [s, t]);
-multi_attrib!(glMultiTexCoord2iARB, glMultiTexCoord2ivARB, GLint, [s, t]);
-multi_attrib!(glMultiTexCoord2sARB, glMultiTexCoord2svARB, GLshort, [s, t]);
-multi_attrib!(
-    glMultiTexCoord3dARB,
-    glMultiTexCoord3dvARB,
-    GLdouble,
-    [s, t, r]
-);
-multi_attrib!(
-    glMultiTexCoord3fARB,
-    glMultiTexCoord3fvARB,
-    GLfloat,
-    [s, t, r]
-);
-multi_attrib!(
-    glMultiTexCoord3iARB,
-    glMultiTexCoord3ivARB,
-    GLint,
-    [s, t, r]
-);
-multi_attrib!(
-    glMultiTexCoord3sARB,
-    glMultiTexCoord3svARB,
-    GLshort,
-    [s, t, r]
-);
-multi_attrib!(
-    glMultiTexCoord4dARB,
-    glMultiTexCoord4dvARB,
-    GLdouble,
-    [s, t, r, q]
-);
-multi_attrib!(
-    glMultiTexCoord4fARB,
-    glMultiTexCoord4fvARB,
-    GLfloat,
-    [s, t, r, q]
-);
-multi_attrib!(
-    glMultiTexCoord4iARB,
-    glMultiTexCoord4ivARB,
-    GLint,
-    [s, t, r, q]
-);
-multi_attrib!(
-    glMultiTexCoord4sARB,
-    glMultiTexCoord4svARB,
-    GLshort,
-    [s, t, r, q]
-);
+
+exports! {
+    glBegin,
+    glEnd,
+    glVertex2d,
+    glVertex2dv,
+    glVertex2f,
+    glVertex2fv,
+    glVertex2i,
+    glVertex2iv,
+    glVertex2s,
+    glVertex2sv,
+    glVertex3d,
+    glVertex3dv,
+    glVertex3f,
+    glVertex3fv,
+    glVertex3i,
+    glVertex3iv,
+    glVertex3s,
+    glVertex3sv,
+    glVertex4d,
+    glVertex4dv,
+    glVertex4f,
+    glVertex4fv,
+    glVertex4i,
+    glVertex4iv,
+    glVertex4s,
+    glVertex4sv,
+    glColor3b,
+    glColor3bv,
+    glColor3d,
+    glColor3dv,
+    glColor3f,
+    glColor3fv,
+    glColor3i,
+    glColor3iv,
+    glColor3s,
+    glColor3sv,
+    glColor3ub,
+    glColor3ubv,
+    glColor3ui,
+    glColor3uiv,
+    glColor3us,
+    glColor3usv,
+    glColor4b,
+    glColor4bv,
+    glColor4d,
+    glColor4dv,
+    glColor4f,
+    glColor4fv,
+    glColor4i,
+    glColor4iv,
+    glColor4s,
+    glColor4sv,
+    glColor4ub,
+    glColor4ubv,
+    glColor4ui,
+    glColor4uiv,
+    glColor4us,
+    glColor4usv,
+    glNormal3b,
+    glNormal3bv,
+    glNormal3d,
+    glNormal3dv,
+    glNormal3f,
+    glNormal3fv,
+    glNormal3i,
+    glNormal3iv,
+    glNormal3s,
+    glNormal3sv,
+    glTangent3dPARVO,
+    glTangent3dvPARVO,
+    glTangent3fPARVO,
+    glTangent3fvPARVO,
+    glTangent4dPARVO,
+    glTangent4dvPARVO,
+    glTangent4fPARVO,
+    glTangent4fvPARVO,
+    glTexCoord1d,
+    glTexCoord1dv,
+    glTexCoord1f,
+    glTexCoord1fv,
+    glTexCoord1i,
+    glTexCoord1iv,
+    glTexCoord1s,
+    glTexCoord1sv,
+    glTexCoord2d,
+    glTexCoord2dv,
+    glTexCoord2f,
+    glTexCoord2fv,
+    glTexCoord2i,
+    glTexCoord2iv,
+    glTexCoord2s,
+    glTexCoord2sv,
+    glTexCoord3d,
+    glTexCoord3dv,
+    glTexCoord3f,
+    glTexCoord3fv,
+    glTexCoord3i,
+    glTexCoord3iv,
+    glTexCoord3s,
+    glTexCoord3sv,
+    glTexCoord4d,
+    glTexCoord4dv,
+    glTexCoord4f,
+    glTexCoord4fv,
+    glTexCoord4i,
+    glTexCoord4iv,
+    glTexCoord4s,
+    glTexCoord4sv,
+    glMultiTexCoord1d,
+    glMultiTexCoord1dv,
+    glMultiTexCoord1f,
+    glMultiTexCoord1fv,
+    glMultiTexCoord1i,
+    glMultiTexCoord1iv,
+    glMultiTexCoord1s,
+    glMultiTexCoord1sv,
+    glMultiTexCoord2d,
+    glMultiTexCoord2dv,
+    glMultiTexCoord2f,
+    glMultiTexCoord2fv,
+    glMultiTexCoord2i,
+    glMultiTexCoord2iv,
+    glMultiTexCoord2s,
+    glMultiTexCoord2sv,
+    glMultiTexCoord3d,
+    glMultiTexCoord3dv,
+    glMultiTexCoord3f,
+    glMultiTexCoord3fv,
+    glMultiTexCoord3i,
+    glMultiTexCoord3iv,
+    glMultiTexCoord3s,
+    glMultiTexCoord3sv,
+    glMultiTexCoord4d,
+    glMultiTexCoord4dv,
+    glMultiTexCoord4f,
+    glMultiTexCoord4fv,
+    glMultiTexCoord4i,
+    glMultiTexCoord4iv,
+    glMultiTexCoord4s,
+    glMultiTexCoord4sv;
+    alias glMultiTexCoord1dARB => glMultiTexCoord1d(target: GLenum, s: GLdouble);
+    unsafe alias glMultiTexCoord1dvARB => glMultiTexCoord1dv(target: GLenum, v: *const GLdouble);
+    alias glMultiTexCoord1fARB => glMultiTexCoord1f(target: GLenum, s: GLfloat);
+    unsafe alias glMultiTexCoord1fvARB => glMultiTexCoord1fv(target: GLenum, v: *const GLfloat);
+    alias glMultiTexCoord1iARB => glMultiTexCoord1i(target: GLenum, s: GLint);
+    unsafe alias glMultiTexCoord1ivARB => glMultiTexCoord1iv(target: GLenum, v: *const GLint);
+    alias glMultiTexCoord1sARB => glMultiTexCoord1s(target: GLenum, s: GLshort);
+    unsafe alias glMultiTexCoord1svARB => glMultiTexCoord1sv(target: GLenum, v: *const GLshort);
+    alias glMultiTexCoord2dARB => glMultiTexCoord2d(target: GLenum, s: GLdouble, t: GLdouble);
+    unsafe alias glMultiTexCoord2dvARB => glMultiTexCoord2dv(target: GLenum, v: *const GLdouble);
+    alias glMultiTexCoord2fARB => glMultiTexCoord2f(target: GLenum, s: GLfloat, t: GLfloat);
+    unsafe alias glMultiTexCoord2fvARB => glMultiTexCoord2fv(target: GLenum, v: *const GLfloat);
+    alias glMultiTexCoord2iARB => glMultiTexCoord2i(target: GLenum, s: GLint, t: GLint);
+    unsafe alias glMultiTexCoord2ivARB => glMultiTexCoord2iv(target: GLenum, v: *const GLint);
+    alias glMultiTexCoord2sARB => glMultiTexCoord2s(target: GLenum, s: GLshort, t: GLshort);
+    unsafe alias glMultiTexCoord2svARB => glMultiTexCoord2sv(target: GLenum, v: *const GLshort);
+    alias glMultiTexCoord3dARB => glMultiTexCoord3d(target: GLenum, s: GLdouble, t: GLdouble, r: GLdouble);
+    unsafe alias glMultiTexCoord3dvARB => glMultiTexCoord3dv(target: GLenum, v: *const GLdouble);
+    alias glMultiTexCoord3fARB => glMultiTexCoord3f(target: GLenum, s: GLfloat, t: GLfloat, r: GLfloat);
+    unsafe alias glMultiTexCoord3fvARB => glMultiTexCoord3fv(target: GLenum, v: *const GLfloat);
+    alias glMultiTexCoord3iARB => glMultiTexCoord3i(target: GLenum, s: GLint, t: GLint, r: GLint);
+    unsafe alias glMultiTexCoord3ivARB => glMultiTexCoord3iv(target: GLenum, v: *const GLint);
+    alias glMultiTexCoord3sARB => glMultiTexCoord3s(target: GLenum, s: GLshort, t: GLshort, r: GLshort);
+    unsafe alias glMultiTexCoord3svARB => glMultiTexCoord3sv(target: GLenum, v: *const GLshort);
+    alias glMultiTexCoord4dARB => glMultiTexCoord4d(target: GLenum, s: GLdouble, t: GLdouble, r: GLdouble, q: GLdouble);
+    unsafe alias glMultiTexCoord4dvARB => glMultiTexCoord4dv(target: GLenum, v: *const GLdouble);
+    alias glMultiTexCoord4fARB => glMultiTexCoord4f(target: GLenum, s: GLfloat, t: GLfloat, r: GLfloat, q: GLfloat);
+    unsafe alias glMultiTexCoord4fvARB => glMultiTexCoord4fv(target: GLenum, v: *const GLfloat);
+    alias glMultiTexCoord4iARB => glMultiTexCoord4i(target: GLenum, s: GLint, t: GLint, r: GLint, q: GLint);
+    unsafe alias glMultiTexCoord4ivARB => glMultiTexCoord4iv(target: GLenum, v: *const GLint);
+    alias glMultiTexCoord4sARB => glMultiTexCoord4s(target: GLenum, s: GLshort, t: GLshort, r: GLshort, q: GLshort);
+    unsafe alias glMultiTexCoord4svARB => glMultiTexCoord4sv(target: GLenum, v: *const GLshort);
+}
