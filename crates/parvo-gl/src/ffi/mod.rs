@@ -14,6 +14,13 @@
 //! - pointers are NULL-checked wherever GL allows NULL (a NULL vector
 //!   argument is ignored), and OSMesa handles are validated against the
 //!   registry of live contexts before use.
+//!
+//! Each module ends with its `exports!` list (see `exports`): the names of
+//! the entry points it defines and its ARB/EXT aliases, each paired with
+//! its core function (the macro generates the alias's wrapper). `procs`
+//! joins the modules' lists into OSMesaGetProcAddress's table,
+//! [`exported_names`] and [`aliases`]. A new entry point joins the C ABI
+//! by being defined and listed once in its module's `exports!`.
 
 // First, so that every module below can use `exports!`.
 #[macro_use]
