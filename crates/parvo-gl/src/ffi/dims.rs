@@ -370,7 +370,11 @@ exports! {
     glCopyTexImage1D,
     glCopyTexSubImage1D,
     glCopyTexSubImage3D;
+    /// EXT_texture3D's name (its C prototype's GLenum `internalformat` has the
+    /// same 32 bits as the GLint taken here).
     unsafe alias glTexImage3DEXT => glTexImage3D(target: GLenum, level: GLint, internalformat: GLint, width: GLsizei, height: GLsizei, depth: GLsizei, border: GLint, format: GLenum, ty: GLenum, pixels: *const c_void);
+    /// EXT_texture3D's name.
     unsafe alias glTexSubImage3DEXT => glTexSubImage3D(target: GLenum, level: GLint, xoffset: GLint, yoffset: GLint, zoffset: GLint, width: GLsizei, height: GLsizei, depth: GLsizei, format: GLenum, ty: GLenum, pixels: *const c_void);
+    /// EXT_copy_texture's name.
     alias glCopyTexSubImage3DEXT => glCopyTexSubImage3D(target: GLenum, level: GLint, xoffset: GLint, yoffset: GLint, zoffset: GLint, x: GLint, y: GLint, width: GLsizei, height: GLsizei);
 }

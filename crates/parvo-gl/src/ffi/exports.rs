@@ -12,7 +12,8 @@
 //! }
 //! ```
 //!
-//! The macro defines each alias's wrapper (`#[no_mangle]`, documented as the
+//! Doc comments written before an alias (the extension that names it) are
+//! added to its wrapper's. The macro defines each alias's wrapper (`#[no_mangle]`, documented as the
 //! core function's other name; `unsafe alias` for a core function that is
 //! `unsafe`), the module's [`EXPORTS`](Export) (every name with its address,
 //! the aliases included) and its `ALIASES` (alias → core name pairs).
@@ -50,10 +51,13 @@ macro_rules! exports {
         ];
     };
     (@alias [$($name:ident)*] [$($pair:tt)*]
+        $(#[$attr:meta])*
         alias $alias:ident => $core:ident($($arg:ident: $t:ty),* $(,)?) $(-> $r:ty)?;
         $($rest:tt)*
     ) => {
         #[doc = concat!("`", stringify!($alias), "`: another name of [`", stringify!($core), "`], which it calls.")]
+        #[doc = ""]
+        $(#[$attr])*
         #[no_mangle]
         #[allow(clippy::too_many_arguments)]
         pub extern "C" fn $alias($($arg: $t),*) $(-> $r)? {
@@ -62,10 +66,13 @@ macro_rules! exports {
         exports!(@alias [$($name)*] [$($pair)* ($alias $core)] $($rest)*);
     };
     (@alias [$($name:ident)*] [$($pair:tt)*]
+        $(#[$attr:meta])*
         unsafe alias $alias:ident => $core:ident($($arg:ident: $t:ty),* $(,)?) $(-> $r:ty)?;
         $($rest:tt)*
     ) => {
         #[doc = concat!("`", stringify!($alias), "`: another name of [`", stringify!($core), "`], which it calls.")]
+        #[doc = ""]
+        $(#[$attr])*
         #[doc = ""]
         #[doc = "# Safety"]
         #[doc = concat!("As [`", stringify!($core), "`].")]
