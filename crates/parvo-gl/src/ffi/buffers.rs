@@ -526,15 +526,26 @@ exports! {
     glUnmapBuffer,
     glGetBufferParameteriv,
     glGetBufferPointerv;
+    /// ARB_vertex_buffer_object's name.
     unsafe alias glGenBuffersARB => glGenBuffers(n: GLsizei, buffers: *mut GLuint);
+    /// ARB_vertex_buffer_object's name.
     unsafe alias glDeleteBuffersARB => glDeleteBuffers(n: GLsizei, buffers: *const GLuint);
+    /// ARB_vertex_buffer_object's name.
     unsafe alias glBindBufferARB => glBindBuffer(target: GLenum, buffer: GLuint);
+    /// ARB_vertex_buffer_object's name.
     unsafe alias glIsBufferARB => glIsBuffer(buffer: GLuint) -> GLboolean;
+    /// ARB_vertex_buffer_object's name.
     unsafe alias glBufferDataARB => glBufferData(target: GLenum, size: GLsizeiptr, data: *const c_void, usage: GLenum);
+    /// ARB_vertex_buffer_object's name.
     unsafe alias glBufferSubDataARB => glBufferSubData(target: GLenum, offset: GLintptr, size: GLsizeiptr, data: *const c_void);
+    /// ARB_vertex_buffer_object's name.
     unsafe alias glGetBufferSubDataARB => glGetBufferSubData(target: GLenum, offset: GLintptr, size: GLsizeiptr, data: *mut c_void);
+    /// ARB_vertex_buffer_object's name.
     unsafe alias glMapBufferARB => glMapBuffer(target: GLenum, access: GLenum) -> *mut c_void;
+    /// ARB_vertex_buffer_object's name.
     unsafe alias glUnmapBufferARB => glUnmapBuffer(target: GLenum) -> GLboolean;
+    /// ARB_vertex_buffer_object's name.
     unsafe alias glGetBufferParameterivARB => glGetBufferParameteriv(target: GLenum, pname: GLenum, params: *mut GLint);
+    /// ARB_vertex_buffer_object's name.
     unsafe alias glGetBufferPointervARB => glGetBufferPointerv(target: GLenum, pname: GLenum, params: *mut *mut c_void);
 }

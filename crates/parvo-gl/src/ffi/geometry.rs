@@ -312,5 +312,6 @@ exports! {
     glMultiDrawArrays,
     glMultiDrawElements,
     glGetPointerv;
+    /// EXT_vertex_array's name.
     unsafe alias glGetPointervEXT => glGetPointerv(pname: GLenum, params: *mut *mut c_void);
 }

@@ -392,6 +392,8 @@ exports! {
     glClientActiveTexture,
     glFinish,
     glFlush;
+    /// ARB_multitexture's name.
     alias glActiveTextureARB => glActiveTexture(texture: GLenum);
+    /// ARB_multitexture's name.
     alias glClientActiveTextureARB => glClientActiveTexture(texture: GLenum);
 }

@@ -890,5 +890,6 @@ exports! {
     glTexEnvi,
     glTexEnvfv,
     glTexEnviv;
+    /// EXT_framebuffer_object's name.
     alias glGenerateMipmapEXT => glGenerateMipmap(target: GLenum);
 }
