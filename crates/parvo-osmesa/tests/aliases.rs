@@ -177,7 +177,7 @@ fn aliases_called_through_proc_address_behave_as_their_core() {
             "{alias}(GL_ZERO) changed the state"
         );
     }
-    glActiveTextureARB_reset();
+    reset_units();
 
     for name in [
         "glPointParameterfARB",
@@ -251,8 +251,7 @@ fn aliases_called_through_proc_address_behave_as_their_core() {
 }
 
 /// Makes unit 0 active again after the enum checks.
-#[allow(non_snake_case)]
-fn glActiveTextureARB_reset() {
+fn reset_units() {
     // SAFETY: glActiveTexture takes one GLenum.
     unsafe { typed::<Enum1>("glActiveTexture")(GL_TEXTURE0) };
     // SAFETY: as above.
