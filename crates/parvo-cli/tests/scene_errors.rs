@@ -409,3 +409,47 @@ fn projectors_are_checked() {
     let e = error_in(&dir, &unit("{ target = [0, 0, 0] }"));
     expect(&e, 7, 13, &["missing field `position`"]);
 }
+
+/// GL 1.5 §3.8.13 (tables 3.24–3.26): the combiner's keys take only GL's
+/// functions, sources, operands and scales, and only under GL_COMBINE.
+#[test]
+fn combiner_keys_are_checked() {
+    let dir = folder("combine");
+    let unit = |keys: &str| {
+        format!("{CAMERA}[[object]]\nshape = \"cube\"\n[[object.texture]]\nprocedural = \"checker\"\n{keys}\n")
+    };
+    let e = error_in(&dir, &unit("rgb_scale = 2"));
+    expect(
+        &e,
+        5,
+        1,
+        &["`rgb_scale` is used only with `env = \"combine\"`"],
+    );
+    let e = error_in(&dir, &unit("env = \"combine\"\nrgb_scale = 3"));
+    expect(&e, 8, 13, &["a scale of 1, 2 or 4, found 3"]);
+    let e = error_in(
+        &dir,
+        &unit("env = \"combine\"\nsource_rgb = [\"texture8\"]"),
+    );
+    expect(&e, 8, 14, &["unknown source `texture8`", "`texture7`"]);
+    let e = error_in(
+        &dir,
+        &unit("env = \"combine\"\nsource_alpha = [\"texture\", \"previous\", \"constant\", \"texture\"]"),
+    );
+    expect(&e, 8, 16, &["1 to 3 arguments", "found 4"]);
+    let e = error_in(
+        &dir,
+        &unit("env = \"combine\"\noperand_alpha = [\"src_color\"]"),
+    );
+    expect(
+        &e,
+        8,
+        18,
+        &["unknown variant `src_color`", "`one_minus_src_alpha`"],
+    );
+    let e = error_in(
+        &dir,
+        &unit("env = \"combine\"\ncombine_alpha = \"dot3_rgb\""),
+    );
+    expect(&e, 8, 17, &["unknown variant `dot3_rgb`"]);
+}

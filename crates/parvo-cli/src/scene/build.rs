@@ -11,8 +11,8 @@ use crate::gallery::mipmaps::{tint_texel, LEVEL_TINTS};
 use crate::gallery::shapes::{self, Shade};
 use anyhow::{anyhow, Result};
 use parvo::pipeline::{
-    BlendFactor, ColorControl, CombineRgb, CompareFunc, CullFace, Face, FogMode, PolygonMode,
-    Primitive, TexEnvMode,
+    BlendFactor, ColorControl, CompareFunc, CullFace, Face, FogMode, PolygonMode, Primitive,
+    TexEnvMode,
 };
 use parvo::texture::{
     AreaFilter, BaseFormat, MagFilter, MinFilter, PixelFormat, PixelType, TextureCompareMode, Wrap,
@@ -728,19 +728,8 @@ fn env(gl: &mut Context, t: &format::TextureUnit) -> GlResult {
     };
     gl.tex_env(TexEnvParam::Mode(mode))?;
     gl.tex_env(TexEnvParam::Color(t.env_color))?;
-    if let Some(f) = t.combine_rgb {
-        use format::CombineRgb as C;
-        let f = match f {
-            C::Replace => CombineRgb::Replace,
-            C::Modulate => CombineRgb::Modulate,
-            C::Add => CombineRgb::Add,
-            C::AddSigned => CombineRgb::AddSigned,
-            C::Interpolate => CombineRgb::Interpolate,
-            C::Subtract => CombineRgb::Subtract,
-            C::Dot3Rgb => CombineRgb::Dot3Rgb,
-        };
-        gl.tex_env(TexEnvParam::CombineRgb(f))?;
-    }
+    // The whole combiner every time, so no unit keeps another object's.
+    t.combine_keys().apply(gl)?;
     if t.env == E::Bump {
         let map = match t.bump_map {
             format::BumpMap::Height => parvo::pipeline::BumpMap::Height,

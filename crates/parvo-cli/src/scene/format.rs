@@ -3,6 +3,7 @@
 //! (`deny_unknown_fields`), so a typo is an error with its place in the
 //! file rather than a silently ignored setting.
 
+use super::combine;
 use serde::de::{self, Deserializer};
 use serde::Deserialize;
 use toml::Spanned;
@@ -415,8 +416,23 @@ pub struct TextureUnit {
     /// GL_TEXTURE_ENV_COLOR.
     #[serde(default)]
     pub env_color: [f32; 4],
-    /// GL_COMBINE_RGB when `env = "combine"`.
-    pub combine_rgb: Option<CombineRgb>,
+    /// GL_COMBINE_RGB when `env = "combine"` (GL's GL_MODULATE if not
+    /// given).
+    pub combine_rgb: Option<combine::RgbFunction>,
+    /// GL_COMBINE_ALPHA when `env = "combine"`.
+    pub combine_alpha: Option<combine::AlphaFunction>,
+    /// GL_SOURCE0_RGB .. GL_SOURCE2_RGB (1 to 3 of them).
+    pub source_rgb: Option<combine::Args<combine::Source>>,
+    /// GL_OPERAND0_RGB .. GL_OPERAND2_RGB.
+    pub operand_rgb: Option<combine::Args<combine::RgbOperandName>>,
+    /// GL_SOURCE0_ALPHA .. GL_SOURCE2_ALPHA.
+    pub source_alpha: Option<combine::Args<combine::Source>>,
+    /// GL_OPERAND0_ALPHA .. GL_OPERAND2_ALPHA.
+    pub operand_alpha: Option<combine::Args<combine::AlphaOperandName>>,
+    /// GL_RGB_SCALE: 1, 2 or 4.
+    pub rgb_scale: Option<combine::Scale>,
+    /// GL_ALPHA_SCALE: 1, 2 or 4.
+    pub alpha_scale: Option<combine::Scale>,
     /// GL_BUMP_SCALE_PARVO when `env = "bump"`.
     #[serde(default = "one")]
     pub bump_scale: f32,
@@ -572,30 +588,10 @@ pub enum EnvMode {
     Blend,
     /// GL_ADD.
     Add,
-    /// GL_COMBINE (with `combine_rgb`).
+    /// GL_COMBINE (with `combine_rgb`, `source_rgb`, ...).
     Combine,
     /// GL_BUMP_PARVO.
     Bump,
-}
-
-/// GL_COMBINE_RGB functions (sources: texture, then previous).
-#[derive(Debug, Clone, Copy, Deserialize, PartialEq, Eq)]
-#[serde(rename_all = "snake_case")]
-pub enum CombineRgb {
-    /// GL_REPLACE.
-    Replace,
-    /// GL_MODULATE.
-    Modulate,
-    /// GL_ADD.
-    Add,
-    /// GL_ADD_SIGNED.
-    AddSigned,
-    /// GL_INTERPOLATE (by the texture's alpha).
-    Interpolate,
-    /// GL_SUBTRACT.
-    Subtract,
-    /// GL_DOT3_RGB.
-    Dot3Rgb,
 }
 
 /// GL_BUMP_MAP_PARVO values.
@@ -760,6 +756,20 @@ impl Object {
 }
 
 impl TextureUnit {
+    /// The unit's combiner keys.
+    pub fn combine_keys(&self) -> combine::CombineKeys<'_> {
+        combine::CombineKeys {
+            rgb: self.combine_rgb,
+            alpha: self.combine_alpha,
+            source_rgb: self.source_rgb.as_ref(),
+            operand_rgb: self.operand_rgb.as_ref(),
+            source_alpha: self.source_alpha.as_ref(),
+            operand_alpha: self.operand_alpha.as_ref(),
+            rgb_scale: self.rgb_scale,
+            alpha_scale: self.alpha_scale,
+        }
+    }
+
     /// A unit with every key at its default, as an MTL's map_Kd gets.
     pub fn default_for_mtl() -> TextureUnit {
         toml::from_str("").expect("every key of a texture unit has a default")

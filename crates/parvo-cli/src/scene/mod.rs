@@ -7,6 +7,7 @@
 pub mod animate;
 pub mod assets;
 pub mod build;
+pub mod combine;
 pub mod format;
 pub mod parse;
 pub mod teapot;
@@ -172,10 +173,13 @@ impl Scene {
                         ));
                     }
                 }
-                if u.env == format::EnvMode::Combine && u.combine_rgb.is_none() {
-                    return Err(
-                        source.error_at(&unit.span(), "`env = \"combine\"` needs `combine_rgb`")
-                    );
+                if let Some(key) = u.combine_keys().first_given() {
+                    if u.env != format::EnvMode::Combine {
+                        return Err(source.error_at(
+                            &unit.span(),
+                            format!("`{key}` is used only with `env = \"combine\"`"),
+                        ));
+                    }
                 }
                 units.push(image);
             }
