@@ -146,7 +146,7 @@ fn an_object_needs_one_shape_or_mesh() {
         &e,
         5,
         1,
-        &["exactly one of `image`, `procedural`, `cube_faces` or `cube_map`"],
+        &["exactly one of `image`, `procedural`, `cube_faces`, `cube_map`, `volume` or `row`"],
     );
 }
 
@@ -452,4 +452,43 @@ fn combiner_keys_are_checked() {
         &unit("env = \"combine\"\ncombine_alpha = \"dot3_rgb\""),
     );
     expect(&e, 8, 17, &["unknown variant `dot3_rgb`"]);
+}
+
+/// GL 1.5 §3.8.1: a volume's side is at most GL_MAX_3D_TEXTURE_SIZE, the
+/// volume and row sources name known kinds and exclude the other sources,
+/// and GL_TEXTURE_WRAP_R belongs to a volume.
+#[test]
+fn volumes_and_rows_are_checked() {
+    let dir = folder("volume");
+    let unit =
+        |keys: &str| format!("{CAMERA}[[object]]\nshape = \"cube\"\n[[object.texture]]\n{keys}\n");
+    let e = error_in(&dir, &unit("volume = \"wood\"\nvolume_size = 257"));
+    expect(&e, 7, 15, &["volume side from 1 to 256, found 257"]);
+    let e = error_in(&dir, &unit("volume = \"wood\"\nvolume_size = 0"));
+    expect(&e, 7, 15, &["size from 1"]);
+    let e = error_in(&dir, &unit("volume = \"oak\""));
+    expect(
+        &e,
+        6,
+        10,
+        &["unknown variant `oak`", "`wood`", "`marble`", "`checker3d`"],
+    );
+    let e = error_in(&dir, &unit("row = \"plaid\""));
+    expect(
+        &e,
+        6,
+        7,
+        &["unknown variant `plaid`", "`rainbow`", "`contours`"],
+    );
+    let e = error_in(&dir, &unit("volume = \"wood\"\nrow = \"rainbow\""));
+    expect(&e, 5, 1, &["exactly one of", "`volume` or `row`"]);
+    let e = error_in(&dir, &unit("procedural = \"checker\"\nwrap_r = \"clamp\""));
+    expect(
+        &e,
+        5,
+        1,
+        &["`wrap_r` and `volume_size` are used only with `volume`"],
+    );
+    let e = error_in(&dir, &unit("row = \"rainbow\"\nvolume_size = 8"));
+    expect(&e, 5, 1, &["used only with `volume`"]);
 }

@@ -21,7 +21,7 @@ mod points_lines;
 mod projector;
 mod shadow;
 pub(crate) mod shapes;
-mod solid;
+pub(crate) mod solid;
 mod texgen;
 mod wrap;
 

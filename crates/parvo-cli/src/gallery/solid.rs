@@ -82,7 +82,7 @@ fn mix(a: [f32; 3], b: [f32; 3], t: f32) -> [f32; 3] {
 
 /// Wood at p in [0, 1)³: rings around the axis through (0.5, ·, 0.45),
 /// wobbling with the turbulence, darker late wood in each ring.
-fn wood(p: [f32; 3]) -> [f32; 3] {
+pub fn wood(p: [f32; 3]) -> [f32; 3] {
     let (x, z) = (p[0] - 0.5, p[2] - 0.45);
     let r = (x * x + z * z).sqrt() * 9.0 + turbulence(p.map(|c| c * 4.0)) * 0.9 + p[1] * 0.6;
     // A smooth periodic profile (no step where one ring meets the next,
@@ -97,7 +97,7 @@ fn wood(p: [f32; 3]) -> [f32; 3] {
 
 /// Marble at p: veins where sin of a slanted plane's distance, disturbed
 /// by the turbulence, is near zero.
-fn marble(p: [f32; 3]) -> [f32; 3] {
+pub fn marble(p: [f32; 3]) -> [f32; 3] {
     let u = (p[0] * 1.3 + p[1] * 0.8 + p[2] * 0.5) * 7.0 + turbulence(p.map(|c| c * 3.0)) * 9.0;
     let vein = 1.0 - u.sin().abs().powf(0.35);
     let base = mix(

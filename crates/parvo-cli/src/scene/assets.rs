@@ -28,6 +28,74 @@ pub enum UnitImage {
     Flat(TexImage),
     /// GL_TEXTURE_CUBE_MAP.
     Cube(Box<[TexImage; 6]>),
+    /// GL_TEXTURE_3D: a `side`³ RGBA volume, x fastest, then y, then z.
+    Volume {
+        /// The side in texels.
+        side: u32,
+        /// The texels.
+        rgba: Vec<u8>,
+    },
+    /// GL_TEXTURE_1D: a row of RGBA texels.
+    Row(Vec<u8>),
+}
+
+/// A procedural solid texture: `side`³ texels of `kind`, sampled at the
+/// texel centres of [0, 1)³ (the gallery's wood and marble).
+pub fn volume(kind: super::format::ProceduralVolume, side: u32) -> UnitImage {
+    use super::format::ProceduralVolume as V;
+    let n = side as usize;
+    let mut rgba = Vec::with_capacity(n * n * n * 4);
+    for k in 0..n {
+        for j in 0..n {
+            for i in 0..n {
+                let p = [i, j, k].map(|c| (c as f32 + 0.5) / n as f32);
+                let c = match kind {
+                    V::Wood => crate::gallery::solid::wood(p),
+                    V::Marble => crate::gallery::solid::marble(p),
+                    // Eight cells a side, alternating in all three axes.
+                    V::Checker3d => {
+                        let odd = [i, j, k].iter().map(|&c| c * 8 / n).sum::<usize>() % 2;
+                        if odd == 1 {
+                            [0.9, 0.2, 0.15]
+                        } else {
+                            [0.95, 0.95, 0.9]
+                        }
+                    }
+                };
+                rgba.extend(c.map(|v| (v.clamp(0.0, 1.0) * 255.0).round() as u8));
+                rgba.push(255);
+            }
+        }
+    }
+    UnitImage::Volume { side, rgba }
+}
+
+/// A procedural 1D texture of `width` texels of `kind`.
+pub fn row(kind: super::format::ProceduralRow, width: u32) -> UnitImage {
+    use super::format::ProceduralRow as R;
+    let n = width as usize;
+    let mut rgba = Vec::with_capacity(n * 4);
+    for i in 0..n {
+        let x = (i as f32 + 0.5) / n as f32;
+        let c = match kind {
+            // Hue from red through green and blue back to red.
+            R::Rainbow => [0.0f32, 1.0 / 3.0, 2.0 / 3.0].map(|o| {
+                let d = ((x - o).rem_euclid(1.0) - 0.5).abs();
+                (d * 6.0 - 1.0).clamp(0.0, 1.0)
+            }),
+            // A dark line at the start of each of the row's repeats: contours.
+            R::Contours => {
+                if x < 0.12 {
+                    [0.1, 0.1, 0.15]
+                } else {
+                    [0.95, 0.9, 0.75]
+                }
+            }
+        };
+        rgba.extend(c.map(|v| (v * 255.0).round() as u8));
+        rgba.push(255);
+    }
+    UnitImage::Row(rgba)
 }
 
 /// The six faces of a cube map from files; each must be square and all of

@@ -25,6 +25,27 @@ use parvo_gl::{
 
 const T2D: TextureTarget = TextureTarget::Texture2D;
 const CUBE: TextureTarget = TextureTarget::CubeMap;
+const T1D: TextureTarget = TextureTarget::Texture1D;
+const T3D: TextureTarget = TextureTarget::Texture3D;
+
+/// Every unit target's enable, in GL's precedence order (§3.8.15: cube
+/// map over 3D over 2D over 1D).
+const TARGET_CAPS: [Cap; 4] = [
+    Cap::TextureCubeMap,
+    Cap::Texture3D,
+    Cap::Texture2D,
+    Cap::Texture1D,
+];
+
+/// The target of a unit holding `image`, and its enable.
+fn unit_target(image: &UnitImage) -> (TextureTarget, Cap) {
+    match image {
+        UnitImage::Flat(_) => (T2D, Cap::Texture2D),
+        UnitImage::Cube(_) => (CUBE, Cap::TextureCubeMap),
+        UnitImage::Volume { .. } => (T3D, Cap::Texture3D),
+        UnitImage::Row(_) => (T1D, Cap::Texture1D),
+    }
+}
 
 /// What the viewer changes over the scene file's own settings.
 #[derive(Debug, Clone, PartialEq)]
@@ -98,6 +119,10 @@ impl Renderer {
                     UnitImage::Cube(faces) => {
                         upload_cube(&mut gl, name, faces, srgb).map_err(gl_err)?
                     }
+                    UnitImage::Volume { side, rgba } => {
+                        upload_volume(&mut gl, name, *side, rgba).map_err(gl_err)?
+                    }
+                    UnitImage::Row(rgba) => upload_row(&mut gl, name, rgba).map_err(gl_err)?,
                 }
                 object_names.push(name);
                 object_tints.push(tint);
@@ -204,6 +229,27 @@ fn upload_cube(gl: &mut Context, name: u32, faces: &[TexImage; 6], srgb: bool) -
     }
     gl.tex_parameter(CUBE, TexParam::GenerateMipmapLinearLight(srgb))?;
     gl.generate_mipmap(CUBE)
+}
+
+/// Specifies 3D texture `name` from a `side`³ RGBA volume with its
+/// pyramid (glGenerateMipmap shrinks all three dimensions).
+fn upload_volume(gl: &mut Context, name: u32, side: u32, rgba: &[u8]) -> GlResult {
+    gl.active_texture(0)?;
+    gl.bind_texture(T3D, name)?;
+    let n = side as i32;
+    let (format, ty) = (PixelFormat::Rgba, PixelType::UnsignedByte);
+    gl.tex_image_3d(0, BaseFormat::Rgba, [n; 3], 0, format, ty, Some(rgba))?;
+    gl.generate_mipmap(T3D)
+}
+
+/// Specifies 1D texture `name` from a row of RGBA texels with its pyramid.
+fn upload_row(gl: &mut Context, name: u32, rgba: &[u8]) -> GlResult {
+    gl.active_texture(0)?;
+    gl.bind_texture(T1D, name)?;
+    let (format, ty) = (PixelFormat::Rgba, PixelType::UnsignedByte);
+    let width = (rgba.len() / 4) as i32;
+    gl.tex_image_1d(0, BaseFormat::Rgba, width, 0, format, ty, Some(rgba))?;
+    gl.generate_mipmap(T1D)
 }
 
 fn tex_image(gl: &mut Context, level: i32, w: u32, h: u32, rgba: &[u8]) -> GlResult {
@@ -424,11 +470,8 @@ fn draw_objects(
         } else {
             0
         };
-        let cubes: Vec<bool> = scene.images[o]
-            .iter()
-            .map(|i| matches!(i, UnitImage::Cube(_)))
-            .collect();
-        units_state(gl, object, &names[o][..units], &cubes, ov)?;
+        let targets: Vec<(TextureTarget, Cap)> = scene.images[o].iter().map(unit_target).collect();
+        units_state(gl, object, &names[o][..units], &targets, ov)?;
         if let Pass::Shadowed { texture } = pass {
             // The view matrix alone is on the stack: world-space planes.
             if units < parvo::MAX_TEXTURE_UNITS {
@@ -640,7 +683,7 @@ fn units_state(
     gl: &mut Context,
     o: &format::Object,
     names: &[u32],
-    cubes: &[bool],
+    targets: &[(TextureTarget, Cap)],
     ov: &Overrides,
 ) -> GlResult {
     for u in 0..parvo::MAX_TEXTURE_UNITS {
@@ -649,8 +692,9 @@ fn units_state(
         gl.load_identity()?;
         gl.matrix_mode(MatrixMode::Modelview)?;
         let Some(&name) = names.get(u) else {
-            gl.disable(Cap::Texture2D)?;
-            gl.disable(Cap::TextureCubeMap)?;
+            for cap in TARGET_CAPS {
+                gl.disable(cap)?;
+            }
             for c in TexGenCoord::ALL {
                 gl.disable(Cap::TextureGen(c))?;
             }
@@ -664,16 +708,16 @@ fn units_state(
                 &default_unit
             }
         };
-        // A cube map's unit enables GL_TEXTURE_CUBE_MAP (which wins over
-        // GL_TEXTURE_2D) and clamps to its faces' edges.
-        let cube = cubes.get(u).copied().unwrap_or(false);
-        let (target, on, off) = if cube {
-            (CUBE, Cap::TextureCubeMap, Cap::Texture2D)
-        } else {
-            (T2D, Cap::Texture2D, Cap::TextureCubeMap)
-        };
+        // The unit enables its own target alone; a cube map clamps to its
+        // faces' edges.
+        let (target, on) = targets.get(u).copied().unwrap_or((T2D, Cap::Texture2D));
+        let cube = target == CUBE;
         gl.bind_texture(target, name)?;
-        gl.disable(off)?;
+        for cap in TARGET_CAPS {
+            if cap != on {
+                gl.disable(cap)?;
+            }
+        }
         gl.enable(on)?;
         let min = ov.min_filter.unwrap_or(min_filter(t.min_filter));
         gl.tex_parameter(target, TexParam::MinFilter(min))?;
@@ -688,6 +732,10 @@ fn units_state(
         };
         gl.tex_parameter(target, TexParam::WrapS(ws))?;
         gl.tex_parameter(target, TexParam::WrapT(wt))?;
+        if target == T3D {
+            let wr = wrap(t.wrap_r.unwrap_or(t.wrap));
+            gl.tex_parameter(target, TexParam::WrapR(wr))?;
+        }
         gl.tex_parameter(target, TexParam::BorderColor(t.border_color))?;
         let aniso = ov.anisotropy.unwrap_or(t.anisotropy);
         gl.tex_parameter(target, TexParam::MaxAnisotropy(aniso))?;

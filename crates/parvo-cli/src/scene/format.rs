@@ -376,6 +376,14 @@ pub struct TextureUnit {
     pub cube_faces: Option<Spanned<Vec<String>>>,
     /// A procedural cube map instead of files.
     pub cube_map: Option<ProceduralCube>,
+    /// A procedural solid texture (GL_TEXTURE_3D on this unit).
+    pub volume: Option<ProceduralVolume>,
+    /// The volume's side in texels (1 ..= 256, GL_MAX_3D_TEXTURE_SIZE).
+    #[serde(default = "default_volume_size")]
+    pub volume_size: Spanned<Side>,
+    /// A procedural row (GL_TEXTURE_1D on this unit), `procedural_size`
+    /// texels long.
+    pub row: Option<ProceduralRow>,
     /// The procedural image's side in texels.
     #[serde(default = "default_procedural_size")]
     pub procedural_size: Side,
@@ -392,6 +400,8 @@ pub struct TextureUnit {
     pub wrap_s: Option<Wrap>,
     /// GL_TEXTURE_WRAP_T, overriding `wrap`.
     pub wrap_t: Option<Wrap>,
+    /// GL_TEXTURE_WRAP_R (a volume's third axis), overriding `wrap`.
+    pub wrap_r: Option<Wrap>,
     /// GL_TEXTURE_BORDER_COLOR.
     #[serde(default)]
     pub border_color: [f32; 4],
@@ -471,6 +481,33 @@ pub struct Projector {
 
 fn one_f64() -> f64 {
     1.0
+}
+
+fn default_volume_size() -> Spanned<Side> {
+    Spanned::new(0..0, Side(32))
+}
+
+/// The procedural solid textures.
+#[derive(Debug, Clone, Copy, Deserialize, PartialEq, Eq)]
+#[serde(rename_all = "snake_case")]
+pub enum ProceduralVolume {
+    /// The gallery's wood: rings around the volume's y axis.
+    Wood,
+    /// The gallery's marble: veins along a slanted plane.
+    Marble,
+    /// An 8 x 8 x 8 checkerboard of red and white cells.
+    Checker3d,
+}
+
+/// The procedural 1D textures.
+#[derive(Debug, Clone, Copy, Deserialize, PartialEq, Eq)]
+#[serde(rename_all = "snake_case")]
+pub enum ProceduralRow {
+    /// A hue ramp, red through green and blue back to red.
+    Rainbow,
+    /// A dark line at the row's start on cream: contour lines under
+    /// linear texgen with a repeating wrap.
+    Contours,
 }
 
 fn default_procedural_size() -> Side {

@@ -127,12 +127,14 @@ impl Scene {
                     u.procedural.is_some(),
                     u.cube_faces.is_some(),
                     u.cube_map.is_some(),
+                    u.volume.is_some(),
+                    u.row.is_some(),
                 ];
                 if sources.iter().filter(|&&b| b).count() != 1 {
                     return Err(source.error_at(
                         &unit.span(),
                         "a texture unit needs exactly one of `image`, `procedural`, \
-                         `cube_faces` or `cube_map`",
+                         `cube_faces`, `cube_map`, `volume` or `row`",
                     ));
                 }
                 let image = if let Some(file) = &u.image {
@@ -146,9 +148,27 @@ impl Scene {
                     let paths: Vec<PathBuf> = files.get_ref().iter().map(|f| dir.join(f)).collect();
                     assets::read_cube(&paths, parvo::texture::cube::MAX_CUBE_MAP_TEXTURE_SIZE)
                         .map_err(|m| source.error_at(&files.span(), m))?
+                } else if let Some(kind) = u.volume {
+                    let side = u.volume_size.get_ref().0;
+                    let max = parvo::texture::volume::MAX_3D_TEXTURE_SIZE;
+                    if side > max {
+                        return Err(source.error_at(
+                            &u.volume_size.span(),
+                            format!("expected a volume side from 1 to {max}, found {side}"),
+                        ));
+                    }
+                    assets::volume(kind, side)
+                } else if let Some(kind) = u.row {
+                    assets::row(kind, u.procedural_size.0)
                 } else {
                     assets::sky_cube(u.procedural_size.0)
                 };
+                if u.volume.is_none() && (u.wrap_r.is_some() || u.volume_size.span() != (0..0)) {
+                    return Err(source.error_at(
+                        &unit.span(),
+                        "`wrap_r` and `volume_size` are used only with `volume`",
+                    ));
+                }
                 if u.anisotropy < 1.0 || !u.anisotropy.is_finite() {
                     return Err(source.error_at(
                         &unit.span(),
