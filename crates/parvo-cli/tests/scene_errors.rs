@@ -492,3 +492,52 @@ fn volumes_and_rows_are_checked() {
     let e = error_in(&dir, &unit("row = \"rainbow\"\nvolume_size = 8"));
     expect(&e, 5, 1, &["used only with `volume`"]);
 }
+
+/// GL 1.5 §2.11: at most GL_MAX_CLIP_PLANES (6) user planes reach an
+/// object, the scene's and its own together, and each needs a normal.
+#[test]
+fn clip_planes_are_checked() {
+    let dir = folder("clip_planes");
+    let plane = "[[clip_plane]]\nplane = [0, 1, 0, 0]\n";
+    let e = error_in(&dir, &format!("{CAMERA}{}", plane.repeat(7)));
+    expect(&e, 15, 1, &["too many clip planes", "at most 6"]);
+    let e = error_in(
+        &dir,
+        &format!("{CAMERA}[[clip_plane]]\nplane = [0, 0, 0, 1]\n"),
+    );
+    expect(
+        &e,
+        3,
+        1,
+        &["(a, b, c) not zero", "found [0.0, 0.0, 0.0, 1.0]"],
+    );
+    let e = error_in(
+        &dir,
+        &format!("{CAMERA}[[clip_plane]]\nplane = [0, 1, 0]\n"),
+    );
+    expect(
+        &e,
+        4,
+        9,
+        &["invalid length 3", "expected an array of length 4"],
+    );
+    let own = |planes: &str| {
+        format!(
+            "{CAMERA}{}[[object]]\nshape = \"cube\"\nclip_planes = {planes}\n",
+            plane.repeat(4)
+        )
+    };
+    let e = error_in(&dir, &own("[[1, 0, 0, 0], [0, 0, 1, 0], [0, 1, 1, 0]]"));
+    expect(
+        &e,
+        13,
+        15,
+        &[
+            "too many clip planes",
+            "the scene's 4 and the object's 3",
+            "than 6",
+        ],
+    );
+    let e = error_in(&dir, &own("[[0, 0, 0, 0]]"));
+    expect(&e, 13, 15, &["(a, b, c) not zero"]);
+}

@@ -322,6 +322,7 @@ fn draw(
     };
     gl.hint(HintTarget::PerspectiveCorrection, hint)?;
     camera(gl, &s.camera, w as f64 / h as f64)?;
+    scene_clip_planes(gl, s)?;
     lighting(gl, s, ov.lighting)?;
     fog(gl, s.fog.as_ref().filter(|_| ov.fog))?;
     let Some(((i, _), texture)) = shadow else {
@@ -371,6 +372,7 @@ fn depth_pass(
     gl.enable(Cap::DepthTest)?;
     gl.depth_func(CompareFunc::Less)?;
     light_view(gl, s, i, map)?;
+    scene_clip_planes(gl, s)?;
     gl.matrix_mode(MatrixMode::Modelview)?;
     gl.color_mask(false, false, false, false)?;
     gl.enable(Cap::PolygonOffsetFill)?;
@@ -487,6 +489,13 @@ fn draw_objects(
         }
         let [sx, sy, sz] = object.scale;
         gl.scalef(sx, sy, sz)?;
+        // The object's planes, under its transform: object coordinates.
+        let own = object.clip_planes.as_ref().map_or(&[][..], |p| p.get_ref());
+        for (k, &plane) in own.iter().enumerate() {
+            let k = s.clip_planes.len() + k;
+            gl.clip_plane(k, plane)?;
+            gl.enable(Cap::ClipPlane(k))?;
+        }
         let mesh = scene.meshes[o].as_ref();
         let mut color = object.color;
         if let (Some(d), true) = (mesh.and_then(|m| m.diffuse), color == [1.0; 4]) {
@@ -524,10 +533,31 @@ fn draw_objects(
             (Some(Shape::Teapot), None) | (None, None) => {}
         }
         per_object(gl, object, ov, false)?;
+        for k in s.clip_planes.len()..MAX_CLIP_PLANES {
+            gl.disable(Cap::ClipPlane(k))?;
+        }
         gl.pop_matrix()?;
     }
     // Leave every unit off and its matrix the identity.
     units_state(gl, &format::Object::empty(), &[], &[], ov)
+}
+
+/// GL_MAX_CLIP_PLANES.
+const MAX_CLIP_PLANES: usize = parvo::raster::clip::MAX_CLIP_PLANES;
+
+/// The scene's clip planes, given under the view matrix alone (world
+/// coordinates), on; the rest off.
+fn scene_clip_planes(gl: &mut Context, s: &SceneFile) -> GlResult {
+    for k in 0..MAX_CLIP_PLANES {
+        match s.clip_planes.get(k) {
+            Some(p) => {
+                gl.clip_plane(k, p.get_ref().plane)?;
+                gl.enable(Cap::ClipPlane(k))?;
+            }
+            None => gl.disable(Cap::ClipPlane(k))?,
+        }
+    }
+    Ok(())
 }
 
 fn camera(gl: &mut Context, c: &format::Camera, aspect: f64) -> GlResult {

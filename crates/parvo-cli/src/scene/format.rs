@@ -24,11 +24,23 @@ pub struct SceneFile {
     pub lights: Vec<Spanned<Light>>,
     /// GL fog.
     pub fog: Option<Fog>,
+    /// User clip planes in world coordinates, for every object.
+    #[serde(default, rename = "clip_plane")]
+    pub clip_planes: Vec<Spanned<ClipPlane>>,
     /// The objects, drawn in file order.
     #[serde(default, rename = "object")]
     pub objects: Vec<Spanned<Object>>,
     /// Keyframe animation.
     pub animation: Option<Animation>,
+}
+
+/// `[[clip_plane]]`: one user clip plane (glClipPlane) of the whole scene.
+#[derive(Debug, Clone, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct ClipPlane {
+    /// (a, b, c, d): points with a x + b y + c z + d ≥ 0 in world
+    /// coordinates are kept.
+    pub plane: [f64; 4],
 }
 
 /// `[output]`: the picture.
@@ -292,6 +304,9 @@ pub struct Object {
     /// Blending: `alpha` (GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA) or `add`
     /// (GL_ONE, GL_ONE).
     pub blend: Option<BlendMode>,
+    /// User clip planes in the object's own coordinates (given under its
+    /// transform), after the scene's.
+    pub clip_planes: Option<Spanned<Vec<[f64; 4]>>>,
     /// The texture units, 0 first.
     #[serde(default, rename = "texture")]
     pub textures: Vec<Spanned<TextureUnit>>,

@@ -47,6 +47,7 @@ impl Scene {
         let dir = path.parent().unwrap_or(Path::new("")).to_path_buf();
         let mut notes = Vec::new();
         check_camera(&source, &file)?;
+        check_clip_planes(&source, &file)?;
         if let Some(light) = file.lights.get(parvo::pipeline::MAX_LIGHTS) {
             return Err(source.error_at(
                 &light.span(),
@@ -110,6 +111,23 @@ impl Scene {
                     ))
                 }
             };
+            if let Some(planes) = &o.clip_planes {
+                let total = file.clip_planes.len() + planes.get_ref().len();
+                if total > MAX_CLIP_PLANES {
+                    return Err(source.error_at(
+                        &planes.span(),
+                        format!(
+                            "too many clip planes: the scene's {} and the object's {} are more \
+                             than {MAX_CLIP_PLANES}",
+                            file.clip_planes.len(),
+                            planes.get_ref().len()
+                        ),
+                    ));
+                }
+                if let Some(p) = planes.get_ref().iter().find(|p| !plane_ok(p)) {
+                    return Err(source.error_at(&planes.span(), plane_message(p)));
+                }
+            }
             if o.textures.len() > parvo::MAX_TEXTURE_UNITS {
                 return Err(source.error_at(
                     &o.textures[parvo::MAX_TEXTURE_UNITS].span(),
@@ -268,6 +286,36 @@ impl Scene {
         let [w, h] = self.file.output.size;
         (w.0, h.0)
     }
+}
+
+/// GL_MAX_CLIP_PLANES.
+const MAX_CLIP_PLANES: usize = parvo::raster::clip::MAX_CLIP_PLANES;
+
+/// A plane is usable when finite with a normal (a, b, c) not zero.
+fn plane_ok(p: &[f64; 4]) -> bool {
+    p.iter().all(|c| c.is_finite()) && p[..3].iter().any(|&c| c != 0.0)
+}
+
+fn plane_message(p: &[f64; 4]) -> String {
+    format!(
+        "expected a clip plane [a, b, c, d] of finite numbers with (a, b, c) not zero, found {p:?}"
+    )
+}
+
+/// The scene's own clip planes: at most GL_MAX_CLIP_PLANES, each usable.
+fn check_clip_planes(source: &Source, file: &SceneFile) -> Result<(), SceneError> {
+    if let Some(extra) = file.clip_planes.get(MAX_CLIP_PLANES) {
+        return Err(source.error_at(
+            &extra.span(),
+            format!("too many clip planes: expected at most {MAX_CLIP_PLANES}"),
+        ));
+    }
+    for p in &file.clip_planes {
+        if !plane_ok(&p.get_ref().plane) {
+            return Err(source.error_at(&p.span(), plane_message(&p.get_ref().plane)));
+        }
+    }
+    Ok(())
 }
 
 fn check_camera(source: &Source, file: &SceneFile) -> Result<(), SceneError> {
