@@ -146,7 +146,7 @@ fn an_object_needs_one_shape_or_mesh() {
         &e,
         5,
         1,
-        &["exactly one of `image`, `procedural`, `cube_faces`, `cube_map`, `volume` or `row`"],
+        &["exactly one of `image`, `procedural`, `cube_faces`, `cube_map`, `volume`, `row` or `environment`"],
     );
 }
 
@@ -481,7 +481,7 @@ fn volumes_and_rows_are_checked() {
         &["unknown variant `plaid`", "`rainbow`", "`contours`"],
     );
     let e = error_in(&dir, &unit("volume = \"wood\"\nrow = \"rainbow\""));
-    expect(&e, 5, 1, &["exactly one of", "`volume` or `row`"]);
+    expect(&e, 5, 1, &["exactly one of", "`row` or `environment`"]);
     let e = error_in(&dir, &unit("procedural = \"checker\"\nwrap_r = \"clamp\""));
     expect(
         &e,
@@ -540,4 +540,27 @@ fn clip_planes_are_checked() {
     );
     let e = error_in(&dir, &own("[[0, 0, 0, 0]]"));
     expect(&e, 13, 15, &["(a, b, c) not zero"]);
+}
+
+/// GL 1.5 §3.8.6: a captured environment is a cube map made by the
+/// scene itself; its keys are checked like any other unit's.
+#[test]
+fn captured_environments_are_checked() {
+    let dir = folder("environment");
+    let unit = |keys: &str| {
+        format!("{CAMERA}[[object]]\nshape = \"sphere\"\n[[object.texture]]\n{keys}\n")
+    };
+    let e = error_in(&dir, &unit("environment = { capture = false }"));
+    expect(&e, 6, 15, &["expected `capture = true`", "`cube_faces`"]);
+    let e = error_in(&dir, &unit("environment = { capture = true, size = 0 }"));
+    expect(&e, 6, 40, &["size from 1"]);
+    let e = error_in(&dir, &unit("environment = { capture = true, faces = 6 }"));
+    expect(&e, 6, 33, &["unknown field `faces`", "`center`"]);
+    let e = error_in(&dir, &unit("environment = { size = 32 }"));
+    expect(&e, 6, 15, &["missing field `capture`"]);
+    let e = error_in(
+        &dir,
+        &unit("cube_map = \"sky\"\nenvironment = { capture = true }"),
+    );
+    expect(&e, 5, 1, &["exactly one of", "`row` or `environment`"]);
 }

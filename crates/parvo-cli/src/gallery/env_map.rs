@@ -49,7 +49,7 @@ fn view() -> Mat4 {
 
 /// Per face, the direction a capture looks along and its "up": the
 /// face's −t axis of table 3.19 (window y grows with t).
-fn face_camera(face: CubeFace) -> ([f32; 3], [f32; 3]) {
+pub fn face_camera(face: CubeFace) -> ([f32; 3], [f32; 3]) {
     match face {
         CubeFace::PositiveX => ([1.0, 0.0, 0.0], [0.0, -1.0, 0.0]),
         CubeFace::NegativeX => ([-1.0, 0.0, 0.0], [0.0, -1.0, 0.0]),

@@ -6,7 +6,7 @@ mod bump_wall;
 pub(crate) mod common;
 pub(crate) mod cube_map;
 mod env;
-mod env_map;
+pub(crate) mod env_map;
 mod filters;
 pub mod index;
 mod lecture;

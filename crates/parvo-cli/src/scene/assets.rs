@@ -22,7 +22,7 @@ pub struct TexImage {
 
 /// What a texture unit holds: a 2D image or a cube map's six faces
 /// (+X, −X, +Y, −Y, +Z, −Z, square and of one size).
-#[derive(Debug, Clone, PartialEq, Eq)]
+#[derive(Debug, Clone, PartialEq)]
 pub enum UnitImage {
     /// GL_TEXTURE_2D.
     Flat(TexImage),
@@ -37,6 +37,14 @@ pub enum UnitImage {
     },
     /// GL_TEXTURE_1D: a row of RGBA texels.
     Row(Vec<u8>),
+    /// GL_TEXTURE_CUBE_MAP captured from the scene around `center` before
+    /// each frame, faces of `size` texels (at most the picture's side).
+    Captured {
+        /// The faces' side.
+        size: u32,
+        /// The point seen from (world coordinates).
+        center: [f64; 3],
+    },
 }
 
 /// A procedural solid texture: `side`³ texels of `kind`, sampled at the

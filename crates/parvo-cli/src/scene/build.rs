@@ -44,6 +44,7 @@ fn unit_target(image: &UnitImage) -> (TextureTarget, Cap) {
         UnitImage::Cube(_) => (CUBE, Cap::TextureCubeMap),
         UnitImage::Volume { .. } => (T3D, Cap::Texture3D),
         UnitImage::Row(_) => (T1D, Cap::Texture1D),
+        UnitImage::Captured { .. } => (CUBE, Cap::TextureCubeMap),
     }
 }
 
@@ -96,6 +97,21 @@ pub struct Renderer {
     tinted: Vec<Vec<bool>>,
     /// The shadow map's texture, when a light casts shadows.
     shadow: Option<u32>,
+    /// The cube maps captured from the scene before each frame.
+    captures: Vec<Capture>,
+}
+
+/// A unit's environment cube map, captured from the scene.
+#[derive(Debug, Clone, Copy)]
+struct Capture {
+    /// The object whose unit it is (left out of its own capture).
+    object: usize,
+    /// The cube map.
+    texture: u32,
+    /// Each face's side.
+    side: u32,
+    /// The point seen from, in world coordinates.
+    center: [f64; 3],
 }
 
 impl Renderer {
@@ -104,6 +120,7 @@ impl Renderer {
         let mut gl = Context::new(width, height)?;
         let mut names = Vec::new();
         let mut tinted = Vec::new();
+        let mut captures = Vec::new();
         for (object, images) in scene.file.objects.iter().zip(&scene.images) {
             let mut object_names = Vec::new();
             let mut object_tints = Vec::new();
@@ -123,6 +140,16 @@ impl Renderer {
                         upload_volume(&mut gl, name, *side, rgba).map_err(gl_err)?
                     }
                     UnitImage::Row(rgba) => upload_row(&mut gl, name, rgba).map_err(gl_err)?,
+                    UnitImage::Captured { size, center } => {
+                        let side = (*size).min(width).min(height);
+                        allocate_cube(&mut gl, name, side).map_err(gl_err)?;
+                        captures.push(Capture {
+                            object: names.len(),
+                            texture: name,
+                            side,
+                            center: *center,
+                        });
+                    }
                 }
                 object_names.push(name);
                 object_tints.push(tint);
@@ -145,12 +172,16 @@ impl Renderer {
             names,
             tinted,
             shadow,
+            captures,
         })
     }
 
     /// Draws `state` (the scene at some time) over the whole framebuffer.
     pub fn draw(&mut self, scene: &Scene, state: &SceneFile, ov: &Overrides) -> Result<()> {
         self.retint(scene, ov).map_err(gl_err)?;
+        for c in &self.captures {
+            capture(&mut self.gl, scene, state, &self.names, c, ov).map_err(gl_err)?;
+        }
         draw(&mut self.gl, scene, state, &self.names, self.shadow, ov).map_err(gl_err)?;
         if let Some(e) = self.gl.get_error() {
             return Err(anyhow!("GL error while drawing the scene: {e}"));
@@ -231,6 +262,74 @@ fn upload_cube(gl: &mut Context, name: u32, faces: &[TexImage; 6], srgb: bool) -
     gl.generate_mipmap(CUBE)
 }
 
+/// Allocates cube map `name` with six `side`² RGB faces (no texels yet)
+/// that rebuild their pyramids when copied into (GL_GENERATE_MIPMAP).
+fn allocate_cube(gl: &mut Context, name: u32, side: u32) -> GlResult {
+    gl.active_texture(0)?;
+    gl.bind_texture(CUBE, name)?;
+    for face in parvo_gl::CubeFace::ALL {
+        gl.tex_image_2d(
+            TextureTarget::CubeMapFace(face),
+            0,
+            BaseFormat::Rgb,
+            side as i32,
+            side as i32,
+            0,
+            PixelFormat::Rgb,
+            PixelType::UnsignedByte,
+            None,
+        )?;
+    }
+    gl.tex_parameter(CUBE, TexParam::GenerateMipmap(true))
+}
+
+/// The scene seen from `c.center` down each axis (90° square views, the
+/// gallery's face cameras), drawn in the framebuffer's corner without
+/// `c.object` and copied into the faces by glCopyTexSubImage2D. Shadows
+/// are left out of the capture.
+fn capture(
+    gl: &mut Context,
+    scene: &Scene,
+    s: &SceneFile,
+    names: &[Vec<u32>],
+    c: &Capture,
+    ov: &Overrides,
+) -> GlResult {
+    let side = c.side as i32;
+    gl.viewport(0, 0, side, side)?;
+    let [r, g, b] = s.output.background.map(|c| c.0);
+    gl.clear_color(r, g, b, 1.0)?;
+    gl.enable(Cap::DepthTest)?;
+    gl.depth_func(CompareFunc::Less)?;
+    gl.enable(Cap::Normalize)?;
+    gl.hint(HintTarget::PerspectiveCorrection, HintMode::Nicest)?;
+    let [x, y, z] = c.center;
+    for face in parvo_gl::CubeFace::ALL {
+        gl.clear(ClearMask::COLOR | ClearMask::DEPTH)?;
+        gl.matrix_mode(MatrixMode::Projection)?;
+        gl.load_identity()?;
+        let far = *s.camera.far.get_ref();
+        glu::perspective(gl, 90.0, 1.0, 0.05, far)?;
+        gl.matrix_mode(MatrixMode::Modelview)?;
+        gl.load_identity()?;
+        let (d, up) = crate::gallery::env_map::face_camera(face);
+        let [dx, dy, dz] = d.map(f64::from);
+        let [ux, uy, uz] = up.map(f64::from);
+        glu::look_at(gl, x, y, z, x + dx, y + dy, z + dz, ux, uy, uz)?;
+        lighting(gl, s, ov.lighting)?;
+        fog(gl, s.fog.as_ref().filter(|_| ov.fog))?;
+        scene_clip_planes(gl, s)?;
+        let eye_to_world = eye_to_world([x, y, z], [x + dx, y + dy, z + dz], [ux, uy, uz]);
+        let pass = Pass::Capture { skip: c.object };
+        draw_objects(gl, scene, s, names, ov, pass, &eye_to_world)?;
+        gl.active_texture(0)?;
+        gl.bind_texture(CUBE, c.texture)?;
+        let target = TextureTarget::CubeMapFace(face);
+        gl.copy_tex_sub_image_2d(target, 0, 0, 0, 0, 0, side, side)?;
+    }
+    Ok(())
+}
+
 /// Specifies 3D texture `name` from a `side`³ RGBA volume with its
 /// pyramid (glGenerateMipmap shrinks all three dimensions).
 fn upload_volume(gl: &mut Context, name: u32, side: u32, rgba: &[u8]) -> GlResult {
@@ -271,6 +370,11 @@ fn tex_image(gl: &mut Context, level: i32, w: u32, h: u32, rgba: &[u8]) -> GlRes
 enum Pass {
     /// The picture (without the shadowing light when there is one).
     Base,
+    /// An environment capture: the picture but for object `skip`.
+    Capture {
+        /// The object whose environment is captured.
+        skip: usize,
+    },
     /// Depth only, from the shadowing light.
     Depth,
     /// The shadowing light alone, added through its shadow map (`texture`)
@@ -322,16 +426,17 @@ fn draw(
     };
     gl.hint(HintTarget::PerspectiveCorrection, hint)?;
     camera(gl, &s.camera, w as f64 / h as f64)?;
+    let view = eye_to_world(s.camera.eye, s.camera.target, s.camera.up);
     scene_clip_planes(gl, s)?;
     lighting(gl, s, ov.lighting)?;
     fog(gl, s.fog.as_ref().filter(|_| ov.fog))?;
     let Some(((i, _), texture)) = shadow else {
-        return draw_objects(gl, scene, s, names, ov, Pass::Base);
+        return draw_objects(gl, scene, s, names, ov, Pass::Base, &view);
     };
     // The light's contribution is drawn apart, added where its map says
     // a point is lit (GL_ONE, GL_ONE over the same depths).
     gl.disable(Cap::Light(i))?;
-    draw_objects(gl, scene, s, names, ov, Pass::Base)?;
+    draw_objects(gl, scene, s, names, ov, Pass::Base, &view)?;
     for k in 0..s.lights.len() {
         if k != i {
             gl.disable(Cap::Light(k))?;
@@ -345,7 +450,7 @@ fn draw(
     gl.enable(Cap::Blend)?;
     gl.blend_func(BlendFactor::One, BlendFactor::One)?;
     gl.depth_func(CompareFunc::LessEqual)?;
-    draw_objects(gl, scene, s, names, ov, Pass::Shadowed { texture })?;
+    draw_objects(gl, scene, s, names, ov, Pass::Shadowed { texture }, &view)?;
     gl.disable(Cap::Blend)?;
     gl.depth_func(CompareFunc::Less)
 }
@@ -378,7 +483,7 @@ fn depth_pass(
     gl.enable(Cap::PolygonOffsetFill)?;
     gl.polygon_offset(map.offset[0], map.offset[1])?;
     gl.disable(Cap::Lighting)?;
-    draw_objects(gl, scene, s, names, ov, Pass::Depth)?;
+    draw_objects(gl, scene, s, names, ov, Pass::Depth, &IDENTITY)?;
     gl.disable(Cap::PolygonOffsetFill)?;
     gl.color_mask(true, true, true, true)?;
     gl.active_texture(0)?;
@@ -463,9 +568,13 @@ fn draw_objects(
     names: &[Vec<u32>],
     ov: &Overrides,
     pass: Pass,
+    eye_to_world: &[f64; 16],
 ) -> GlResult {
     let lit = ov.lighting && s.lighting.is_some() && pass != Pass::Depth;
     for (o, object) in s.objects.iter().enumerate() {
+        if pass == (Pass::Capture { skip: o }) {
+            continue;
+        }
         let object = object.get_ref();
         let units = if ov.textures && pass != Pass::Depth {
             names[o].len()
@@ -473,7 +582,12 @@ fn draw_objects(
             0
         };
         let targets: Vec<(TextureTarget, Cap)> = scene.images[o].iter().map(unit_target).collect();
-        units_state(gl, object, &names[o][..units], &targets, ov)?;
+        let captured: Vec<bool> = scene.images[o]
+            .iter()
+            .map(|i| matches!(i, UnitImage::Captured { .. }))
+            .collect();
+        let world = (&captured[..], eye_to_world);
+        units_state(gl, object, &names[o][..units], &targets, world, ov)?;
         if let Pass::Shadowed { texture } = pass {
             // The view matrix alone is on the stack: world-space planes.
             if units < parvo::MAX_TEXTURE_UNITS {
@@ -539,7 +653,35 @@ fn draw_objects(
         gl.pop_matrix()?;
     }
     // Leave every unit off and its matrix the identity.
-    units_state(gl, &format::Object::empty(), &[], &[], ov)
+    units_state(gl, &format::Object::empty(), &[], &[], (&[], &IDENTITY), ov)
+}
+
+/// The identity matrix, column-major.
+const IDENTITY: [f64; 16] = [
+    1.0, 0.0, 0.0, 0.0, 0.0, 1.0, 0.0, 0.0, 0.0, 0.0, 1.0, 0.0, 0.0, 0.0, 0.0, 1.0,
+];
+
+/// The inverse of gluLookAt(eye, target, up)'s rotation (its transpose),
+/// column-major: eye-space directions to world directions.
+fn eye_to_world(eye: [f64; 3], target: [f64; 3], up: [f64; 3]) -> [f64; 16] {
+    let norm = |v: [f64; 3]| {
+        let l = (v[0] * v[0] + v[1] * v[1] + v[2] * v[2]).sqrt();
+        v.map(|c| c / l)
+    };
+    let cross = |a: [f64; 3], b: [f64; 3]| {
+        [
+            a[1] * b[2] - a[2] * b[1],
+            a[2] * b[0] - a[0] * b[2],
+            a[0] * b[1] - a[1] * b[0],
+        ]
+    };
+    let f = norm([0, 1, 2].map(|k| target[k] - eye[k]));
+    let side = norm(cross(f, up));
+    let u = cross(side, f);
+    [
+        side[0], side[1], side[2], 0.0, u[0], u[1], u[2], 0.0, -f[0], -f[1], -f[2], 0.0, 0.0, 0.0,
+        0.0, 1.0,
+    ]
 }
 
 /// GL_MAX_CLIP_PLANES.
@@ -714,6 +856,7 @@ fn units_state(
     o: &format::Object,
     names: &[u32],
     targets: &[(TextureTarget, Cap)],
+    (captured, eye_to_world): (&[bool], &[f64; 16]),
     ov: &Overrides,
 ) -> GlResult {
     for u in 0..parvo::MAX_TEXTURE_UNITS {
@@ -779,6 +922,14 @@ fn units_state(
         texgen(gl, t)?;
         if let Some(p) = &t.projector {
             projector(gl, p)?;
+            continue;
+        }
+        // A captured cube map holds world directions: the TEXTURE matrix
+        // takes GL_REFLECTION_MAP's eye-space vectors back to the world.
+        if captured.get(u).copied().unwrap_or(false) {
+            gl.matrix_mode(MatrixMode::Texture)?;
+            gl.load_matrixd(eye_to_world)?;
+            gl.matrix_mode(MatrixMode::Modelview)?;
             continue;
         }
         let m = &t.matrix;

@@ -391,6 +391,8 @@ pub struct TextureUnit {
     pub cube_faces: Option<Spanned<Vec<String>>>,
     /// A procedural cube map instead of files.
     pub cube_map: Option<ProceduralCube>,
+    /// A cube map captured from the scene itself each frame.
+    pub environment: Option<Spanned<Environment>>,
     /// A procedural solid texture (GL_TEXTURE_3D on this unit).
     pub volume: Option<ProceduralVolume>,
     /// The volume's side in texels (1 ..= 256, GL_MAX_3D_TEXTURE_SIZE).
@@ -475,6 +477,26 @@ pub struct TextureUnit {
     /// texgen of world coordinates, the projector's T(½) S(½) P V on the
     /// TEXTURE matrix); replaces `texgen` and `matrix`.
     pub projector: Option<Projector>,
+}
+
+/// `environment = { ... }` of a texture unit: a cube map rendered from
+/// the scene around a point (six 90° views copied into the faces by
+/// glCopyTexSubImage2D), for a reflective object.
+#[derive(Debug, Clone, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct Environment {
+    /// Must be `true`: the faces are captured from the scene.
+    pub capture: bool,
+    /// Each face's side in texels (at most the picture's smaller side).
+    #[serde(default = "default_environment_size")]
+    pub size: Side,
+    /// Where the faces are seen from (world coordinates); the object's
+    /// `translate` when not given.
+    pub center: Option<[f64; 3]>,
+}
+
+fn default_environment_size() -> Side {
+    Side(64)
 }
 
 /// `projector = { ... }` of a texture unit.

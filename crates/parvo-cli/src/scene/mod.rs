@@ -147,12 +147,13 @@ impl Scene {
                     u.cube_map.is_some(),
                     u.volume.is_some(),
                     u.row.is_some(),
+                    u.environment.is_some(),
                 ];
                 if sources.iter().filter(|&&b| b).count() != 1 {
                     return Err(source.error_at(
                         &unit.span(),
                         "a texture unit needs exactly one of `image`, `procedural`, \
-                         `cube_faces`, `cube_map`, `volume` or `row`",
+                         `cube_faces`, `cube_map`, `volume`, `row` or `environment`",
                     ));
                 }
                 let image = if let Some(file) = &u.image {
@@ -176,6 +177,19 @@ impl Scene {
                         ));
                     }
                     assets::volume(kind, side)
+                } else if let Some(env) = &u.environment {
+                    let e = env.get_ref();
+                    if !e.capture {
+                        return Err(source.error_at(
+                            &env.span(),
+                            "expected `capture = true` (a cube map from files is `cube_faces`)",
+                        ));
+                    }
+                    let [x, y, z] = o.translate.map(f64::from);
+                    UnitImage::Captured {
+                        size: e.size.0,
+                        center: e.center.unwrap_or([x, y, z]),
+                    }
                 } else if let Some(kind) = u.row {
                     assets::row(kind, u.procedural_size.0)
                 } else {
