@@ -102,3 +102,34 @@ fn clip_planes_cut_in_world_and_object_coordinates() {
         }
     }
 }
+
+/// The top view's plane with an 8³ `checker3d` (one texel a cell,
+/// nearest) whose s, t follow x, z and whose r is the constant `r`.
+fn volume_slice(name: &str, r: f64, wrap_r: &str) -> Vec<[u8; 3]> {
+    let text = format!(
+        "{TOP_VIEW}{PLANE}[[object.texture]]\nvolume = \"checker3d\"\nvolume_size = 8\n\
+         min_filter = \"nearest\"\nmag_filter = \"nearest\"\nwrap_r = \"{wrap_r}\"\n\
+         texgen = \"object_linear\"\n\
+         texgen_planes = [[0.5, 0, 0, 0.5], [0, 0, 0.5, 0.5], [0, 0, 0, {r}], [0, 0, 0, 1]]\n"
+    );
+    render(name, &text).1
+}
+
+/// GL 1.5 §3.8.1 and §3.8.7: r selects the volume's slice (texgen on r),
+/// and GL_TEXTURE_WRAP_R decides what r past 1 reads: the next slice of
+/// the checker inverts every cell; r = 1 + 1/16 repeats to slice 0 or
+/// clamps to slice 7 (odd, like slice 1).
+#[test]
+fn volumes_are_sliced_by_r_and_wrapped_by_wrap_r() {
+    let slice0 = volume_slice("slice0", 0.0625, "repeat");
+    let slice1 = volume_slice("slice1", 0.1875, "repeat");
+    let repeated = volume_slice("repeated", 1.0625, "repeat");
+    let clamped = volume_slice("clamped", 1.0625, "clamp_to_edge");
+    let white = |p: [u8; 3]| p[1] > 200;
+    for (i, (&a, &b)) in slice0.iter().zip(&slice1).enumerate() {
+        assert_ne!(white(a), white(b), "pixel {i}: {a:?} {b:?}");
+    }
+    assert!(slice0.iter().any(|&p| white(p)) && slice0.iter().any(|&p| !white(p)));
+    assert_eq!(repeated, slice0);
+    assert_eq!(clamped, slice1);
+}
