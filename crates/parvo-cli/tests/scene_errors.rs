@@ -564,3 +564,41 @@ fn captured_environments_are_checked() {
     );
     expect(&e, 5, 1, &["exactly one of", "`row` or `environment`"]);
 }
+
+/// A stencil mirror (GL 1.5 §4.1.5) is one plane, without shadow maps,
+/// with the last user clip plane (§2.11) left for its reflection.
+#[test]
+fn mirrors_are_checked() {
+    let dir = folder("mirror");
+    let plane = "[[object]]\nshape = \"plane\"\nmirror = true\n";
+    let e = error_in(&dir, &format!("{CAMERA}{plane}{plane}"));
+    expect(&e, 6, 1, &["only one object can be a mirror"]);
+    let e = error_in(
+        &dir,
+        &format!("{CAMERA}[[object]]\nshape = \"cube\"\nmirror = true\n"),
+    );
+    expect(&e, 3, 1, &["a mirror must be a `plane`"]);
+    let e = error_in(
+        &dir,
+        &format!("{CAMERA}[lighting]\n[[light]]\nposition = [0, 4, 0, 1]\nshadow = {{}}\n{plane}"),
+    );
+    expect(
+        &e,
+        7,
+        1,
+        &["cannot be combined with a shadow-casting light"],
+    );
+    let e = error_in(
+        &dir,
+        &format!(
+            "{CAMERA}{}{plane}",
+            "[[clip_plane]]\nplane = [0, 1, 0, 1]\n".repeat(6)
+        ),
+    );
+    expect(&e, 15, 1, &["at most 5 clip planes", "the mirror's"]);
+    let e = error_in(
+        &dir,
+        &format!("{CAMERA}[[object]]\nshape = \"plane\"\nmirror = 1\n"),
+    );
+    expect(&e, 5, 10, &["invalid type", "expected a boolean"]);
+}

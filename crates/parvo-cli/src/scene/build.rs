@@ -375,6 +375,16 @@ enum Pass {
         /// The object whose environment is captured.
         skip: usize,
     },
+    /// The mirror object alone, into the stencil.
+    MirrorMask {
+        /// The mirror.
+        mirror: usize,
+    },
+    /// Every object but the mirror, reflected through it.
+    Reflected {
+        /// The mirror.
+        mirror: usize,
+    },
     /// Depth only, from the shadowing light.
     Depth,
     /// The shadowing light alone, added through its shadow map (`texture`)
@@ -431,6 +441,9 @@ fn draw(
     lighting(gl, s, ov.lighting)?;
     fog(gl, s.fog.as_ref().filter(|_| ov.fog))?;
     let Some(((i, _), texture)) = shadow else {
+        if let Some(m) = s.objects.iter().position(|o| o.get_ref().mirror) {
+            reflection(gl, scene, s, names, ov, m, &view)?;
+        }
         return draw_objects(gl, scene, s, names, ov, Pass::Base, &view);
     };
     // The light's contribution is drawn apart, added where its map says
@@ -453,6 +466,69 @@ fn draw(
     draw_objects(gl, scene, s, names, ov, Pass::Shadowed { texture }, &view)?;
     gl.disable(Cap::Blend)?;
     gl.depth_func(CompareFunc::Less)
+}
+
+/// The stencil mirror `m` (examples/stencil_reflection.c): its pixels
+/// marked 1 in the stencil (colour and depth writes off), then every
+/// other object drawn where the stencil is 1 under the reflection R =
+/// O S(1, −1, 1) O⁻¹ through the mirror's plane (O its transform), lights
+/// given again under the reflected view, the winding flipped, and the
+/// last clip plane keeping only what lies behind the mirror. The mirror
+/// itself is drawn after, over it (its `blend` and `color` alpha).
+fn reflection(
+    gl: &mut Context,
+    scene: &Scene,
+    s: &SceneFile,
+    names: &[Vec<u32>],
+    ov: &Overrides,
+    m: usize,
+    view: &[f64; 16],
+) -> GlResult {
+    use parvo::pipeline::{FrontFace, StencilOp};
+    gl.clear_stencil(0)?;
+    gl.clear(ClearMask::STENCIL)?;
+    gl.enable(Cap::StencilTest)?;
+    gl.stencil_func(CompareFunc::Always, 1, !0)?;
+    gl.stencil_op(StencilOp::Keep, StencilOp::Keep, StencilOp::Replace)?;
+    gl.color_mask(false, false, false, false)?;
+    gl.depth_mask(false)?;
+    draw_objects(
+        gl,
+        scene,
+        s,
+        names,
+        ov,
+        Pass::MirrorMask { mirror: m },
+        view,
+    )?;
+    gl.color_mask(true, true, true, true)?;
+    gl.depth_mask(true)?;
+    gl.stencil_func(CompareFunc::Equal, 1, !0)?;
+    gl.stencil_op(StencilOp::Keep, StencilOp::Keep, StencilOp::Keep)?;
+    let o = s.objects[m].get_ref();
+    let [angle, ax, ay, az] = o.rotate;
+    let axis = glam::Vec3::new(ax, ay, az).normalize_or(glam::Vec3::Z);
+    let placed = glam::Mat4::from_translation(o.translate.into())
+        * glam::Mat4::from_axis_angle(axis, angle.to_radians())
+        * glam::Mat4::from_scale(o.scale.into());
+    let mirror =
+        placed * glam::Mat4::from_scale(glam::Vec3::new(1.0, -1.0, 1.0)) * placed.inverse();
+    let plane = MAX_CLIP_PLANES - 1;
+    gl.push_matrix()?;
+    gl.mult_matrix(placed)?;
+    gl.clip_plane(plane, [0.0, -1.0, 0.0, 0.0])?;
+    gl.pop_matrix()?;
+    gl.enable(Cap::ClipPlane(plane))?;
+    gl.push_matrix()?;
+    gl.mult_matrix(mirror)?;
+    lighting(gl, s, ov.lighting)?;
+    gl.front_face(FrontFace::Cw)?;
+    draw_objects(gl, scene, s, names, ov, Pass::Reflected { mirror: m }, view)?;
+    gl.front_face(FrontFace::Ccw)?;
+    gl.pop_matrix()?;
+    gl.disable(Cap::ClipPlane(plane))?;
+    gl.disable(Cap::StencilTest)?;
+    lighting(gl, s, ov.lighting)
 }
 
 /// Pass 1 of the shadow map: the scene's depth from light `i` into the
@@ -572,7 +648,12 @@ fn draw_objects(
 ) -> GlResult {
     let lit = ov.lighting && s.lighting.is_some() && pass != Pass::Depth;
     for (o, object) in s.objects.iter().enumerate() {
-        if pass == (Pass::Capture { skip: o }) {
+        let drawn = match pass {
+            Pass::Capture { skip } | Pass::Reflected { mirror: skip } => o != skip,
+            Pass::MirrorMask { mirror } => o == mirror,
+            _ => true,
+        };
+        if !drawn {
             continue;
         }
         let object = object.get_ref();
@@ -647,7 +728,7 @@ fn draw_objects(
             (Some(Shape::Teapot), None) | (None, None) => {}
         }
         per_object(gl, object, ov, false)?;
-        for k in s.clip_planes.len()..MAX_CLIP_PLANES {
+        for k in s.clip_planes.len()..s.clip_planes.len() + own.len() {
             gl.disable(Cap::ClipPlane(k))?;
         }
         gl.pop_matrix()?;

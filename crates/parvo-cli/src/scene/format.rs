@@ -298,6 +298,10 @@ pub struct Object {
     /// glPolygonMode(GL_FRONT_AND_BACK, GL_LINE).
     #[serde(default)]
     pub wireframe: bool,
+    /// A stencil mirror (a `plane`): the other objects are drawn reflected
+    /// through it where it covers the picture, before it is drawn.
+    #[serde(default)]
+    pub mirror: bool,
     /// GL_CULL_FACE (back faces).
     #[serde(default)]
     pub cull: bool,

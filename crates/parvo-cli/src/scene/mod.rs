@@ -48,6 +48,7 @@ impl Scene {
         let mut notes = Vec::new();
         check_camera(&source, &file)?;
         check_clip_planes(&source, &file)?;
+        check_mirror(&source, &file)?;
         if let Some(light) = file.lights.get(parvo::pipeline::MAX_LIGHTS) {
             return Err(source.error_at(
                 &light.span(),
@@ -327,6 +328,45 @@ fn check_clip_planes(source: &Source, file: &SceneFile) -> Result<(), SceneError
     for p in &file.clip_planes {
         if !plane_ok(&p.get_ref().plane) {
             return Err(source.error_at(&p.span(), plane_message(&p.get_ref().plane)));
+        }
+    }
+    Ok(())
+}
+
+/// At most one mirror, a `plane`, in a scene without a shadowing light,
+/// leaving the last clip plane free for the reflection.
+fn check_mirror(source: &Source, file: &SceneFile) -> Result<(), SceneError> {
+    let mut mirrors = file.objects.iter().filter(|o| o.get_ref().mirror);
+    let Some(first) = mirrors.next() else {
+        return Ok(());
+    };
+    if let Some(second) = mirrors.next() {
+        return Err(source.error_at(&second.span(), "only one object can be a mirror"));
+    }
+    if first.get_ref().shape != Some(format::Shape::Plane) {
+        return Err(source.error_at(&first.span(), "a mirror must be a `plane`"));
+    }
+    if file.lights.iter().any(|l| l.get_ref().shadow.is_some()) {
+        return Err(source.error_at(
+            &first.span(),
+            "a mirror cannot be combined with a shadow-casting light",
+        ));
+    }
+    for o in &file.objects {
+        let own = o
+            .get_ref()
+            .clip_planes
+            .as_ref()
+            .map_or(0, |p| p.get_ref().len());
+        if file.clip_planes.len() + own >= MAX_CLIP_PLANES {
+            return Err(source.error_at(
+                &o.span(),
+                format!(
+                    "with a mirror, an object can have at most {} clip planes (the scene's and \
+                     its own): the last is the mirror's",
+                    MAX_CLIP_PLANES - 1
+                ),
+            ));
         }
     }
     Ok(())
