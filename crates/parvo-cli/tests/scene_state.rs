@@ -133,3 +133,40 @@ fn volumes_are_sliced_by_r_and_wrapped_by_wrap_r() {
     assert_eq!(repeated, slice0);
     assert_eq!(clamped, slice1);
 }
+
+/// GL 1.5 §4.1.5: the reflection is drawn only where the stencil holds
+/// the mirror's pixels. With a fully transparent mirror the picture
+/// differs from the same scene without `mirror` only inside the mirror's
+/// footprint (taken from the mirror drawn alone, opaque white), and does
+/// differ there (the sphere's reflection).
+#[test]
+fn the_reflection_stays_inside_the_mirror() {
+    let camera = "[output]\nsize = [40, 30]\nbackground = [0, 0, 0]\n\
+        [camera]\neye = [0, 1.5, 3]\ntarget = [0, 0, 0]\n[lighting]\nambient = [1, 1, 1]\n";
+    let floor = |mirror: bool, alpha: f32| {
+        format!(
+            "[[object]]\nshape = \"plane\"\nsize = 1\nsegments = [1, 1]\nmirror = {mirror}\n\
+             blend = \"alpha\"\ncolor = [1, 1, 1, {alpha}]\n"
+        )
+    };
+    let ball = "[[object]]\nshape = \"sphere\"\nsize = 0.4\ntranslate = [0.3, 0.5, -0.6]\n\
+        color = [1, 0.5, 0.2, 1]\n";
+    let (_, with) = render("mirror_on", &format!("{camera}{}{ball}", floor(true, 0.0)));
+    let (_, without) = render(
+        "mirror_off",
+        &format!("{camera}{}{ball}", floor(false, 0.0)),
+    );
+    let (_, footprint) = render("mirror_alone", &format!("{camera}{}", floor(false, 1.0)));
+    let mut inside = 0;
+    for i in 0..with.len() {
+        if with[i] != without[i] {
+            assert_eq!(
+                footprint[i],
+                [255, 255, 255],
+                "pixel {i} outside the mirror"
+            );
+            inside += 1;
+        }
+    }
+    assert!(inside > 10, "only {inside} reflected pixels");
+}
