@@ -146,7 +146,7 @@ fn an_object_needs_one_shape_or_mesh() {
         &e,
         5,
         1,
-        &["exactly one of `image`, `procedural`, `cube_faces` or `cube_map`"],
+        &["exactly one of `image`, `procedural`, `cube_faces`, `cube_map`, `volume`, `row` or `environment`"],
     );
 }
 
@@ -408,4 +408,197 @@ fn projectors_are_checked() {
     expect(&e, 5, 1, &["`position` and `target` must differ"]);
     let e = error_in(&dir, &unit("{ target = [0, 0, 0] }"));
     expect(&e, 7, 13, &["missing field `position`"]);
+}
+
+/// GL 1.5 §3.8.13 (tables 3.24–3.26): the combiner's keys take only GL's
+/// functions, sources, operands and scales, and only under GL_COMBINE.
+#[test]
+fn combiner_keys_are_checked() {
+    let dir = folder("combine");
+    let unit = |keys: &str| {
+        format!("{CAMERA}[[object]]\nshape = \"cube\"\n[[object.texture]]\nprocedural = \"checker\"\n{keys}\n")
+    };
+    let e = error_in(&dir, &unit("rgb_scale = 2"));
+    expect(
+        &e,
+        5,
+        1,
+        &["`rgb_scale` is used only with `env = \"combine\"`"],
+    );
+    let e = error_in(&dir, &unit("env = \"combine\"\nrgb_scale = 3"));
+    expect(&e, 8, 13, &["a scale of 1, 2 or 4, found 3"]);
+    let e = error_in(
+        &dir,
+        &unit("env = \"combine\"\nsource_rgb = [\"texture8\"]"),
+    );
+    expect(&e, 8, 14, &["unknown source `texture8`", "`texture7`"]);
+    let e = error_in(
+        &dir,
+        &unit("env = \"combine\"\nsource_alpha = [\"texture\", \"previous\", \"constant\", \"texture\"]"),
+    );
+    expect(&e, 8, 16, &["1 to 3 arguments", "found 4"]);
+    let e = error_in(
+        &dir,
+        &unit("env = \"combine\"\noperand_alpha = [\"src_color\"]"),
+    );
+    expect(
+        &e,
+        8,
+        18,
+        &["unknown variant `src_color`", "`one_minus_src_alpha`"],
+    );
+    let e = error_in(
+        &dir,
+        &unit("env = \"combine\"\ncombine_alpha = \"dot3_rgb\""),
+    );
+    expect(&e, 8, 17, &["unknown variant `dot3_rgb`"]);
+}
+
+/// GL 1.5 §3.8.1: a volume's side is at most GL_MAX_3D_TEXTURE_SIZE, the
+/// volume and row sources name known kinds and exclude the other sources,
+/// and GL_TEXTURE_WRAP_R belongs to a volume.
+#[test]
+fn volumes_and_rows_are_checked() {
+    let dir = folder("volume");
+    let unit =
+        |keys: &str| format!("{CAMERA}[[object]]\nshape = \"cube\"\n[[object.texture]]\n{keys}\n");
+    let e = error_in(&dir, &unit("volume = \"wood\"\nvolume_size = 257"));
+    expect(&e, 7, 15, &["volume side from 1 to 256, found 257"]);
+    let e = error_in(&dir, &unit("volume = \"wood\"\nvolume_size = 0"));
+    expect(&e, 7, 15, &["size from 1"]);
+    let e = error_in(&dir, &unit("volume = \"oak\""));
+    expect(
+        &e,
+        6,
+        10,
+        &["unknown variant `oak`", "`wood`", "`marble`", "`checker3d`"],
+    );
+    let e = error_in(&dir, &unit("row = \"plaid\""));
+    expect(
+        &e,
+        6,
+        7,
+        &["unknown variant `plaid`", "`rainbow`", "`contours`"],
+    );
+    let e = error_in(&dir, &unit("volume = \"wood\"\nrow = \"rainbow\""));
+    expect(&e, 5, 1, &["exactly one of", "`row` or `environment`"]);
+    let e = error_in(&dir, &unit("procedural = \"checker\"\nwrap_r = \"clamp\""));
+    expect(
+        &e,
+        5,
+        1,
+        &["`wrap_r` and `volume_size` are used only with `volume`"],
+    );
+    let e = error_in(&dir, &unit("row = \"rainbow\"\nvolume_size = 8"));
+    expect(&e, 5, 1, &["used only with `volume`"]);
+}
+
+/// GL 1.5 §2.11: at most GL_MAX_CLIP_PLANES (6) user planes reach an
+/// object, the scene's and its own together, and each needs a normal.
+#[test]
+fn clip_planes_are_checked() {
+    let dir = folder("clip_planes");
+    let plane = "[[clip_plane]]\nplane = [0, 1, 0, 0]\n";
+    let e = error_in(&dir, &format!("{CAMERA}{}", plane.repeat(7)));
+    expect(&e, 15, 1, &["too many clip planes", "at most 6"]);
+    let e = error_in(
+        &dir,
+        &format!("{CAMERA}[[clip_plane]]\nplane = [0, 0, 0, 1]\n"),
+    );
+    expect(
+        &e,
+        3,
+        1,
+        &["(a, b, c) not zero", "found [0.0, 0.0, 0.0, 1.0]"],
+    );
+    let e = error_in(
+        &dir,
+        &format!("{CAMERA}[[clip_plane]]\nplane = [0, 1, 0]\n"),
+    );
+    expect(
+        &e,
+        4,
+        9,
+        &["invalid length 3", "expected an array of length 4"],
+    );
+    let own = |planes: &str| {
+        format!(
+            "{CAMERA}{}[[object]]\nshape = \"cube\"\nclip_planes = {planes}\n",
+            plane.repeat(4)
+        )
+    };
+    let e = error_in(&dir, &own("[[1, 0, 0, 0], [0, 0, 1, 0], [0, 1, 1, 0]]"));
+    expect(
+        &e,
+        13,
+        15,
+        &[
+            "too many clip planes",
+            "the scene's 4 and the object's 3",
+            "than 6",
+        ],
+    );
+    let e = error_in(&dir, &own("[[0, 0, 0, 0]]"));
+    expect(&e, 13, 15, &["(a, b, c) not zero"]);
+}
+
+/// GL 1.5 §3.8.6: a captured environment is a cube map made by the
+/// scene itself; its keys are checked like any other unit's.
+#[test]
+fn captured_environments_are_checked() {
+    let dir = folder("environment");
+    let unit = |keys: &str| {
+        format!("{CAMERA}[[object]]\nshape = \"sphere\"\n[[object.texture]]\n{keys}\n")
+    };
+    let e = error_in(&dir, &unit("environment = { capture = false }"));
+    expect(&e, 6, 15, &["expected `capture = true`", "`cube_faces`"]);
+    let e = error_in(&dir, &unit("environment = { capture = true, size = 0 }"));
+    expect(&e, 6, 40, &["size from 1"]);
+    let e = error_in(&dir, &unit("environment = { capture = true, faces = 6 }"));
+    expect(&e, 6, 33, &["unknown field `faces`", "`center`"]);
+    let e = error_in(&dir, &unit("environment = { size = 32 }"));
+    expect(&e, 6, 15, &["missing field `capture`"]);
+    let e = error_in(
+        &dir,
+        &unit("cube_map = \"sky\"\nenvironment = { capture = true }"),
+    );
+    expect(&e, 5, 1, &["exactly one of", "`row` or `environment`"]);
+}
+
+/// A stencil mirror (GL 1.5 §4.1.5) is one plane, without shadow maps,
+/// with the last user clip plane (§2.11) left for its reflection.
+#[test]
+fn mirrors_are_checked() {
+    let dir = folder("mirror");
+    let plane = "[[object]]\nshape = \"plane\"\nmirror = true\n";
+    let e = error_in(&dir, &format!("{CAMERA}{plane}{plane}"));
+    expect(&e, 6, 1, &["only one object can be a mirror"]);
+    let e = error_in(
+        &dir,
+        &format!("{CAMERA}[[object]]\nshape = \"cube\"\nmirror = true\n"),
+    );
+    expect(&e, 3, 1, &["a mirror must be a `plane`"]);
+    let e = error_in(
+        &dir,
+        &format!("{CAMERA}[lighting]\n[[light]]\nposition = [0, 4, 0, 1]\nshadow = {{}}\n{plane}"),
+    );
+    expect(
+        &e,
+        7,
+        1,
+        &["cannot be combined with a shadow-casting light"],
+    );
+    let e = error_in(
+        &dir,
+        &format!(
+            "{CAMERA}{}{plane}",
+            "[[clip_plane]]\nplane = [0, 1, 0, 1]\n".repeat(6)
+        ),
+    );
+    expect(&e, 15, 1, &["at most 5 clip planes", "the mirror's"]);
+    let e = error_in(
+        &dir,
+        &format!("{CAMERA}[[object]]\nshape = \"plane\"\nmirror = 1\n"),
+    );
+    expect(&e, 5, 10, &["invalid type", "expected a boolean"]);
 }

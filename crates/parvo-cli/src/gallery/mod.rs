@@ -6,7 +6,7 @@ mod bump_wall;
 pub(crate) mod common;
 pub(crate) mod cube_map;
 mod env;
-mod env_map;
+pub(crate) mod env_map;
 mod filters;
 pub mod index;
 mod lecture;
@@ -21,7 +21,7 @@ mod points_lines;
 mod projector;
 mod shadow;
 pub(crate) mod shapes;
-mod solid;
+pub(crate) mod solid;
 mod texgen;
 mod wrap;
 

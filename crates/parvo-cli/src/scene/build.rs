@@ -11,8 +11,8 @@ use crate::gallery::mipmaps::{tint_texel, LEVEL_TINTS};
 use crate::gallery::shapes::{self, Shade};
 use anyhow::{anyhow, Result};
 use parvo::pipeline::{
-    BlendFactor, ColorControl, CombineRgb, CompareFunc, CullFace, Face, FogMode, PolygonMode,
-    Primitive, TexEnvMode,
+    BlendFactor, ColorControl, CompareFunc, CullFace, Face, FogMode, PolygonMode, Primitive,
+    TexEnvMode,
 };
 use parvo::texture::{
     AreaFilter, BaseFormat, MagFilter, MinFilter, PixelFormat, PixelType, TextureCompareMode, Wrap,
@@ -25,6 +25,28 @@ use parvo_gl::{
 
 const T2D: TextureTarget = TextureTarget::Texture2D;
 const CUBE: TextureTarget = TextureTarget::CubeMap;
+const T1D: TextureTarget = TextureTarget::Texture1D;
+const T3D: TextureTarget = TextureTarget::Texture3D;
+
+/// Every unit target's enable, in GL's precedence order (§3.8.15: cube
+/// map over 3D over 2D over 1D).
+const TARGET_CAPS: [Cap; 4] = [
+    Cap::TextureCubeMap,
+    Cap::Texture3D,
+    Cap::Texture2D,
+    Cap::Texture1D,
+];
+
+/// The target of a unit holding `image`, and its enable.
+fn unit_target(image: &UnitImage) -> (TextureTarget, Cap) {
+    match image {
+        UnitImage::Flat(_) => (T2D, Cap::Texture2D),
+        UnitImage::Cube(_) => (CUBE, Cap::TextureCubeMap),
+        UnitImage::Volume { .. } => (T3D, Cap::Texture3D),
+        UnitImage::Row(_) => (T1D, Cap::Texture1D),
+        UnitImage::Captured { .. } => (CUBE, Cap::TextureCubeMap),
+    }
+}
 
 /// What the viewer changes over the scene file's own settings.
 #[derive(Debug, Clone, PartialEq)]
@@ -75,6 +97,21 @@ pub struct Renderer {
     tinted: Vec<Vec<bool>>,
     /// The shadow map's texture, when a light casts shadows.
     shadow: Option<u32>,
+    /// The cube maps captured from the scene before each frame.
+    captures: Vec<Capture>,
+}
+
+/// A unit's environment cube map, captured from the scene.
+#[derive(Debug, Clone, Copy)]
+struct Capture {
+    /// The object whose unit it is (left out of its own capture).
+    object: usize,
+    /// The cube map.
+    texture: u32,
+    /// Each face's side.
+    side: u32,
+    /// The point seen from, in world coordinates.
+    center: [f64; 3],
 }
 
 impl Renderer {
@@ -83,6 +120,7 @@ impl Renderer {
         let mut gl = Context::new(width, height)?;
         let mut names = Vec::new();
         let mut tinted = Vec::new();
+        let mut captures = Vec::new();
         for (object, images) in scene.file.objects.iter().zip(&scene.images) {
             let mut object_names = Vec::new();
             let mut object_tints = Vec::new();
@@ -97,6 +135,20 @@ impl Renderer {
                     }
                     UnitImage::Cube(faces) => {
                         upload_cube(&mut gl, name, faces, srgb).map_err(gl_err)?
+                    }
+                    UnitImage::Volume { side, rgba } => {
+                        upload_volume(&mut gl, name, *side, rgba).map_err(gl_err)?
+                    }
+                    UnitImage::Row(rgba) => upload_row(&mut gl, name, rgba).map_err(gl_err)?,
+                    UnitImage::Captured { size, center } => {
+                        let side = (*size).min(width).min(height);
+                        allocate_cube(&mut gl, name, side).map_err(gl_err)?;
+                        captures.push(Capture {
+                            object: names.len(),
+                            texture: name,
+                            side,
+                            center: *center,
+                        });
                     }
                 }
                 object_names.push(name);
@@ -120,12 +172,16 @@ impl Renderer {
             names,
             tinted,
             shadow,
+            captures,
         })
     }
 
     /// Draws `state` (the scene at some time) over the whole framebuffer.
     pub fn draw(&mut self, scene: &Scene, state: &SceneFile, ov: &Overrides) -> Result<()> {
         self.retint(scene, ov).map_err(gl_err)?;
+        for c in &self.captures {
+            capture(&mut self.gl, scene, state, &self.names, c, ov).map_err(gl_err)?;
+        }
         draw(&mut self.gl, scene, state, &self.names, self.shadow, ov).map_err(gl_err)?;
         if let Some(e) = self.gl.get_error() {
             return Err(anyhow!("GL error while drawing the scene: {e}"));
@@ -206,6 +262,95 @@ fn upload_cube(gl: &mut Context, name: u32, faces: &[TexImage; 6], srgb: bool) -
     gl.generate_mipmap(CUBE)
 }
 
+/// Allocates cube map `name` with six `side`² RGB faces (no texels yet)
+/// that rebuild their pyramids when copied into (GL_GENERATE_MIPMAP).
+fn allocate_cube(gl: &mut Context, name: u32, side: u32) -> GlResult {
+    gl.active_texture(0)?;
+    gl.bind_texture(CUBE, name)?;
+    for face in parvo_gl::CubeFace::ALL {
+        gl.tex_image_2d(
+            TextureTarget::CubeMapFace(face),
+            0,
+            BaseFormat::Rgb,
+            side as i32,
+            side as i32,
+            0,
+            PixelFormat::Rgb,
+            PixelType::UnsignedByte,
+            None,
+        )?;
+    }
+    gl.tex_parameter(CUBE, TexParam::GenerateMipmap(true))
+}
+
+/// The scene seen from `c.center` down each axis (90° square views, the
+/// gallery's face cameras), drawn in the framebuffer's corner without
+/// `c.object` and copied into the faces by glCopyTexSubImage2D. Shadows
+/// are left out of the capture.
+fn capture(
+    gl: &mut Context,
+    scene: &Scene,
+    s: &SceneFile,
+    names: &[Vec<u32>],
+    c: &Capture,
+    ov: &Overrides,
+) -> GlResult {
+    let side = c.side as i32;
+    gl.viewport(0, 0, side, side)?;
+    let [r, g, b] = s.output.background.map(|c| c.0);
+    gl.clear_color(r, g, b, 1.0)?;
+    gl.enable(Cap::DepthTest)?;
+    gl.depth_func(CompareFunc::Less)?;
+    gl.enable(Cap::Normalize)?;
+    gl.hint(HintTarget::PerspectiveCorrection, HintMode::Nicest)?;
+    let [x, y, z] = c.center;
+    for face in parvo_gl::CubeFace::ALL {
+        gl.clear(ClearMask::COLOR | ClearMask::DEPTH)?;
+        gl.matrix_mode(MatrixMode::Projection)?;
+        gl.load_identity()?;
+        let far = *s.camera.far.get_ref();
+        glu::perspective(gl, 90.0, 1.0, 0.05, far)?;
+        gl.matrix_mode(MatrixMode::Modelview)?;
+        gl.load_identity()?;
+        let (d, up) = crate::gallery::env_map::face_camera(face);
+        let [dx, dy, dz] = d.map(f64::from);
+        let [ux, uy, uz] = up.map(f64::from);
+        glu::look_at(gl, x, y, z, x + dx, y + dy, z + dz, ux, uy, uz)?;
+        lighting(gl, s, ov.lighting)?;
+        fog(gl, s.fog.as_ref().filter(|_| ov.fog))?;
+        scene_clip_planes(gl, s)?;
+        let eye_to_world = eye_to_world([x, y, z], [x + dx, y + dy, z + dz], [ux, uy, uz]);
+        let pass = Pass::Capture { skip: c.object };
+        draw_objects(gl, scene, s, names, ov, pass, &eye_to_world)?;
+        gl.active_texture(0)?;
+        gl.bind_texture(CUBE, c.texture)?;
+        let target = TextureTarget::CubeMapFace(face);
+        gl.copy_tex_sub_image_2d(target, 0, 0, 0, 0, 0, side, side)?;
+    }
+    Ok(())
+}
+
+/// Specifies 3D texture `name` from a `side`³ RGBA volume with its
+/// pyramid (glGenerateMipmap shrinks all three dimensions).
+fn upload_volume(gl: &mut Context, name: u32, side: u32, rgba: &[u8]) -> GlResult {
+    gl.active_texture(0)?;
+    gl.bind_texture(T3D, name)?;
+    let n = side as i32;
+    let (format, ty) = (PixelFormat::Rgba, PixelType::UnsignedByte);
+    gl.tex_image_3d(0, BaseFormat::Rgba, [n; 3], 0, format, ty, Some(rgba))?;
+    gl.generate_mipmap(T3D)
+}
+
+/// Specifies 1D texture `name` from a row of RGBA texels with its pyramid.
+fn upload_row(gl: &mut Context, name: u32, rgba: &[u8]) -> GlResult {
+    gl.active_texture(0)?;
+    gl.bind_texture(T1D, name)?;
+    let (format, ty) = (PixelFormat::Rgba, PixelType::UnsignedByte);
+    let width = (rgba.len() / 4) as i32;
+    gl.tex_image_1d(0, BaseFormat::Rgba, width, 0, format, ty, Some(rgba))?;
+    gl.generate_mipmap(T1D)
+}
+
 fn tex_image(gl: &mut Context, level: i32, w: u32, h: u32, rgba: &[u8]) -> GlResult {
     gl.tex_image_2d(
         T2D,
@@ -225,6 +370,21 @@ fn tex_image(gl: &mut Context, level: i32, w: u32, h: u32, rgba: &[u8]) -> GlRes
 enum Pass {
     /// The picture (without the shadowing light when there is one).
     Base,
+    /// An environment capture: the picture but for object `skip`.
+    Capture {
+        /// The object whose environment is captured.
+        skip: usize,
+    },
+    /// The mirror object alone, into the stencil.
+    MirrorMask {
+        /// The mirror.
+        mirror: usize,
+    },
+    /// Every object but the mirror, reflected through it.
+    Reflected {
+        /// The mirror.
+        mirror: usize,
+    },
     /// Depth only, from the shadowing light.
     Depth,
     /// The shadowing light alone, added through its shadow map (`texture`)
@@ -276,15 +436,20 @@ fn draw(
     };
     gl.hint(HintTarget::PerspectiveCorrection, hint)?;
     camera(gl, &s.camera, w as f64 / h as f64)?;
+    let view = eye_to_world(s.camera.eye, s.camera.target, s.camera.up);
+    scene_clip_planes(gl, s)?;
     lighting(gl, s, ov.lighting)?;
     fog(gl, s.fog.as_ref().filter(|_| ov.fog))?;
     let Some(((i, _), texture)) = shadow else {
-        return draw_objects(gl, scene, s, names, ov, Pass::Base);
+        if let Some(m) = s.objects.iter().position(|o| o.get_ref().mirror) {
+            reflection(gl, scene, s, names, ov, m, &view)?;
+        }
+        return draw_objects(gl, scene, s, names, ov, Pass::Base, &view);
     };
     // The light's contribution is drawn apart, added where its map says
     // a point is lit (GL_ONE, GL_ONE over the same depths).
     gl.disable(Cap::Light(i))?;
-    draw_objects(gl, scene, s, names, ov, Pass::Base)?;
+    draw_objects(gl, scene, s, names, ov, Pass::Base, &view)?;
     for k in 0..s.lights.len() {
         if k != i {
             gl.disable(Cap::Light(k))?;
@@ -298,9 +463,72 @@ fn draw(
     gl.enable(Cap::Blend)?;
     gl.blend_func(BlendFactor::One, BlendFactor::One)?;
     gl.depth_func(CompareFunc::LessEqual)?;
-    draw_objects(gl, scene, s, names, ov, Pass::Shadowed { texture })?;
+    draw_objects(gl, scene, s, names, ov, Pass::Shadowed { texture }, &view)?;
     gl.disable(Cap::Blend)?;
     gl.depth_func(CompareFunc::Less)
+}
+
+/// The stencil mirror `m` (examples/stencil_reflection.c): its pixels
+/// marked 1 in the stencil (colour and depth writes off), then every
+/// other object drawn where the stencil is 1 under the reflection R =
+/// O S(1, −1, 1) O⁻¹ through the mirror's plane (O its transform), lights
+/// given again under the reflected view, the winding flipped, and the
+/// last clip plane keeping only what lies behind the mirror. The mirror
+/// itself is drawn after, over it (its `blend` and `color` alpha).
+fn reflection(
+    gl: &mut Context,
+    scene: &Scene,
+    s: &SceneFile,
+    names: &[Vec<u32>],
+    ov: &Overrides,
+    m: usize,
+    view: &[f64; 16],
+) -> GlResult {
+    use parvo::pipeline::{FrontFace, StencilOp};
+    gl.clear_stencil(0)?;
+    gl.clear(ClearMask::STENCIL)?;
+    gl.enable(Cap::StencilTest)?;
+    gl.stencil_func(CompareFunc::Always, 1, !0)?;
+    gl.stencil_op(StencilOp::Keep, StencilOp::Keep, StencilOp::Replace)?;
+    gl.color_mask(false, false, false, false)?;
+    gl.depth_mask(false)?;
+    draw_objects(
+        gl,
+        scene,
+        s,
+        names,
+        ov,
+        Pass::MirrorMask { mirror: m },
+        view,
+    )?;
+    gl.color_mask(true, true, true, true)?;
+    gl.depth_mask(true)?;
+    gl.stencil_func(CompareFunc::Equal, 1, !0)?;
+    gl.stencil_op(StencilOp::Keep, StencilOp::Keep, StencilOp::Keep)?;
+    let o = s.objects[m].get_ref();
+    let [angle, ax, ay, az] = o.rotate;
+    let axis = glam::Vec3::new(ax, ay, az).normalize_or(glam::Vec3::Z);
+    let placed = glam::Mat4::from_translation(o.translate.into())
+        * glam::Mat4::from_axis_angle(axis, angle.to_radians())
+        * glam::Mat4::from_scale(o.scale.into());
+    let mirror =
+        placed * glam::Mat4::from_scale(glam::Vec3::new(1.0, -1.0, 1.0)) * placed.inverse();
+    let plane = MAX_CLIP_PLANES - 1;
+    gl.push_matrix()?;
+    gl.mult_matrix(placed)?;
+    gl.clip_plane(plane, [0.0, -1.0, 0.0, 0.0])?;
+    gl.pop_matrix()?;
+    gl.enable(Cap::ClipPlane(plane))?;
+    gl.push_matrix()?;
+    gl.mult_matrix(mirror)?;
+    lighting(gl, s, ov.lighting)?;
+    gl.front_face(FrontFace::Cw)?;
+    draw_objects(gl, scene, s, names, ov, Pass::Reflected { mirror: m }, view)?;
+    gl.front_face(FrontFace::Ccw)?;
+    gl.pop_matrix()?;
+    gl.disable(Cap::ClipPlane(plane))?;
+    gl.disable(Cap::StencilTest)?;
+    lighting(gl, s, ov.lighting)
 }
 
 /// Pass 1 of the shadow map: the scene's depth from light `i` into the
@@ -325,12 +553,13 @@ fn depth_pass(
     gl.enable(Cap::DepthTest)?;
     gl.depth_func(CompareFunc::Less)?;
     light_view(gl, s, i, map)?;
+    scene_clip_planes(gl, s)?;
     gl.matrix_mode(MatrixMode::Modelview)?;
     gl.color_mask(false, false, false, false)?;
     gl.enable(Cap::PolygonOffsetFill)?;
     gl.polygon_offset(map.offset[0], map.offset[1])?;
     gl.disable(Cap::Lighting)?;
-    draw_objects(gl, scene, s, names, ov, Pass::Depth)?;
+    draw_objects(gl, scene, s, names, ov, Pass::Depth, &IDENTITY)?;
     gl.disable(Cap::PolygonOffsetFill)?;
     gl.color_mask(true, true, true, true)?;
     gl.active_texture(0)?;
@@ -415,20 +644,31 @@ fn draw_objects(
     names: &[Vec<u32>],
     ov: &Overrides,
     pass: Pass,
+    eye_to_world: &[f64; 16],
 ) -> GlResult {
     let lit = ov.lighting && s.lighting.is_some() && pass != Pass::Depth;
     for (o, object) in s.objects.iter().enumerate() {
+        let drawn = match pass {
+            Pass::Capture { skip } | Pass::Reflected { mirror: skip } => o != skip,
+            Pass::MirrorMask { mirror } => o == mirror,
+            _ => true,
+        };
+        if !drawn {
+            continue;
+        }
         let object = object.get_ref();
         let units = if ov.textures && pass != Pass::Depth {
             names[o].len()
         } else {
             0
         };
-        let cubes: Vec<bool> = scene.images[o]
+        let targets: Vec<(TextureTarget, Cap)> = scene.images[o].iter().map(unit_target).collect();
+        let captured: Vec<bool> = scene.images[o]
             .iter()
-            .map(|i| matches!(i, UnitImage::Cube(_)))
+            .map(|i| matches!(i, UnitImage::Captured { .. }))
             .collect();
-        units_state(gl, object, &names[o][..units], &cubes, ov)?;
+        let world = (&captured[..], eye_to_world);
+        units_state(gl, object, &names[o][..units], &targets, world, ov)?;
         if let Pass::Shadowed { texture } = pass {
             // The view matrix alone is on the stack: world-space planes.
             if units < parvo::MAX_TEXTURE_UNITS {
@@ -444,6 +684,13 @@ fn draw_objects(
         }
         let [sx, sy, sz] = object.scale;
         gl.scalef(sx, sy, sz)?;
+        // The object's planes, under its transform: object coordinates.
+        let own = object.clip_planes.as_ref().map_or(&[][..], |p| p.get_ref());
+        for (k, &plane) in own.iter().enumerate() {
+            let k = s.clip_planes.len() + k;
+            gl.clip_plane(k, plane)?;
+            gl.enable(Cap::ClipPlane(k))?;
+        }
         let mesh = scene.meshes[o].as_ref();
         let mut color = object.color;
         if let (Some(d), true) = (mesh.and_then(|m| m.diffuse), color == [1.0; 4]) {
@@ -481,10 +728,59 @@ fn draw_objects(
             (Some(Shape::Teapot), None) | (None, None) => {}
         }
         per_object(gl, object, ov, false)?;
+        for k in s.clip_planes.len()..s.clip_planes.len() + own.len() {
+            gl.disable(Cap::ClipPlane(k))?;
+        }
         gl.pop_matrix()?;
     }
     // Leave every unit off and its matrix the identity.
-    units_state(gl, &format::Object::empty(), &[], &[], ov)
+    units_state(gl, &format::Object::empty(), &[], &[], (&[], &IDENTITY), ov)
+}
+
+/// The identity matrix, column-major.
+const IDENTITY: [f64; 16] = [
+    1.0, 0.0, 0.0, 0.0, 0.0, 1.0, 0.0, 0.0, 0.0, 0.0, 1.0, 0.0, 0.0, 0.0, 0.0, 1.0,
+];
+
+/// The inverse of gluLookAt(eye, target, up)'s rotation (its transpose),
+/// column-major: eye-space directions to world directions.
+fn eye_to_world(eye: [f64; 3], target: [f64; 3], up: [f64; 3]) -> [f64; 16] {
+    let norm = |v: [f64; 3]| {
+        let l = (v[0] * v[0] + v[1] * v[1] + v[2] * v[2]).sqrt();
+        v.map(|c| c / l)
+    };
+    let cross = |a: [f64; 3], b: [f64; 3]| {
+        [
+            a[1] * b[2] - a[2] * b[1],
+            a[2] * b[0] - a[0] * b[2],
+            a[0] * b[1] - a[1] * b[0],
+        ]
+    };
+    let f = norm([0, 1, 2].map(|k| target[k] - eye[k]));
+    let side = norm(cross(f, up));
+    let u = cross(side, f);
+    [
+        side[0], side[1], side[2], 0.0, u[0], u[1], u[2], 0.0, -f[0], -f[1], -f[2], 0.0, 0.0, 0.0,
+        0.0, 1.0,
+    ]
+}
+
+/// GL_MAX_CLIP_PLANES.
+const MAX_CLIP_PLANES: usize = parvo::raster::clip::MAX_CLIP_PLANES;
+
+/// The scene's clip planes, given under the view matrix alone (world
+/// coordinates), on; the rest off.
+fn scene_clip_planes(gl: &mut Context, s: &SceneFile) -> GlResult {
+    for k in 0..MAX_CLIP_PLANES {
+        match s.clip_planes.get(k) {
+            Some(p) => {
+                gl.clip_plane(k, p.get_ref().plane)?;
+                gl.enable(Cap::ClipPlane(k))?;
+            }
+            None => gl.disable(Cap::ClipPlane(k))?,
+        }
+    }
+    Ok(())
 }
 
 fn camera(gl: &mut Context, c: &format::Camera, aspect: f64) -> GlResult {
@@ -640,7 +936,8 @@ fn units_state(
     gl: &mut Context,
     o: &format::Object,
     names: &[u32],
-    cubes: &[bool],
+    targets: &[(TextureTarget, Cap)],
+    (captured, eye_to_world): (&[bool], &[f64; 16]),
     ov: &Overrides,
 ) -> GlResult {
     for u in 0..parvo::MAX_TEXTURE_UNITS {
@@ -649,8 +946,9 @@ fn units_state(
         gl.load_identity()?;
         gl.matrix_mode(MatrixMode::Modelview)?;
         let Some(&name) = names.get(u) else {
-            gl.disable(Cap::Texture2D)?;
-            gl.disable(Cap::TextureCubeMap)?;
+            for cap in TARGET_CAPS {
+                gl.disable(cap)?;
+            }
             for c in TexGenCoord::ALL {
                 gl.disable(Cap::TextureGen(c))?;
             }
@@ -664,16 +962,16 @@ fn units_state(
                 &default_unit
             }
         };
-        // A cube map's unit enables GL_TEXTURE_CUBE_MAP (which wins over
-        // GL_TEXTURE_2D) and clamps to its faces' edges.
-        let cube = cubes.get(u).copied().unwrap_or(false);
-        let (target, on, off) = if cube {
-            (CUBE, Cap::TextureCubeMap, Cap::Texture2D)
-        } else {
-            (T2D, Cap::Texture2D, Cap::TextureCubeMap)
-        };
+        // The unit enables its own target alone; a cube map clamps to its
+        // faces' edges.
+        let (target, on) = targets.get(u).copied().unwrap_or((T2D, Cap::Texture2D));
+        let cube = target == CUBE;
         gl.bind_texture(target, name)?;
-        gl.disable(off)?;
+        for cap in TARGET_CAPS {
+            if cap != on {
+                gl.disable(cap)?;
+            }
+        }
         gl.enable(on)?;
         let min = ov.min_filter.unwrap_or(min_filter(t.min_filter));
         gl.tex_parameter(target, TexParam::MinFilter(min))?;
@@ -688,6 +986,10 @@ fn units_state(
         };
         gl.tex_parameter(target, TexParam::WrapS(ws))?;
         gl.tex_parameter(target, TexParam::WrapT(wt))?;
+        if target == T3D {
+            let wr = wrap(t.wrap_r.unwrap_or(t.wrap));
+            gl.tex_parameter(target, TexParam::WrapR(wr))?;
+        }
         gl.tex_parameter(target, TexParam::BorderColor(t.border_color))?;
         let aniso = ov.anisotropy.unwrap_or(t.anisotropy);
         gl.tex_parameter(target, TexParam::MaxAnisotropy(aniso))?;
@@ -701,6 +1003,14 @@ fn units_state(
         texgen(gl, t)?;
         if let Some(p) = &t.projector {
             projector(gl, p)?;
+            continue;
+        }
+        // A captured cube map holds world directions: the TEXTURE matrix
+        // takes GL_REFLECTION_MAP's eye-space vectors back to the world.
+        if captured.get(u).copied().unwrap_or(false) {
+            gl.matrix_mode(MatrixMode::Texture)?;
+            gl.load_matrixd(eye_to_world)?;
+            gl.matrix_mode(MatrixMode::Modelview)?;
             continue;
         }
         let m = &t.matrix;
@@ -728,19 +1038,8 @@ fn env(gl: &mut Context, t: &format::TextureUnit) -> GlResult {
     };
     gl.tex_env(TexEnvParam::Mode(mode))?;
     gl.tex_env(TexEnvParam::Color(t.env_color))?;
-    if let Some(f) = t.combine_rgb {
-        use format::CombineRgb as C;
-        let f = match f {
-            C::Replace => CombineRgb::Replace,
-            C::Modulate => CombineRgb::Modulate,
-            C::Add => CombineRgb::Add,
-            C::AddSigned => CombineRgb::AddSigned,
-            C::Interpolate => CombineRgb::Interpolate,
-            C::Subtract => CombineRgb::Subtract,
-            C::Dot3Rgb => CombineRgb::Dot3Rgb,
-        };
-        gl.tex_env(TexEnvParam::CombineRgb(f))?;
-    }
+    // The whole combiner every time, so no unit keeps another object's.
+    t.combine_keys().apply(gl)?;
     if t.env == E::Bump {
         let map = match t.bump_map {
             format::BumpMap::Height => parvo::pipeline::BumpMap::Height,

@@ -3,6 +3,7 @@
 //! (`deny_unknown_fields`), so a typo is an error with its place in the
 //! file rather than a silently ignored setting.
 
+use super::combine;
 use serde::de::{self, Deserializer};
 use serde::Deserialize;
 use toml::Spanned;
@@ -23,11 +24,23 @@ pub struct SceneFile {
     pub lights: Vec<Spanned<Light>>,
     /// GL fog.
     pub fog: Option<Fog>,
+    /// User clip planes in world coordinates, for every object.
+    #[serde(default, rename = "clip_plane")]
+    pub clip_planes: Vec<Spanned<ClipPlane>>,
     /// The objects, drawn in file order.
     #[serde(default, rename = "object")]
     pub objects: Vec<Spanned<Object>>,
     /// Keyframe animation.
     pub animation: Option<Animation>,
+}
+
+/// `[[clip_plane]]`: one user clip plane (glClipPlane) of the whole scene.
+#[derive(Debug, Clone, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct ClipPlane {
+    /// (a, b, c, d): points with a x + b y + c z + d ≥ 0 in world
+    /// coordinates are kept.
+    pub plane: [f64; 4],
 }
 
 /// `[output]`: the picture.
@@ -285,12 +298,19 @@ pub struct Object {
     /// glPolygonMode(GL_FRONT_AND_BACK, GL_LINE).
     #[serde(default)]
     pub wireframe: bool,
+    /// A stencil mirror (a `plane`): the other objects are drawn reflected
+    /// through it where it covers the picture, before it is drawn.
+    #[serde(default)]
+    pub mirror: bool,
     /// GL_CULL_FACE (back faces).
     #[serde(default)]
     pub cull: bool,
     /// Blending: `alpha` (GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA) or `add`
     /// (GL_ONE, GL_ONE).
     pub blend: Option<BlendMode>,
+    /// User clip planes in the object's own coordinates (given under its
+    /// transform), after the scene's.
+    pub clip_planes: Option<Spanned<Vec<[f64; 4]>>>,
     /// The texture units, 0 first.
     #[serde(default, rename = "texture")]
     pub textures: Vec<Spanned<TextureUnit>>,
@@ -375,6 +395,16 @@ pub struct TextureUnit {
     pub cube_faces: Option<Spanned<Vec<String>>>,
     /// A procedural cube map instead of files.
     pub cube_map: Option<ProceduralCube>,
+    /// A cube map captured from the scene itself each frame.
+    pub environment: Option<Spanned<Environment>>,
+    /// A procedural solid texture (GL_TEXTURE_3D on this unit).
+    pub volume: Option<ProceduralVolume>,
+    /// The volume's side in texels (1 ..= 256, GL_MAX_3D_TEXTURE_SIZE).
+    #[serde(default = "default_volume_size")]
+    pub volume_size: Spanned<Side>,
+    /// A procedural row (GL_TEXTURE_1D on this unit), `procedural_size`
+    /// texels long.
+    pub row: Option<ProceduralRow>,
     /// The procedural image's side in texels.
     #[serde(default = "default_procedural_size")]
     pub procedural_size: Side,
@@ -391,6 +421,8 @@ pub struct TextureUnit {
     pub wrap_s: Option<Wrap>,
     /// GL_TEXTURE_WRAP_T, overriding `wrap`.
     pub wrap_t: Option<Wrap>,
+    /// GL_TEXTURE_WRAP_R (a volume's third axis), overriding `wrap`.
+    pub wrap_r: Option<Wrap>,
     /// GL_TEXTURE_BORDER_COLOR.
     #[serde(default)]
     pub border_color: [f32; 4],
@@ -415,8 +447,23 @@ pub struct TextureUnit {
     /// GL_TEXTURE_ENV_COLOR.
     #[serde(default)]
     pub env_color: [f32; 4],
-    /// GL_COMBINE_RGB when `env = "combine"`.
-    pub combine_rgb: Option<CombineRgb>,
+    /// GL_COMBINE_RGB when `env = "combine"` (GL's GL_MODULATE if not
+    /// given).
+    pub combine_rgb: Option<combine::RgbFunction>,
+    /// GL_COMBINE_ALPHA when `env = "combine"`.
+    pub combine_alpha: Option<combine::AlphaFunction>,
+    /// GL_SOURCE0_RGB .. GL_SOURCE2_RGB (1 to 3 of them).
+    pub source_rgb: Option<combine::Args<combine::Source>>,
+    /// GL_OPERAND0_RGB .. GL_OPERAND2_RGB.
+    pub operand_rgb: Option<combine::Args<combine::RgbOperandName>>,
+    /// GL_SOURCE0_ALPHA .. GL_SOURCE2_ALPHA.
+    pub source_alpha: Option<combine::Args<combine::Source>>,
+    /// GL_OPERAND0_ALPHA .. GL_OPERAND2_ALPHA.
+    pub operand_alpha: Option<combine::Args<combine::AlphaOperandName>>,
+    /// GL_RGB_SCALE: 1, 2 or 4.
+    pub rgb_scale: Option<combine::Scale>,
+    /// GL_ALPHA_SCALE: 1, 2 or 4.
+    pub alpha_scale: Option<combine::Scale>,
     /// GL_BUMP_SCALE_PARVO when `env = "bump"`.
     #[serde(default = "one")]
     pub bump_scale: f32,
@@ -434,6 +481,26 @@ pub struct TextureUnit {
     /// texgen of world coordinates, the projector's T(½) S(½) P V on the
     /// TEXTURE matrix); replaces `texgen` and `matrix`.
     pub projector: Option<Projector>,
+}
+
+/// `environment = { ... }` of a texture unit: a cube map rendered from
+/// the scene around a point (six 90° views copied into the faces by
+/// glCopyTexSubImage2D), for a reflective object.
+#[derive(Debug, Clone, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct Environment {
+    /// Must be `true`: the faces are captured from the scene.
+    pub capture: bool,
+    /// Each face's side in texels (at most the picture's smaller side).
+    #[serde(default = "default_environment_size")]
+    pub size: Side,
+    /// Where the faces are seen from (world coordinates); the object's
+    /// `translate` when not given.
+    pub center: Option<[f64; 3]>,
+}
+
+fn default_environment_size() -> Side {
+    Side(64)
 }
 
 /// `projector = { ... }` of a texture unit.
@@ -455,6 +522,33 @@ pub struct Projector {
 
 fn one_f64() -> f64 {
     1.0
+}
+
+fn default_volume_size() -> Spanned<Side> {
+    Spanned::new(0..0, Side(32))
+}
+
+/// The procedural solid textures.
+#[derive(Debug, Clone, Copy, Deserialize, PartialEq, Eq)]
+#[serde(rename_all = "snake_case")]
+pub enum ProceduralVolume {
+    /// The gallery's wood: rings around the volume's y axis.
+    Wood,
+    /// The gallery's marble: veins along a slanted plane.
+    Marble,
+    /// An 8 x 8 x 8 checkerboard of red and white cells.
+    Checker3d,
+}
+
+/// The procedural 1D textures.
+#[derive(Debug, Clone, Copy, Deserialize, PartialEq, Eq)]
+#[serde(rename_all = "snake_case")]
+pub enum ProceduralRow {
+    /// A hue ramp, red through green and blue back to red.
+    Rainbow,
+    /// A dark line at the row's start on cream: contour lines under
+    /// linear texgen with a repeating wrap.
+    Contours,
 }
 
 fn default_procedural_size() -> Side {
@@ -572,30 +666,10 @@ pub enum EnvMode {
     Blend,
     /// GL_ADD.
     Add,
-    /// GL_COMBINE (with `combine_rgb`).
+    /// GL_COMBINE (with `combine_rgb`, `source_rgb`, ...).
     Combine,
     /// GL_BUMP_PARVO.
     Bump,
-}
-
-/// GL_COMBINE_RGB functions (sources: texture, then previous).
-#[derive(Debug, Clone, Copy, Deserialize, PartialEq, Eq)]
-#[serde(rename_all = "snake_case")]
-pub enum CombineRgb {
-    /// GL_REPLACE.
-    Replace,
-    /// GL_MODULATE.
-    Modulate,
-    /// GL_ADD.
-    Add,
-    /// GL_ADD_SIGNED.
-    AddSigned,
-    /// GL_INTERPOLATE (by the texture's alpha).
-    Interpolate,
-    /// GL_SUBTRACT.
-    Subtract,
-    /// GL_DOT3_RGB.
-    Dot3Rgb,
 }
 
 /// GL_BUMP_MAP_PARVO values.
@@ -760,6 +834,20 @@ impl Object {
 }
 
 impl TextureUnit {
+    /// The unit's combiner keys.
+    pub fn combine_keys(&self) -> combine::CombineKeys<'_> {
+        combine::CombineKeys {
+            rgb: self.combine_rgb,
+            alpha: self.combine_alpha,
+            source_rgb: self.source_rgb.as_ref(),
+            operand_rgb: self.operand_rgb.as_ref(),
+            source_alpha: self.source_alpha.as_ref(),
+            operand_alpha: self.operand_alpha.as_ref(),
+            rgb_scale: self.rgb_scale,
+            alpha_scale: self.alpha_scale,
+        }
+    }
+
     /// A unit with every key at its default, as an MTL's map_Kd gets.
     pub fn default_for_mtl() -> TextureUnit {
         toml::from_str("").expect("every key of a texture unit has a default")

@@ -7,6 +7,7 @@
 pub mod animate;
 pub mod assets;
 pub mod build;
+pub mod combine;
 pub mod format;
 pub mod parse;
 pub mod teapot;
@@ -46,6 +47,8 @@ impl Scene {
         let dir = path.parent().unwrap_or(Path::new("")).to_path_buf();
         let mut notes = Vec::new();
         check_camera(&source, &file)?;
+        check_clip_planes(&source, &file)?;
+        check_mirror(&source, &file)?;
         if let Some(light) = file.lights.get(parvo::pipeline::MAX_LIGHTS) {
             return Err(source.error_at(
                 &light.span(),
@@ -109,6 +112,23 @@ impl Scene {
                     ))
                 }
             };
+            if let Some(planes) = &o.clip_planes {
+                let total = file.clip_planes.len() + planes.get_ref().len();
+                if total > MAX_CLIP_PLANES {
+                    return Err(source.error_at(
+                        &planes.span(),
+                        format!(
+                            "too many clip planes: the scene's {} and the object's {} are more \
+                             than {MAX_CLIP_PLANES}",
+                            file.clip_planes.len(),
+                            planes.get_ref().len()
+                        ),
+                    ));
+                }
+                if let Some(p) = planes.get_ref().iter().find(|p| !plane_ok(p)) {
+                    return Err(source.error_at(&planes.span(), plane_message(p)));
+                }
+            }
             if o.textures.len() > parvo::MAX_TEXTURE_UNITS {
                 return Err(source.error_at(
                     &o.textures[parvo::MAX_TEXTURE_UNITS].span(),
@@ -126,12 +146,15 @@ impl Scene {
                     u.procedural.is_some(),
                     u.cube_faces.is_some(),
                     u.cube_map.is_some(),
+                    u.volume.is_some(),
+                    u.row.is_some(),
+                    u.environment.is_some(),
                 ];
                 if sources.iter().filter(|&&b| b).count() != 1 {
                     return Err(source.error_at(
                         &unit.span(),
                         "a texture unit needs exactly one of `image`, `procedural`, \
-                         `cube_faces` or `cube_map`",
+                         `cube_faces`, `cube_map`, `volume`, `row` or `environment`",
                     ));
                 }
                 let image = if let Some(file) = &u.image {
@@ -145,9 +168,40 @@ impl Scene {
                     let paths: Vec<PathBuf> = files.get_ref().iter().map(|f| dir.join(f)).collect();
                     assets::read_cube(&paths, parvo::texture::cube::MAX_CUBE_MAP_TEXTURE_SIZE)
                         .map_err(|m| source.error_at(&files.span(), m))?
+                } else if let Some(kind) = u.volume {
+                    let side = u.volume_size.get_ref().0;
+                    let max = parvo::texture::volume::MAX_3D_TEXTURE_SIZE;
+                    if side > max {
+                        return Err(source.error_at(
+                            &u.volume_size.span(),
+                            format!("expected a volume side from 1 to {max}, found {side}"),
+                        ));
+                    }
+                    assets::volume(kind, side)
+                } else if let Some(env) = &u.environment {
+                    let e = env.get_ref();
+                    if !e.capture {
+                        return Err(source.error_at(
+                            &env.span(),
+                            "expected `capture = true` (a cube map from files is `cube_faces`)",
+                        ));
+                    }
+                    let [x, y, z] = o.translate.map(f64::from);
+                    UnitImage::Captured {
+                        size: e.size.0,
+                        center: e.center.unwrap_or([x, y, z]),
+                    }
+                } else if let Some(kind) = u.row {
+                    assets::row(kind, u.procedural_size.0)
                 } else {
                     assets::sky_cube(u.procedural_size.0)
                 };
+                if u.volume.is_none() && (u.wrap_r.is_some() || u.volume_size.span() != (0..0)) {
+                    return Err(source.error_at(
+                        &unit.span(),
+                        "`wrap_r` and `volume_size` are used only with `volume`",
+                    ));
+                }
                 if u.anisotropy < 1.0 || !u.anisotropy.is_finite() {
                     return Err(source.error_at(
                         &unit.span(),
@@ -172,10 +226,13 @@ impl Scene {
                         ));
                     }
                 }
-                if u.env == format::EnvMode::Combine && u.combine_rgb.is_none() {
-                    return Err(
-                        source.error_at(&unit.span(), "`env = \"combine\"` needs `combine_rgb`")
-                    );
+                if let Some(key) = u.combine_keys().first_given() {
+                    if u.env != format::EnvMode::Combine {
+                        return Err(source.error_at(
+                            &unit.span(),
+                            format!("`{key}` is used only with `env = \"combine\"`"),
+                        ));
+                    }
                 }
                 units.push(image);
             }
@@ -244,6 +301,75 @@ impl Scene {
         let [w, h] = self.file.output.size;
         (w.0, h.0)
     }
+}
+
+/// GL_MAX_CLIP_PLANES.
+const MAX_CLIP_PLANES: usize = parvo::raster::clip::MAX_CLIP_PLANES;
+
+/// A plane is usable when finite with a normal (a, b, c) not zero.
+fn plane_ok(p: &[f64; 4]) -> bool {
+    p.iter().all(|c| c.is_finite()) && p[..3].iter().any(|&c| c != 0.0)
+}
+
+fn plane_message(p: &[f64; 4]) -> String {
+    format!(
+        "expected a clip plane [a, b, c, d] of finite numbers with (a, b, c) not zero, found {p:?}"
+    )
+}
+
+/// The scene's own clip planes: at most GL_MAX_CLIP_PLANES, each usable.
+fn check_clip_planes(source: &Source, file: &SceneFile) -> Result<(), SceneError> {
+    if let Some(extra) = file.clip_planes.get(MAX_CLIP_PLANES) {
+        return Err(source.error_at(
+            &extra.span(),
+            format!("too many clip planes: expected at most {MAX_CLIP_PLANES}"),
+        ));
+    }
+    for p in &file.clip_planes {
+        if !plane_ok(&p.get_ref().plane) {
+            return Err(source.error_at(&p.span(), plane_message(&p.get_ref().plane)));
+        }
+    }
+    Ok(())
+}
+
+/// At most one mirror, a `plane`, in a scene without a shadowing light,
+/// leaving the last clip plane free for the reflection.
+fn check_mirror(source: &Source, file: &SceneFile) -> Result<(), SceneError> {
+    let mut mirrors = file.objects.iter().filter(|o| o.get_ref().mirror);
+    let Some(first) = mirrors.next() else {
+        return Ok(());
+    };
+    if let Some(second) = mirrors.next() {
+        return Err(source.error_at(&second.span(), "only one object can be a mirror"));
+    }
+    if first.get_ref().shape != Some(format::Shape::Plane) {
+        return Err(source.error_at(&first.span(), "a mirror must be a `plane`"));
+    }
+    if file.lights.iter().any(|l| l.get_ref().shadow.is_some()) {
+        return Err(source.error_at(
+            &first.span(),
+            "a mirror cannot be combined with a shadow-casting light",
+        ));
+    }
+    for o in &file.objects {
+        let own = o
+            .get_ref()
+            .clip_planes
+            .as_ref()
+            .map_or(0, |p| p.get_ref().len());
+        if file.clip_planes.len() + own >= MAX_CLIP_PLANES {
+            return Err(source.error_at(
+                &o.span(),
+                format!(
+                    "with a mirror, an object can have at most {} clip planes (the scene's and \
+                     its own): the last is the mirror's",
+                    MAX_CLIP_PLANES - 1
+                ),
+            ));
+        }
+    }
+    Ok(())
 }
 
 fn check_camera(source: &Source, file: &SceneFile) -> Result<(), SceneError> {
