@@ -107,7 +107,7 @@ pub(crate) fn environment_faces(n: u32) -> [Vec<u8>; 6] {
 /// row, +Y above −Z, −Y below; each panel's corners carry the directions of
 /// its face's corners, so the cube map shows the environment as seen from
 /// inside the cube.
-fn unfolded(gl: &mut Context) -> GlResult {
+pub(crate) fn unfolded(gl: &mut Context) -> GlResult {
     gl.matrix_mode(MatrixMode::Projection)?;
     gl.load_identity()?;
     gl.ortho(0.0, 4.0, -0.5, 3.5, -1.0, 1.0)?;

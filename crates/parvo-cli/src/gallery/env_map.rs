@@ -354,35 +354,12 @@ fn render(gl: &mut Context) -> GlResult {
         }
     }
 
-    // The captured faces unfolded as seen from inside (−X, −Z, +X, +Z in a
-    // row, +Y above −Z and −Y below), and
-    // the resampled sphere map.
+    // The captured faces unfolded as seen from inside (as the cube-map
+    // picture shows its faces), and the resampled sphere map.
     cell(gl, 2, 2, 0, 1, 4)?;
-    gl.matrix_mode(MatrixMode::Projection)?;
-    gl.load_identity()?;
-    gl.ortho(0.0, 4.0, -0.5, 3.5, -1.0, 1.0)?;
-    gl.matrix_mode(MatrixMode::Modelview)?;
-    gl.load_identity()?;
     gl.bind_texture(TextureTarget::CubeMap, cube_map)?;
     gl.enable(Cap::TextureCubeMap)?;
-    type Panel = (f32, f32, fn(f32, f32) -> [f32; 3]);
-    let panels: [Panel; 6] = [
-        (0.0, 1.0, |u, v| [-1.0, v, -u]),
-        (1.0, 1.0, |u, v| [u, v, -1.0]),
-        (2.0, 1.0, |u, v| [1.0, v, u]),
-        (3.0, 1.0, |u, v| [-u, v, 1.0]),
-        (1.0, 2.0, |u, v| [u, 1.0, v]),
-        (1.0, 0.0, |u, v| [u, -1.0, -v]),
-    ];
-    gl.begin(Primitive::Quads)?;
-    for (col, row, dir) in panels {
-        for (u, v) in [(-1.0, -1.0), (1.0, -1.0), (1.0, 1.0), (-1.0, 1.0)] {
-            let d = dir(u, v);
-            gl.tex_coord3f(d[0], d[1], d[2]);
-            gl.vertex2f(col + (u + 1.0) / 2.0, row + (v + 1.0) / 2.0);
-        }
-    }
-    gl.end()?;
+    super::cube_map::unfolded(gl)?;
     gl.disable(Cap::TextureCubeMap)?;
 
     cell(gl, 2, 2, 1, 1, 4)?;

@@ -46,6 +46,26 @@ fn refuse_target(os: &mut super::binding::OsContext, target: GLenum, want: GLenu
     false
 }
 
+/// The bytes a row of `width` pixels in `format` and `ty` occupies under
+/// the unpack modes, if the arguments are valid (what a 1D upload reads
+/// when it is issued).
+fn row_bytes(os: &OsContext, width: GLsizei, format: GLenum, ty: GLenum) -> Option<usize> {
+    let (f, t) = (PixelFormat::from_gl(format)?, PixelType::from_gl(ty)?);
+    let valid = !absurd(&[width], parvo::MAX_TEXTURE_SIZE);
+    valid.then(|| client_image_bytes(&os.gl.state().unpack, width, 1, f, t))
+}
+
+/// The bytes a `size` box occupies under the unpack modes (with
+/// GL_UNPACK_IMAGE_HEIGHT and GL_UNPACK_SKIP_IMAGES), if the arguments are
+/// valid (what a 3D upload reads when it is issued).
+fn volume_bytes(os: &OsContext, size: [GLsizei; 3], format: GLenum, ty: GLenum) -> Option<usize> {
+    let (f, t) = (PixelFormat::from_gl(format)?, PixelType::from_gl(ty)?);
+    let s = os.gl.state();
+    let dims = size.map(|v| v as u32);
+    (!absurd(&size, MAX_3D_TEXTURE_SIZE))
+        .then(|| client_volume_bytes(&s.unpack, &s.pixels.unpack_modes, dims, f, t))
+}
+
 /// `glTexImage1D`: level `level` of the texture bound to GL_TEXTURE_1D (or
 /// the proxy level of GL_PROXY_TEXTURE_1D); NULL `pixels` specifies
 /// storage without data. Errors: GL_INVALID_ENUM (target, format, type),
@@ -82,11 +102,7 @@ pub unsafe extern "C" fn glTexImage1D(
             );
         });
     }
-    let len = move |os: &OsContext| {
-        let (f, t) = (PixelFormat::from_gl(format)?, PixelType::from_gl(ty)?);
-        let valid = !absurd(&[width], parvo::MAX_TEXTURE_SIZE);
-        valid.then(|| client_image_bytes(&os.gl.state().unpack, width, 1, f, t))
-    };
+    let len = move |os: &OsContext| row_bytes(os, width, format, ty);
     let run = move |os: &mut OsContext, data: Option<&[u8]>| {
         if refuse_target(os, target, GL_TEXTURE_1D) {
             return;
@@ -146,13 +162,7 @@ pub unsafe extern "C" fn glTexImage3D(
             proxy::tex_image(os, p, level, internalformat, size, border, format, ty);
         });
     }
-    let len = move |os: &OsContext| {
-        let (f, t) = (PixelFormat::from_gl(format)?, PixelType::from_gl(ty)?);
-        let s = os.gl.state();
-        let dims = size.map(|v| v as u32);
-        (!absurd(&size, MAX_3D_TEXTURE_SIZE))
-            .then(|| client_volume_bytes(&s.unpack, &s.pixels.unpack_modes, dims, f, t))
-    };
+    let len = move |os: &OsContext| volume_bytes(os, size, format, ty);
     let run = move |os: &mut OsContext, data: Option<&[u8]>| {
         if refuse_target(os, target, GL_TEXTURE_3D) {
             return;
@@ -198,11 +208,7 @@ pub unsafe extern "C" fn glTexSubImage1D(
     ty: GLenum,
     pixels: *const c_void,
 ) {
-    let len = move |os: &OsContext| {
-        let (f, t) = (PixelFormat::from_gl(format)?, PixelType::from_gl(ty)?);
-        let valid = !absurd(&[width], parvo::MAX_TEXTURE_SIZE);
-        valid.then(|| client_image_bytes(&os.gl.state().unpack, width, 1, f, t))
-    };
+    let len = move |os: &OsContext| row_bytes(os, width, format, ty);
     let run = move |os: &mut OsContext, data: Option<&[u8]>| {
         if refuse_target(os, target, GL_TEXTURE_1D) {
             return;
@@ -247,13 +253,7 @@ pub unsafe extern "C" fn glTexSubImage3D(
     pixels: *const c_void,
 ) {
     let size = [width, height, depth];
-    let len = move |os: &OsContext| {
-        let (f, t) = (PixelFormat::from_gl(format)?, PixelType::from_gl(ty)?);
-        let s = os.gl.state();
-        let dims = size.map(|v| v as u32);
-        (!absurd(&size, MAX_3D_TEXTURE_SIZE))
-            .then(|| client_volume_bytes(&s.unpack, &s.pixels.unpack_modes, dims, f, t))
-    };
+    let len = move |os: &OsContext| volume_bytes(os, size, format, ty);
     let run = move |os: &mut OsContext, data: Option<&[u8]>| {
         if refuse_target(os, target, GL_TEXTURE_3D) {
             return;
