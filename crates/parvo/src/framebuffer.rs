@@ -142,6 +142,47 @@ impl Tile {
         self.read_row_bytes(y, out[..width].as_flattened_mut());
     }
 
+    /// Eight rows of the tile at once, the rows of its block row starting
+    /// at window row `y` (a multiple of [`BLOCK`] from the tile's `y0`, the
+    /// eight rows inside the tile): row `y + i`'s `width` pixels as RGBA
+    /// bytes into `rows[i][at..at + 4·width]`. What eight calls of
+    /// [`Tile::read_row_bytes`] write, read block by block: each group of
+    /// 16 pixels (two rows of eight, quad by quad) is one run of 64 bytes
+    /// whose even 8-byte pairs are the lower row and odd ones the upper.
+    pub fn read_block_rows(&self, y: u32, rows: &mut [&mut [u8]; BLOCK as usize], at: usize) {
+        let dy = y - self.y0;
+        debug_assert!(dy.is_multiple_of(BLOCK) && dy + BLOCK <= self.height);
+        let width = self.width as usize;
+        if let Some(PendingClear { color: Some(c), .. }) = self.pending {
+            let px = [c; TILE as usize];
+            for row in rows.iter_mut() {
+                row[at..at + 4 * width].copy_from_slice(px[..width].as_flattened());
+            }
+            return;
+        }
+        let per_block = (BLOCK * BLOCK) as usize;
+        let first = (dy / BLOCK) as usize * (TILE / BLOCK) as usize * per_block;
+        let src = self.color[first..first + (TILE / BLOCK) as usize * per_block].as_flattened();
+        let whole = width / BLOCK as usize;
+        #[cfg(target_arch = "x86_64")]
+        if std::arch::is_x86_feature_detected!("avx2") {
+            // SAFETY: the CPU has AVX2 (just checked).
+            unsafe { copy_block_rows_avx2(&src[..256 * whole], rows, at) };
+        } else {
+            copy_block_rows(&src[..256 * whole], rows, at);
+        }
+        #[cfg(not(target_arch = "x86_64"))]
+        copy_block_rows(&src[..256 * whole], rows, at);
+        let rest = width % BLOCK as usize;
+        for (i, row) in rows.iter_mut().enumerate() {
+            for x in 0..rest {
+                let px = self.index(self.x0 + (BLOCK as usize * whole + x) as u32, y + i as u32);
+                let o = at + 4 * (BLOCK as usize * whole + x);
+                row[o..o + 4].copy_from_slice(&self.color[px]);
+            }
+        }
+    }
+
     /// [`Tile::read_row`] as RGBA bytes: row `y`'s first `out.len() / 4`
     /// pixels (at most `width`) into `out`.
     pub fn read_row_bytes(&self, y: u32, out: &mut [u8]) {
@@ -171,6 +212,56 @@ impl Tile {
         for x in 0..rest {
             let at = block + 4 * ((x / 2) * 4 + (x & 1));
             out[4 * (8 * whole + x)..4 * (8 * whole + x) + 4].copy_from_slice(&row[at..at + 4]);
+        }
+    }
+}
+
+/// The whole blocks `src` (256 bytes each) of a block row into its eight
+/// rows from byte `at` ([`Tile::read_block_rows`]): in each block's four
+/// runs of 64 bytes, the even 8-byte pairs go to the lower row of the run's
+/// quad row, the odd ones to the upper.
+fn copy_block_rows(src: &[u8], rows: &mut [&mut [u8]; BLOCK as usize], at: usize) {
+    for (b, block) in src.chunks_exact(256).enumerate() {
+        let o = at + 32 * b;
+        for (g, run) in block.chunks_exact(64).enumerate() {
+            let (lower, upper) = rows.split_at_mut(2 * g + 1);
+            let (lower, upper) = (&mut lower[2 * g][o..o + 32], &mut upper[0][o..o + 32]);
+            for k in 0..4 {
+                lower[8 * k..8 * k + 8].copy_from_slice(&run[16 * k..16 * k + 8]);
+                upper[8 * k..8 * k + 8].copy_from_slice(&run[16 * k + 8..16 * k + 16]);
+            }
+        }
+    }
+}
+
+/// [`copy_block_rows`] in AVX2 registers: each run is two loads, two
+/// shuffles and two stores.
+///
+/// # Safety
+/// The CPU must support AVX2.
+#[cfg(target_arch = "x86_64")]
+#[target_feature(enable = "avx2")]
+unsafe fn copy_block_rows_avx2(src: &[u8], rows: &mut [&mut [u8]; BLOCK as usize], at: usize) {
+    use std::arch::x86_64::*;
+    for (b, block) in src.chunks_exact(256).enumerate() {
+        let o = at + 32 * b;
+        for (g, run) in block.chunks_exact(64).enumerate() {
+            let (lower, upper) = rows.split_at_mut(2 * g + 1);
+            let (lower, upper) = (&mut lower[2 * g][o..o + 32], &mut upper[0][o..o + 32]);
+            // SAFETY: `run` is 64 readable bytes and `lower`, `upper` 32
+            // writable ones each (the slices' lengths); the unaligned loads
+            // and stores need no alignment.
+            unsafe {
+                let a = _mm256_loadu_si256(run.as_ptr() as *const __m256i);
+                let c = _mm256_loadu_si256(run.as_ptr().add(32) as *const __m256i);
+                // a = pairs 0..4 (lower, upper, lower, upper), c = 4..8.
+                let even = _mm256_unpacklo_epi64(a, c); // p0 p4 p2 p6
+                let odd = _mm256_unpackhi_epi64(a, c); // p1 p5 p3 p7
+                let even = _mm256_permute4x64_epi64::<0b11_01_10_00>(even); // p0 p2 p4 p6
+                let odd = _mm256_permute4x64_epi64::<0b11_01_10_00>(odd);
+                _mm256_storeu_si256(lower.as_mut_ptr() as *mut __m256i, even);
+                _mm256_storeu_si256(upper.as_mut_ptr() as *mut __m256i, odd);
+            }
         }
     }
 }
@@ -573,6 +664,70 @@ mod tests {
         assert_eq!(&img[..4], &[0, 69, 7, 9]);
         let last = img.len() - 4;
         assert_eq!(&img[last..], &[99, 0, 7, 9]);
+    }
+
+    /// Eight rows read at once are the eight rows read one by one, for
+    /// whole and partial tiles, with and without a deferred clear, through
+    /// the AVX2 copy and the plain one.
+    #[test]
+    fn block_rows_read_back_as_rows() {
+        let mut fb = Framebuffer::new(77, 72).unwrap();
+        for tile in fb.tiles_mut() {
+            for (i, c) in tile.color.iter_mut().enumerate() {
+                *c = [i as u8, (i >> 8) as u8, tile.x0 as u8, 3];
+            }
+        }
+        fb.tiles[1].pending = Some(PendingClear {
+            color: Some([1, 2, 3, 4]),
+            depth: None,
+            stencil: None,
+        });
+        for tile in fb.tiles() {
+            for y in (tile.y0..tile.y0 + tile.height - 7).step_by(8) {
+                let at = 12;
+                let n = at + 4 * tile.width as usize + 5;
+                let mut want = vec![vec![0xEEu8; n]; 8];
+                for (i, row) in want.iter_mut().enumerate() {
+                    tile.read_row_bytes(y + i as u32, &mut row[at..at + 4 * tile.width as usize]);
+                }
+                let mut got = vec![vec![0xEEu8; n]; 8];
+                {
+                    let mut rows: [&mut [u8]; 8] = got
+                        .iter_mut()
+                        .map(|r| r.as_mut_slice())
+                        .collect::<Vec<_>>()
+                        .try_into()
+                        .unwrap();
+                    tile.read_block_rows(y, &mut rows, at);
+                }
+                assert_eq!(got, want, "tile at {}, {} row {y}", tile.x0, tile.y0);
+                // The plain copy on the whole blocks, against the AVX2 one.
+                let whole = tile.width as usize / 8;
+                let first = ((y - tile.y0) / 8) as usize * 8 * 64;
+                let src = tile.color[first..first + 64 * whole].as_flattened();
+                let mut plain = vec![vec![0u8; n]; 8];
+                let mut rows: [&mut [u8]; 8] = plain
+                    .iter_mut()
+                    .map(|r| r.as_mut_slice())
+                    .collect::<Vec<_>>()
+                    .try_into()
+                    .unwrap();
+                copy_block_rows(src, &mut rows, at);
+                #[cfg(target_arch = "x86_64")]
+                if std::arch::is_x86_feature_detected!("avx2") {
+                    let mut wide = vec![vec![0u8; n]; 8];
+                    let mut wrows: [&mut [u8]; 8] = wide
+                        .iter_mut()
+                        .map(|r| r.as_mut_slice())
+                        .collect::<Vec<_>>()
+                        .try_into()
+                        .unwrap();
+                    // SAFETY: the CPU has AVX2 (just checked).
+                    unsafe { copy_block_rows_avx2(src, &mut wrows, at) };
+                    assert_eq!(wide, plain);
+                }
+            }
+        }
     }
 
     /// A deferred glClear reads back as written, merges with a later clear

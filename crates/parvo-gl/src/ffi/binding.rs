@@ -295,15 +295,50 @@ impl OsContext {
             .enumerate()
             .for_each(|(band, rows)| {
                 let mut texels = [[0u8; 4]; TILE as usize];
-                for (k, row) in rows.chunks_mut(stride).enumerate() {
-                    let r = band * TILE as usize + k;
-                    let y = if y_up {
-                        r as u32
+                // The band's rows, taken out one by one, or eight at a
+                // time where they are a whole block row of the tiles.
+                let mut slots: [Option<&mut [u8]>; TILE as usize] = [const { None }; TILE as usize];
+                let n = rows
+                    .chunks_mut(stride)
+                    .zip(&mut slots)
+                    .map(|(r, s)| *s = Some(r))
+                    .count();
+                let y_of = |k: usize| {
+                    let r = (band * TILE as usize + k) as u32;
+                    if y_up {
+                        r
                     } else {
-                        height - 1 - r as u32
+                        height - 1 - r
+                    }
+                };
+                let mut k = 0;
+                while k < n {
+                    let y = y_of(k);
+                    // The lowest window row of the block row buffer row k
+                    // starts, if its eight rows are all in this band.
+                    let block_row = match (rgba, y_up) {
+                        (false, _) => None,
+                        (true, true) => (y % 8 == 0 && k + 8 <= n && y + 8 <= height).then_some(y),
+                        (true, false) => (y % 8 == 7 && k + 8 <= n).then(|| y - 7),
                     };
                     let first = (y / TILE) as usize * tiles_x;
-                    for tile in &tiles[first..first + tiles_x] {
+                    let row_tiles = &tiles[first..first + tiles_x];
+                    if let Some(y8) = block_row {
+                        // Window row y8 + i is buffer row k + i (y up) or
+                        // k + 7 − i.
+                        let mut eight: [&mut [u8]; 8] = std::array::from_fn(|i| {
+                            let at = if y_up { k + i } else { k + 7 - i };
+                            slots[at].take().expect("a row of the band")
+                        });
+                        for tile in row_tiles {
+                            tile.read_block_rows(y8, &mut eight, tile.x0 as usize * 4);
+                        }
+                        k += 8;
+                        continue;
+                    }
+                    let row = slots[k].take().expect("a row of the band");
+                    k += 1;
+                    for tile in row_tiles {
                         if rgba {
                             // The common layout: a tile row is the buffer's
                             // bytes.
