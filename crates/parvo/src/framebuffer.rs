@@ -83,16 +83,33 @@ impl Tile {
     /// (which see the clear).
     #[inline(always)]
     pub fn flush_clear(&mut self) {
-        if let Some(p) = self.pending.take() {
-            if let Some(c) = p.color {
-                self.color.fill(c);
-            }
-            if let Some(d) = p.depth {
+        self.flush_clear_for(true, true);
+    }
+
+    /// [`Tile::flush_clear`] for a draw that writes colour and reads or
+    /// writes depth only if `depth`, stencil only if `stencil`: the clear
+    /// of a buffer the draw does not touch stays deferred (a draw without
+    /// the depth test need not fill the depth buffer it never reads).
+    #[inline(always)]
+    pub fn flush_clear_for(&mut self, depth: bool, stencil: bool) {
+        let Some(mut p) = self.pending.take() else {
+            return;
+        };
+        if let Some(c) = p.color.take() {
+            self.color.fill(c);
+        }
+        if depth {
+            if let Some(d) = p.depth.take() {
                 self.depth.fill(d);
             }
-            if let Some(s) = p.stencil {
+        }
+        if stencil {
+            if let Some(s) = p.stencil.take() {
                 self.stencil.fill(s);
             }
+        }
+        if p.depth.is_some() || p.stencil.is_some() {
+            self.pending = Some(p);
         }
     }
 

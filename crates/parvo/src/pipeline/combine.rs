@@ -687,13 +687,16 @@ fn dot3(a0: &[Lanes; 3], a1: &[Lanes; 3], out: &mut Lanes) {
 }
 
 /// GL_RGB_SCALE or GL_ALPHA_SCALE, then the clamp to [0, 1]; NaN becomes 0
-/// (`f32::max` takes the number), so no NaN leaves a combine.
+/// (`f32::max` takes the number), so no NaN leaves a combine. The final
+/// `+ 0.0` makes a zero +0: `max` may return either of −0 and +0 (which
+/// one depends on how the compiler lowers it), and the lanes must give the
+/// same bits on every instruction set and optimisation level.
 #[inline(always)]
 // Not `clamp`, which keeps NaN.
 #[allow(clippy::manual_clamp)]
 fn scale_clamp(x: &mut Lanes, scale: f32) {
     for v in x.iter_mut() {
-        *v = (*v * scale).max(0.0).min(1.0);
+        *v = (*v * scale).max(0.0).min(1.0) + 0.0;
     }
 }
 
@@ -1200,7 +1203,7 @@ mod tests {
         };
         // NaN to 0, which `clamp` would keep.
         #[allow(clippy::manual_clamp)]
-        let clamp = |x: f32, scale: f32| (x * scale).max(0.0).min(1.0);
+        let clamp = |x: f32, scale: f32| (x * scale).max(0.0).min(1.0) + 0.0;
         let (a0, a1, a2) = (rgb_arg(0), rgb_arg(1), rgb_arg(2));
         let dot = || {
             let d = |k: usize| (a0[k] - 0.5) * (a1[k] - 0.5);

@@ -468,6 +468,11 @@ impl BlockShader for FragmentStage<'_> {
         #[cfg(not(target_arch = "x86_64"))]
         self.shade_block(tile, block)
     }
+
+    fn touches_depth_stencil(&self) -> (bool, bool) {
+        let stencil = self.state.stencil.is_some();
+        (self.late_depth.is_some() || stencil, stencil)
+    }
 }
 
 impl FragmentStage<'_> {

@@ -740,6 +740,10 @@ impl<S: BlockShader> BlockShader for Stippled<'_, S> {
             self.inner.shade(tile, block);
         }
     }
+
+    fn touches_depth_stencil(&self) -> (bool, bool) {
+        self.inner.touches_depth_stencil()
+    }
 }
 
 /// Runs the vertex stage over `vertices` into `sc`'s clip positions and

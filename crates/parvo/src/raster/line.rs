@@ -1058,7 +1058,9 @@ fn tile_mixed<T: BlockShader, S: BlockShader>(
     shader: &S,
     block: &mut Block,
 ) {
-    tile.flush_clear();
+    let (td, ts) = tri_shader.touches_depth_stencil();
+    let (d, st) = shader.touches_depth_stencil();
+    tile.flush_clear_for(td || d || depth.is_some(), ts || st);
     let tb = tris.bin_of(t);
     let mut ti = 0;
     for &n in lines.bin_of(t) {

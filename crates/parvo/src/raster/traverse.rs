@@ -221,6 +221,15 @@ pub trait BlockShader: Sync {
     /// overwrite the block's varyings (they are not used again) and use
     /// its scratch lanes.
     fn shade(&self, tile: &mut Tile, block: &mut Block);
+
+    /// Whether shading reads or writes the depth buffer, and the stencil
+    /// buffer (a late depth test, the stencil test): the rasterizer then
+    /// writes a tile's deferred clear of that buffer before it draws
+    /// ([`Tile::flush_clear_for`]). Conservatively both, unless a shader
+    /// says otherwise.
+    fn touches_depth_stencil(&self) -> (bool, bool) {
+        (true, true)
+    }
 }
 
 /// Rasterizes the triangles of `batches`, in order (batch by batch, each
@@ -283,7 +292,8 @@ fn tile_triangles<S: BlockShader>(
 ) {
     // A deferred glClear is written now, into the tile about to be drawn
     // (and so in cache), with the tile's instruction set.
-    tile.flush_clear();
+    let (d, st) = shader.touches_depth_stencil();
+    tile.flush_clear_for(d || depth.is_some(), st);
     for batch in batches {
         for &n in batch.bin_of(t) {
             let tri = batch.triangle(n as usize);
