@@ -183,6 +183,7 @@ mod avx512 {
     use super::{EdgeWrap, LaneSampler, Rgba16Lanes, WIDE};
     use std::arch::x86_64::*;
 
+    #[inline]
     #[target_feature(enable = "avx512f")]
     pub(super) fn store(v: [__m512; 4]) -> Rgba16Lanes {
         // SAFETY: __m512 and [f32; 16] have the same size, and every bit
@@ -190,6 +191,7 @@ mod avx512 {
         v.map(|c| unsafe { std::mem::transmute::<__m512, [f32; WIDE]>(c) })
     }
 
+    #[inline]
     #[target_feature(enable = "avx512f")]
     fn load(v: &[f32; WIDE]) -> __m512 {
         // SAFETY: `v` is 16 readable floats; loadu has no alignment need.
@@ -198,12 +200,14 @@ mod avx512 {
 
     /// `wrap::floor` in each lane (as in the AVX2 kernel: the same but for
     /// the sign of a −0 result, which never reaches an index or weight).
+    #[inline]
     #[target_feature(enable = "avx512f")]
     fn floor(x: __m512) -> __m512 {
         _mm512_roundscale_ps::<{ _MM_FROUND_TO_NEG_INF | _MM_FROUND_NO_EXC }>(x)
     }
 
     /// `wrap::frac01` in each lane.
+    #[inline]
     #[target_feature(enable = "avx512f")]
     fn frac01(s: __m512) -> __m512 {
         let f = _mm512_sub_ps(s, floor(s));
@@ -213,6 +217,7 @@ mod avx512 {
     }
 
     /// `x.max(lo).min(hi)` with NaN giving `lo`, as `wrap::clamp_nan_low`.
+    #[inline]
     #[target_feature(enable = "avx512f")]
     fn clamp_nan_low(x: __m512, lo: f32, hi: f32) -> __m512 {
         // vmaxps returns its second operand when either is NaN.
@@ -222,6 +227,7 @@ mod avx512 {
     /// The part of the wrap that does not depend on the level's size:
     /// frac(s) for GL_REPEAT, s itself for GL_CLAMP_TO_EDGE (so that the
     /// two levels of a *_MIPMAP_LINEAR lookup share it).
+    #[inline]
     #[target_feature(enable = "avx512f")]
     fn prepare(s: __m512, wrap: EdgeWrap) -> __m512 {
         match wrap {
@@ -232,6 +238,7 @@ mod avx512 {
 
     /// The GL_NEAREST index of each lane (`wrap::*_nearest`) from the
     /// prepared coordinate ([`prepare`]).
+    #[inline]
     #[target_feature(enable = "avx512f")]
     fn nearest(s: __m512, size: u32, wrap: EdgeWrap) -> __m512i {
         let n = size as f32;
@@ -252,6 +259,7 @@ mod avx512 {
 
     /// The GL_LINEAR taps and weight of each lane (`wrap::*_linear`) from
     /// the prepared coordinate ([`prepare`]).
+    #[inline]
     #[target_feature(enable = "avx512f")]
     fn linear(s: __m512, size: u32, wrap: EdgeWrap) -> (__m512i, __m512i, __m512) {
         let n = size as f32;
@@ -285,6 +293,7 @@ mod avx512 {
     }
 
     /// Packed RGBA8 texels as four lanes of c/255.
+    #[inline]
     #[target_feature(enable = "avx512f")]
     fn channels(texels: __m512i) -> [__m512; 4] {
         let mask = _mm512_set1_epi32(0xFF);
@@ -299,6 +308,7 @@ mod avx512 {
     }
 
     /// The texels at row-major indices `idx`.
+    #[inline]
     #[target_feature(enable = "avx512f")]
     fn fetch(q: &LaneSampler, idx: __m512i) -> [__m512; 4] {
         let base = q.image.texels().as_ptr() as *const i32;
@@ -311,6 +321,7 @@ mod avx512 {
 
     /// The texels at `idx` and `idx + 1`, one 64-bit gather per eight
     /// lanes. Every lane's `idx` must be j·width + i with i + 1 < width.
+    #[inline]
     #[target_feature(enable = "avx512f")]
     fn fetch_pairs(q: &LaneSampler, idx: __m512i) -> ([__m512; 4], [__m512; 4]) {
         let base = q.image.texels().as_ptr() as *const i64;
@@ -333,6 +344,7 @@ mod avx512 {
     }
 
     /// The filtered texels at sixteen (s, t), as lanes.
+    #[inline]
     #[target_feature(enable = "avx512f")]
     pub(super) fn sample(q: &LaneSampler, s: &[f32; WIDE], t: &[f32; WIDE]) -> [__m512; 4] {
         let (s, t) = (prepare(load(s), q.wrap_s), prepare(load(t), q.wrap_t));
@@ -340,11 +352,23 @@ mod avx512 {
     }
 
     /// [`sample`] from prepared coordinates ([`prepare`]).
+    #[inline]
     #[target_feature(enable = "avx512f")]
     fn sample_prepared(q: &LaneSampler, s: __m512, t: __m512) -> [__m512; 4] {
         let (w, h) = (q.image.width(), q.image.height());
         let width = _mm512_set1_epi32(w as i32);
-        let index = |i: __m512i, j: __m512i| _mm512_add_epi32(_mm512_mullo_epi32(j, width), i);
+        // j·width: a shift for the power-of-two widths (one cheap
+        // instruction rather than a slow multiply), the same integer.
+        let shift = _mm512_set1_epi32(w.trailing_zeros() as i32);
+        let pow2 = w.is_power_of_two();
+        let index = |i: __m512i, j: __m512i| {
+            let row = if pow2 {
+                _mm512_sllv_epi32(j, shift)
+            } else {
+                _mm512_mullo_epi32(j, width)
+            };
+            _mm512_add_epi32(row, i)
+        };
         if !q.linear {
             let i = nearest(s, w, q.wrap_s);
             let j = nearest(t, h, q.wrap_t);
@@ -381,6 +405,7 @@ mod avx512 {
     }
 
     /// `filter::lerp` of two levels' samples in sixteen lanes.
+    #[inline]
     #[target_feature(enable = "avx512f")]
     pub(super) fn sample_two(
         first: &LaneSampler,
@@ -416,6 +441,7 @@ mod avx2 {
     use super::{EdgeWrap, LaneSampler, Rgba8Lanes, LANES};
     use std::arch::x86_64::*;
 
+    #[inline]
     #[target_feature(enable = "avx2")]
     pub(super) fn store(v: [__m256; 4]) -> Rgba8Lanes {
         // SAFETY: __m256 and [f32; 8] have the same size, and every bit
@@ -423,6 +449,7 @@ mod avx2 {
         v.map(|c| unsafe { std::mem::transmute::<__m256, [f32; LANES]>(c) })
     }
 
+    #[inline]
     #[target_feature(enable = "avx2")]
     fn load(v: &[f32; LANES]) -> __m256 {
         // SAFETY: `v` is 8 readable floats; loadu has no alignment need.
@@ -430,6 +457,7 @@ mod avx2 {
     }
 
     /// `wrap::floor` in each lane.
+    #[inline]
     #[target_feature(enable = "avx2")]
     ///
     /// The rounding instruction gives the floor of every value, as
@@ -442,6 +470,7 @@ mod avx2 {
     }
 
     /// `wrap::frac01` in each lane.
+    #[inline]
     #[target_feature(enable = "avx2")]
     fn frac01(s: __m256) -> __m256 {
         let f = _mm256_sub_ps(s, floor(s));
@@ -453,6 +482,7 @@ mod avx2 {
     }
 
     /// `x.max(lo).min(hi)` with NaN giving `lo`, as `wrap::clamp_nan_low`.
+    #[inline]
     #[target_feature(enable = "avx2")]
     fn clamp_nan_low(x: __m256, lo: f32, hi: f32) -> __m256 {
         // maxps returns its second operand when either is NaN.
@@ -460,6 +490,7 @@ mod avx2 {
     }
 
     /// The GL_NEAREST index of each lane (`wrap::*_nearest`).
+    #[inline]
     #[target_feature(enable = "avx2")]
     fn nearest(s: __m256, size: u32, wrap: EdgeWrap) -> __m256i {
         let n = size as f32;
@@ -479,6 +510,7 @@ mod avx2 {
     }
 
     /// The GL_LINEAR taps and weight of each lane (`wrap::*_linear`).
+    #[inline]
     #[target_feature(enable = "avx2")]
     fn linear(s: __m256, size: u32, wrap: EdgeWrap) -> (__m256i, __m256i, __m256) {
         let n = size as f32;
@@ -512,6 +544,7 @@ mod avx2 {
     }
 
     /// The texels at row-major indices `idx`, each component as c/255.
+    #[inline]
     #[target_feature(enable = "avx2")]
     fn fetch(q: &LaneSampler, idx: __m256i) -> [__m256; 4] {
         let base = q.image.texels().as_ptr() as *const i32;
@@ -527,6 +560,7 @@ mod avx2 {
     /// lanes instead of two 32-bit gathers per eight.
     ///
     /// Every lane's `idx` must be j·width + i with i + 1 < width.
+    #[inline]
     #[target_feature(enable = "avx2")]
     fn fetch_pairs(q: &LaneSampler, idx: __m256i) -> ([__m256; 4], [__m256; 4]) {
         let base = q.image.texels().as_ptr() as *const i64;
@@ -552,6 +586,7 @@ mod avx2 {
     }
 
     /// Packed RGBA8 texels as four lanes of c/255.
+    #[inline]
     #[target_feature(enable = "avx2")]
     fn channels(texels: __m256i) -> [__m256; 4] {
         let mask = _mm256_set1_epi32(0xFF);
@@ -566,12 +601,23 @@ mod avx2 {
     }
 
     /// The filtered texels at eight (s, t), as lanes.
+    #[inline]
     #[target_feature(enable = "avx2")]
     pub(super) fn sample(q: &LaneSampler, s: &[f32; LANES], t: &[f32; LANES]) -> [__m256; 4] {
         let (w, h) = (q.image.width(), q.image.height());
         let (s, t) = (load(s), load(t));
         let width = _mm256_set1_epi32(w as i32);
-        let index = |i: __m256i, j: __m256i| _mm256_add_epi32(_mm256_mullo_epi32(j, width), i);
+        // j·width, a shift for the power-of-two widths (as in AVX-512).
+        let shift = _mm256_set1_epi32(w.trailing_zeros() as i32);
+        let pow2 = w.is_power_of_two();
+        let index = |i: __m256i, j: __m256i| {
+            let row = if pow2 {
+                _mm256_sllv_epi32(j, shift)
+            } else {
+                _mm256_mullo_epi32(j, width)
+            };
+            _mm256_add_epi32(row, i)
+        };
         if !q.linear {
             let i = nearest(s, w, q.wrap_s);
             let j = nearest(t, h, q.wrap_t);
@@ -611,6 +657,7 @@ mod avx2 {
     }
 
     /// `filter::lerp` of two levels' samples in lanes.
+    #[inline]
     #[target_feature(enable = "avx2")]
     pub(super) fn sample_two(
         first: &LaneSampler,
