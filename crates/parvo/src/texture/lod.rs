@@ -157,6 +157,18 @@ pub fn lambda_quads<const Q: usize>(
     height: f32,
     isa: crate::cpu::Isa,
 ) -> [f32; Q] {
+    #[cfg(target_arch = "x86_64")]
+    if Q == 16 && isa == crate::cpu::Isa::Avx512 && isa.is_supported() && s.len() >= 64 && t.len() >= 64 {
+        let (s, t): (&[f32; 64], &[f32; 64]) = (
+            s[..64].try_into().expect("64 lanes"),
+            t[..64].try_into().expect("64 lanes"),
+        );
+        // SAFETY: the CPU supports AVX-512 (checked just above).
+        let l = unsafe { log2_16(&rho_16(s, t, width, height)) };
+        let mut out = [0.0f32; Q];
+        out.copy_from_slice(&l);
+        return out;
+    }
     // A plain loop rather than `std::array::from_fn`, whose closure is not
     // inlined into the callers' per-instruction-set functions.
     let mut rho = [0.0f32; Q];
@@ -187,6 +199,51 @@ pub fn lambda_quads<const Q: usize>(
         *o = log2(r);
     }
     out
+}
+
+/// ρ of sixteen quads ([`lambda_quads`]' loop, bit for bit) in AVX-512
+/// lanes, from their 64 coordinates in quad-major lanes: each quad's
+/// pixels 0, 1 and 2 picked out by two-register permutes, then the same
+/// differences, products, sums, `f32::max` (the non-NaN operand) and
+/// square root.
+///
+/// # Safety
+/// The CPU must support AVX-512 F.
+#[cfg(target_arch = "x86_64")]
+#[target_feature(enable = "avx512f")]
+pub unsafe fn rho_16(s: &[f32; 64], t: &[f32; 64], width: f32, height: f32) -> [f32; 16] {
+    use std::arch::x86_64::*;
+    // Pixel i of every quad: lanes 4k + i of the 64, quads 0–7 from the
+    // first two registers into lanes 0–7, quads 8–15 from the last two
+    // into lanes 8–15.
+    let pixel = |v: &[f32; 64], i: i32| -> __m512 {
+        // SAFETY: `v` is 64 readable floats; loadu needs no alignment.
+        let z: [__m512; 4] = std::array::from_fn(|k| unsafe { _mm512_loadu_ps(v.as_ptr().add(16 * k)) });
+        let idx = _mm512_setr_epi32(
+            i, 4 + i, 8 + i, 12 + i, 16 + i, 20 + i, 24 + i, 28 + i,
+            i, 4 + i, 8 + i, 12 + i, 16 + i, 20 + i, 24 + i, 28 + i,
+        );
+        let lo = _mm512_permutex2var_ps(z[0], idx, z[1]);
+        let hi = _mm512_permutex2var_ps(z[2], idx, z[3]);
+        _mm512_mask_blend_ps(0xFF00, lo, hi)
+    };
+    let (s0, s1, s2) = (pixel(s, 0), pixel(s, 1), pixel(s, 2));
+    let (t0, t1, t2) = (pixel(t, 0), pixel(t, 1), pixel(t, 2));
+    let (w, h) = (_mm512_set1_ps(width), _mm512_set1_ps(height));
+    let dudx = _mm512_mul_ps(_mm512_sub_ps(s1, s0), w);
+    let dvdx = _mm512_mul_ps(_mm512_sub_ps(t1, t0), h);
+    let dudy = _mm512_mul_ps(_mm512_sub_ps(s2, s0), w);
+    let dvdy = _mm512_mul_ps(_mm512_sub_ps(t2, t0), h);
+    let x = _mm512_add_ps(_mm512_mul_ps(dudx, dudx), _mm512_mul_ps(dvdx, dvdx));
+    let y = _mm512_add_ps(_mm512_mul_ps(dudy, dudy), _mm512_mul_ps(dvdy, dvdy));
+    // x.max(y): vmaxps gives its second operand when either is NaN, so y
+    // where x is NaN; x where y is NaN, as f32::max.
+    let m = _mm512_max_ps(x, y);
+    let m = _mm512_mask_mov_ps(m, _mm512_cmp_ps_mask::<_CMP_UNORD_Q>(y, y), x);
+    let r = _mm512_sqrt_ps(m);
+    // SAFETY: __m512 and [f32; 16] have the same size, and every bit
+    // pattern is a valid value of both.
+    unsafe { std::mem::transmute::<__m512, [f32; 16]>(r) }
 }
 
 /// [`log2`] of sixteen values in one AVX-512 kernel: the same f64
