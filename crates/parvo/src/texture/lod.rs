@@ -158,7 +158,12 @@ pub fn lambda_quads<const Q: usize>(
     isa: crate::cpu::Isa,
 ) -> [f32; Q] {
     #[cfg(target_arch = "x86_64")]
-    if Q == 16 && isa == crate::cpu::Isa::Avx512 && isa.is_supported() && s.len() >= 64 && t.len() >= 64 {
+    if Q == 16
+        && isa == crate::cpu::Isa::Avx512
+        && isa.is_supported()
+        && s.len() >= 64
+        && t.len() >= 64
+    {
         let (s, t): (&[f32; 64], &[f32; 64]) = (
             s[..64].try_into().expect("64 lanes"),
             t[..64].try_into().expect("64 lanes"),
@@ -218,10 +223,25 @@ pub unsafe fn rho_16(s: &[f32; 64], t: &[f32; 64], width: f32, height: f32) -> [
     // into lanes 8–15.
     let pixel = |v: &[f32; 64], i: i32| -> __m512 {
         // SAFETY: `v` is 64 readable floats; loadu needs no alignment.
-        let z: [__m512; 4] = std::array::from_fn(|k| unsafe { _mm512_loadu_ps(v.as_ptr().add(16 * k)) });
+        let z: [__m512; 4] =
+            std::array::from_fn(|k| unsafe { _mm512_loadu_ps(v.as_ptr().add(16 * k)) });
         let idx = _mm512_setr_epi32(
-            i, 4 + i, 8 + i, 12 + i, 16 + i, 20 + i, 24 + i, 28 + i,
-            i, 4 + i, 8 + i, 12 + i, 16 + i, 20 + i, 24 + i, 28 + i,
+            i,
+            4 + i,
+            8 + i,
+            12 + i,
+            16 + i,
+            20 + i,
+            24 + i,
+            28 + i,
+            i,
+            4 + i,
+            8 + i,
+            12 + i,
+            16 + i,
+            20 + i,
+            24 + i,
+            28 + i,
         );
         let lo = _mm512_permutex2var_ps(z[0], idx, z[1]);
         let hi = _mm512_permutex2var_ps(z[2], idx, z[3]);

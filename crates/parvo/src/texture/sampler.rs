@@ -449,6 +449,16 @@ impl<'a> ResolvedSampler<'a> {
             probes: [1; Q],
             axis: [[0.0; 2]; Q],
         };
+        #[cfg(target_arch = "x86_64")]
+        if !aniso && Q == 16 && self.isa == Isa::Avx512 && Isa::Avx512.is_supported() {
+            let plain: &[f32; 16] = plain[..].try_into().expect("16 quads");
+            let first: &mut [i32; 16] = (&mut picks.first[..]).try_into().expect("16 quads");
+            let second: &mut [i32; 16] = (&mut picks.second[..]).try_into().expect("16 quads");
+            let weight: &mut [f32; 16] = (&mut picks.weight[..]).try_into().expect("16 quads");
+            // SAFETY: the CPU supports AVX-512 (checked just above).
+            unsafe { self.pick_16(plain, first, second, weight) };
+            return Some(picks);
+        }
         let mut lambda = [0.0f32; Q];
         for (k, l) in lambda.iter_mut().enumerate() {
             *l = plain[k] + self.unit_bias;
@@ -515,6 +525,90 @@ impl<'a> ResolvedSampler<'a> {
             picks.weight[k] = if magnify { 0.0 } else { weight };
         }
         Some(picks)
+    }
+
+    /// [`ResolvedSampler::pick_levels`]' choice for sixteen quads of the
+    /// plain λ path in AVX-512 lanes, from their λ before the unit's bias:
+    /// the same additions, the clamps with `f32::max`/`min`'s NaN rule (a
+    /// NaN bound leaves the value alone), and the same integer and float
+    /// steps of `choose_levels`, selected per lane by masks.
+    ///
+    /// # Safety
+    /// The CPU must support AVX-512 F.
+    #[cfg(target_arch = "x86_64")]
+    #[target_feature(enable = "avx512f")]
+    unsafe fn pick_16(
+        &self,
+        plain: &[f32; 16],
+        first: &mut [i32; 16],
+        second: &mut [i32; 16],
+        weight: &mut [f32; 16],
+    ) {
+        use std::arch::x86_64::*;
+        // SAFETY: `plain` is 16 readable floats; loadu needs no alignment.
+        let lambda = _mm512_add_ps(
+            unsafe { _mm512_loadu_ps(plain.as_ptr()) },
+            _mm512_set1_ps(self.unit_bias),
+        );
+        let x = _mm512_add_ps(lambda, _mm512_set1_ps(self.lod_bias));
+        // vmaxps/vminps give their second operand when either is NaN: the
+        // bound where x is NaN, as f32::max and min; a NaN bound is skipped.
+        let x = if self.min_lod.is_nan() {
+            x
+        } else {
+            _mm512_max_ps(x, _mm512_set1_ps(self.min_lod))
+        };
+        let l = if self.max_lod.is_nan() {
+            x
+        } else {
+            _mm512_min_ps(x, _mm512_set1_ps(self.max_lod))
+        };
+        // Magnify: l ≤ c or NaN, that is, not l > c.
+        let magnify = _mm512_cmp_ps_mask::<_CMP_NGT_UQ>(l, _mm512_set1_ps(self.c));
+        let last = _mm512_set1_epi32(self.last as i32);
+        let lastf = _mm512_set1_ps(self.last as f32);
+        let none = _mm512_set1_epi32(NO_LEVEL);
+        let zero = _mm512_setzero_ps();
+        let (a, b, w) = match self.min {
+            MinLevels::Base => (_mm512_setzero_si512(), none, zero),
+            MinLevels::Nearest => {
+                let x = _mm512_add_ps(l, _mm512_set1_ps(0.5));
+                let ki = _mm512_cvttps_epi32(x);
+                let below = _mm512_cmp_ps_mask::<_CMP_LT_OQ>(_mm512_cvtepi32_ps(ki), x);
+                // ki + (ki < x) − 1
+                let up = _mm512_mask_add_epi32(
+                    _mm512_sub_epi32(ki, _mm512_set1_epi32(1)),
+                    below,
+                    ki,
+                    _mm512_setzero_si512(),
+                );
+                let low = _mm512_cmp_ps_mask::<_CMP_LE_OQ>(l, _mm512_set1_ps(0.5));
+                let high = _mm512_cmp_ps_mask::<_CMP_GT_OQ>(x, lastf);
+                let k = _mm512_mask_mov_epi32(up, high & !low, last);
+                let k = _mm512_maskz_mov_epi32(!low, k);
+                (k, none, zero)
+            }
+            MinLevels::Linear => {
+                let ki = _mm512_cvttps_epi32(l);
+                let frac = _mm512_sub_ps(l, _mm512_cvtepi32_ps(ki));
+                let top = _mm512_cmp_ps_mask::<_CMP_GE_OQ>(l, lastf);
+                let whole = _mm512_cmp_ps_mask::<_CMP_EQ_OQ>(frac, zero) & !top;
+                let two = !top & !whole;
+                let a = _mm512_mask_mov_epi32(ki, top, last);
+                let b = _mm512_mask_add_epi32(none, two, ki, _mm512_set1_epi32(1));
+                (a, b, _mm512_maskz_mov_ps(two, frac))
+            }
+        };
+        let a = _mm512_mask_mov_epi32(a, magnify, _mm512_set1_epi32(MAG_LEVEL));
+        let b = _mm512_mask_mov_epi32(b, magnify, none);
+        let w = _mm512_maskz_mov_ps(!magnify, w);
+        // SAFETY: each output is 16 writable 32-bit values; storeu needs no
+        // alignment.
+        unsafe {
+            _mm512_storeu_si512(first.as_mut_ptr() as *mut _, a);
+            _mm512_storeu_si512(second.as_mut_ptr() as *mut _, b);
+            _mm512_storeu_ps(weight.as_mut_ptr(), w);
+        }
     }
 
     /// The level a pick number names.
@@ -890,6 +984,81 @@ mod tests {
                     (fl as usize, fl as usize + 1, l - fl)
                 };
                 assert_eq!(r.linear_mips(l), want_lin, "{l} {last}");
+            }
+        }
+    }
+
+    /// The AVX-512 level picks equal the lanes' scalar loop for both
+    /// mipmap filters and GL_LINEAR, any level count, LOD bias and clamps
+    /// (NaN bounds too), on random and special coordinates.
+    #[test]
+    fn level_picks_match_across_instruction_sets() {
+        if !Isa::Avx512.is_supported() {
+            return;
+        }
+        let mut seed = 0x9E37_79B9_7F4A_7C15u64;
+        let mut next = move || {
+            seed ^= seed << 13;
+            seed ^= seed >> 7;
+            seed ^= seed << 17;
+            seed
+        };
+        let specials = [
+            0.0f32,
+            -0.0,
+            f32::NAN,
+            f32::INFINITY,
+            -f32::INFINITY,
+            1e30,
+            -1e30,
+            1e-30,
+        ];
+        let mut tex = pyramid(64, |i, j| ((i + j) % 2) as f32);
+        for round in 0..4000 {
+            tex.sampler.min_filter = [
+                MinFilter::LinearMipmapLinear,
+                MinFilter::NearestMipmapLinear,
+                MinFilter::LinearMipmapNearest,
+                MinFilter::NearestMipmapNearest,
+                MinFilter::Linear,
+            ][round % 5];
+            tex.sampler.mag_filter = if round % 3 == 0 {
+                MagFilter::Nearest
+            } else {
+                MagFilter::Linear
+            };
+            let r = next();
+            tex.sampler.lod_bias = [0.0, 0.75, -1.5, 3.0][(r % 4) as usize];
+            tex.sampler.min_lod = [-1000.0, 0.5, 2.25, f32::NAN][((r >> 2) % 4) as usize];
+            tex.sampler.max_lod = [1000.0, 3.5, 0.25, f32::NAN][((r >> 4) % 4) as usize];
+            let bias = [0.0, -0.5, 1.25][((r >> 6) % 3) as usize];
+            let scale = [1e-4f32, 0.01, 0.1, 1.0, 100.0][((r >> 8) % 5) as usize];
+            let lane = |r: u64| {
+                if r % 13 == 0 {
+                    specials[(r / 13) as usize % specials.len()]
+                } else {
+                    ((r >> 11) as f64 / (1u64 << 53) as f64) as f32 * scale
+                }
+            };
+            let s: [f32; 64] = std::array::from_fn(|_| lane(next()));
+            let t: [f32; 64] = std::array::from_fn(|_| lane(next()));
+            let base = ResolvedSampler::with_isa(&tex, bias, Isa::Baseline).unwrap();
+            let wide = ResolvedSampler::with_isa(&tex, bias, Isa::Avx512).unwrap();
+            let a = base.pick_levels::<16>(&s, &t);
+            let b = wide.pick_levels::<16>(&s, &t);
+            match (a, b) {
+                (None, None) => {}
+                (Some(a), Some(b)) => {
+                    assert_eq!(a.first, b.first, "round {round}");
+                    assert_eq!(a.second, b.second, "round {round}");
+                    assert_eq!(
+                        a.weight.map(f32::to_bits),
+                        b.weight.map(f32::to_bits),
+                        "round {round}"
+                    );
+                    assert_eq!(a.probes, b.probes);
+                }
+                _ => panic!("round {round}: one instruction set has picks, the other none"),
             }
         }
     }
