@@ -371,15 +371,18 @@ impl ActiveUnit<'_> {
                 continue;
             }
             let r = group * WIDE..group * WIDE + WIDE;
-            let wide = self.sampler.sample_lanes_wide(
+            // The texels go straight into the block's colour lanes.
+            let into = out
+                .each_mut()
+                .map(|c| (&mut c[r.clone()]).try_into().expect("16 lanes"));
+            if self.sampler.sample_lanes_wide_into(
                 s[r.clone()].try_into().expect("16 lanes"),
                 t[r.clone()].try_into().expect("16 lanes"),
                 live,
                 picks,
                 4 * group,
-            );
-            if let Some(texels) = wide {
-                store_lanes(out, r.start, &texels);
+                into,
+            ) {
                 continue;
             }
             for half in 0..2 {

@@ -84,15 +84,48 @@ impl<'a> LaneSampler<'a> {
     /// AVX2 calls, the same bits either way.
     #[inline]
     pub fn sample_wide(&self, s: &[f32; WIDE], t: &[f32; WIDE]) -> Rgba16Lanes {
+        let mut out = [[0.0; WIDE]; 4];
+        self.sample_wide_into(s, t, out.each_mut());
+        out
+    }
+
+    /// [`LaneSampler::sample_wide`] written straight into `out` (one
+    /// array of lanes per component, such as a block's colours at a
+    /// group), with no copy in between.
+    #[inline(always)]
+    pub fn sample_wide_into(&self, s: &[f32; WIDE], t: &[f32; WIDE], out: Rgba16Out) {
         #[cfg(target_arch = "x86_64")]
         if self.wide {
             // SAFETY: `wide` is set only when the CPU has the AVX-512
             // features `avx512::sample` requires.
-            return unsafe { avx512::store(avx512::sample(self, s, t)) };
+            return unsafe { avx512::store_into(avx512::sample(self, s, t), out) };
         }
         let (s0, s1) = split(s);
         let (t0, t1) = split(t);
-        join(self.sample(s0, t0), self.sample(s1, t1))
+        write(join(self.sample(s0, t0), self.sample(s1, t1)), out)
+    }
+
+    /// [`LaneSampler::sample_two_wide`] written straight into `out`.
+    #[inline(always)]
+    pub fn sample_two_wide_into(
+        first: &LaneSampler,
+        second: &LaneSampler,
+        weight: &[f32; WIDE],
+        s: &[f32; WIDE],
+        t: &[f32; WIDE],
+        out: Rgba16Out,
+    ) {
+        #[cfg(target_arch = "x86_64")]
+        if first.wide && second.wide {
+            // SAFETY: as in `sample_wide_into`.
+            return unsafe {
+                avx512::store_into(avx512::sample_two(first, second, weight, s, t), out)
+            };
+        }
+        write(
+            LaneSampler::sample_two_wide(first, second, weight, s, t),
+            out,
+        )
     }
 
     /// [`LaneSampler::sample_two`] on sixteen lanes.
@@ -160,6 +193,17 @@ impl<'a> LaneSampler<'a> {
     }
 }
 
+/// Sixteen lanes of each of four components to be written in place.
+pub type Rgba16Out<'o> = [&'o mut [f32; WIDE]; 4];
+
+/// Sixteen lanes' values into their places.
+#[inline]
+pub fn write(v: Rgba16Lanes, out: Rgba16Out) {
+    for (o, c) in out.into_iter().zip(v) {
+        *o = c;
+    }
+}
+
 /// The two halves of sixteen lanes.
 #[inline]
 fn split(v: &[f32; WIDE]) -> (&[f32; LANES], &[f32; LANES]) {
@@ -189,6 +233,17 @@ mod avx512 {
         // SAFETY: __m512 and [f32; 16] have the same size, and every bit
         // pattern is a valid value of both.
         v.map(|c| unsafe { std::mem::transmute::<__m512, [f32; WIDE]>(c) })
+    }
+
+    /// Four registers into their components' lanes.
+    #[inline]
+    #[target_feature(enable = "avx512f")]
+    pub(super) fn store_into(v: [__m512; 4], out: super::Rgba16Out) {
+        for (o, c) in out.into_iter().zip(v) {
+            // SAFETY: `o` is 16 writable floats; storeu has no alignment
+            // need.
+            unsafe { _mm512_storeu_ps(o.as_mut_ptr(), c) };
+        }
     }
 
     #[inline]

@@ -8,7 +8,7 @@
 //! is only the arithmetic of the lookup itself.
 
 use super::filter::{border_texel, image_filter, lerp, ImageFilterFn};
-use super::lanes::{LaneSampler, Rgba16Lanes, Rgba8Lanes, LANES, WIDE};
+use super::lanes::{LaneSampler, Rgba16Lanes, Rgba16Out, Rgba8Lanes, LANES, WIDE};
 use super::quad::QuadSampler;
 use super::{aniso, ewa, lod, AreaFilter, BaseFormat, Derivatives, Image, MagFilter, MinFilter};
 use super::{Texture, Wrap, MAX_LEVELS};
@@ -666,32 +666,71 @@ impl<'a> ResolvedSampler<'a> {
         picks: Option<&LevelPicks<Q>>,
         first: usize,
     ) -> Option<Rgba16Lanes> {
+        let mut out = [[0.0; WIDE]; 4];
+        self.sample_lanes_wide_into(s, t, live, picks, first, out.each_mut())
+            .then_some(out)
+    }
+
+    /// [`ResolvedSampler::sample_lanes_wide`] written straight into `out`
+    /// (one array of lanes per component, such as a block's colours at a
+    /// group): `false`, with `out` untouched, where the lane path does not
+    /// apply.
+    #[inline(always)]
+    pub fn sample_lanes_wide_into<const Q: usize>(
+        &self,
+        s: &[f32; WIDE],
+        t: &[f32; WIDE],
+        live: u8,
+        picks: Option<&LevelPicks<Q>>,
+        first: usize,
+        out: Rgba16Out,
+    ) -> bool {
         if matches!(self.kind, FilterKind::Quad | FilterKind::SingleLevel) {
             // The common single-level case, straight to the kernel.
-            return self.mag.lanes.as_ref().map(|l| l.sample_wide(s, t));
+            return match self.mag.lanes.as_ref() {
+                Some(l) => {
+                    l.sample_wide_into(s, t, out);
+                    true
+                }
+                None => false,
+            };
         }
-        let (shared, n) = self.shared_choice::<4, Q>(live, picks, first)?;
+        let Some((shared, n)) = self.shared_choice::<4, Q>(live, picks, first) else {
+            return false;
+        };
         enum Kernel<'k> {
             One(LaneSampler<'k>),
             Two(LaneSampler<'k>, LaneSampler<'k>, [f32; WIDE]),
         }
         let kernel = match shared {
-            Shared::One(level) => Kernel::One(level.lanes?),
-            Shared::Two(a, b, w) => {
-                let weight: [f32; WIDE] = std::array::from_fn(|i| w[i / 4]);
-                Kernel::Two(a.lanes?, b.lanes?, weight)
+            Shared::One(level) => match level.lanes {
+                Some(l) => Kernel::One(l),
+                None => return false,
+            },
+            Shared::Two(a, b, w) => match (a.lanes, b.lanes) {
+                (Some(a), Some(b)) => {
+                    let weight: [f32; WIDE] = std::array::from_fn(|i| w[i / 4]);
+                    Kernel::Two(a, b, weight)
+                }
+                _ => return false,
+            },
+        };
+        if n == 1 {
+            match &kernel {
+                Kernel::One(l) => l.sample_wide_into(s, t, out),
+                Kernel::Two(a, b, w) => LaneSampler::sample_two_wide_into(a, b, w, s, t, out),
             }
+            return true;
+        }
+        let Some(p) = picks else {
+            return false;
         };
         let at = |s: &[f32; WIDE], t: &[f32; WIDE]| match &kernel {
             Kernel::One(l) => l.sample_wide(s, t),
             Kernel::Two(a, b, w) => LaneSampler::sample_two_wide(a, b, w, s, t),
         };
-        if n == 1 {
-            return Some(at(s, t));
-        }
         // EXT_texture_filter_anisotropic's N probes along each quad's axis,
         // as aniso::AnisoFootprint::sample takes them, in lanes.
-        let p = picks?;
         let mut sum = [[0.0f32; WIDE]; 4];
         for i in 1..=n {
             let o = i as f32 / (n + 1) as f32 - 0.5;
@@ -714,7 +753,8 @@ impl<'a> ResolvedSampler<'a> {
                 *a = (*a * inv).min(1.0);
             }
         }
-        Some(sum)
+        super::lanes::write(sum, out);
+        true
     }
 
     /// The level choice the live ones (bit k of `live`) of `N` quads,
@@ -1034,7 +1074,7 @@ mod tests {
             let bias = [0.0, -0.5, 1.25][((r >> 6) % 3) as usize];
             let scale = [1e-4f32, 0.01, 0.1, 1.0, 100.0][((r >> 8) % 5) as usize];
             let lane = |r: u64| {
-                if r % 13 == 0 {
+                if r.is_multiple_of(13) {
                     specials[(r / 13) as usize % specials.len()]
                 } else {
                     ((r >> 11) as f64 / (1u64 << 53) as f64) as f32 * scale
