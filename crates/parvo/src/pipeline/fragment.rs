@@ -286,6 +286,12 @@ impl ActiveUnit<'_> {
             super::volume::sample_block(volume, v, self.projective, quads, out);
             return;
         }
+        if !self.projective {
+            // s/q is s exactly: the varyings themselves, not a copy.
+            let base = self.slot - slot::TEXCOORDS;
+            self.sample_block(coords, &coords[base], &coords[base + 1], quads, out);
+            return;
+        }
         self.coordinates(coords, s, t, groups);
         self.sample_block(coords, s, t, quads, out);
     }
