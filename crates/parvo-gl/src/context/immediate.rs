@@ -215,7 +215,7 @@ impl Context {
                 return Ok(());
             }
             let mut vertices = std::mem::take(&mut c.spare_vertices);
-            let r = c.fetch_vertices(&mut vertices, first..first + count, arrays);
+            let r = c.fetch_vertex_range(&mut vertices, first..first + count, arrays);
             c.fetch_edge_flags(first..first + count, arrays);
             if r.is_ok() {
                 c.draw(mode, &vertices);
@@ -241,15 +241,18 @@ impl Context {
             if arrays.vertex.is_none() {
                 return Ok(());
             }
-            let (Some(&lo), Some(&hi)) = (indices.iter().min(), indices.iter().max()) else {
+            if indices.is_empty() {
                 return Ok(());
-            };
+            }
+            let (lo, hi) = indices
+                .iter()
+                .fold((u32::MAX, 0), |(lo, hi), &i| (lo.min(i), hi.max(i)));
             let (lo, hi) = (lo as usize, hi as usize);
             let mut vertices = std::mem::take(&mut c.spare_vertices);
             let mut rebased = std::mem::take(&mut c.spare_indices);
             let r = if hi - lo < 2 * indices.len() + 1024 {
                 c.fetch_edge_flags(lo..hi + 1, arrays);
-                c.fetch_vertices(&mut vertices, lo..hi + 1, arrays)
+                c.fetch_vertex_range(&mut vertices, lo..hi + 1, arrays)
                     .and_then(|()| {
                         if lo == 0 {
                             return Ok(indices);
@@ -316,47 +319,88 @@ impl Context {
         vertices
             .try_reserve(elements.len())
             .map_err(|_| GlError::OutOfMemory)?;
-        let Some(position) = &arrays.vertex else {
+        if arrays.vertex.is_none() {
             return Ok(());
-        };
+        }
         let base = self.current_vertex([0.0, 0.0, 0.0, 1.0]);
         for i in elements {
-            let mut v = base;
-            v.position = position
-                .fetch(i, [0.0, 0.0, 0.0, 1.0])
-                .ok_or(GlError::InvalidOperation)?;
-            if let Some(a) = &arrays.color {
-                v.color = a
-                    .fetch(i, [0.0, 0.0, 0.0, 1.0])
-                    .ok_or(GlError::InvalidOperation)?;
-            }
-            if let Some(a) = &arrays.normal {
-                let n = a.fetch(i, [0.0; 4]).ok_or(GlError::InvalidOperation)?;
-                v.normal = [n[0], n[1], n[2]];
-            }
-            if let Some(a) = &arrays.tangent {
-                v.tangent = a
-                    .fetch(i, [0.0, 0.0, 0.0, 1.0])
-                    .ok_or(GlError::InvalidOperation)?;
-            }
-            if let Some(a) = &arrays.fog_coord {
-                v.fog_coord = a.fetch(i, [0.0; 4]).ok_or(GlError::InvalidOperation)?[0];
-            }
-            if let Some(a) = &arrays.secondary_color {
-                let c = a.fetch(i, [0.0; 4]).ok_or(GlError::InvalidOperation)?;
-                v.secondary_color = [c[0], c[1], c[2]];
-            }
-            for (u, tc) in arrays.texcoord.iter().enumerate() {
-                if let Some(a) = tc {
-                    v.texcoords[u] = a
-                        .fetch(i, [0.0, 0.0, 0.0, 1.0])
-                        .ok_or(GlError::InvalidOperation)?;
-                }
-            }
-            vertices.push(v);
+            vertices.push(array_vertex(i, &base, arrays).ok_or(GlError::InvalidOperation)?);
         }
         Ok(())
     }
+
+    /// [`Context::fetch_vertices`] of a range of elements, in parallel
+    /// chunks: each enabled array is checked once for the range's last
+    /// element (an array holds every element before one it holds), then
+    /// the vertices are built straight into `vertices`, in order.
+    fn fetch_vertex_range(
+        &self,
+        vertices: &mut Vec<VertexInput>,
+        elements: std::ops::Range<usize>,
+        arrays: &VertexArrays,
+    ) -> GlResult {
+        use rayon::prelude::*;
+        vertices.clear();
+        vertices
+            .try_reserve(elements.len())
+            .map_err(|_| GlError::OutOfMemory)?;
+        if arrays.vertex.is_none() || elements.is_empty() {
+            return Ok(());
+        }
+        let base = self.current_vertex([0.0, 0.0, 0.0, 1.0]);
+        let last = elements.end - 1;
+        let holds =
+            |a: &Option<ClientArray>| a.as_ref().is_none_or(|a| a.fetch(last, [0.0; 4]).is_some());
+        let all = [
+            &arrays.vertex,
+            &arrays.color,
+            &arrays.normal,
+            &arrays.tangent,
+            &arrays.fog_coord,
+            &arrays.secondary_color,
+        ];
+        if !all.into_iter().chain(&arrays.texcoord).all(holds) {
+            return Err(GlError::InvalidOperation);
+        }
+        vertices.par_extend(
+            elements
+                .into_par_iter()
+                .with_min_len(4096)
+                .map(|i| array_vertex(i, &base, arrays).unwrap_or(base)),
+        );
+        Ok(())
+    }
+}
+
+/// The vertex of array element `i`: `base` (the current attributes) with
+/// the enabled arrays' values; `None` if an enabled array is shorter.
+#[inline]
+fn array_vertex(i: usize, base: &VertexInput, arrays: &VertexArrays) -> Option<VertexInput> {
+    let mut v = *base;
+    v.position = arrays.vertex.as_ref()?.fetch(i, [0.0, 0.0, 0.0, 1.0])?;
+    if let Some(a) = &arrays.color {
+        v.color = a.fetch(i, [0.0, 0.0, 0.0, 1.0])?;
+    }
+    if let Some(a) = &arrays.normal {
+        let n = a.fetch(i, [0.0; 4])?;
+        v.normal = [n[0], n[1], n[2]];
+    }
+    if let Some(a) = &arrays.tangent {
+        v.tangent = a.fetch(i, [0.0, 0.0, 0.0, 1.0])?;
+    }
+    if let Some(a) = &arrays.fog_coord {
+        v.fog_coord = a.fetch(i, [0.0; 4])?[0];
+    }
+    if let Some(a) = &arrays.secondary_color {
+        let c = a.fetch(i, [0.0; 4])?;
+        v.secondary_color = [c[0], c[1], c[2]];
+    }
+    for (u, tc) in arrays.texcoord.iter().enumerate() {
+        if let Some(a) = tc {
+            v.texcoords[u] = a.fetch(i, [0.0, 0.0, 0.0, 1.0])?;
+        }
+    }
+    Some(v)
 }
 
 /// One client vertex array, already converted to floats (the C ABI converts

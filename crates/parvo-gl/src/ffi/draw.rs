@@ -241,8 +241,53 @@ unsafe fn convert(
 pub(crate) struct Converted {
     size: [Option<usize>; ARRAYS],
     data: [Vec<f32>; ARRAYS],
+    /// The arrays read where they are rather than converted, when
+    /// `in_place` allowed it.
+    borrowed: [Option<Borrowed>; ARRAYS],
+    /// Whether [`Converted::fill`] may leave GL_FLOAT arrays of the
+    /// caller's memory where they are (a draw executed now; never a
+    /// compiled one, which must copy).
+    in_place: bool,
     /// The draw's indices, widened to u32 (glDrawElements).
     indices: Vec<u32>,
+}
+
+/// A GL_FLOAT array read in the caller's memory: `len` floats from
+/// address `ptr`, element i at `i * stride` (an address rather than a
+/// pointer: the context is `Send`, and the view never outlives the draw).
+#[derive(Clone, Copy)]
+struct Borrowed {
+    ptr: usize,
+    len: usize,
+    stride: usize,
+}
+
+/// The caller's floats of elements `first .. first + count` of `arr`
+/// where they lie, when the draw can read them there: a GL_FLOAT array in
+/// client memory (or wholly inside its buffer), aligned for f32, with a
+/// stride of whole floats.
+fn borrowable(arr: &ArrayPointer, first: usize, count: usize) -> Option<Borrowed> {
+    if arr.ty != GL_FLOAT || arr.ptr.is_null() || count == 0 || !(1..=4).contains(&arr.size) {
+        return None;
+    }
+    let stride = arr.effective_stride();
+    let size = arr.size as usize;
+    if stride % 4 != 0 || (arr.ptr as usize) % 4 != 0 {
+        return None;
+    }
+    let start = first.checked_mul(stride)?;
+    let span = (count - 1).checked_mul(stride)?.checked_add(4 * size)?;
+    let end = start.checked_add(span)?;
+    if arr.bytes != usize::MAX && end > arr.bytes {
+        return None;
+    }
+    // The address arithmetic must not wrap either.
+    (arr.ptr as usize).checked_add(end)?;
+    Some(Borrowed {
+        ptr: arr.ptr as usize + start,
+        len: span / 4,
+        stride: stride / 4,
+    })
 }
 
 impl Converted {
@@ -254,8 +299,16 @@ impl Converted {
     unsafe fn fill(&mut self, arrays: &ClientArrays, first: usize, count: usize) -> bool {
         for (k, (arr, conv)) in arrays_in_order(arrays).into_iter().enumerate() {
             self.size[k] = None;
+            self.borrowed[k] = None;
             if !arr.active() {
                 continue;
+            }
+            if self.in_place {
+                if let Some(b) = borrowable(arr, first, count) {
+                    self.borrowed[k] = Some(b);
+                    self.size[k] = Some(arr.size as usize);
+                    continue;
+                }
             }
             // SAFETY: the array is active and its elements in range are
             // readable, per this function's contract.
@@ -268,12 +321,28 @@ impl Converted {
     }
 
     /// The arrays as the Context takes them.
-    fn arrays(&self) -> VertexArrays<'_> {
+    ///
+    /// # Safety
+    /// When the last [`Converted::fill`] ran `in_place`, the caller's
+    /// memory it read must still be readable (the draw that filled it is
+    /// still executing).
+    unsafe fn arrays(&self) -> VertexArrays<'_> {
         let view = |k: usize| {
-            self.size[k].map(|size| ClientArray {
-                size,
-                stride: 0,
-                data: &self.data[k],
+            self.size[k].map(|size| match self.borrowed[k] {
+                Some(b) => ClientArray {
+                    size,
+                    stride: b.stride,
+                    // SAFETY: `borrowable` checked that the `len` floats
+                    // from `ptr` are elements of the draw (readable, per
+                    // the draw's contract, or inside the buffer), aligned;
+                    // the caller guarantees they still are.
+                    data: unsafe { std::slice::from_raw_parts(b.ptr as *const f32, b.len) },
+                },
+                None => ClientArray {
+                    size,
+                    stride: 0,
+                    data: &self.data[k],
+                },
             })
         };
         VertexArrays {
@@ -353,7 +422,10 @@ pub unsafe extern "C" fn glDrawArrays(mode: GLenum, first: GLint, count: GLsizei
                     if let Some(e) = refused {
                         return fail(os, e);
                     }
-                    if ok && os.gl.draw_arrays(prim, 0, count, &snap.arrays()).is_ok() {
+                    // SAFETY: a compiled draw copies its arrays (`snap` is
+                    // never filled in place).
+                    let arrays = unsafe { snap.arrays() };
+                    if ok && os.gl.draw_arrays(prim, 0, count, &arrays).is_ok() {
                         os.dirty = true;
                     }
                 }
@@ -399,13 +471,20 @@ unsafe fn draw_arrays(os: &mut OsContext, mode: GLenum, first: GLint, count: GLs
         return;
     }
     let mut conv = std::mem::take(&mut os.converted);
+    conv.in_place = true;
     // SAFETY: the caller guarantees the enabled arrays hold elements
     // first .. first + count.
     if !unsafe { conv.fill(&arrays, first as usize, count as usize) } {
         os.converted = conv;
         return fail(os, GlError::OutOfMemory);
     }
-    if os.gl.draw_arrays(prim, 0, count, &conv.arrays()).is_ok() {
+    // SAFETY: the arrays filled in place are the caller's, readable for
+    // the whole of this call.
+    if os
+        .gl
+        .draw_arrays(prim, 0, count, &unsafe { conv.arrays() })
+        .is_ok()
+    {
         os.dirty = true;
     }
     os.converted = conv;
@@ -426,17 +505,23 @@ unsafe fn read_indices(
     if out.try_reserve(count).is_err() {
         return false;
     }
-    for i in 0..count {
-        // SAFETY: index i of `count` is readable, per the contract; reads
-        // are unaligned-safe.
-        let v = unsafe {
-            match ty {
-                GL_UNSIGNED_BYTE => indices.cast::<u8>().add(i).read() as u32,
-                GL_UNSIGNED_SHORT => indices.cast::<u16>().add(i).read_unaligned() as u32,
-                _ => indices.cast::<u32>().add(i).read_unaligned(),
-            }
-        };
-        out.push(v);
+    // One loop per type (the type's test out of the loop).
+    match ty {
+        GL_UNSIGNED_BYTE => {
+            let p = indices.cast::<u8>();
+            // SAFETY: index i of `count` is readable, per the contract.
+            out.extend((0..count).map(|i| unsafe { p.add(i).read() } as u32));
+        }
+        GL_UNSIGNED_SHORT => {
+            let p = indices.cast::<u16>();
+            // SAFETY: as above; the read is unaligned-safe.
+            out.extend((0..count).map(|i| unsafe { p.add(i).read_unaligned() } as u32));
+        }
+        _ => {
+            let p = indices.cast::<u32>();
+            // SAFETY: as above.
+            out.extend((0..count).map(|i| unsafe { p.add(i).read_unaligned() }));
+        }
     }
     true
 }
@@ -480,12 +565,10 @@ pub unsafe extern "C" fn glDrawElements(
                 if let Some(e) = refused {
                     return fail(os, e);
                 }
-                if ok
-                    && os
-                        .gl
-                        .draw_elements(prim, &snap.indices, &snap.arrays())
-                        .is_ok()
-                {
+                // SAFETY: a compiled draw copies its arrays (`snap` is never
+                // filled in place).
+                let arrays = unsafe { snap.arrays() };
+                if ok && os.gl.draw_elements(prim, &snap.indices, &arrays).is_ok() {
                     os.dirty = true;
                 }
             }
@@ -541,10 +624,14 @@ impl Converted {
         let mut idx = std::mem::take(&mut self.indices);
         // SAFETY: `indices` holds `count` indices of `ty`, per the contract.
         let ok = unsafe { read_indices(ty, count, indices, &mut idx) } && {
-            let lo = idx.iter().copied().min().unwrap_or(0);
-            let hi = idx.iter().copied().max().unwrap_or(0);
-            for i in &mut idx {
-                *i -= lo;
+            let (lo, hi) = idx
+                .iter()
+                .fold((u32::MAX, 0), |(lo, hi), &i| (lo.min(i), hi.max(i)));
+            let lo = lo.min(hi);
+            if lo != 0 {
+                for i in &mut idx {
+                    *i -= lo;
+                }
             }
             // SAFETY: every indexed element is readable, per the contract;
             // lo ..= hi spans exactly the indexed range.
@@ -593,16 +680,16 @@ unsafe fn draw_elements(
         return;
     }
     let mut conv = std::mem::take(&mut os.converted);
+    conv.in_place = true;
     // SAFETY: forwarded contract.
     if !unsafe { conv.fill_indexed(&arrays, ty, count as usize, indices) } {
         os.converted = conv;
         return fail(os, GlError::OutOfMemory);
     }
-    if os
-        .gl
-        .draw_elements(prim, &conv.indices, &conv.arrays())
-        .is_ok()
-    {
+    // SAFETY: the arrays filled in place are the caller's, readable for
+    // the whole of this call.
+    let views = unsafe { conv.arrays() };
+    if os.gl.draw_elements(prim, &conv.indices, &views).is_ok() {
         os.dirty = true;
     }
     os.converted = conv;
