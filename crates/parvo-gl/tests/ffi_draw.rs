@@ -310,3 +310,87 @@ fn textured_quad_and_read_pixels() {
         }
     }
 }
+
+/// Draws a smooth-shaded triangle from float vertex and colour arrays
+/// copied into `bytes` at byte offset `at` (stride `stride` bytes per
+/// element, the colour 8 bytes after the position), through
+/// glDrawElements with indices 2, 3, 4; returns the whole image.
+fn triangle_from_bytes(bytes: &mut [u8], at: usize, stride: usize) -> Vec<u8> {
+    let s = Session::new(16, 16);
+    pixel_projection(16, 16);
+    let verts = [
+        ([1.0f32, 1.0], [1.0f32, 0.0, 0.0, 1.0]),
+        ([15.0, 2.0], [0.0, 1.0, 0.0, 1.0]),
+        ([6.0, 15.0], [0.0, 0.0, 1.0, 1.0]),
+    ];
+    for (i, (p, c)) in verts.iter().enumerate() {
+        let e = at + (2 + i) * stride;
+        for (k, v) in p.iter().chain(c.iter()).enumerate() {
+            bytes[e + 4 * k..e + 4 * k + 4].copy_from_slice(&v.to_ne_bytes());
+        }
+    }
+    let base = bytes[at..].as_ptr();
+    glShadeModel(GL_SMOOTH);
+    glVertexPointer(2, GL_FLOAT, stride as i32, base.cast());
+    // SAFETY: in bounds of `bytes` (the colour follows the position).
+    glColorPointer(4, GL_FLOAT, stride as i32, unsafe { base.add(8) }.cast());
+    glEnableClientState(GL_VERTEX_ARRAY);
+    glEnableClientState(GL_COLOR_ARRAY);
+    let idx: [u32; 3] = [2, 3, 4];
+    // SAFETY: three indices, each naming an element inside `bytes`.
+    unsafe { glDrawElements(GL_TRIANGLES, 3, GL_UNSIGNED_INT, idx.as_ptr().cast()) };
+    glFinish();
+    expect_error(GL_NO_ERROR);
+    s.buf.clone()
+}
+
+// GL_FLOAT arrays are read where they lie when aligned (with any stride
+// of whole floats) and converted otherwise: the picture is the same.
+#[test]
+fn float_arrays_in_place_or_converted_draw_alike() {
+    let mut bytes = vec![0u8; 4096];
+    // A 4-aligned start inside the vector.
+    let aligned = (4 - bytes.as_ptr() as usize % 4) % 4;
+    let want = triangle_from_bytes(&mut bytes, aligned, 24);
+    assert!(want.iter().any(|&b| b != 0));
+    for (at, stride) in [
+        (aligned + 1, 24),
+        (aligned + 2, 26),
+        (aligned, 28),
+        (aligned + 3, 24),
+    ] {
+        bytes.fill(0);
+        assert_eq!(
+            triangle_from_bytes(&mut bytes, at, stride),
+            want,
+            "{at} {stride}"
+        );
+    }
+}
+
+// §5.4: a compiled glDrawElements copies the float arrays it reads; a
+// later change to the caller's memory does not reach the list.
+#[test]
+fn compiled_draw_elements_keeps_its_floats() {
+    let s = Session::new(8, 8);
+    pixel_projection(8, 8);
+    let mut pos: [f32; 8] = [0.0, 0.0, 8.0, 0.0, 8.0, 8.0, 0.0, 8.0];
+    let idx: [u32; 6] = [0, 1, 2, 0, 2, 3];
+    glColor3f(1.0, 1.0, 0.0);
+    glVertexPointer(2, GL_FLOAT, 0, pos.as_ptr().cast());
+    glEnableClientState(GL_VERTEX_ARRAY);
+    use parvo_gl::ffi::lists::{glCallList, glEndList, glNewList};
+    glNewList(1, GL_COMPILE);
+    // SAFETY: six indices naming the four vertices of `pos`.
+    unsafe { glDrawElements(GL_TRIANGLES, 6, GL_UNSIGNED_INT, idx.as_ptr().cast()) };
+    glEndList();
+    // Moved off the window: the list must still fill it.
+    for v in &mut pos {
+        *v += 100.0;
+    }
+    glCallList(1);
+    glFinish();
+    expect_error(GL_NO_ERROR);
+    assert_eq!(s.pixel(4, 4), [255, 255, 0, 255]);
+    std::hint::black_box(&pos);
+}
