@@ -5,7 +5,9 @@
 //! The arrays are the caller's memory, so they stay here in the C layer;
 //! at glDrawArrays / glDrawElements / glArrayElement each element is read,
 //! converted to floats (GL 1.5 §2.8 and table 2.6) and handed to the Rust
-//! [`crate::Context`] as ordinary immediate-mode attributes.
+//! [`crate::Context`] as ordinary immediate-mode attributes. A draw
+//! executed at once reads aligned GL_FLOAT arrays where they lie, without
+//! a copy (`ffi/draw.rs`, `Converted`); a compiled one copies them.
 
 use crate::gl::*;
 use std::ffi::c_void;

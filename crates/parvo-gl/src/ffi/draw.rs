@@ -272,7 +272,7 @@ fn borrowable(arr: &ArrayPointer, first: usize, count: usize) -> Option<Borrowed
     }
     let stride = arr.effective_stride();
     let size = arr.size as usize;
-    if stride % 4 != 0 || (arr.ptr as usize) % 4 != 0 {
+    if !stride.is_multiple_of(4) || !(arr.ptr as usize).is_multiple_of(4) {
         return None;
     }
     let start = first.checked_mul(stride)?;
