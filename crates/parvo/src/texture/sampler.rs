@@ -498,7 +498,9 @@ impl<'a> ResolvedSampler<'a> {
                 MinLevels::Nearest => {
                     let x = l + 0.5;
                     let ki = x as i32;
-                    let up = ki + ((ki as f32) < x) as i32 - 1;
+                    // Wrapping: for a huge λ, ki saturates and `up` is
+                    // not the level taken (the last is).
+                    let up = ki.wrapping_add(((ki as f32) < x) as i32).wrapping_sub(1);
                     let k = if l <= 0.5 {
                         0
                     } else if x > lastf {
