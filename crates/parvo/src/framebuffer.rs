@@ -537,11 +537,18 @@ impl Framebuffer {
         });
     }
 
-    /// The stencil values of the rectangle (x, y, w, h), bottom row first,
-    /// as glReadPixels(GL_STENCIL_INDEX) reads them; zero outside the
-    /// framebuffer.
-    pub fn read_stencil(&self, x: i32, y: i32, w: u32, h: u32) -> Vec<u8> {
-        let mut out = vec![0u8; w as usize * h as usize];
+    /// `at` at every pixel of the rectangle (x, y, w, h) inside the
+    /// framebuffer, bottom row first, the default value outside it: the
+    /// shape of the `read_*` rectangles.
+    fn read_rect<T: Copy + Default>(
+        &self,
+        x: i32,
+        y: i32,
+        w: u32,
+        h: u32,
+        at: impl Fn(&Self, u32, u32) -> T,
+    ) -> Vec<T> {
+        let mut out = vec![T::default(); w as usize * h as usize];
         for row in 0..h {
             let wy = y as i64 + row as i64;
             if wy < 0 || wy >= self.height as i64 {
@@ -552,31 +559,24 @@ impl Framebuffer {
                 if wx < 0 || wx >= self.width as i64 {
                     continue;
                 }
-                out[(row * w + col) as usize] = self.stencil_at(wx as u32, wy as u32);
+                out[(row * w + col) as usize] = at(self, wx as u32, wy as u32);
             }
         }
         out
+    }
+
+    /// The stencil values of the rectangle (x, y, w, h), bottom row first,
+    /// as glReadPixels(GL_STENCIL_INDEX) reads them; zero outside the
+    /// framebuffer.
+    pub fn read_stencil(&self, x: i32, y: i32, w: u32, h: u32) -> Vec<u8> {
+        self.read_rect(x, y, w, h, Self::stencil_at)
     }
 
     /// The colour of the rectangle (x, y, w, h), clipped to the framebuffer,
     /// bottom row first as glReadPixels returns it. Pixels outside the
     /// framebuffer read as zero.
     pub fn read_rgba8(&self, x: i32, y: i32, w: u32, h: u32) -> Vec<[u8; 4]> {
-        let mut out = vec![[0u8; 4]; w as usize * h as usize];
-        for row in 0..h {
-            let wy = y as i64 + row as i64;
-            if wy < 0 || wy >= self.height as i64 {
-                continue;
-            }
-            for col in 0..w {
-                let wx = x as i64 + col as i64;
-                if wx < 0 || wx >= self.width as i64 {
-                    continue;
-                }
-                out[(row * w + col) as usize] = self.pixel(wx as u32, wy as u32);
-            }
-        }
-        out
+        self.read_rect(x, y, w, h, Self::pixel)
     }
 
     /// The depth of the rectangle (x, y, w, h), bottom row first, as
@@ -584,21 +584,7 @@ impl Framebuffer {
     /// Pixels outside the framebuffer read as zero, as [`Framebuffer::read_rgba8`]'s
     /// do (GL leaves them undefined).
     pub fn read_depth(&self, x: i32, y: i32, w: u32, h: u32) -> Vec<f32> {
-        let mut out = vec![0.0f32; w as usize * h as usize];
-        for row in 0..h {
-            let wy = y as i64 + row as i64;
-            if wy < 0 || wy >= self.height as i64 {
-                continue;
-            }
-            for col in 0..w {
-                let wx = x as i64 + col as i64;
-                if wx < 0 || wx >= self.width as i64 {
-                    continue;
-                }
-                out[(row * w + col) as usize] = self.depth_at(wx as u32, wy as u32);
-            }
-        }
-        out
+        self.read_rect(x, y, w, h, Self::depth_at)
     }
 
     /// The whole colour buffer, top row first (as image files store it).

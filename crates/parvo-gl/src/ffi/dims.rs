@@ -25,6 +25,29 @@ fn absurd(sides: &[GLsizei], max: u32) -> bool {
     sides.iter().any(|&v| v < 0 || v as i64 > max as i64 + 2)
 }
 
+/// The checks every 1D and 3D upload makes when it executes, in order:
+/// the target, the format and type (GL_INVALID_ENUM), then the sides
+/// (GL_INVALID_VALUE); the pixel format and type if they pass.
+fn checked_upload(
+    os: &mut OsContext,
+    target: GLenum,
+    want: GLenum,
+    format: GLenum,
+    ty: GLenum,
+    sides: &[GLsizei],
+    max: u32,
+) -> Option<(PixelFormat, PixelType)> {
+    if refuse_target(os, target, want) {
+        return None;
+    }
+    let ft = format_and_type(os, format, ty)?;
+    if absurd(sides, max) {
+        fail(os, GlError::InvalidValue);
+        return None;
+    }
+    Some(ft)
+}
+
 /// Remembers the `internalformat` of a level just specified, for
 /// GL_TEXTURE_INTERNAL_FORMAT.
 fn note(os: &mut super::binding::OsContext, three_d: bool, level: GLint, internalformat: GLint) {
@@ -104,18 +127,22 @@ pub unsafe extern "C" fn glTexImage1D(
     }
     let len = move |os: &OsContext| row_bytes(os, width, format, ty);
     let run = move |os: &mut OsContext, data: Option<&[u8]>| {
-        if refuse_target(os, target, GL_TEXTURE_1D) {
-            return;
-        }
-        let Some((f, t)) = format_and_type(os, format, ty) else {
+        // The internal format's GL_INVALID_VALUE after the sides' is the
+        // same error as before them.
+        let Some((f, t)) = checked_upload(
+            os,
+            target,
+            GL_TEXTURE_1D,
+            format,
+            ty,
+            &[width],
+            parvo::MAX_TEXTURE_SIZE,
+        ) else {
             return;
         };
         let Some(internal) = base_internal_format(internalformat) else {
             return fail(os, GlError::InvalidValue);
         };
-        if absurd(&[width], parvo::MAX_TEXTURE_SIZE) {
-            return fail(os, GlError::InvalidValue);
-        }
         if os
             .gl
             .tex_image_1d(level, internal, width, border, f, t, data)
@@ -164,18 +191,22 @@ pub unsafe extern "C" fn glTexImage3D(
     }
     let len = move |os: &OsContext| volume_bytes(os, size, format, ty);
     let run = move |os: &mut OsContext, data: Option<&[u8]>| {
-        if refuse_target(os, target, GL_TEXTURE_3D) {
-            return;
-        }
-        let Some((f, t)) = format_and_type(os, format, ty) else {
+        // The internal format's GL_INVALID_VALUE after the sides' is the
+        // same error as before them.
+        let Some((f, t)) = checked_upload(
+            os,
+            target,
+            GL_TEXTURE_3D,
+            format,
+            ty,
+            &size,
+            MAX_3D_TEXTURE_SIZE,
+        ) else {
             return;
         };
         let Some(internal) = base_internal_format(internalformat) else {
             return fail(os, GlError::InvalidValue);
         };
-        if absurd(&size, MAX_3D_TEXTURE_SIZE) {
-            return fail(os, GlError::InvalidValue);
-        }
         if os
             .gl
             .tex_image_3d(level, internal, size, border, f, t, data)
@@ -210,15 +241,17 @@ pub unsafe extern "C" fn glTexSubImage1D(
 ) {
     let len = move |os: &OsContext| row_bytes(os, width, format, ty);
     let run = move |os: &mut OsContext, data: Option<&[u8]>| {
-        if refuse_target(os, target, GL_TEXTURE_1D) {
-            return;
-        }
-        let Some((f, t)) = format_and_type(os, format, ty) else {
+        let Some((f, t)) = checked_upload(
+            os,
+            target,
+            GL_TEXTURE_1D,
+            format,
+            ty,
+            &[width],
+            parvo::MAX_TEXTURE_SIZE,
+        ) else {
             return;
         };
-        if absurd(&[width], parvo::MAX_TEXTURE_SIZE) {
-            return fail(os, GlError::InvalidValue);
-        }
         let Some(data) = data else {
             return;
         };
@@ -255,15 +288,17 @@ pub unsafe extern "C" fn glTexSubImage3D(
     let size = [width, height, depth];
     let len = move |os: &OsContext| volume_bytes(os, size, format, ty);
     let run = move |os: &mut OsContext, data: Option<&[u8]>| {
-        if refuse_target(os, target, GL_TEXTURE_3D) {
-            return;
-        }
-        let Some((f, t)) = format_and_type(os, format, ty) else {
+        let Some((f, t)) = checked_upload(
+            os,
+            target,
+            GL_TEXTURE_3D,
+            format,
+            ty,
+            &size,
+            MAX_3D_TEXTURE_SIZE,
+        ) else {
             return;
         };
-        if absurd(&size, MAX_3D_TEXTURE_SIZE) {
-            return fail(os, GlError::InvalidValue);
-        }
         let Some(data) = data else {
             return;
         };
