@@ -18,7 +18,7 @@ use crate::cpu::Isa;
 use crate::framebuffer::Framebuffer;
 use crate::raster::{
     clip_triangle_with, inside_view_volume, rasterize, ClipVertex, DepthTest, Facing,
-    TriangleBatch, Varyings, ViewportTransform, MAX_VARYINGS,
+    TriangleBatch, VaryingSlots, Varyings, ViewportTransform, MAX_VARYINGS,
 };
 use crate::MAX_TEXTURE_UNITS;
 use rayon::prelude::*;
@@ -230,6 +230,19 @@ fn draw_impl(
             )
     };
 
+    let depth = state.depth_test.map(|func| DepthTest {
+        func,
+        write: state.depth_write,
+    });
+    // The alpha and stencil tests come before the depth test (GL 1.5
+    // §4.1): with either on, depth must wait for them (the stencil
+    // operations need its result).
+    let (early, late) = if state.alpha_test.is_some() || state.stencil.is_some() {
+        (None, depth)
+    } else {
+        (depth, None)
+    };
+    let stage = FragmentStage::new(state, &layout, late, projective);
     let tiles_x = fb.tiles_x();
     let geometry = Geometry {
         state,
@@ -245,20 +258,8 @@ fn draw_impl(
         tiles_x,
         tiles_y: fb.tiles().len() as u32 / tiles_x,
         user,
+        slots: VaryingSlots::without(stage.unread_varyings()),
     };
-    let depth = state.depth_test.map(|func| DepthTest {
-        func,
-        write: state.depth_write,
-    });
-    // The alpha and stencil tests come before the depth test (GL 1.5
-    // §4.1): with either on, depth must wait for them (the stencil
-    // operations need its result).
-    let (early, late) = if state.alpha_test.is_some() || state.stencil.is_some() {
-        (None, depth)
-    } else {
-        (depth, None)
-    };
-    let stage = FragmentStage::new(state, &layout, late, projective);
     let isa = if state.isa.is_supported() {
         state.isa
     } else {
@@ -327,6 +328,9 @@ struct Geometry<'a> {
     tiles_y: u32,
     /// The user clip planes, in clip space.
     user: crate::raster::UserPlanes,
+    /// The varyings that get planes: all but those the fragment stage
+    /// never reads ([`FragmentStage::unread_varyings`]).
+    slots: VaryingSlots,
 }
 
 impl Geometry<'_> {
@@ -348,6 +352,7 @@ impl Geometry<'_> {
         ) {
             batch.clear();
             batch.polygon_offset = g.state.polygon_offset;
+            batch.slots = g.slots;
             for i in range {
                 g.triangle(i, batch, chunk);
             }

@@ -376,14 +376,18 @@ impl ActiveUnit<'_> {
             if live == 0 {
                 continue;
             }
-            let r = group * WIDE..group * WIDE + WIDE;
-            // The texels go straight into the block's colour lanes.
-            let into = out
-                .each_mut()
-                .map(|c| (&mut c[r.clone()]).try_into().expect("16 lanes"));
+            // The texels go straight into the block's colour lanes (built
+            // without `array::map`, whose closure is not always inlined).
+            let [c0, c1, c2, c3] = out.each_mut();
+            let into = [
+                group_mut(c0, group),
+                group_mut(c1, group),
+                group_mut(c2, group),
+                group_mut(c3, group),
+            ];
             if self.sampler.sample_lanes_wide_into(
-                s[r.clone()].try_into().expect("16 lanes"),
-                t[r.clone()].try_into().expect("16 lanes"),
+                crate::raster::group(s, group),
+                crate::raster::group(t, group),
                 live,
                 picks,
                 4 * group,
@@ -485,6 +489,22 @@ impl BlockShader for FragmentStage<'_> {
 }
 
 impl FragmentStage<'_> {
+    /// Bit k set when the stage never reads varying k, which then needs
+    /// no plane and no interpolation: the r and q of a unit that samples a
+    /// plain 2D texture (no cube map, 3D texture or depth comparison, all
+    /// of which read r) with q = 1 throughout the draw (so no divide reads
+    /// q). Every other varying counts as read.
+    pub fn unread_varyings(&self) -> u64 {
+        let mut unread = 0u64;
+        for au in self.units.iter().flatten() {
+            let plain = au.cube.is_none() && au.volume.is_none() && au.shadow.is_none();
+            if plain && !au.projective {
+                unread |= 0b1100 << au.slot;
+            }
+        }
+        unread
+    }
+
     /// The bump stage and its unit, if the draw has one.
     #[inline(always)]
     fn bump_unit(&self) -> Option<(&BumpStage, &ActiveUnit<'_>)> {

@@ -849,6 +849,7 @@ fn emit<S: BlockShader>(
         inv_w: planes.inv_w,
         varyings: planes.varyings,
         nvary: rec.header.live as usize,
+        slots: &super::setup::IDENTITY_SLOTS,
     };
     block.x = bx as u32;
     block.y = by as u32;
@@ -1061,20 +1062,21 @@ fn tile_mixed<T: BlockShader, S: BlockShader>(
     let (td, ts) = tri_shader.touches_depth_stencil();
     let (d, st) = shader.touches_depth_stencil();
     tile.flush_clear_for(td || d || depth.is_some(), ts || st);
+    let tri_z = td || depth.is_some();
     let tb = tris.bin_of(t);
     let mut ti = 0;
     for &n in lines.bin_of(t) {
         let before = lines.records[n as usize].tri_before;
         while ti < tb.len() && tb[ti] < before {
             let tri = tris.triangle(tb[ti] as usize);
-            raster_blocks(tile, &tri, bounds, depth, tri_shader, block);
+            raster_blocks(tile, &tri, bounds, depth, tri_z, tri_shader, block);
             ti += 1;
         }
         raster_record(tile, lines, n as usize, bounds, depth, shader, block);
     }
     for &k in &tb[ti..] {
         let tri = tris.triangle(k as usize);
-        raster_blocks(tile, &tri, bounds, depth, tri_shader, block);
+        raster_blocks(tile, &tri, bounds, depth, tri_z, tri_shader, block);
     }
 }
 

@@ -17,7 +17,7 @@ pub use depth::{CompareFunc, DepthTest};
 pub use offset::{PolygonOffset, MIN_RESOLVABLE_DEPTH};
 pub use setup::{
     setup_triangle, Edge, Facing, Plane, SetupTriangle, TriangleBatch, TriangleHeader,
-    ViewportTransform, WindowVertex,
+    VaryingSlots, ViewportTransform, WindowVertex,
 };
 pub use traverse::{
     group, group_mut, groups_of, live_quads, pixel_x, pixel_y, rasterize, Bits, Block, BlockShader,

@@ -3,6 +3,7 @@
 //! top-left fill rule, and plane equations for depth, 1/w and every varying.
 
 use super::clip::ClipVertex;
+use super::traverse::Bits;
 use super::{Varyings, MAX_VARYINGS, SUBPIXEL_BITS};
 use crate::framebuffer::TILE;
 
@@ -150,11 +151,65 @@ pub struct SetupTriangle<'a> {
     /// 1/w (perspective) or the constant 1 (affine).
     pub inv_w: Plane,
     /// Varyings divided by w (perspective) or as they are (affine), the
-    /// live ones only.
+    /// live ones only: plane i is that of varying `slots[i]`.
     pub varyings: &'a [Plane],
     /// How many varyings are live (`varyings.len()`).
     pub nvary: usize,
+    /// The varying each plane belongs to ([`VaryingSlots`]).
+    pub slots: &'a [u8; MAX_VARYINGS],
 }
+
+/// Which varyings a batch's triangles get planes for: all but those no
+/// stage of the draw reads (the r and q of a plain 2D texture unit, say),
+/// whose lanes the rasterizer then leaves as they were.
+#[derive(Debug, Clone, Copy)]
+pub struct VaryingSlots {
+    unread: u64,
+    /// The read varyings in ascending order: plane i of a triangle is
+    /// varying `index[i]`'s.
+    index: [u8; MAX_VARYINGS],
+}
+
+impl VaryingSlots {
+    /// Every varying read: plane i is varying i's.
+    pub const ALL: VaryingSlots = VaryingSlots {
+        unread: 0,
+        index: IDENTITY_SLOTS,
+    };
+
+    /// All varyings but those whose bit is set in `unread`.
+    pub fn without(unread: u64) -> VaryingSlots {
+        let mut index = [0u8; MAX_VARYINGS];
+        for (i, k) in Bits(!unread & low_bits(MAX_VARYINGS)).enumerate() {
+            index[i] = k as u8;
+        }
+        VaryingSlots { unread, index }
+    }
+
+    /// The varyings of the first `nvary` with a plane, ascending.
+    #[inline(always)]
+    fn read(&self, nvary: usize) -> &[u8] {
+        let n = (!self.unread & low_bits(nvary)).count_ones() as usize;
+        &self.index[..n]
+    }
+}
+
+impl Default for VaryingSlots {
+    fn default() -> VaryingSlots {
+        VaryingSlots::ALL
+    }
+}
+
+/// Plane i for varying i.
+pub const IDENTITY_SLOTS: [u8; MAX_VARYINGS] = {
+    let mut s = [0u8; MAX_VARYINGS];
+    let mut i = 0;
+    while i < MAX_VARYINGS {
+        s[i] = i as u8;
+        i += 1;
+    }
+    s
+};
 
 impl std::ops::Deref for SetupTriangle<'_> {
     type Target = TriangleHeader;
@@ -180,6 +235,9 @@ pub struct TriangleBatch {
     /// glPolygonOffset for the triangles pushed, when
     /// GL_POLYGON_OFFSET_FILL is on: applied to each depth plane.
     pub polygon_offset: Option<super::PolygonOffset>,
+    /// The varyings the triangles pushed get planes for. Set it before
+    /// pushing; it holds for the whole batch.
+    pub slots: VaryingSlots,
 }
 
 impl TriangleBatch {
@@ -218,6 +276,7 @@ impl TriangleBatch {
             inv_w: planes[1],
             varyings: &planes[2..],
             nvary,
+            slots: &self.slots.index,
         }
     }
 
@@ -260,9 +319,14 @@ impl TriangleBatch {
             .min(varyings[1].len())
             .min(varyings[2].len());
         let first = self.planes.len();
-        let Some(mut header) =
-            setup_parts(pos, varyings, nvary, perspective, bounds, &mut self.planes)
-        else {
+        let Some(mut header) = setup_parts(
+            pos,
+            varyings,
+            self.slots.read(nvary),
+            perspective,
+            bounds,
+            &mut self.planes,
+        ) else {
             return false;
         };
         header.planes = u32::try_from(first).expect("batch plane arena under 2^32");
@@ -331,6 +395,12 @@ impl TriangleBatch {
     }
 }
 
+/// The mask of bits 0..n.
+#[inline(always)]
+fn low_bits(n: usize) -> u64 {
+    1u64.checked_shl(n as u32).map_or(u64::MAX, |b| b - 1)
+}
+
 /// `[f(&a[0]), f(&a[1]), f(&a[2])]`, always inlined (`[T; 3]::map` may
 /// not be).
 #[inline(always)]
@@ -379,12 +449,13 @@ pub fn setup_triangle(
 
 /// The setup of one triangle from its window positions (x, y, z, 1/w) and
 /// varyings: the header (its `planes` index left 0), its planes (depth,
-/// 1/w, then `nvary` varyings) appended to `planes`.
+/// 1/w, then those of the varyings `read`, each index within the
+/// varyings) appended to `planes`.
 #[inline(always)]
 fn setup_parts(
     win: [[f32; 4]; 3],
     varyings: [&[f32]; 3],
-    nvary: usize,
+    read: &[u8],
     perspective: bool,
     bounds: [i32; 4],
     planes: &mut Vec<Plane>,
@@ -467,23 +538,80 @@ fn setup_parts(
     };
     // Straight into the arena: a scratch array of MAX_VARYINGS planes
     // would be filled and copied for every triangle however few are live.
-    planes.reserve(2 + nvary);
+    planes.reserve(2 + read.len());
     planes.push(plane(map3(&win, |p| p[2] as f64)));
     planes.push(plane(w));
     let [v0, v1, v2] = varyings;
-    for ((a, b), c) in v0[..nvary].iter().zip(&v1[..nvary]).zip(&v2[..nvary]) {
-        planes.push(plane([
-            *a as f64 * w[0],
-            *b as f64 * w[1],
-            *c as f64 * w[2],
-        ]));
+    let n = read.len();
+    if read.last().is_none_or(|&k| k as usize + 1 == n) {
+        // The first n varyings (the usual case): straight slices.
+        for ((a, b), c) in v0[..n].iter().zip(&v1[..n]).zip(&v2[..n]) {
+            planes.push(plane([
+                *a as f64 * w[0],
+                *b as f64 * w[1],
+                *c as f64 * w[2],
+            ]));
+        }
+    } else {
+        for &k in read {
+            let k = k as usize;
+            planes.push(plane([
+                v0[k] as f64 * w[0],
+                v1[k] as f64 * w[1],
+                v2[k] as f64 * w[2],
+            ]));
+        }
     }
     Some(TriangleHeader {
         edges,
         bbox: [min_x as i32, min_y as i32, max_x as i32, max_y as i32],
         origin: [x0, y0],
         planes: 0,
-        live: nvary as u8,
+        live: read.len() as u8,
         facing,
     })
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// A batch whose slots leave varyings out gives its triangles the
+    /// planes of the others only, the same planes as with every varying
+    /// read, and says which varying each belongs to.
+    #[test]
+    fn unread_varyings_get_no_planes() {
+        let pos = [
+            [10.25, 3.5, 0.25, 0.5],
+            [40.0, 9.75, 0.5, 0.25],
+            [22.5, 31.0, 0.75, 1.0],
+        ];
+        let v: [Vec<f32>; 3] =
+            std::array::from_fn(|i| (0..10).map(|k| (k * 7 + i * 3) as f32 * 0.37).collect());
+        let varyings = [&v[0][..], &v[1][..], &v[2][..]];
+        let bounds = [0, 0, 64, 64];
+        let mut all = TriangleBatch::new();
+        assert!(all.push_parts(pos, varyings, 10, true, bounds, None));
+        let every = all.triangle(0);
+        assert_eq!(every.nvary, 10);
+        for unread in [
+            0b1100_0000u64,
+            0b10,
+            0b11_1111_1111,
+            1 << 9 | 1,
+            u64::MAX << 10,
+        ] {
+            let mut some = TriangleBatch::new();
+            some.slots = VaryingSlots::without(unread);
+            assert!(some.push_parts(pos, varyings, 10, true, bounds, None));
+            let tri = some.triangle(0);
+            let read: Vec<usize> = (0..10).filter(|k| unread & (1 << k) == 0).collect();
+            assert_eq!(tri.nvary, read.len(), "unread {unread:b}");
+            assert_eq!((tri.z, tri.inv_w), (every.z, every.inv_w));
+            for (i, &k) in read.iter().enumerate() {
+                assert_eq!(tri.slots[i] as usize, k);
+                assert_eq!(tri.varyings[i], every.varyings[k], "varying {k}");
+            }
+        }
+    }
 }

@@ -129,13 +129,14 @@ impl Block {
     /// Bit q set when quad q has a covered pixel.
     #[inline]
     pub fn live_quads(&self) -> u16 {
+        // Every 4th bit, gathered by folding: each step halves the number
+        // of runs, doubling their length (1 bit per nibble, 2 per byte, 4
+        // per 16 bits, 8 per 32, 16).
         let m = live_quads(self.mask) & 0x1111_1111_1111_1111;
-        // Gather every 4th bit.
-        let mut out = 0u16;
-        for q in 0..BLOCK_QUADS {
-            out |= (((m >> (4 * q)) & 1) as u16) << q;
-        }
-        out
+        let m = (m | (m >> 3)) & 0x0303_0303_0303_0303;
+        let m = (m | (m >> 6)) & 0x000F_000F_000F_000F;
+        let m = (m | (m >> 12)) & 0x0000_00FF_0000_00FF;
+        (m | (m >> 24)) as u16
     }
 
     /// The index in `tile`'s buffers of the block's lower-left pixel; pixel
@@ -192,6 +193,20 @@ pub fn group_mut(lanes: &mut [f32; BLOCK_PIXELS], g: usize) -> &mut [f32; GROUP]
 /// lowest first.
 #[derive(Debug, Clone, Copy)]
 pub struct Bits(pub u64);
+
+impl Bits {
+    /// How many bits are left.
+    #[inline]
+    pub fn len(&self) -> usize {
+        self.0.count_ones() as usize
+    }
+
+    /// Whether no bit is left.
+    #[inline]
+    pub fn is_empty(&self) -> bool {
+        self.0 == 0
+    }
+}
 
 impl Iterator for Bits {
     type Item = usize;
@@ -293,11 +308,12 @@ fn tile_triangles<S: BlockShader>(
     // A deferred glClear is written now, into the tile about to be drawn
     // (and so in cache), with the tile's instruction set.
     let (d, st) = shader.touches_depth_stencil();
-    tile.flush_clear_for(d || depth.is_some(), st);
+    let needs_z = d || depth.is_some();
+    tile.flush_clear_for(needs_z, st);
     for batch in batches {
         for &n in batch.bin_of(t) {
             let tri = batch.triangle(n as usize);
-            raster_blocks(tile, &tri, bounds, depth, shader, block);
+            raster_blocks(tile, &tri, bounds, depth, needs_z, shader, block);
         }
     }
 }
@@ -394,12 +410,17 @@ fn raster_tile<S: BlockShader>(
 /// all three edges is covered without per-pixel tests, and only blocks on
 /// an edge test their pixels. Edge values are exact integers, so the
 /// coverage is the same as testing every pixel centre.
+///
+/// The block's depths are interpolated only with `needs_z`: when there is
+/// an early `depth` test or the shader reads them (its late depth or
+/// stencil test, [`BlockShader::touches_depth_stencil`]).
 #[inline(always)]
 pub(crate) fn raster_blocks<S: BlockShader>(
     tile: &mut Tile,
     tri: &SetupTriangle,
     bounds: [i32; 4],
     depth: Option<DepthTest>,
+    needs_z: bool,
     shader: &S,
     block: &mut Block,
 ) {
@@ -473,7 +494,9 @@ pub(crate) fn raster_blocks<S: BlockShader>(
             block.x = bx;
             block.y = by;
             let origin = BlockOrigin::new(tri, bx, by);
-            origin.interpolate_depth(tri, block, groups_of(mask));
+            if needs_z {
+                origin.interpolate_depth(tri, block, groups_of(mask));
+            }
             if let Some(d) = depth {
                 let base = block.tile_base(tile);
                 mask = d.apply_block(&mut tile.depth, base, &block.z, mask);
@@ -559,7 +582,9 @@ impl BlockOrigin {
 
     /// Perspective-correct varyings, (v/w) / (1/w) with one divide per
     /// pixel, at every pixel of the groups in `groups` (in lanes: a dead
-    /// quad in a live group costs less than deciding to skip it).
+    /// quad in a live group costs less than deciding to skip it), for the
+    /// varyings the triangle has planes for (the unread ones keep their
+    /// lanes).
     #[inline(always)]
     pub(crate) fn interpolate_varyings(&self, tri: &SetupTriangle, block: &mut Block, groups: u8) {
         let iw = &tri.inv_w;
@@ -567,8 +592,8 @@ impl BlockOrigin {
             // 1/w is 1 everywhere (w = 1 at every vertex: an orthographic
             // or affine draw): w = 1/1 = 1 and v·1 = v exactly, so the
             // divide and the multiplies are skipped with the same bits.
-            for k in 0..tri.nvary {
-                self.eval(&tri.varyings[k], &mut block.varyings[k], groups);
+            for (plane, &k) in tri.varyings.iter().zip(tri.slots) {
+                self.eval(plane, &mut block.varyings[k as usize], groups);
             }
             return;
         }
@@ -579,9 +604,10 @@ impl BlockOrigin {
             for x in &mut w {
                 *x = 1.0 / *x;
             }
-            for k in 0..tri.nvary {
-                self.eval(&tri.varyings[k], &mut v, groups);
-                for ((o, a), b) in block.varyings[k].iter_mut().zip(&v).zip(&w) {
+            for (plane, &k) in tri.varyings.iter().zip(tri.slots) {
+                self.eval(plane, &mut v, groups);
+                let out = &mut block.varyings[k as usize];
+                for ((o, a), b) in out.iter_mut().zip(&v).zip(&w) {
                     *o = a * b;
                 }
             }
@@ -592,11 +618,11 @@ impl BlockOrigin {
                 *x = 1.0 / *x;
             }
         }
-        for k in 0..tri.nvary {
-            self.eval(&tri.varyings[k], &mut v, groups);
+        for (plane, &k) in tri.varyings.iter().zip(tri.slots) {
+            self.eval(plane, &mut v, groups);
             for g in Bits(groups as u64) {
                 let (o, a, b) = (
-                    group_mut(&mut block.varyings[k], g),
+                    group_mut(&mut block.varyings[k as usize], g),
                     group(&v, g),
                     group(&w, g),
                 );
@@ -604,6 +630,36 @@ impl BlockOrigin {
                     o[l] = a[l] * b[l];
                 }
             }
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// [`Block::live_quads`]' folds give bit q exactly when quad q (pixels
+    /// 4q..4q + 4) has a covered pixel, as the plain loop over quads does.
+    #[test]
+    fn live_quads_is_the_quads_with_a_covered_pixel() {
+        let mut block = Block::new(Facing::Ccw, 0);
+        let mut x = 0x9E37_79B9_7F4A_7C15u64;
+        let mut masks = vec![0, u64::MAX, 1, 1 << 63, 0x8000_0000_0000_0001];
+        masks.extend((0..64).map(|p| 1u64 << p));
+        for _ in 0..4000 {
+            // xorshift, thinned so that sparse masks occur too.
+            x ^= x << 13;
+            x ^= x >> 7;
+            x ^= x << 17;
+            masks.push(x & x.rotate_left(23) & x.rotate_left(41));
+            masks.push(x);
+        }
+        for mask in masks {
+            block.mask = mask;
+            let want = (0..BLOCK_QUADS).fold(0u16, |m, q| {
+                m | ((((mask >> (4 * q)) & 0xF != 0) as u16) << q)
+            });
+            assert_eq!(block.live_quads(), want, "mask {mask:#018x}");
         }
     }
 }

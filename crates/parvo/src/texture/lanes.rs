@@ -230,9 +230,10 @@ mod avx512 {
     #[inline]
     #[target_feature(enable = "avx512f")]
     pub(super) fn store(v: [__m512; 4]) -> Rgba16Lanes {
-        // SAFETY: __m512 and [f32; 16] have the same size, and every bit
-        // pattern is a valid value of both.
-        v.map(|c| unsafe { std::mem::transmute::<__m512, [f32; WIDE]>(c) })
+        // SAFETY: [__m512; 4] and [[f32; 16]; 4] have the same size, and
+        // every bit pattern is a valid value of both. (One transmute, not
+        // `array::map`, whose closure is not always inlined.)
+        unsafe { std::mem::transmute::<[__m512; 4], Rgba16Lanes>(v) }
     }
 
     /// Four registers into their components' lanes.
@@ -499,9 +500,10 @@ mod avx2 {
     #[inline]
     #[target_feature(enable = "avx2")]
     pub(super) fn store(v: [__m256; 4]) -> Rgba8Lanes {
-        // SAFETY: __m256 and [f32; 8] have the same size, and every bit
-        // pattern is a valid value of both.
-        v.map(|c| unsafe { std::mem::transmute::<__m256, [f32; LANES]>(c) })
+        // SAFETY: [__m256; 4] and [[f32; 8]; 4] have the same size, and
+        // every bit pattern is a valid value of both. (One transmute, not
+        // `array::map`, whose closure is not always inlined.)
+        unsafe { std::mem::transmute::<[__m256; 4], Rgba8Lanes>(v) }
     }
 
     #[inline]
