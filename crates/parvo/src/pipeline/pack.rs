@@ -32,6 +32,12 @@ pub fn pack_store(color: &BlockColors, dst: &mut [[u8; 4]; BLOCK_PIXELS], mask: 
         unsafe { avx512::pack_store(color, dst, mask) };
         return;
     }
+    #[cfg(target_arch = "x86_64")]
+    if isa == Isa::Avx2 && isa.is_supported() {
+        // SAFETY: the CPU supports AVX2 (checked just above).
+        unsafe { avx2::pack_store(color, dst, mask) };
+        return;
+    }
     let packed = pack_block(color, isa);
     if mask == u64::MAX {
         for (d, p) in dst.iter_mut().zip(packed) {
@@ -96,32 +102,66 @@ mod avx2 {
     use super::{BlockColors, BLOCK_PIXELS};
     use std::arch::x86_64::*;
 
+    /// Pixels 8k..8k + 8 of `color` packed, one u32 per lane.
+    #[inline]
     #[target_feature(enable = "avx2")]
-    pub(super) fn pack_block(color: &BlockColors) -> [u32; BLOCK_PIXELS] {
-        let mut out = [0u32; BLOCK_PIXELS];
+    fn pack8(color: &BlockColors, k: usize) -> __m256i {
         let zero = _mm256_setzero_ps();
         let one = _mm256_set1_ps(1.0);
         let scale = _mm256_set1_ps(255.0);
         let half = _mm256_set1_ps(0.5);
+        let byte = |c: usize| {
+            // SAFETY: lanes 8k..8k + 8 lie inside the 64 of the array.
+            let v = unsafe { _mm256_loadu_ps(color[c].as_ptr().add(8 * k)) };
+            // maxps returns its second operand (0) for NaN, as the scalar
+            // clamp followed by a saturating cast gives 0.
+            let v = _mm256_min_ps(_mm256_max_ps(v, zero), one);
+            _mm256_cvttps_epi32(_mm256_add_ps(_mm256_mul_ps(v, scale), half))
+        };
+        let rg = _mm256_or_si256(byte(0), _mm256_slli_epi32::<8>(byte(1)));
+        let ba = _mm256_or_si256(
+            _mm256_slli_epi32::<16>(byte(2)),
+            _mm256_slli_epi32::<24>(byte(3)),
+        );
+        _mm256_or_si256(rg, ba)
+    }
+
+    #[target_feature(enable = "avx2")]
+    pub(super) fn pack_block(color: &BlockColors) -> [u32; BLOCK_PIXELS] {
+        let mut out = [0u32; BLOCK_PIXELS];
         for (k, chunk) in out.chunks_exact_mut(8).enumerate() {
-            let byte = |c: usize| {
-                // SAFETY: lanes 8k..8k + 8 lie inside the 64 of the array.
-                let v = unsafe { _mm256_loadu_ps(color[c].as_ptr().add(8 * k)) };
-                // maxps returns its second operand (0) for NaN, as the
-                // scalar clamp followed by a saturating cast gives 0.
-                let v = _mm256_min_ps(_mm256_max_ps(v, zero), one);
-                _mm256_cvttps_epi32(_mm256_add_ps(_mm256_mul_ps(v, scale), half))
-            };
-            let rg = _mm256_or_si256(byte(0), _mm256_slli_epi32::<8>(byte(1)));
-            let ba = _mm256_or_si256(
-                _mm256_slli_epi32::<16>(byte(2)),
-                _mm256_slli_epi32::<24>(byte(3)),
-            );
-            let px = _mm256_or_si256(rg, ba);
+            let px = pack8(color, k);
             // SAFETY: `chunk` is 8 writable u32; storeu needs no alignment.
             unsafe { _mm256_storeu_si256(chunk.as_mut_ptr() as *mut __m256i, px) };
         }
         out
+    }
+
+    /// [`super::pack_store`] eight lanes at a time: a plain store where all
+    /// eight are in `mask`, a masked one (vpmaskmovd) where some are.
+    #[target_feature(enable = "avx2")]
+    pub(super) fn pack_store(color: &BlockColors, dst: &mut [[u8; 4]; BLOCK_PIXELS], mask: u64) {
+        let bit = _mm256_setr_epi32(1, 2, 4, 8, 16, 32, 64, 128);
+        for k in 0..BLOCK_PIXELS / 8 {
+            let lanes = (mask >> (8 * k)) as u8;
+            if lanes == 0 {
+                continue;
+            }
+            let px = pack8(color, k);
+            // SAFETY: pixels 8k..8k + 8 of `dst` are 8 writable u32 (a
+            // [u8; 4] is 4 bytes, alignment 1; neither store needs more).
+            let at = unsafe { dst.as_mut_ptr().add(8 * k) } as *mut i32;
+            if lanes == 0xFF {
+                // SAFETY: as above.
+                unsafe { _mm256_storeu_si256(at as *mut __m256i, px) };
+                continue;
+            }
+            // Lane i's mask is all ones when bit i of `lanes` is set.
+            let sel = _mm256_and_si256(_mm256_set1_epi32(lanes as i32), bit);
+            let sel = _mm256_cmpeq_epi32(sel, bit);
+            // SAFETY: as above; the lanes outside `sel` are not written.
+            unsafe { _mm256_maskstore_epi32(at, sel, px) };
+        }
     }
 }
 

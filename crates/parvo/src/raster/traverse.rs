@@ -457,12 +457,20 @@ pub(crate) fn raster_blocks<S: BlockShader>(
     let bx0 = lo_x - (lo_x - tile.x0) % BLOCK;
     let by0 = lo_y - (lo_y - tile.y0) % BLOCK;
     let step = BLOCK as i64;
-    for by in (by0..hi_y).step_by(BLOCK as usize) {
+    // Plain loops over the block rows and columns (`step_by` costs more
+    // than the body of a small triangle's loop).
+    let mut next_by = by0;
+    while next_by < hi_y {
+        let by = next_by;
+        next_by += BLOCK;
         // Edge values at the row's first block, stepped exactly (integers)
         // from block to block.
         let (cx, cy) = (bx0 as i64 * one + half, by as i64 * one + half);
         let mut e0: [i64; 3] = std::array::from_fn(|k| edges[k].at(cx, cy));
-        for bx in (bx0..hi_x).step_by(BLOCK as usize) {
+        let mut next_bx = bx0;
+        while next_bx < hi_x {
+            let bx = next_bx;
+            next_bx += BLOCK;
             let e = e0;
             for k in 0..3 {
                 e0[k] += sx[k] * step;
