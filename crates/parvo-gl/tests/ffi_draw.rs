@@ -394,3 +394,101 @@ fn compiled_draw_elements_keeps_its_floats() {
     assert_eq!(s.pixel(4, 4), [255, 255, 0, 255]);
     std::hint::black_box(&pos);
 }
+
+// GL 1.5 §2.8: glDrawElements draws what glBegin/glEnd draws with the
+// same attributes, element by element. A rendered triangle draw reads
+// the arrays run by run as it transforms them: a mesh of many runs, whose
+// indices start past the arrays' first elements, with colours, texture
+// coordinates and depth, must come out bit for bit as immediate mode's.
+#[test]
+fn draw_elements_of_a_mesh_matches_immediate_mode() {
+    const N: usize = 23; // quads per side: 576 vertices, 1058 triangles
+    const SKIP: usize = 7; // leading elements no index names
+    let s = Session::new(96, 80);
+    pixel_projection(96, 80);
+    let n = N + 1;
+    let mut pos = vec![f32::NAN; 3 * SKIP];
+    let mut col = vec![0.5f32; 4 * SKIP];
+    let mut tex = vec![0.0f32; 2 * SKIP];
+    for j in 0..n {
+        for i in 0..n {
+            let (u, v) = (i as f32 / N as f32, j as f32 / N as f32);
+            pos.extend([
+                1.5 + 93.0 * u,
+                0.75 + 78.0 * v,
+                (u * 9.0).sin() * (v * 7.0).cos(),
+            ]);
+            col.extend([u, v, 1.0 - u * v, 0.25 + 0.5 * u]);
+            tex.extend([3.0 * u, 2.0 * v]);
+        }
+    }
+    let mut idx = Vec::new();
+    for j in 0..N {
+        for i in 0..N {
+            let a = (SKIP + j * n + i) as u32;
+            let (b, c) = (a + 1, a + n as u32);
+            idx.extend([a, b, c + 1, a, c + 1, c]);
+        }
+    }
+    // An 8x8 texture whose texels differ, with GL_MODULATE.
+    let texels: Vec<u8> = (0..64u32)
+        .flat_map(|k| [(k * 37) as u8, (k * 11) as u8, (255 - k * 3) as u8, 255])
+        .collect();
+    let mut name = 0;
+    // SAFETY: one name; the texels are 8x8 RGBA bytes.
+    unsafe {
+        glGenTextures(1, &mut name);
+        glBindTexture(GL_TEXTURE_2D, name);
+        glTexImage2D(
+            GL_TEXTURE_2D,
+            0,
+            GL_RGBA as i32,
+            8,
+            8,
+            0,
+            GL_RGBA,
+            GL_UNSIGNED_BYTE,
+            texels.as_ptr().cast(),
+        );
+    }
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_LINEAR as i32);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_LINEAR as i32);
+    glEnable(GL_TEXTURE_2D);
+    glEnable(GL_DEPTH_TEST);
+    glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+    glVertexPointer(3, GL_FLOAT, 0, pos.as_ptr().cast());
+    glColorPointer(4, GL_FLOAT, 0, col.as_ptr().cast());
+    glTexCoordPointer(2, GL_FLOAT, 0, tex.as_ptr().cast());
+    glEnableClientState(GL_VERTEX_ARRAY);
+    glEnableClientState(GL_COLOR_ARRAY);
+    glEnableClientState(GL_TEXTURE_COORD_ARRAY);
+    // SAFETY: every index names an element of the three arrays.
+    unsafe {
+        glDrawElements(
+            GL_TRIANGLES,
+            idx.len() as i32,
+            GL_UNSIGNED_INT,
+            idx.as_ptr().cast(),
+        )
+    };
+    glFinish();
+    expect_error(GL_NO_ERROR);
+    let arrays = s.buf.clone();
+    assert!(arrays.chunks(4).filter(|p| p[3] != 0).count() > 90 * 70);
+
+    glDisableClientState(GL_VERTEX_ARRAY);
+    glDisableClientState(GL_COLOR_ARRAY);
+    glDisableClientState(GL_TEXTURE_COORD_ARRAY);
+    glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+    glBegin(GL_TRIANGLES);
+    for &e in &idx {
+        let e = e as usize;
+        glColor4f(col[4 * e], col[4 * e + 1], col[4 * e + 2], col[4 * e + 3]);
+        glTexCoord2f(tex[2 * e], tex[2 * e + 1]);
+        glVertex3f(pos[3 * e], pos[3 * e + 1], pos[3 * e + 2]);
+    }
+    glEnd();
+    glFinish();
+    expect_error(GL_NO_ERROR);
+    assert!(arrays == s.buf, "glDrawElements and glBegin/glEnd differ");
+}

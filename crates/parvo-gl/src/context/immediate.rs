@@ -214,9 +214,18 @@ impl Context {
                 // GL 1.5 §2.8: without the vertex array enabled nothing is drawn.
                 return Ok(());
             }
+            let elements = first..first.saturating_add(count);
+            let d = c.draw_state();
+            if c.rendering() && parvo::pipeline::draws_triangles(&d, mode) {
+                // Rendered triangles: the vertices are built as the draw's
+                // vertex stage reads them (see draw_elements).
+                let source = c.array_source(elements, arrays)?;
+                parvo::pipeline::draw_from(&mut c.framebuffer, &d, mode, &source);
+                return Ok(());
+            }
             let mut vertices = std::mem::take(&mut c.spare_vertices);
-            let r = c.fetch_vertex_range(&mut vertices, first..first + count, arrays);
-            c.fetch_edge_flags(first..first + count, arrays);
+            let r = c.fetch_vertex_range(&mut vertices, elements.clone(), arrays);
+            c.fetch_edge_flags(elements, arrays);
             if r.is_ok() {
                 c.draw(mode, &vertices);
             }
@@ -250,22 +259,28 @@ impl Context {
             let (lo, hi) = (lo as usize, hi as usize);
             let mut vertices = std::mem::take(&mut c.spare_vertices);
             let mut rebased = std::mem::take(&mut c.spare_indices);
-            let r = if hi - lo < 2 * indices.len() + 1024 {
+            let ranged = hi - lo < 2 * indices.len() + 1024;
+            let d = c.draw_state();
+            let r = if ranged && c.rendering() && parvo::pipeline::draws_triangles(&d, mode) {
+                // Rendered triangles: the vertices are built as the draw's
+                // vertex stage reads them (no edge flags: they only matter
+                // to the polygon modes).
+                c.array_source(lo..hi + 1, arrays).and_then(|source| {
+                    let indices = rebase(indices, lo, &mut rebased)?;
+                    parvo::pipeline::draw_indexed_from(
+                        &mut c.framebuffer,
+                        &d,
+                        mode,
+                        &source,
+                        indices,
+                    );
+                    Ok(())
+                })
+            } else if ranged {
                 c.fetch_edge_flags(lo..hi + 1, arrays);
                 c.fetch_vertex_range(&mut vertices, lo..hi + 1, arrays)
-                    .and_then(|()| {
-                        if lo == 0 {
-                            return Ok(indices);
-                        }
-                        rebased.clear();
-                        rebased
-                            .try_reserve(indices.len())
-                            .map_err(|_| GlError::OutOfMemory)?;
-                        rebased.extend(indices.iter().map(|&i| i - lo as u32));
-                        Ok(&rebased[..])
-                    })
+                    .and_then(|()| rebase(indices, lo, &mut rebased))
                     .map(|indices| {
-                        let d = c.draw_state();
                         if !c.rendering() {
                             return c.sink_draw(&d, mode, &vertices, Some(indices));
                         }
@@ -347,28 +362,89 @@ impl Context {
         if arrays.vertex.is_none() || elements.is_empty() {
             return Ok(());
         }
-        let base = self.current_vertex([0.0, 0.0, 0.0, 1.0]);
-        let last = elements.end - 1;
-        let holds =
-            |a: &Option<ClientArray>| a.as_ref().is_none_or(|a| a.fetch(last, [0.0; 4]).is_some());
-        let all = [
-            &arrays.vertex,
-            &arrays.color,
-            &arrays.normal,
-            &arrays.tangent,
-            &arrays.fog_coord,
-            &arrays.secondary_color,
-        ];
-        if !all.into_iter().chain(&arrays.texcoord).all(holds) {
-            return Err(GlError::InvalidOperation);
-        }
+        let source = self.array_source(elements.clone(), arrays)?;
         vertices.par_extend(
             elements
                 .into_par_iter()
                 .with_min_len(4096)
-                .map(|i| array_vertex(i, &base, arrays).unwrap_or(base)),
+                .map(|i| array_vertex(i, &source.base, arrays).unwrap_or(source.base)),
         );
         Ok(())
+    }
+
+    /// The vertices of array elements `elements` as a
+    /// [`parvo::pipeline::VertexSource`], which the draw reads a few dozen
+    /// at a time: GL_INVALID_OPERATION, before anything is drawn, if an
+    /// enabled array does not hold the range's last element (an array holds
+    /// every element before one it holds).
+    fn array_source<'a, 'b>(
+        &self,
+        elements: std::ops::Range<usize>,
+        arrays: &'a VertexArrays<'b>,
+    ) -> Result<ArraySource<'a, 'b>, GlError> {
+        let base = self.current_vertex([0.0, 0.0, 0.0, 1.0]);
+        if let Some(last) = elements.end.checked_sub(1) {
+            let holds = |a: &Option<ClientArray>| {
+                a.as_ref().is_none_or(|a| a.fetch(last, [0.0; 4]).is_some())
+            };
+            let all = [
+                &arrays.vertex,
+                &arrays.color,
+                &arrays.normal,
+                &arrays.tangent,
+                &arrays.fog_coord,
+                &arrays.secondary_color,
+            ];
+            if !all.into_iter().chain(&arrays.texcoord).all(holds) {
+                return Err(GlError::InvalidOperation);
+            }
+        }
+        Ok(ArraySource {
+            base,
+            arrays,
+            elements,
+        })
+    }
+}
+
+/// `indices` less `lo` (the first element of the range fetched), in
+/// `rebased` unless `lo` is 0.
+fn rebase<'a>(
+    indices: &'a [u32],
+    lo: usize,
+    rebased: &'a mut Vec<u32>,
+) -> Result<&'a [u32], GlError> {
+    if lo == 0 {
+        return Ok(indices);
+    }
+    rebased.clear();
+    rebased
+        .try_reserve(indices.len())
+        .map_err(|_| GlError::OutOfMemory)?;
+    rebased.extend(indices.iter().map(|&i| i - lo as u32));
+    Ok(&rebased[..])
+}
+
+/// Array elements `elements` as vertices, built as the draw asks for them
+/// ([`Context::array_source`]).
+struct ArraySource<'a, 'b> {
+    /// The current attributes, for the arrays that are not enabled.
+    base: VertexInput,
+    arrays: &'a VertexArrays<'b>,
+    elements: std::ops::Range<usize>,
+}
+
+impl parvo::pipeline::VertexSource for ArraySource<'_, '_> {
+    fn len(&self) -> usize {
+        self.elements.len()
+    }
+
+    fn fetch(&self, first: usize, out: &mut [VertexInput]) {
+        let start = self.elements.start + first;
+        for (i, v) in (start..).zip(out) {
+            // Checked for the whole range when the source was made.
+            *v = array_vertex(i, &self.base, self.arrays).unwrap_or(self.base);
+        }
     }
 }
 

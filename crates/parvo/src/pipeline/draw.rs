@@ -45,12 +45,48 @@ struct Transformed {
     inside: bool,
 }
 
-/// The `c`th chunk of the vertex stage: (c, ((its transformed vertices,
-/// their varyings), its input vertices)).
-type VertexChunk<'a> = (
-    usize,
-    ((&'a mut [Transformed], &'a mut [f32]), &'a [VertexInput]),
-);
+/// The `c`th chunk of the vertex stage: (c, (its transformed vertices,
+/// their varyings)).
+type VertexChunk<'a> = (usize, (&'a mut [Transformed], &'a mut [f32]));
+
+/// Where a draw's vertices come from when they are not a slice already:
+/// the vertex stage asks for them a few dozen at a time, so that each run
+/// is built and transformed while it is in cache. (The GL layer's client
+/// arrays are one: expanded into a whole array of [`VertexInput`] first,
+/// 200-odd bytes a vertex, a large mesh would go through memory twice.)
+pub trait VertexSource: Sync {
+    /// How many vertices there are.
+    fn len(&self) -> usize;
+
+    /// Whether there are none.
+    fn is_empty(&self) -> bool {
+        self.len() == 0
+    }
+
+    /// Vertices `first..first + out.len()` into `out` (never past
+    /// [`VertexSource::len`]).
+    fn fetch(&self, first: usize, out: &mut [VertexInput]);
+}
+
+/// A draw's vertices: a slice, or a [`VertexSource`].
+#[derive(Clone, Copy)]
+enum Vertices<'a> {
+    Slice(&'a [VertexInput]),
+    Source(&'a dyn VertexSource),
+}
+
+impl Vertices<'_> {
+    fn len(&self) -> usize {
+        match self {
+            Vertices::Slice(v) => v.len(),
+            Vertices::Source(s) => s.len(),
+        }
+    }
+}
+
+/// Vertices a [`VertexSource`] hands the vertex stage at a time (64 of
+/// about 200 bytes: they stay in the first-level cache).
+const SOURCE_RUN: usize = 64;
 
 const UNTRANSFORMED: Transformed = Transformed {
     clip: [0.0; 4],
@@ -107,7 +143,38 @@ impl std::fmt::Debug for DrawScratch {
 /// Incomplete primitives (trailing vertices) are ignored as GL ignores them;
 /// vertices with non-finite coordinates drop their triangles.
 pub fn draw(fb: &mut Framebuffer, state: &DrawState, mode: Primitive, vertices: &[VertexInput]) {
-    draw_impl(fb, state, mode, vertices, None)
+    draw_impl(fb, state, mode, Vertices::Slice(vertices), None)
+}
+
+/// [`draw`] with the vertices from `source`, fetched as the vertex stage
+/// needs them. Points, lines and the polygon modes (see
+/// [`draws_triangles`]) take the vertices as one array, with every edge
+/// flag set.
+pub fn draw_from(
+    fb: &mut Framebuffer,
+    state: &DrawState,
+    mode: Primitive,
+    source: &dyn VertexSource,
+) {
+    draw_impl(fb, state, mode, Vertices::Source(source), None)
+}
+
+/// [`draw_indexed`] with the vertices from `source`, as [`draw_from`].
+pub fn draw_indexed_from(
+    fb: &mut Framebuffer,
+    state: &DrawState,
+    mode: Primitive,
+    source: &dyn VertexSource,
+    indices: &[u32],
+) {
+    draw_impl(fb, state, mode, Vertices::Source(source), Some(indices))
+}
+
+/// Whether a draw of `mode` with `state` goes through the triangle path,
+/// where a [`VertexSource`] is read run by run (else its vertices are
+/// gathered into one array first, and edge flags matter).
+pub fn draws_triangles(state: &DrawState, mode: Primitive) -> bool {
+    !super::lines::takes(state, mode)
 }
 
 /// Draws the vertices `indices` names, in that order, as primitives of
@@ -121,7 +188,7 @@ pub fn draw_indexed(
     vertices: &[VertexInput],
     indices: &[u32],
 ) {
-    draw_impl(fb, state, mode, vertices, Some(indices))
+    draw_impl(fb, state, mode, Vertices::Slice(vertices), Some(indices))
 }
 
 /// The draw's viewport transform and the window rectangle it may write
@@ -167,10 +234,20 @@ fn draw_impl(
     fb: &mut Framebuffer,
     state: &DrawState,
     mode: Primitive,
-    vertices: &[VertexInput],
+    vertices: Vertices<'_>,
     indices: Option<&[u32]>,
 ) {
     if super::lines::takes(state, mode) {
+        let all;
+        let vertices = match vertices {
+            Vertices::Slice(v) => v,
+            Vertices::Source(source) => {
+                let mut v = vec![VertexInput::default(); source.len()];
+                source.fetch(0, &mut v);
+                all = v;
+                &all[..]
+            }
+        };
         return super::lines::draw_prims(fb, state, mode, vertices, indices, None);
     }
     let vertex_stage = VertexStage::new(state);
@@ -198,11 +275,19 @@ fn draw_impl(
     let vchunk = chunk_len(vertices.len());
     // Each chunk also says, per unit, whether a vertex has q ≠ 1 (then the
     // fragment stage divides by the interpolated q; else s/q is s, exactly).
-    let run_vertices = |(c, ((out, vary), inp)): VertexChunk| {
-        let mut projective = [false; MAX_TEXTURE_UNITS];
-        let vertices = out.iter_mut().zip(vary.chunks_exact_mut(stride)).zip(inp);
+    // Vertex `first + i` of `inputs` into `out[i]`, its varyings into
+    // `vary`'s i-th run of `stride`.
+    let run = |first: usize,
+               inputs: &[VertexInput],
+               out: &mut [Transformed],
+               vary: &mut [f32],
+               projective: &mut [bool; MAX_TEXTURE_UNITS]| {
+        let vertices = out
+            .iter_mut()
+            .zip(vary.chunks_exact_mut(stride))
+            .zip(inputs);
         for (i, ((o, vary), v)) in vertices.enumerate() {
-            vertex_stage.run_into(c * vchunk + i, v, &mut o.clip, vary);
+            vertex_stage.run_into(first + i, v, &mut o.clip, vary);
             for (u, p) in projective.iter_mut().enumerate() {
                 if let Some(k) = layout.texcoord(u) {
                     *p |= vary[k + 3] != 1.0;
@@ -214,14 +299,32 @@ fn draw_impl(
                 o.window = viewport.position(&o.clip);
             }
         }
+    };
+    let run_vertices = |(c, (out, vary)): VertexChunk| {
+        let mut projective = [false; MAX_TEXTURE_UNITS];
+        let first = c * vchunk;
+        match vertices {
+            Vertices::Slice(v) => run(first, &v[first..], out, vary, &mut projective),
+            Vertices::Source(source) => {
+                let mut inputs = [VertexInput::default(); SOURCE_RUN];
+                let runs = out
+                    .chunks_mut(SOURCE_RUN)
+                    .zip(vary.chunks_mut(SOURCE_RUN * stride));
+                for (r, (out, vary)) in runs.enumerate() {
+                    let at = first + r * SOURCE_RUN;
+                    let inputs = &mut inputs[..out.len()];
+                    source.fetch(at, inputs);
+                    run(at, inputs, out, vary, &mut projective);
+                }
+            }
+        }
         projective
     };
     let projective = if vertices.len() <= vchunk {
-        run_vertices((0, ((out, out_varyings), vertices)))
+        run_vertices((0, (out, out_varyings)))
     } else {
         out.par_chunks_mut(vchunk)
             .zip(out_varyings.par_chunks_mut(vchunk * stride))
-            .zip(vertices.par_chunks(vchunk))
             .enumerate()
             .map(run_vertices)
             .reduce(

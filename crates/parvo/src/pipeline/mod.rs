@@ -29,7 +29,7 @@ mod volume;
 
 pub use bump::{Bump, BumpMap};
 pub use combine::{AlphaOperand, Combine, CombineAlpha, CombineRgb, CombineSource, RgbOperand};
-pub use draw::{draw, draw_indexed};
+pub use draw::{draw, draw_from, draw_indexed, draw_indexed_from, draws_triangles, VertexSource};
 pub use fog::{Fog, FogMode, FogSource};
 pub use lighting::{
     ColorControl, ColorMaterial, ColorMaterialMode, Face, Light, LightModel, Lighting, Material,
