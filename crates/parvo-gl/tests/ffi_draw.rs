@@ -434,25 +434,7 @@ fn draw_elements_of_a_mesh_matches_immediate_mode() {
     let texels: Vec<u8> = (0..64u32)
         .flat_map(|k| [(k * 37) as u8, (k * 11) as u8, (255 - k * 3) as u8, 255])
         .collect();
-    let mut name = 0;
-    // SAFETY: one name; the texels are 8x8 RGBA bytes.
-    unsafe {
-        glGenTextures(1, &mut name);
-        glBindTexture(GL_TEXTURE_2D, name);
-        glTexImage2D(
-            GL_TEXTURE_2D,
-            0,
-            GL_RGBA as i32,
-            8,
-            8,
-            0,
-            GL_RGBA,
-            GL_UNSIGNED_BYTE,
-            texels.as_ptr().cast(),
-        );
-    }
-    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_LINEAR as i32);
-    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_LINEAR as i32);
+    bind_rgba8_texture(8, 8, &texels, GL_LINEAR);
     glEnable(GL_TEXTURE_2D);
     glEnable(GL_DEPTH_TEST);
     glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);

@@ -100,3 +100,31 @@ pub fn expect_error(expected: GLenum) {
         "error flag should be clear after glGetError"
     );
 }
+
+/// A new texture object bound to GL_TEXTURE_2D with `texels` (`width` x
+/// `height` RGBA bytes, rows tightly packed) as its level 0 and `filter`
+/// as both its minification and magnification filter; returns its name.
+pub fn bind_rgba8_texture(width: i32, height: i32, texels: &[u8], filter: GLenum) -> GLuint {
+    assert_eq!(texels.len(), (4 * width * height) as usize);
+    let mut name = 0;
+    // SAFETY: one name; `texels` holds the image (rows of 4·width bytes,
+    // which any unpack alignment allows).
+    unsafe {
+        glGenTextures(1, &mut name);
+        glBindTexture(GL_TEXTURE_2D, name);
+        glTexImage2D(
+            GL_TEXTURE_2D,
+            0,
+            GL_RGBA as GLint,
+            width,
+            height,
+            0,
+            GL_RGBA,
+            GL_UNSIGNED_BYTE,
+            texels.as_ptr().cast(),
+        );
+    }
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, filter as GLint);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, filter as GLint);
+    name
+}
