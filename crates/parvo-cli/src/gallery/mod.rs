@@ -18,7 +18,7 @@ mod orange;
 mod per_pixel;
 mod perspective;
 mod points_lines;
-mod projector;
+pub(crate) mod projector;
 mod shadow;
 pub(crate) mod shapes;
 pub(crate) mod solid;

@@ -152,6 +152,23 @@ fn camera(gl: &mut Context, aspect: f64) -> GlResult {
 /// The lecture's projector on the active unit: identity eye planes (given
 /// under the camera's view: world coordinates) and its texture matrix.
 fn project_texture(gl: &mut Context, p: &Projector) -> GlResult {
+    projector_texgen(gl, |gl| {
+        glu::perspective(gl, p.fov, 1.0, 1.0, 20.0)?;
+        let ([px, py, pz], [ax, ay, az]) = (p.at, p.aim);
+        glu::look_at(gl, px, py, pz, ax, ay, az, 0.0, 1.0, 0.0)
+    })
+}
+
+/// The slide projector's coordinates on the active unit: eye-linear
+/// texgen of s, t, r, q with the identity's rows as planes (eye
+/// coordinates under the current modelview), then on the TEXTURE matrix
+/// T(½) S(½) and what `light` multiplies on (the light's projection and
+/// view), taking clip space to the map's [0, 1]; leaves GL_MODELVIEW
+/// current.
+pub(crate) fn projector_texgen(
+    gl: &mut Context,
+    light: impl FnOnce(&mut Context) -> GlResult,
+) -> GlResult {
     let rows = [
         [1.0, 0.0, 0.0, 0.0],
         [0.0, 1.0, 0.0, 0.0],
@@ -167,9 +184,7 @@ fn project_texture(gl: &mut Context, p: &Projector) -> GlResult {
     gl.load_identity()?;
     gl.translated(0.5, 0.5, 0.5)?;
     gl.scaled(0.5, 0.5, 0.5)?;
-    glu::perspective(gl, p.fov, 1.0, 1.0, 20.0)?;
-    let ([px, py, pz], [ax, ay, az]) = (p.at, p.aim);
-    glu::look_at(gl, px, py, pz, ax, ay, az, 0.0, 1.0, 0.0)?;
+    light(gl)?;
     gl.matrix_mode(MatrixMode::Modelview)
 }
 

@@ -23,7 +23,7 @@ use parvo::pipeline::{BlendFactor, CompareFunc, Face, TexEnvMode};
 use parvo::texture::{BaseFormat, MagFilter, MinFilter, TextureCompareMode, Wrap};
 use parvo_gl::{
     glu, Cap, ClearMask, Context, GlResult, LightModelParam, LightParam, MaterialParam, MatrixMode,
-    TexEnvParam, TexGenCoord, TexGenFunction, TexGenParam, TexParam, TextureTarget,
+    TexEnvParam, TexGenCoord, TexParam, TextureTarget,
 };
 
 /// Nearest and percentage-closer shadows side by side.
@@ -172,23 +172,7 @@ fn eye_pass(gl: &mut Context, aspect: f64, linear: bool) -> GlResult {
     gl.tex_parameter(T2D, TexParam::MinFilter(min))?;
     gl.tex_parameter(T2D, TexParam::MagFilter(mag))?;
     gl.tex_env(TexEnvParam::Mode(TexEnvMode::Modulate))?;
-    let rows = [
-        [1.0, 0.0, 0.0, 0.0],
-        [0.0, 1.0, 0.0, 0.0],
-        [0.0, 0.0, 1.0, 0.0],
-        [0.0, 0.0, 0.0, 1.0],
-    ];
-    for (coord, plane) in TexGenCoord::ALL.into_iter().zip(rows) {
-        gl.tex_gen(coord, TexGenParam::Mode(TexGenFunction::EyeLinear))?;
-        gl.tex_gen(coord, TexGenParam::EyePlane(plane))?;
-        gl.enable(Cap::TextureGen(coord))?;
-    }
-    gl.matrix_mode(MatrixMode::Texture)?;
-    gl.load_identity()?;
-    gl.translated(0.5, 0.5, 0.5)?;
-    gl.scaled(0.5, 0.5, 0.5)?;
-    light_matrices(gl)?;
-    gl.matrix_mode(MatrixMode::Modelview)?;
+    super::projector::projector_texgen(gl, light_matrices)?;
     gl.enable(Cap::Texture2D)?;
     gl.enable(Cap::Blend)?;
     gl.blend_func(BlendFactor::One, BlendFactor::One)?;

@@ -593,8 +593,13 @@ fn light_view(gl: &mut Context, s: &SceneFile, i: usize, map: &format::ShadowMap
 fn light_look_at(gl: &mut Context, s: &SceneFile, i: usize, map: &format::ShadowMap) -> GlResult {
     let p = s.lights[i].get_ref().position;
     let [px, py, pz] = [p[0], p[1], p[2]].map(|c| (c / p[3]) as f64);
-    let [tx, ty, tz] = map.target;
-    // An up direction not along the light's view.
+    look_at_from(gl, [px, py, pz], map.target)
+}
+
+/// gluLookAt from `eye` towards `target` with an up direction not along
+/// the view: +y, or −z for a view straight up or down.
+fn look_at_from(gl: &mut Context, eye: [f64; 3], target: [f64; 3]) -> GlResult {
+    let ([px, py, pz], [tx, ty, tz]) = (eye, target);
     let d = [tx - px, ty - py, tz - pz];
     let up = if d[0].abs() < 1e-6 && d[2].abs() < 1e-6 {
         [0.0, 0.0, -1.0]
@@ -615,24 +620,10 @@ fn shadow_unit(gl: &mut Context, s: &SceneFile, unit: usize, texture: u32) -> Gl
     gl.bind_texture(T2D, texture)?;
     gl.enable(Cap::Texture2D)?;
     gl.tex_env(TexEnvParam::Mode(TexEnvMode::Modulate))?;
-    let rows = [
-        [1.0, 0.0, 0.0, 0.0],
-        [0.0, 1.0, 0.0, 0.0],
-        [0.0, 0.0, 1.0, 0.0],
-        [0.0, 0.0, 0.0, 1.0],
-    ];
-    for (c, plane) in TexGenCoord::ALL.into_iter().zip(rows) {
-        gl.tex_gen(c, TexGenParam::Mode(TexGenFunction::EyeLinear))?;
-        gl.tex_gen(c, TexGenParam::EyePlane(plane))?;
-        gl.enable(Cap::TextureGen(c))?;
-    }
-    gl.matrix_mode(MatrixMode::Texture)?;
-    gl.load_identity()?;
-    gl.translated(0.5, 0.5, 0.5)?;
-    gl.scaled(0.5, 0.5, 0.5)?;
-    glu::perspective(gl, map.fov, 1.0, map.range[0], map.range[1])?;
-    light_look_at(gl, s, i, map)?;
-    gl.matrix_mode(MatrixMode::Modelview)?;
+    crate::gallery::projector::projector_texgen(gl, |gl| {
+        glu::perspective(gl, map.fov, 1.0, map.range[0], map.range[1])?;
+        light_look_at(gl, s, i, map)
+    })?;
     gl.active_texture(0)
 }
 
@@ -1055,31 +1046,10 @@ fn env(gl: &mut Context, t: &format::TextureUnit) -> GlResult {
 /// identity's rows as planes, given under the view matrix alone (world
 /// coordinates), and T(½) S(½) P V of the projector on its TEXTURE matrix.
 fn projector(gl: &mut Context, p: &format::Projector) -> GlResult {
-    let rows = [
-        [1.0, 0.0, 0.0, 0.0],
-        [0.0, 1.0, 0.0, 0.0],
-        [0.0, 0.0, 1.0, 0.0],
-        [0.0, 0.0, 0.0, 1.0],
-    ];
-    for (c, plane) in TexGenCoord::ALL.into_iter().zip(rows) {
-        gl.tex_gen(c, TexGenParam::Mode(TexGenFunction::EyeLinear))?;
-        gl.tex_gen(c, TexGenParam::EyePlane(plane))?;
-        gl.enable(Cap::TextureGen(c))?;
-    }
-    gl.matrix_mode(MatrixMode::Texture)?;
-    gl.load_identity()?;
-    gl.translated(0.5, 0.5, 0.5)?;
-    gl.scaled(0.5, 0.5, 0.5)?;
-    glu::perspective(gl, p.fov, p.aspect, 0.1, 1000.0)?;
-    let ([px, py, pz], [tx, ty, tz]) = (p.position, p.target);
-    let d = [tx - px, ty - py, tz - pz];
-    let up = if d[0].abs() < 1e-9 && d[2].abs() < 1e-9 {
-        [0.0, 0.0, -1.0]
-    } else {
-        [0.0, 1.0, 0.0]
-    };
-    glu::look_at(gl, px, py, pz, tx, ty, tz, up[0], up[1], up[2])?;
-    gl.matrix_mode(MatrixMode::Modelview)
+    crate::gallery::projector::projector_texgen(gl, |gl| {
+        glu::perspective(gl, p.fov, p.aspect, 0.1, 1000.0)?;
+        look_at_from(gl, p.position, p.target)
+    })
 }
 
 fn texgen(gl: &mut Context, t: &format::TextureUnit) -> GlResult {
