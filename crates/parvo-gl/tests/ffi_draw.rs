@@ -474,3 +474,29 @@ fn draw_elements_of_a_mesh_matches_immediate_mode() {
     expect_error(GL_NO_ERROR);
     assert!(arrays == s.buf, "glDrawElements and glBegin/glEnd differ");
 }
+
+// GL 1.5 §2.8: glDrawArrays(mode, first, count) draws elements first ..
+// first + count − 1: the elements before `first` are never read.
+#[test]
+fn draw_arrays_starts_at_first() {
+    let s = Session::new(8, 8);
+    pixel_projection(8, 8);
+    // Elements 0..3 are a triangle over the left half that must not be
+    // drawn; 3..9 two triangles covering the right half.
+    let pos: [f32; 18] = [
+        0.0, 0.0, 4.0, 0.0, 0.0, 8.0, // never drawn
+        4.0, 0.0, 8.0, 0.0, 8.0, 8.0, // right half, lower triangle
+        4.0, 0.0, 8.0, 8.0, 4.0, 8.0, // right half, upper triangle
+    ];
+    glColor3f(1.0, 0.0, 1.0);
+    glVertexPointer(2, GL_FLOAT, 0, pos.as_ptr().cast());
+    glEnableClientState(GL_VERTEX_ARRAY);
+    // SAFETY: the array holds elements 0..9.
+    unsafe { glDrawArrays(GL_TRIANGLES, 3, 6) };
+    glFinish();
+    expect_error(GL_NO_ERROR);
+    for y in 0..8 {
+        assert_eq!(s.pixel(1, y), [0, 0, 0, 0], "left, row {y}");
+        assert_eq!(s.pixel(6, y), [255, 0, 255, 255], "right, row {y}");
+    }
+}
