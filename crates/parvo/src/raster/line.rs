@@ -47,7 +47,9 @@
 
 use super::depth::DepthTest;
 use super::setup::{Edge, Facing, Plane, SetupTriangle, TriangleBatch, TriangleHeader};
-use super::traverse::{groups_of, raster_blocks, Block, BlockOrigin, BlockShader, BLOCK};
+use super::traverse::{
+    groups_of, raster_blocks, tiles_per_task, with_block, Block, BlockOrigin, BlockShader, BLOCK,
+};
 use super::{ClipVertex, MAX_VARYINGS, SUBPIXEL_BITS};
 use crate::cpu::Isa;
 use crate::framebuffer::{Framebuffer, Tile, TILE};
@@ -1114,63 +1116,64 @@ pub fn rasterize_mixed<T: BlockShader, S: BlockShader>(
     fb.tiles_mut_deferred()
         .par_iter_mut()
         .enumerate()
+        .with_max_len(tiles_per_task())
         .for_each(|(t, tile)| {
             if tris.bin_of(t).is_empty() && lines.bin_of(t).is_empty() {
                 return;
             }
-            let mut block = Block::new(Facing::Ccw, 0);
-            let b = &mut block;
-            #[cfg(target_arch = "x86_64")]
-            {
-                #[allow(clippy::too_many_arguments)]
-                #[target_feature(enable = "avx2")]
-                fn avx2<T: BlockShader, S: BlockShader>(
-                    tile: &mut Tile,
-                    t: usize,
-                    tris: &TriangleBatch,
-                    lines: &LineBatch,
-                    bounds: [i32; 4],
-                    depth: Option<DepthTest>,
-                    ts: &T,
-                    s: &S,
-                    b: &mut Block,
-                ) {
-                    tile_mixed(tile, t, tris, lines, bounds, depth, ts, s, b)
-                }
-                #[allow(clippy::too_many_arguments)]
-                #[target_feature(enable = "avx512f,avx512bw,avx512vl,avx512dq,avx2")]
-                fn avx512<T: BlockShader, S: BlockShader>(
-                    tile: &mut Tile,
-                    t: usize,
-                    tris: &TriangleBatch,
-                    lines: &LineBatch,
-                    bounds: [i32; 4],
-                    depth: Option<DepthTest>,
-                    ts: &T,
-                    s: &S,
-                    b: &mut Block,
-                ) {
-                    tile_mixed(tile, t, tris, lines, bounds, depth, ts, s, b)
-                }
-                match isa {
-                    // SAFETY: `isa` is supported by the CPU (checked above).
-                    Isa::Avx512 => unsafe {
-                        avx512(tile, t, tris, lines, bounds, depth, tri_shader, shader, b)
-                    },
-                    // SAFETY: as above.
-                    Isa::Avx2 => unsafe {
-                        avx2(tile, t, tris, lines, bounds, depth, tri_shader, shader, b)
-                    },
-                    Isa::Baseline => {
-                        tile_mixed(tile, t, tris, lines, bounds, depth, tri_shader, shader, b)
+            with_block(|b| {
+                #[cfg(target_arch = "x86_64")]
+                {
+                    #[allow(clippy::too_many_arguments)]
+                    #[target_feature(enable = "avx2")]
+                    fn avx2<T: BlockShader, S: BlockShader>(
+                        tile: &mut Tile,
+                        t: usize,
+                        tris: &TriangleBatch,
+                        lines: &LineBatch,
+                        bounds: [i32; 4],
+                        depth: Option<DepthTest>,
+                        ts: &T,
+                        s: &S,
+                        b: &mut Block,
+                    ) {
+                        tile_mixed(tile, t, tris, lines, bounds, depth, ts, s, b)
+                    }
+                    #[allow(clippy::too_many_arguments)]
+                    #[target_feature(enable = "avx512f,avx512bw,avx512vl,avx512dq,avx2")]
+                    fn avx512<T: BlockShader, S: BlockShader>(
+                        tile: &mut Tile,
+                        t: usize,
+                        tris: &TriangleBatch,
+                        lines: &LineBatch,
+                        bounds: [i32; 4],
+                        depth: Option<DepthTest>,
+                        ts: &T,
+                        s: &S,
+                        b: &mut Block,
+                    ) {
+                        tile_mixed(tile, t, tris, lines, bounds, depth, ts, s, b)
+                    }
+                    match isa {
+                        // SAFETY: `isa` is supported by the CPU (checked above).
+                        Isa::Avx512 => unsafe {
+                            avx512(tile, t, tris, lines, bounds, depth, tri_shader, shader, b)
+                        },
+                        // SAFETY: as above.
+                        Isa::Avx2 => unsafe {
+                            avx2(tile, t, tris, lines, bounds, depth, tri_shader, shader, b)
+                        },
+                        Isa::Baseline => {
+                            tile_mixed(tile, t, tris, lines, bounds, depth, tri_shader, shader, b)
+                        }
                     }
                 }
-            }
-            #[cfg(not(target_arch = "x86_64"))]
-            {
-                let _ = isa;
-                tile_mixed(tile, t, tris, lines, bounds, depth, tri_shader, shader, b)
-            }
+                #[cfg(not(target_arch = "x86_64"))]
+                {
+                    let _ = isa;
+                    tile_mixed(tile, t, tris, lines, bounds, depth, tri_shader, shader, b)
+                }
+            })
         });
 }
 

@@ -278,20 +278,43 @@ pub fn rasterize<S: BlockShader>(
         batches.par_iter_mut().for_each(|b| b.bin(tiles_x, tiles_y));
     }
     let batches = &*batches;
-    // A block is made (and zeroed) once per run of tiles a thread takes,
-    // not once per tile: its lanes are written before they are read.
     fb.tiles_mut_deferred()
         .par_iter_mut()
         .enumerate()
-        .for_each_init(
-            || Block::new(Facing::Ccw, 0),
-            |block, (t, tile)| {
-                if batches.iter().all(|b| b.bin_of(t).is_empty()) {
-                    return;
-                }
-                raster_tile(isa, tile, t, batches, bounds, depth, shader, block);
-            },
-        );
+        .with_max_len(tiles_per_task())
+        .for_each(|(t, tile)| {
+            if batches.iter().all(|b| b.bin_of(t).is_empty()) {
+                return;
+            }
+            with_block(|block| raster_tile(isa, tile, t, batches, bounds, depth, shader, block));
+        });
+}
+
+thread_local! {
+    /// Each thread's block for [`rasterize`], made (and zeroed) once per
+    /// thread rather than once per tile: its lanes are written before they
+    /// are read.
+    static THREAD_BLOCK: std::cell::RefCell<Option<Box<Block>>> = const { std::cell::RefCell::new(None) };
+}
+
+/// The most tiles a parallel task of the rasterizer takes: one, with more
+/// than one thread. A draw's work is often in a few neighbouring tiles (a
+/// strip of a mesh, a small object), which rayon's default splitting would
+/// hand to one thread as one run.
+pub(crate) fn tiles_per_task() -> usize {
+    if rayon::current_num_threads() > 1 {
+        1
+    } else {
+        usize::MAX
+    }
+}
+
+/// Runs `f` with this thread's block (a new one should it be in use).
+pub(crate) fn with_block(f: impl FnOnce(&mut Block)) {
+    THREAD_BLOCK.with(|cell| match cell.try_borrow_mut() {
+        Ok(mut slot) => f(slot.get_or_insert_with(|| Box::new(Block::new(Facing::Ccw, 0)))),
+        Err(_) => f(&mut Block::new(Facing::Ccw, 0)),
+    })
 }
 
 /// Every triangle binned into tile `t`, in order.
