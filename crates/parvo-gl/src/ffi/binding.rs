@@ -289,9 +289,13 @@ impl OsContext {
         let tiles_x = fb.tiles_x() as usize;
         let tiles = fb.tiles();
         // Bands of TILE buffer rows in parallel: each band is its own
-        // disjoint part of the buffer.
+        // disjoint part of the buffer. One band per task: bands differ in
+        // cost (drawn tiles are copied, cleared ones filled), and the
+        // default split would give the upper and the lower half of the
+        // image to one thread each.
         bytes
             .par_chunks_mut(stride * TILE as usize)
+            .with_max_len(1)
             .enumerate()
             .for_each(|(band, rows)| {
                 let mut texels = [[0u8; 4]; TILE as usize];
