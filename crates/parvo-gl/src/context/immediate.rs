@@ -246,6 +246,22 @@ impl Context {
         indices: &[u32],
         arrays: &VertexArrays,
     ) -> GlResult {
+        let (lo, hi) = indices
+            .iter()
+            .fold((u32::MAX, 0), |(lo, hi), &i| (lo.min(i), hi.max(i)));
+        self.draw_elements_spanning(mode, indices, (lo, hi), arrays)
+    }
+
+    /// [`Context::draw_elements`] with the smallest and largest index
+    /// already known (the C ABI finds them as it reads the indices).
+    pub(crate) fn draw_elements_spanning(
+        &mut self,
+        mode: Primitive,
+        indices: &[u32],
+        (lo, hi): (u32, u32),
+        arrays: &VertexArrays,
+    ) -> GlResult {
+        debug_assert!(indices.iter().all(|&i| (lo..=hi).contains(&i)));
         self.command(|c| {
             if arrays.vertex.is_none() {
                 return Ok(());
@@ -253,9 +269,6 @@ impl Context {
             if indices.is_empty() {
                 return Ok(());
             }
-            let (lo, hi) = indices
-                .iter()
-                .fold((u32::MAX, 0), |(lo, hi), &i| (lo.min(i), hi.max(i)));
             let (lo, hi) = (lo as usize, hi as usize);
             let mut vertices = std::mem::take(&mut c.spare_vertices);
             let mut rebased = std::mem::take(&mut c.spare_indices);

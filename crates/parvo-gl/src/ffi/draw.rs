@@ -250,6 +250,8 @@ pub(crate) struct Converted {
     in_place: bool,
     /// The draw's indices, widened to u32 (glDrawElements).
     indices: Vec<u32>,
+    /// The smallest and largest of `indices` (after rebasing).
+    span: (u32, u32),
 }
 
 /// A GL_FLOAT array read in the caller's memory: `len` floats from
@@ -500,30 +502,35 @@ unsafe fn read_indices(
     count: usize,
     indices: *const c_void,
     out: &mut Vec<u32>,
-) -> bool {
+) -> Option<(u32, u32)> {
     out.clear();
-    if out.try_reserve(count).is_err() {
-        return false;
-    }
-    // One loop per type (the type's test out of the loop).
+    out.try_reserve(count).ok()?;
+    // One loop per type (the type's test out of the loop), the smallest
+    // and largest index found on the way.
+    let (mut lo, mut hi) = (u32::MAX, 0);
+    let mut seen = |i: u32| {
+        lo = lo.min(i);
+        hi = hi.max(i);
+        i
+    };
     match ty {
         GL_UNSIGNED_BYTE => {
             let p = indices.cast::<u8>();
             // SAFETY: index i of `count` is readable, per the contract.
-            out.extend((0..count).map(|i| unsafe { p.add(i).read() } as u32));
+            out.extend((0..count).map(|i| seen(unsafe { p.add(i).read() } as u32)));
         }
         GL_UNSIGNED_SHORT => {
             let p = indices.cast::<u16>();
             // SAFETY: as above; the read is unaligned-safe.
-            out.extend((0..count).map(|i| unsafe { p.add(i).read_unaligned() } as u32));
+            out.extend((0..count).map(|i| seen(unsafe { p.add(i).read_unaligned() } as u32)));
         }
         _ => {
             let p = indices.cast::<u32>();
             // SAFETY: as above.
-            out.extend((0..count).map(|i| unsafe { p.add(i).read_unaligned() }));
+            out.extend((0..count).map(|i| seen(unsafe { p.add(i).read_unaligned() })));
         }
     }
-    true
+    Some((lo, hi))
 }
 
 /// `glDrawElements`: the elements named by `count` indices of type
@@ -568,7 +575,12 @@ pub unsafe extern "C" fn glDrawElements(
                 // SAFETY: a compiled draw copies its arrays (`snap` is never
                 // filled in place).
                 let arrays = unsafe { snap.arrays() };
-                if ok && os.gl.draw_elements(prim, &snap.indices, &arrays).is_ok() {
+                if ok
+                    && os
+                        .gl
+                        .draw_elements_spanning(prim, &snap.indices, snap.span, &arrays)
+                        .is_ok()
+                {
                     os.dirty = true;
                 }
             }
@@ -623,20 +635,19 @@ impl Converted {
     ) -> bool {
         let mut idx = std::mem::take(&mut self.indices);
         // SAFETY: `indices` holds `count` indices of `ty`, per the contract.
-        let ok = unsafe { read_indices(ty, count, indices, &mut idx) } && {
-            let (lo, hi) = idx
-                .iter()
-                .fold((u32::MAX, 0), |(lo, hi), &i| (lo.min(i), hi.max(i)));
+        let span = unsafe { read_indices(ty, count, indices, &mut idx) };
+        let ok = span.is_some_and(|(lo, hi)| {
             let lo = lo.min(hi);
             if lo != 0 {
                 for i in &mut idx {
                     *i -= lo;
                 }
             }
+            self.span = (0, hi - lo);
             // SAFETY: every indexed element is readable, per the contract;
             // lo ..= hi spans exactly the indexed range.
             unsafe { self.fill(arrays, lo as usize, (hi - lo) as usize + 1) }
-        };
+        });
         self.indices = idx;
         ok
     }
@@ -689,7 +700,11 @@ unsafe fn draw_elements(
     // SAFETY: the arrays filled in place are the caller's, readable for
     // the whole of this call.
     let views = unsafe { conv.arrays() };
-    if os.gl.draw_elements(prim, &conv.indices, &views).is_ok() {
+    if os
+        .gl
+        .draw_elements_spanning(prim, &conv.indices, conv.span, &views)
+        .is_ok()
+    {
         os.dirty = true;
     }
     os.converted = conv;
