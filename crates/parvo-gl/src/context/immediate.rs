@@ -227,7 +227,7 @@ impl Context {
             let r = c.fetch_vertex_range(&mut vertices, elements.clone(), arrays);
             c.fetch_edge_flags(elements, arrays);
             if r.is_ok() {
-                c.draw(mode, &vertices);
+                c.draw_with(&d, mode, &vertices);
             }
             c.spare_vertices = vertices;
             r
@@ -310,7 +310,7 @@ impl Context {
                 let elements = indices.iter().map(|&i| i as usize);
                 c.fetch_edge_flags(elements.clone(), arrays);
                 c.fetch_vertices(&mut vertices, elements, arrays)
-                    .map(|()| c.draw(mode, &vertices))
+                    .map(|()| c.draw_with(&d, mode, &vertices))
             };
             c.spare_vertices = vertices;
             c.spare_indices = rebased;
@@ -380,7 +380,7 @@ impl Context {
             elements
                 .into_par_iter()
                 .with_min_len(4096)
-                .map(|i| array_vertex(i, &source.base, arrays).unwrap_or(source.base)),
+                .map(|i| source.vertex(i)),
         );
         Ok(())
     }
@@ -453,11 +453,17 @@ impl parvo::pipeline::VertexSource for ArraySource<'_, '_> {
     }
 
     fn fetch(&self, first: usize, out: &mut [VertexInput]) {
-        let start = self.elements.start + first;
-        for (i, v) in (start..).zip(out) {
-            // Checked for the whole range when the source was made.
-            *v = array_vertex(i, &self.base, self.arrays).unwrap_or(self.base);
+        for (i, v) in (self.elements.start + first..).zip(out) {
+            *v = self.vertex(i);
         }
+    }
+}
+
+impl ArraySource<'_, '_> {
+    /// The vertex of array element `i` (one of `elements`, which every
+    /// enabled array was checked to hold when the source was made).
+    fn vertex(&self, i: usize) -> VertexInput {
+        array_vertex(i, &self.base, self.arrays).unwrap_or(self.base)
     }
 }
 

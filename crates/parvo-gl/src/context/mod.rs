@@ -673,10 +673,15 @@ impl Context {
     /// flags in `self.edge_flags`.
     fn draw(&mut self, mode: Primitive, vertices: &[VertexInput]) {
         let d = self.draw_state();
+        self.draw_with(&d, mode, vertices);
+    }
+
+    /// [`Context::draw`] with the draw's state already resolved.
+    fn draw_with(&mut self, d: &DrawState, mode: Primitive, vertices: &[VertexInput]) {
         if !self.rendering() {
-            return self.sink_draw(&d, mode, vertices, None);
+            return self.sink_draw(d, mode, vertices, None);
         }
-        parvo::pipeline::draw_flagged(&mut self.framebuffer, &d, mode, vertices, &self.edge_flags);
+        parvo::pipeline::draw_flagged(&mut self.framebuffer, d, mode, vertices, &self.edge_flags);
     }
 }
 

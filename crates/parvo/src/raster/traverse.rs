@@ -194,20 +194,6 @@ pub fn group_mut(lanes: &mut [f32; BLOCK_PIXELS], g: usize) -> &mut [f32; GROUP]
 #[derive(Debug, Clone, Copy)]
 pub struct Bits(pub u64);
 
-impl Bits {
-    /// How many bits are left.
-    #[inline]
-    pub fn len(&self) -> usize {
-        self.0.count_ones() as usize
-    }
-
-    /// Whether no bit is left.
-    #[inline]
-    pub fn is_empty(&self) -> bool {
-        self.0 == 0
-    }
-}
-
 impl Iterator for Bits {
     type Item = usize;
     #[inline]
